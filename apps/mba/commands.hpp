@@ -1,0 +1,11 @@
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace mba::cli {
+
+// Each add_*_command registers a subcommand; its callback runs it and writes
+// the status main() returns into `exit_status`.
+void add_demo_command(CLI::App& app, int& exit_status);
+
+}  // namespace mba::cli

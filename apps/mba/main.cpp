@@ -1,0 +1,24 @@
+// mba: the command-line tool. Each subcommand lives in a file of its own and
+// registers itself here.
+#include <fmt/format.h>
+#include <CLI/CLI.hpp>
+#include <exception>
+
+#include "commands.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"MBA: the Motivated Behavioral Architecture, with reactive temporal planning", "mba"};
+  app.set_version_flag("--version", std::string{"mba "} + MBA_VERSION);
+  app.require_subcommand(1);
+  int exit_status = 0;
+  mba::cli::add_demo_command(app, exit_status);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "mba: {}\n", e.what());
+    return 2;
+  }
+  return exit_status;
+}

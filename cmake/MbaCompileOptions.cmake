@@ -1,0 +1,21 @@
+# Compiler flags shared by every target of the project, gathered on one
+# interface library so that each module links it instead of repeating them.
+add_library(mba_compile_options INTERFACE)
+target_compile_options(mba_compile_options INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast
+  -Woverloaded-virtual -Wcast-align -Wimplicit-fallthrough
+  # GCC 12 warns on C++20 designated initializers that leave members at their defaults.
+  -Wno-missing-field-initializers
+  $<$<BOOL:${MBA_WERROR}>:-Werror>)
+
+if(MBA_SANITIZE)
+  string(REPLACE "," ";" _mba_sanitizers "${MBA_SANITIZE}")
+  foreach(_san IN LISTS _mba_sanitizers)
+    if(NOT _san MATCHES "^(address|undefined|thread)$")
+      message(FATAL_ERROR "MBA_SANITIZE: unknown sanitizer '${_san}' (expected address, undefined or thread)")
+    endif()
+  endforeach()
+  target_compile_options(mba_compile_options INTERFACE
+    -fsanitize=${MBA_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  target_link_options(mba_compile_options INTERFACE -fsanitize=${MBA_SANITIZE})
+endif()

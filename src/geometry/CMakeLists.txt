@@ -1,0 +1,1 @@
+mba_add_module(NAME geometry LIBS fmt::fmt)

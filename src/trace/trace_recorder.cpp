@@ -1,0 +1,35 @@
+#include "trace/trace_recorder.hpp"
+
+#include "trace/trace_format.hpp"
+
+namespace mba {
+
+TraceRecorder::TraceRecorder(TaskWorkspace& workspace, RowSink sink) : workspace_(workspace), sink_(std::move(sink)) {
+  for (const Task& t : workspace.query({.open_only = true})) {
+    open_[t.id] = format_task(t, workspace.types(), workspace.sources());
+  }
+  subscription_ = workspace.subscribe(
+      {.kinds = {TaskEventKind::Added, TaskEventKind::Modified, TaskEventKind::StatusChanged, TaskEventKind::Removed}},
+      [this](const TaskEvent& e) { on_event(e); });
+}
+
+void TraceRecorder::on_event(const TaskEvent& event) {
+  const Task& t = event.task;
+  if (event.kind == TaskEventKind::Removed || !t.is_open()) {
+    open_.erase(t.id);
+  } else {
+    open_[t.id] = format_task(t, workspace_.types(), workspace_.sources());
+  }
+}
+
+void TraceRecorder::flush(TimePoint now) {
+  std::vector<std::string> current;
+  current.reserve(open_.size());
+  for (const auto& [id, text] : open_) current.push_back(text);
+  if (current == last_written_) return;
+  last_written_ = std::move(current);
+  rows_.push_back(format_trace_row(now, last_written_));
+  if (sink_) sink_(rows_.back());
+}
+
+}  // namespace mba

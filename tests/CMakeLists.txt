@@ -1,0 +1,26 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# mba_add_test(<folder> <modules...>): one test executable per folder of tests.
+function(mba_add_test folder)
+  file(GLOB _sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
+  set(_target test_${folder})
+  list(TRANSFORM ARGN PREPEND mba::)
+  add_executable(${_target} ${_sources})
+  target_link_libraries(${_target} PRIVATE ${ARGN} GTest::gtest GTest::gmock GTest::gtest_main)
+  gtest_discover_tests(${_target} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${folder})
+endfunction()
+
+mba_add_test(geometry geometry)
+mba_add_test(core core)
+mba_add_test(trace trace)
+# Threaded code; .ci/run runs this label under ThreadSanitizer too.
+mba_add_test(threaded core)
+
+# Whole-project checks.
+add_test(NAME check.format COMMAND ${PROJECT_SOURCE_DIR}/tools/check-format.sh)
+add_test(NAME check.architecture COMMAND ${PROJECT_SOURCE_DIR}/tools/check-architecture.sh)
+set_tests_properties(check.format check.architecture PROPERTIES LABELS checks)
+
+# The command-line tool, as a user runs it.
+add_subdirectory(cli)

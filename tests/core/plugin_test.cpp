@@ -1,0 +1,101 @@
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "core/behavior.hpp"
+#include "core/motivation_host.hpp"
+#include "fixture.hpp"
+
+namespace mba {
+namespace {
+
+// The smallest user behavior: one class, registered by name.
+class Spin final : public Behavior {
+ public:
+  explicit Spin(const PluginConfig& config) : rate_(config.value("rate", 1.0)) {}
+  BehaviorOutput compute(const Percepts&, TimePoint) override { return {MotorCommand{0.0, rate_}, {}, {}}; }
+
+ private:
+  double rate_;
+};
+
+class Still final : public Behavior {
+ public:
+  BehaviorOutput compute(const Percepts&, TimePoint) override { return {}; }
+};
+
+TEST(PluginRegistry, CreatesRegisteredPluginsByNameWithTheirSettings) {
+  BehaviorRegistry registry;
+  registry.add<Spin>("Spin", {}, "turns on the spot");
+  registry.add<Still>("Still");
+  const auto spin = registry.create("Spin", {{"rate", 0.5}});
+  EXPECT_EQ(spin->compute({}, {}).command, (MotorCommand{0.0, 0.5}));
+  EXPECT_EQ(registry.create("Spin")->compute({}, {}).command, (MotorCommand{0.0, 1.0}));
+  EXPECT_FALSE(registry.create("Still")->compute({}, {}).command);
+  EXPECT_EQ(registry.at("Spin").description, "turns on the spot");
+}
+
+TEST(PluginRegistry, NamesTheKnownPluginsWhenAskedForAnUnknownOne) {
+  BehaviorRegistry registry;
+  registry.add<Spin>("Spin");
+  registry.add<Still>("Still");
+  try {
+    (void)registry.create("Dance");
+    FAIL();
+  } catch (const std::out_of_range& e) {
+    EXPECT_STREQ(e.what(), "unknown plug-in 'Dance' (known: Spin, Still)");
+  }
+  EXPECT_THROW(registry.add<Still>("Still"), std::invalid_argument);
+}
+
+// A user motivation: recommends every Goto it sees, once per tick.
+class Eager final : public Motivation {
+ public:
+  SourceKind kind() const override { return SourceKind::Rational; }
+  Duration period() const override { return seconds(0.5); }
+  void start(MotivationContext& c) override {
+    ++starts;
+    c.submit("Goto", {{"target", Vec2{1, 1}}});
+  }
+  void tick(MotivationContext& c) override {
+    ++ticks;
+    battery_seen = c.percepts().battery;
+    for (const Task& t : c.workspace().query({.type = "Goto", .open_only = true})) {
+      c.recommend(t.id, Recommendation::Recommend);
+    }
+  }
+  int starts = 0;
+  int ticks = 0;
+  double battery_seen = -1.0;
+};
+
+TEST(MotivationHost, StartsOnceThenTicksWithItsOwnSourceAndTheLatestPercepts) {
+  testing::Workspace w;
+  PerceptBuffer percepts;
+  Percepts p;
+  p.battery = 0.4;
+  percepts.publish(p);
+  auto eager = std::make_unique<Eager>();
+  Eager& ref = *eager;
+  MotivationHost host{"Navigate", std::move(eager), w.sources.navigate, w.dtw, percepts};
+  const PeriodicModule module = host.module();
+  EXPECT_EQ(module.period, seconds(0.5));
+  module.tick(at_seconds(0));
+  module.tick(at_seconds(0.5));
+  EXPECT_EQ(ref.starts, 1);
+  EXPECT_EQ(ref.ticks, 2);
+  EXPECT_DOUBLE_EQ(ref.battery_seen, 0.4);
+  const Task g = w.dtw.query({.type = "Goto"}).front();
+  EXPECT_EQ(g.source, w.sources.navigate);
+  EXPECT_EQ(w.dtw.recommendation(w.sources.navigate, g.id), Recommendation::Recommend);
+}
+
+TEST(MotivationHost, RefusesAMotivationWhoseKindDiffersFromItsSource) {
+  testing::Workspace w;
+  PerceptBuffer percepts;
+  EXPECT_THROW(MotivationHost("Obey", std::make_unique<Eager>(), w.sources.obey, w.dtw, percepts),
+               std::invalid_argument);
+  EXPECT_THROW(MotivationHost("None", nullptr, w.sources.obey, w.dtw, percepts), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace mba
