@@ -46,7 +46,8 @@ struct Architecture {
   explicit Architecture(std::size_t task_count) {
     for (const char* b : kBehaviors) types.add({b, b, {}, true, {}});
     for (std::size_t i = 0; i < kSources.size(); ++i) {
-      ids.push_back(sources.add({kSources[i], kAbbreviations[i], i >= 5 ? SourceKind::Rational : SourceKind::Instinctual}));
+      ids.push_back(
+          sources.add({kSources[i], kAbbreviations[i], i >= 5 ? SourceKind::Rational : SourceKind::Instinctual}));
     }
     std::vector<std::vector<TaskId>> owned(kSources.size());
     for (std::size_t t = 0; t < task_count; ++t) {
@@ -76,8 +77,9 @@ struct Architecture {
   ManualClock clock;
   TaskWorkspace workspace{types, sources, clock};
   SystemKnowHow snow;
-  BehaviorLayer layer{workspace, snow,
-                      std::make_unique<SubsumptionArbiter>(std::vector<std::string>{kBehaviors.begin(), kBehaviors.end()})};
+  BehaviorLayer layer{
+      workspace, snow,
+      std::make_unique<SubsumptionArbiter>(std::vector<std::string>{kBehaviors.begin(), kBehaviors.end()})};
   std::vector<std::unique_ptr<Motivation>> motivations;
   Percepts percepts;
 };

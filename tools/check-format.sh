@@ -10,14 +10,9 @@ if [ "${1:-}" = "--fix" ]; then
   clang-format -i "${files[@]}"
   exit 0
 fi
-bad=()
-for f in "${files[@]}"; do
-  [ -f "$f" ] || continue
-  if ! clang-format --dry-run --Werror "$f" >/dev/null 2>&1; then bad+=("$f"); fi
-done
-if [ ${#bad[@]} -gt 0 ]; then
+if ! report=$(clang-format --dry-run --Werror "${files[@]}" 2>&1); then
   echo "These files are not formatted (run tools/check-format.sh --fix):" >&2
-  printf '  %s\n' "${bad[@]}" >&2
+  grep -oE '^[^:]+:[0-9]+:[0-9]+: error' <<<"$report" | cut -d: -f1 | sort -u | sed 's/^/  /' >&2
   exit 1
 fi
 echo "format: ${#files[@]} files formatted"

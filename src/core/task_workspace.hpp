@@ -7,8 +7,8 @@
 #include <mutex>
 #include <optional>
 #include <span>
-#include <unordered_map>
 #include <stdexcept>
+#include <unordered_map>
 #include <vector>
 
 #include "core/clock.hpp"
