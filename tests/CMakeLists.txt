@@ -8,12 +8,18 @@ function(mba_add_test folder)
   list(TRANSFORM ARGN PREPEND mba::)
   add_executable(${_target} ${_sources})
   target_link_libraries(${_target} PRIVATE ${ARGN} GTest::gtest GTest::gmock GTest::gtest_main)
+  target_compile_definitions(${_target} PRIVATE MBA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(${_target} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${folder})
 endfunction()
 
 mba_add_test(geometry geometry)
 mba_add_test(core core)
 mba_add_test(trace trace)
+mba_add_test(io io)
+mba_add_test(nav nav)
+mba_add_test(sim sim)
+# The localizer on the simulator's readings: the nav and sim modules together.
+mba_add_test(localization nav sim)
 # Threaded code; .ci/run runs this label under ThreadSanitizer too.
 mba_add_test(threaded core)
 

@@ -10,10 +10,11 @@ cd "$root/src"
 
 declare -A allowed=(
   [geometry]=""
+  [io]=""
   [core]="geometry"
   [trace]="core geometry"
-  [nav]="geometry"
-  [sim]="geometry nav"
+  [nav]="geometry io"
+  [sim]="geometry nav io"
   [pddl]=""
   [planner]="pddl"
   [reactive]="planner pddl"

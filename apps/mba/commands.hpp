@@ -7,5 +7,6 @@ namespace mba::cli {
 // Each add_*_command registers a subcommand; its callback runs it and writes
 // the status main() returns into `exit_status`.
 void add_demo_command(CLI::App& app, int& exit_status);
+void add_map_command(CLI::App& app, int& exit_status);
 
 }  // namespace mba::cli

@@ -1,0 +1,21 @@
+#pragma once
+
+#include <vector>
+
+#include "nav/cost_map.hpp"
+#include "nav/grid_search.hpp"
+
+namespace mba::nav {
+
+// Whether the robot's centre can move straight from a to b: every cell the
+// segment crosses is traversable.
+[[nodiscard]] bool line_of_sight(const CostMap& map, Vec2 a, Vec2 b);
+
+// A grid path as poses in the map frame, with the corners cut wherever
+// there is line of sight (string pulling); each pose heads to the next, the
+// last keeps the heading of the final segment.
+[[nodiscard]] std::vector<Pose2> smooth_path(const CostMap& map, const GridPath& path);
+
+[[nodiscard]] double path_length(const std::vector<Pose2>& poses);
+
+}  // namespace mba::nav
