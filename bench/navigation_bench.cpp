@@ -31,13 +31,14 @@ void BM_AStarAcrossTheOffice(benchmark::State& state) {
 }
 BENCHMARK(BM_AStarAcrossTheOffice)->Unit(benchmark::kMillisecond);
 
-// 1000 x 1000 cells with random boxes over about 15% of the area, corner to corner.
+// 1000 x 1000 cells with random boxes of 5 to 40 cells a side, corner to
+// corner: 400 boxes cover about 18% of the area, 1200 about 45%.
 void BM_AStarAcrossAThousandByThousandGrid(benchmark::State& state) {
   OccupancyGrid grid{1000, 1000, 0.05};
   std::mt19937 rng(1);
   std::uniform_int_distribution<int> at(20, 960);
   std::uniform_int_distribution<int> size(5, 40);
-  for (int k = 0; k < 1200; ++k) {
+  for (int k = 0; k < state.range(0); ++k) {
     const int x0 = at(rng);
     const int y0 = at(rng);
     const int w = size(rng);
@@ -47,14 +48,17 @@ void BM_AStarAcrossAThousandByThousandGrid(benchmark::State& state) {
     }
   }
   const CostMap costs{grid, {.robot_radius = 0.0, .inflation_radius = 0.0}};
+  std::size_t occupied = 0;
+  for (std::int8_t v : grid.data()) occupied += v > 0 ? 1 : 0;
   SearchWorkspace workspace;
   for (auto _ : state) {
     auto path = find_path(costs, {2, 2}, {997, 997}, {}, workspace);
     if (!path) state.SkipWithError("no path");
     benchmark::DoNotOptimize(path);
   }
+  state.counters["occupied_pct"] = 100.0 * static_cast<double>(occupied) / static_cast<double>(grid.size());
 }
-BENCHMARK(BM_AStarAcrossAThousandByThousandGrid)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_AStarAcrossAThousandByThousandGrid)->Arg(400)->Arg(1200)->Unit(benchmark::kMillisecond);
 
 // The same size with nothing in the way: the heuristic is exact.
 void BM_AStarAcrossAnEmptyThousandByThousandGrid(benchmark::State& state) {

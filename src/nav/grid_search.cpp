@@ -1,11 +1,12 @@
 #include "nav/grid_search.hpp"
 
+#include "nav/bucket_queue.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
-#include <queue>
 
 namespace mba::nav {
 
@@ -38,17 +39,6 @@ constexpr std::array<Step, 8> kSteps{{{1, 0, kStraight, 1.0},
                                       {-1, 1, kDiagonal, std::numbers::sqrt2},
                                       {-1, -1, kDiagonal, std::numbers::sqrt2}}};
 
-struct QueueEntry {
-  Units priority;
-  Units cost;  // ties: deeper first, so that A* heads for the goal
-  std::int32_t index;
-  bool operator>(const QueueEntry& o) const {
-    if (priority != o.priority) return priority > o.priority;
-    return cost < o.cost;
-  }
-};
-
-using MinQueue = std::priority_queue<QueueEntry, std::vector<QueueEntry>, std::greater<>>;
 
 }  // namespace
 
@@ -141,13 +131,15 @@ void search(const CostMap& map, Cell start, std::optional<Cell> goal, const Sear
             std::vector<Node>& nodes, std::uint32_t generation, Settled&& settled) {
   const OccupancyGrid& grid = map.grid();
   const auto heuristic = [&](Cell c) { return goal ? octile(c, *goal) : Units{0}; };
-  MinQueue open;
+  // A step raises the priority by at most its cost plus the heuristic's
+  // change over one step.
+  const Units max_step = step_units(kDiagonal, 1.0F, options);
+  BucketQueue<std::int32_t> open{max_step + (goal ? kDiagonal : 0)};
   node_of(nodes, grid.index(start), generation).cost = 0;
-  open.push({heuristic(start), 0, static_cast<std::int32_t>(grid.index(start))});
+  open.push(heuristic(start), static_cast<std::int32_t>(grid.index(start)));
   while (!open.empty()) {
-    const QueueEntry top = open.top();
-    open.pop();
-    const auto current = static_cast<std::size_t>(top.index);
+    const std::int32_t top = open.pop().second;
+    const auto current = static_cast<std::size_t>(top);
     Node& node = node_of(nodes, current, generation);
     if (node.closed()) continue;  // a stale entry
     node.tag |= Node::kClosed;
@@ -158,8 +150,8 @@ void search(const CostMap& map, Cell start, std::optional<Cell> goal, const Sear
       const Units candidate = node.cost + step;
       if (next.closed() || candidate >= next.cost) return;
       next.cost = candidate;
-      next.parent = top.index;
-      open.push({candidate + heuristic(n), candidate, static_cast<std::int32_t>(ni)});
+      next.parent = top;
+      open.push(candidate + heuristic(n), static_cast<std::int32_t>(ni));
     });
   }
 }
