@@ -8,5 +8,6 @@ namespace mba::cli {
 // the status main() returns into `exit_status`.
 void add_demo_command(CLI::App& app, int& exit_status);
 void add_map_command(CLI::App& app, int& exit_status);
+void add_run_command(CLI::App& app, int& exit_status);
 
 }  // namespace mba::cli

@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   int exit_status = 0;
   mba::cli::add_demo_command(app, exit_status);
   mba::cli::add_map_command(app, exit_status);
+  mba::cli::add_run_command(app, exit_status);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

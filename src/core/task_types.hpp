@@ -24,6 +24,7 @@ struct TaskTypeInfo {
   std::vector<ParamSpec> params;
   bool primitive = false;
   std::string description;
+  bool in_trace = true;  // the paper's tables leave out some (Navigate's Goto steps)
 };
 
 // The task types a run knows. One instance per run, filled by the

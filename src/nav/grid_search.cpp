@@ -39,7 +39,6 @@ constexpr std::array<Step, 8> kSteps{{{1, 0, kStraight, 1.0},
                                       {-1, 1, kDiagonal, std::numbers::sqrt2},
                                       {-1, -1, kDiagonal, std::numbers::sqrt2}}};
 
-
 }  // namespace
 
 // What a search knows of each cell, together and in 16 bytes: large grids
@@ -157,6 +156,24 @@ void search(const CostMap& map, Cell start, std::optional<Cell> goal, const Sear
 }
 
 }  // namespace
+
+std::optional<Cell> nearest_traversable(const CostMap& map, Cell cell, double max_distance) {
+  if (map.traversable(cell)) return cell;
+  const int reach = static_cast<int>(std::ceil(max_distance / map.grid().resolution()));
+  std::optional<Cell> best;
+  int best_sq = reach * reach + 1;
+  for (int dy = -reach; dy <= reach; ++dy) {
+    for (int dx = -reach; dx <= reach; ++dx) {
+      const int sq = dx * dx + dy * dy;
+      const Cell c{cell.x + dx, cell.y + dy};
+      if (sq < best_sq && map.traversable(c)) {
+        best = c;
+        best_sq = sq;
+      }
+    }
+  }
+  return best;
+}
 
 SearchWorkspace::SearchWorkspace() = default;
 SearchWorkspace::~SearchWorkspace() = default;

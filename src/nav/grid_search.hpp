@@ -48,6 +48,11 @@ class SearchWorkspace {
 [[nodiscard]] std::optional<GridPath> find_path(const CostMap& map, Cell start, Cell goal, SearchOptions options,
                                                 SearchWorkspace& workspace);
 
+// The traversable cell nearest to `cell` (itself if it is one), within
+// `max_distance` metres: where to start a plan when the robot stands a
+// little too close to a wall for its inflated map.
+[[nodiscard]] std::optional<Cell> nearest_traversable(const CostMap& map, Cell cell, double max_distance);
+
 // Dijkstra from one cell: the cost to reach each cell (infinity where
 // unreachable) and the predecessor on a cheapest path. Given `targets`, it
 // stops once all of them are settled: the costs of the cells settled by

@@ -5,7 +5,7 @@
 
 namespace mba::nav {
 
-bool line_of_sight(const CostMap& map, Vec2 a, Vec2 b) {
+bool line_of_sight(const CostMap& map, Vec2 a, Vec2 b, float max_cost) {
   // Walk the cells the segment crosses (Amanatides and Woo), in grid
   // coordinates: one conversion per end, then integer steps.
   const OccupancyGrid& grid = map.grid();
@@ -23,7 +23,7 @@ bool line_of_sight(const CostMap& map, Vec2 a, Vec2 b) {
   double next_y = d.y != 0.0 ? (d.y > 0 ? c.y + 1 - ga.y : ga.y - c.y) * delta_y : inf;
   const int cells = std::abs(end.x - c.x) + std::abs(end.y - c.y);
   for (int i = 0; i <= cells; ++i) {
-    if (!map.traversable(c)) return false;
+    if (!map.traversable(c) || map.cost(c) > max_cost) return false;
     if (next_x < next_y) {
       next_x += delta_x;
       c.x += step_x;
@@ -35,7 +35,7 @@ bool line_of_sight(const CostMap& map, Vec2 a, Vec2 b) {
   return true;
 }
 
-std::vector<Pose2> smooth_path(const CostMap& map, const GridPath& path) {
+std::vector<Pose2> smooth_path(const CostMap& map, const GridPath& path, float max_cost) {
   std::vector<Vec2> points;
   if (path.cells.empty()) return {};
   std::size_t anchor = 0;
@@ -45,7 +45,8 @@ std::vector<Pose2> smooth_path(const CostMap& map, const GridPath& path) {
     // in the path's length, where trying every later cell would be quadratic.
     const Vec2 from = map.grid().center_of(path.cells[anchor]);
     std::size_t next = anchor + 1;
-    while (next + 1 < path.cells.size() && line_of_sight(map, from, map.grid().center_of(path.cells[next + 1]))) {
+    while (next + 1 < path.cells.size() &&
+           line_of_sight(map, from, map.grid().center_of(path.cells[next + 1]), max_cost)) {
       ++next;
     }
     points.push_back(map.grid().center_of(path.cells[next]));

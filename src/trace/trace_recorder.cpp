@@ -6,7 +6,7 @@ namespace mba {
 
 TraceRecorder::TraceRecorder(TaskWorkspace& workspace, RowSink sink) : workspace_(workspace), sink_(std::move(sink)) {
   for (const Task& t : workspace.query({.open_only = true})) {
-    open_[t.id] = format_task(t, workspace.types(), workspace.sources());
+    if (workspace.types().at(t.type).in_trace) open_[t.id] = format_task(t, workspace.types(), workspace.sources());
   }
   subscription_ = workspace.subscribe(
       {.kinds = {TaskEventKind::Added, TaskEventKind::Modified, TaskEventKind::StatusChanged, TaskEventKind::Removed}},
@@ -15,6 +15,7 @@ TraceRecorder::TraceRecorder(TaskWorkspace& workspace, RowSink sink) : workspace
 
 void TraceRecorder::on_event(const TaskEvent& event) {
   const Task& t = event.task;
+  if (!workspace_.types().at(t.type).in_trace) return;
   if (event.kind == TaskEventKind::Removed || !t.is_open()) {
     open_.erase(t.id);
   } else {

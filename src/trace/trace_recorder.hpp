@@ -10,9 +10,9 @@
 namespace mba {
 
 // Writes the paper's trace table: a row whenever the set of open tasks in the
-// DTW has changed. Changes are gathered as events arrive and a row is written
-// at flush(), which the scheduler calls after each module's tick, so that a
-// module replacing one task by another in a single tick gives one row.
+// DTW has changed (tasks of types marked not `in_trace` left out). Changes are gathered as events arrive and a row is
+// written at flush(), which the scheduler calls after each module's tick, so that a module replacing one task by
+// another in a single tick gives one row.
 class TraceRecorder {
  public:
   using RowSink = std::function<void(const std::string& row)>;

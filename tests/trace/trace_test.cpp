@@ -74,6 +74,21 @@ TEST_F(TraceRecorderTest, ChangesWithinOneTickGiveOneRow) {
   EXPECT_THAT(printed, ElementsAre("00:00  W(E)", "00:27  P(ST/p1)"));
 }
 
+TEST(TraceRecorder, LeavesOutTypesNotInTrace) {
+  testing::Workspace w;
+  TaskTypeRegistry types;
+  types.add({"Avoid", "A", {}, true, {}});
+  types.add({"Goto", "G2", {{"target", ParamKind::Point, true, true}}, true, {}, false});
+  TaskWorkspace dtw{types, w.sources.registry, w.clock};
+  std::vector<std::string> printed;
+  TraceRecorder recorder{dtw, [&](const std::string& row) { printed.push_back(row); }};
+  dtw.add(w.sources.survive, {"Avoid", {}, {}});
+  recorder.flush(at_seconds(1));
+  dtw.add(w.sources.navigate, {"Goto", {{"target", Vec2{1, 2}}}, {}});
+  recorder.flush(at_seconds(2));
+  EXPECT_THAT(printed, ElementsAre("00:01  A(S)"));
+}
+
 TEST_F(TraceRecorderTest, ListsTasksInTheOrderTheyWereAdded) {
   w.proceed("p1");
   w.deliver("p3", "p8");

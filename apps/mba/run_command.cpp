@@ -1,0 +1,98 @@
+// `mba run SCENARIO`: a scenario in the simulator, with the paper's trace
+// printed as it goes; and `mba tasks`: the task registry.
+#include <fmt/format.h>
+#include <memory>
+
+#include "commands.hpp"
+#include "io/file_error.hpp"
+#include "motivations/paper_tasks.hpp"
+#include "scenario/scenario_file.hpp"
+#include "scenario/scenario_runner.hpp"
+
+namespace mba::cli {
+
+namespace {
+
+struct RunCommandOptions {
+  std::string scenario;
+  std::string out;
+  std::optional<std::uint64_t> seed;
+  std::string planner;
+  bool realtime = false;
+  bool quiet = false;
+};
+
+int run(const RunCommandOptions& o) {
+  const ScenarioSpec spec = load_scenario(o.scenario);
+  RunOptions options;
+  options.out = o.out.empty() ? std::filesystem::path{"runs"} / spec.name : std::filesystem::path{o.out};
+  options.seed = o.seed;
+  if (!o.planner.empty()) options.planner = o.planner == "on";
+  options.realtime = o.realtime;
+  if (!o.quiet) {
+    fmt::print("{}: {}\nTime   Primitive tasks (source/parameters)\n", spec.name, o.scenario);
+    options.on_row = [](const std::string& row) {
+      fmt::print("{}\n", row);
+      std::fflush(stdout);
+    };
+  }
+  const RunResult result = run_scenario(spec, options);
+  const auto& s = result.summary;
+  int completed = 0;
+  for (const auto& t : s["tasks"]) completed += t["status"] == "completed" ? 1 : 0;
+  fmt::print("\n{}: {} simulated in {:.2f} s; {} of {} tasks completed; {:.1f} m driven; {} collisions\n", spec.name,
+             format_mm_ss(at_seconds(s["sim_time_s"].get<double>())), s["wall_time_s"].get<double>(), completed,
+             s["tasks"].size(), s["distance_m"].get<double>(), s["collisions"].get<int>());
+  for (const auto& t : s["tasks"]) {
+    fmt::print("  {:<10} {:<16} {:<10} on time: {}\n", t["id"].get<std::string>(), t["type"].get<std::string>(),
+               t["status"].get<std::string>(),
+               t["on_time"].is_null() ? "-" : (t["on_time"].get<bool>() ? "yes" : "no"));
+  }
+  fmt::print("wrote {0}/trace.txt, {0}/events.jsonl and {0}/summary.json\n", options.out.string());
+  return 0;
+}
+
+int list_tasks() {
+  TaskTypeRegistry types;
+  tasks::register_paper_tasks(types);
+  fmt::print("{:<7} {:<16} {:<44} {}\n", "letter", "name", "parameters (* shown in traces)",
+             "what, and who submits it");
+  for (const auto& t : types.all()) {
+    std::string params;
+    for (const auto& p : t.params) {
+      params += fmt::format("{}{}{}:{}{}", params.empty() ? "" : ", ", p.required ? "" : "[", p.name, to_string(p.kind),
+                            p.shown_in_trace ? "*" : "");
+      if (!p.required) params += "]";
+    }
+    fmt::print("{:<7} {:<16} {:<44} {}{}\n", t.letter, t.name, params.empty() ? "-" : params, t.description,
+               t.in_trace ? "" : " [not in traces]");
+  }
+  return 0;
+}
+
+}  // namespace
+
+void add_run_command(CLI::App& app, int& exit_status) {
+  auto o = std::make_shared<RunCommandOptions>();
+  CLI::App* cmd = app.add_subcommand("run", "Run a scenario in the simulator and write its trace, events and summary");
+  cmd->add_option("SCENARIO", o->scenario, "A scenario file (YAML)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--out", o->out, "Output folder (default runs/<name>)");
+  cmd->add_option("--seed", o->seed, "Seed, instead of the scenario's");
+  cmd->add_option("--planner", o->planner, "Turn the Plan motivation on or off, instead of the scenario's")
+      ->check(CLI::IsMember({"on", "off"}));
+  cmd->add_flag("--realtime", o->realtime, "Pace simulated time to the wall clock");
+  cmd->add_flag("--quiet", o->quiet, "Print only the summary, not the trace as it goes");
+  cmd->callback([o, &exit_status] {
+    try {
+      exit_status = run(*o);
+    } catch (const FileError& e) {
+      fmt::print(stderr, "mba run: {}\n", e.what());
+      exit_status = 2;
+    }
+  });
+
+  CLI::App* tasks_cmd = app.add_subcommand("tasks", "Print the task registry: letters, names, parameters, sources");
+  tasks_cmd->callback([&exit_status] { exit_status = list_tasks(); });
+}
+
+}  // namespace mba::cli

@@ -1,0 +1,31 @@
+#pragma once
+
+#include "core/behavior.hpp"
+#include "core/plugin_registry.hpp"
+
+namespace mba::behaviors {
+
+// Avoid: keeps the robot from running into things it sees with the laser.
+// It acts only while the robot moves forwards and something is in the
+// corridor it is about to sweep, closer than `slow_distance`: it slows in
+// proportion, stops `stop_distance` short, and turns towards the side with
+// more room. It gives no command otherwise, so that under subsumption it
+// takes over only when it must.
+//
+// Settings: half_width (0.29 m: the robot's radius and a margin),
+// slow_distance (0.7 m), stop_distance (0.3 m, both from the laser, so
+// including the radius), max_speed (0.5 m/s), turn_speed (0.8 rad/s).
+class Avoid final : public Behavior {
+ public:
+  explicit Avoid(const PluginConfig& config);
+  BehaviorOutput compute(const Percepts& percepts, TimePoint now) override;
+
+ private:
+  double half_width_;
+  double slow_distance_;
+  double stop_distance_;
+  double max_speed_;
+  double turn_speed_;
+};
+
+}  // namespace mba::behaviors

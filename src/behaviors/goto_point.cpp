@@ -1,0 +1,56 @@
+#include "behaviors/goto_point.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "geometry/angle.hpp"
+
+namespace mba::behaviors {
+
+GotoPoint::GotoPoint(const PluginConfig& c)
+    : max_speed_(c.value("max_speed", 0.5)),
+      max_turn_(c.value("max_turn", 1.2)),
+      turn_gain_(c.value("turn_gain", 2.0)),
+      default_tolerance_(c.value("tolerance", 0.25)),
+      slow_radius_(c.value("slow_radius", 0.6)),
+      stuck_time_(seconds(c.value("stuck_seconds", 8.0))),
+      stuck_distance_(c.value("stuck_distance", 0.15)) {}
+
+void GotoPoint::activate(const Parameters& params) {
+  if (const Vec2* t = params.get<Vec2>("target")) target_ = *t;
+  const double* tolerance = params.get<double>("tolerance");
+  tolerance_ = tolerance != nullptr ? *tolerance : default_tolerance_;
+  fresh_ = true;
+}
+
+BehaviorOutput GotoPoint::compute(const Percepts& p, TimePoint now) {
+  const Pose2& pose = p.pose();
+  const Vec2 to_go = target_ - pose.position;
+  const double d = to_go.norm();
+  if (fresh_) {
+    fresh_ = false;
+    initial_distance_ = best_distance_ = d;
+    best_time_ = now;
+  }
+  BehaviorOutput out;
+  out.result.progress = initial_distance_ > 0.0 ? std::clamp(1.0 - d / initial_distance_, 0.0, 1.0) : 1.0;
+  if (d <= tolerance_) {
+    out.result = {BehaviorState::Succeeded, 1.0, {}};
+    out.command = MotorCommand{0.0, 0.0};
+    return out;
+  }
+  if (d < best_distance_ - stuck_distance_) {
+    best_distance_ = d;
+    best_time_ = now;
+  } else if (now - best_time_ > stuck_time_) {
+    out.result = {BehaviorState::Failed, out.result.progress, "no headway: something is in the way"};
+    return out;
+  }
+  const double turn = angle_difference(std::atan2(to_go.y, to_go.x), pose.theta);
+  const double facing = std::max(0.0, std::cos(turn));
+  const double speed = max_speed_ * facing * facing * std::min(1.0, d / slow_radius_ + 0.2);
+  out.command = MotorCommand{std::abs(turn) > 1.0 ? 0.0 : speed, std::clamp(turn_gain_ * turn, -max_turn_, max_turn_)};
+  return out;
+}
+
+}  // namespace mba::behaviors

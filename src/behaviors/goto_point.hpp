@@ -1,0 +1,39 @@
+#pragma once
+
+#include "core/behavior.hpp"
+#include "core/plugin_registry.hpp"
+
+namespace mba::behaviors {
+
+// Goto: drive to a point (the task's `target`, within its `tolerance` if it
+// gives one): turn towards it, drive on when roughly facing it, slow down
+// near it. Reports progress as the share of the initial distance covered;
+// succeeds there; fails when it has made no headway for a while (something
+// is in the way), so that Navigate can plan around it.
+//
+// Settings: max_speed (0.5 m/s), max_turn (1.2 rad/s), turn_gain (2.0),
+// tolerance (0.25 m), slow_radius (0.6 m), stuck_seconds (8), stuck_distance (0.15 m).
+class GotoPoint final : public Behavior {
+ public:
+  explicit GotoPoint(const PluginConfig& config);
+  void activate(const Parameters& params) override;
+  BehaviorOutput compute(const Percepts& percepts, TimePoint now) override;
+
+ private:
+  double max_speed_;
+  double max_turn_;
+  double turn_gain_;
+  double default_tolerance_;
+  double slow_radius_;
+  Duration stuck_time_;
+  double stuck_distance_;
+
+  Vec2 target_;
+  double tolerance_ = 0.25;
+  bool fresh_ = true;
+  double initial_distance_ = 0.0;
+  double best_distance_ = 0.0;
+  TimePoint best_time_;
+};
+
+}  // namespace mba::behaviors

@@ -1,0 +1,11 @@
+#include "behaviors/simple_behaviors.hpp"
+
+namespace mba::behaviors {
+
+Move::Move(const PluginConfig& config) : speed_(config.value("speed", 0.3)) {}
+
+BehaviorOutput Move::compute(const Percepts&, TimePoint) { return {MotorCommand{speed_, 0.0}, {}, {}}; }
+
+BehaviorOutput Rest::compute(const Percepts&, TimePoint) { return {MotorCommand{0.0, 0.0}, {}, {}}; }
+
+}  // namespace mba::behaviors

@@ -1,0 +1,70 @@
+#include "motivations/select_task.hpp"
+
+#include <limits>
+
+#include "motivations/paper_tasks.hpp"
+#include "motivations/task_queries.hpp"
+
+namespace mba {
+
+SelectTask::SelectTask(const WorldModel& world, const PluginConfig& c)
+    : world_(world), period_(seconds(c.value("period", 1.0))) {}
+
+bool SelectTask::rational_journey_under_way(const MotivationContext& c) const {
+  const TaskWorkspace& dtw = c.workspace();
+  for (const Task& t : open_tasks(dtw, tasks::kProceedTo)) {
+    if (dtw.sources().info(t.source).kind == SourceKind::Rational && is_desired(dtw, t.id)) return true;
+  }
+  return false;
+}
+
+void SelectTask::withdraw(MotivationContext& c) {
+  if (proceed_) finish(c.workspace(), proceed_, TaskStatus::Cancelled);
+  proceed_ = {};
+}
+
+void SelectTask::tick(MotivationContext& c) {
+  TaskWorkspace& dtw = c.workspace();
+  if (proceed_) {
+    const auto mine = dtw.find(proceed_);
+    if (!mine || !mine->is_open()) proceed_ = {};
+  }
+  if (rational_journey_under_way(c)) {
+    withdraw(c);
+    return;
+  }
+  const Vec2 robot = c.percepts().pose().position;
+  std::vector<Task> candidates = open_tasks(dtw, tasks::kRecharge);
+  if (candidates.empty()) {
+    for (std::string_view type : {tasks::kGuard, tasks::kDeliver}) {
+      for (Task& t : open_tasks(dtw, type)) candidates.push_back(std::move(t));
+    }
+  }
+  const Task* best = nullptr;
+  std::string best_place;
+  double best_distance = std::numeric_limits<double>::infinity();
+  for (const Task& t : candidates) {
+    const auto place = next_location(t);
+    const auto at = place ? world_.position_of(*place) : std::nullopt;
+    if (!at) continue;
+    const double d = distance(*at, robot);
+    if (d < best_distance || (d == best_distance && best != nullptr && t.id < best->id)) {
+      best = &t;
+      best_place = *place;
+      best_distance = d;
+    }
+  }
+  if (best == nullptr || world_.is_at(best_place, robot)) {
+    withdraw(c);  // nothing to do, or already there
+    return;
+  }
+  if (proceed_) {
+    const auto mine = dtw.find(proceed_);
+    if (mine->parent == best->id && mine->params.get<WaypointRef>("destination")->name == best_place) return;
+    withdraw(c);
+  }
+  proceed_ = c.submit(std::string{tasks::kProceedTo}, {{"destination", WaypointRef{best_place}}}, best->id);
+  c.recommend(proceed_, Recommendation::Recommend);
+}
+
+}  // namespace mba

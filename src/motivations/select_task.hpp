@@ -1,0 +1,32 @@
+#pragma once
+
+#include "core/motivation.hpp"
+#include "motivations/world_model.hpp"
+
+namespace mba {
+
+// Select Task (instinctual): when no rational source has prioritized a
+// journey, picks the high-level task whose next location is physically
+// closest (straight-line distance, walls notwithstanding, which is what gives
+// the paper's Table 1 its oscillations) and submits a ProceedTo there. A
+// Recharge comes before anything else. Time constraints are not its
+// business: that is what the planner adds.
+//
+// Settings: period (1 s).
+class SelectTask final : public Motivation {
+ public:
+  SelectTask(const WorldModel& world, const PluginConfig& config);
+  SourceKind kind() const override { return SourceKind::Instinctual; }
+  Duration period() const override { return period_; }
+  void tick(MotivationContext& context) override;
+
+ private:
+  [[nodiscard]] bool rational_journey_under_way(const MotivationContext& c) const;
+  void withdraw(MotivationContext& c);
+
+  const WorldModel& world_;
+  Duration period_;
+  TaskId proceed_;  // the ProceedTo it submitted, while open
+};
+
+}  // namespace mba

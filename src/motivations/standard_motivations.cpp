@@ -1,0 +1,43 @@
+#include "motivations/standard_motivations.hpp"
+
+#include "motivations/explore.hpp"
+#include "motivations/navigate.hpp"
+#include "motivations/obey.hpp"
+#include "motivations/plan_placeholder.hpp"
+#include "motivations/rest.hpp"
+#include "motivations/select_task.hpp"
+#include "motivations/survive.hpp"
+
+namespace mba {
+
+void register_standard_motivations(MotivationRegistry& registry, const WorldModel& world,
+                                   std::vector<UserRequest> requests) {
+  registry.add<Survive>("Survive", {"S"}, "recommends Avoid; recharges when the battery runs low");
+  registry.add(
+      "Obey",
+      [requests](const PluginConfig&) -> std::unique_ptr<Motivation> { return std::make_unique<Obey>(requests); },
+      {"O"}, "turns the user's requests into tasks");
+  registry.add<Explore>("Explore", {"E"}, "Explore, Localize, and Wander when idle");
+  registry.add(
+      "Rest",
+      [&world](const PluginConfig& c) -> std::unique_ptr<Motivation> {
+        return std::make_unique<RestMotivation>(world, c);
+      },
+      {"R"}, "stays where a task needs the robot: guards, messages, charging");
+  registry.add(
+      "Select Task",
+      [&world](const PluginConfig& c) -> std::unique_ptr<Motivation> { return std::make_unique<SelectTask>(world, c); },
+      {"ST"}, "proceeds to the nearest high-level task's next location");
+  registry.add(
+      "Navigate",
+      [&world](const PluginConfig& c) -> std::unique_ptr<Motivation> { return std::make_unique<Navigate>(world, c); },
+      {"N"}, "plans paths for ProceedTo tasks and submits their Goto legs");
+  registry.add(
+      "Plan",
+      [](const PluginConfig& c) -> std::unique_ptr<Motivation> {
+        return std::make_unique<PlanPlaceholder>(c.value("enabled", false));
+      },
+      {"P"}, "the planner's influence (a placeholder until the reactive planner)");
+}
+
+}  // namespace mba

@@ -1,0 +1,30 @@
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "core/task.hpp"
+#include "nav/cost_map.hpp"
+#include "nav/waypoints.hpp"
+
+namespace mba {
+
+// What the motivations know of the world: the named places, the dock, and
+// the map the robot plans on.
+struct WorldModel {
+  const nav::WaypointMap& places;
+  const nav::CostMap& costs;
+
+  // The position of a waypoint (or the dock); nothing for an unknown name.
+  [[nodiscard]] std::optional<Vec2> position_of(const std::string& name) const;
+  // How close counts as being there (the waypoint's radius; 0.5 m for the dock).
+  [[nodiscard]] double radius_of(const std::string& name) const;
+  [[nodiscard]] bool is_at(const std::string& name, Vec2 robot) const;
+};
+
+// Where a high-level task needs the robot next: a Guard's area, a
+// Deliver-Message's `from` until the message is got and `to` after, the
+// dock for a Recharge. Nothing for other tasks.
+[[nodiscard]] std::optional<std::string> next_location(const Task& task);
+
+}  // namespace mba

@@ -1,0 +1,275 @@
+#include "scenario/scenario_file.hpp"
+
+#include <fmt/format.h>
+#include <set>
+
+#include "io/yaml_file.hpp"
+#include "nav/waypoints.hpp"
+
+namespace mba {
+
+namespace {
+
+// Reads YAML into JSON for plug-in settings: numbers, booleans and strings
+// keep their kinds.
+nlohmann::json to_json(const YAML::Node& node) {
+  if (node.IsMap()) {
+    auto object = nlohmann::json::object();
+    for (const auto& e : node) object[e.first.Scalar()] = to_json(e.second);
+    return object;
+  }
+  if (node.IsSequence()) {
+    auto array = nlohmann::json::array();
+    for (const auto& e : node) array.push_back(to_json(e));
+    return array;
+  }
+  if (!node.IsScalar()) return nullptr;
+  const std::string& s = node.Scalar();
+  if (node.Tag() == "!") return s;  // quoted: a string
+  try {
+    std::size_t used = 0;
+    const long long i = std::stoll(s, &used);
+    if (used == s.size()) return i;
+  } catch (const std::exception&) {
+  }
+  try {
+    std::size_t used = 0;
+    const double d = std::stod(s, &used);
+    if (used == s.size()) return d;
+  } catch (const std::exception&) {
+  }
+  if (s == "true" || s == "yes" || s == "on") return true;
+  if (s == "false" || s == "no" || s == "off") return false;
+  return s;
+}
+
+class ScenarioReader {
+ public:
+  explicit ScenarioReader(const std::filesystem::path& path) : file_(path) {}
+
+  ScenarioSpec read() {
+    const YAML::Node& root = file_.root();
+    file_.require_map(root, "scenario");
+    file_.reject_unknown_keys(root,
+                              {"name", "waypoints", "seed", "duration", "end_when_idle", "robot", "planner", "requests",
+                               "people", "doors", "sensors", "behaviors", "motivations"},
+                              "scenario");
+    ScenarioSpec s;
+    s.file = file_.path();
+    s.name = file_.get<std::string>(root, "name", "the scenario's name");
+    s.waypoints = file_.resolve(file_.get<std::string>(root, "waypoints", "a waypoints file, relative to this file"));
+    try {
+      places_ = nav::load_waypoints(s.waypoints);
+    } catch (const FileError& e) {
+      file_.fail(root["waypoints"], fmt::format("waypoints: {}", e.what()));
+    }
+    s.seed = file_.get_or<std::uint64_t>(root, "seed", 1, "a whole number");
+    if (root["duration"]) s.duration = time(root["duration"], "duration");
+    s.end_when_idle = file_.get_or<bool>(root, "end_when_idle", true, "true or false");
+    read_robot(root["robot"], s);
+    read_planner(root["planner"], s);
+    read_requests(root["requests"], s);
+    read_people(root["people"], s);
+    read_doors(root["doors"], s);
+    read_sensors(root["sensors"], s);
+    if (root["behaviors"]) s.behaviors = settings(root["behaviors"], "behaviors");
+    if (root["motivations"]) s.motivations = settings(root["motivations"], "motivations");
+    return s;
+  }
+
+ private:
+  TimePoint time(const YAML::Node& node, const std::string& what) const {
+    if (!node.IsScalar()) file_.fail(node, fmt::format("{}: expected a time, \"mm:ss\" or seconds", what));
+    const auto t = parse_mission_time(node.Scalar());
+    if (!t) file_.fail(node, fmt::format("{}: expected a time, \"mm:ss\" or seconds, got '{}'", what, node.Scalar()));
+    return *t;
+  }
+
+  Duration seconds_of(const YAML::Node& node, const std::string& what) const {
+    const double s = file_.as<double>(node, what, "a positive number of seconds");
+    if (!(s > 0.0)) file_.fail(node, fmt::format("{}: expected a positive number of seconds", what));
+    return seconds(s);
+  }
+
+  std::string place(const YAML::Node& node, const std::string& what) const {
+    const auto name = file_.as<std::string>(node, what, "a waypoint name");
+    if (name != "dock" && places_.find(name) == nullptr) {
+      std::string known;
+      for (const auto& w : places_.waypoints) known += (known.empty() ? "" : ", ") + w.name;
+      file_.fail(node, fmt::format("{}: unknown waypoint '{}' (known: {}, dock)", what, name, known));
+    }
+    return name;
+  }
+
+  Vec2 point(const YAML::Node& node, const std::string& what) const {
+    if (node.IsSequence()) {
+      if (node.size() != 2) file_.fail(node, fmt::format("{}: expected a waypoint name or [x, y]", what));
+      return {file_.as<double>(node[0], what, "a number"), file_.as<double>(node[1], what, "a number")};
+    }
+    const std::string name = place(node, what);
+    return name == "dock" ? places_.dock.position : places_.at(name).position;
+  }
+
+  void read_robot(const YAML::Node& node, ScenarioSpec& s) const {
+    if (!node) return;
+    file_.require_map(node, "robot");
+    file_.reject_unknown_keys(node, {"start", "yaw", "max_speed", "battery"}, "robot");
+    if (node["start"]) s.start = place(node["start"], "robot start");
+    s.start_yaw = file_.get_or<double>(node, "yaw", 0.0, "a heading in radians");
+    s.max_speed = file_.get_or<double>(node, "max_speed", 0.5, "a positive speed in m/s");
+    if (!(s.max_speed > 0.0)) file_.fail(node["max_speed"], "max_speed: expected a positive speed in m/s");
+    s.battery = file_.get_or<double>(node, "battery", 1.0, "a state of charge between 0 and 1");
+    if (s.battery < 0.0 || s.battery > 1.0) {
+      file_.fail(node["battery"], "battery: expected a state of charge between 0 and 1");
+    }
+  }
+
+  void read_planner(const YAML::Node& node, ScenarioSpec& s) const {
+    if (!node) return;
+    file_.require_map(node, "planner");
+    s.planner = to_json(node);
+    s.planner_enabled = file_.get_or<bool>(node, "enabled", false, "true or false");
+  }
+
+  void read_requests(const YAML::Node& list, ScenarioSpec& s) const {
+    if (!list) return;
+    if (!list.IsSequence()) file_.fail(list, "requests: expected a list of requests");
+    std::set<std::string> ids;
+    TimePoint last = mission_start();
+    int anonymous = 0;
+    for (const auto& r : list) {
+      file_.require_map(r, "request");
+      file_.reject_unknown_keys(r, {"at", "id", "guard", "deliver", "cancel", "planner"}, "request");
+      if (!r["at"]) file_.fail(r, "request: missing field 'at' (when it is made)");
+      const TimePoint at = time(r["at"], "at");
+      if (at < last) {
+        file_.fail(r["at"], fmt::format("at: requests must be in time order, but {} comes after {}", format_mm_ss(at),
+                                        format_mm_ss(last)));
+      }
+      last = at;
+      const int actions =
+          (r["guard"] ? 1 : 0) + (r["deliver"] ? 1 : 0) + (r["cancel"] ? 1 : 0) + (r["planner"] ? 1 : 0);
+      if (actions != 1) file_.fail(r, "request: expected exactly one of guard, deliver, cancel or planner");
+      if (r["planner"]) {
+        const auto v = file_.as<std::string>(r["planner"], "planner", "on or off");
+        if (v != "on" && v != "off" && v != "true" && v != "false") {
+          file_.fail(r["planner"], fmt::format("planner: expected on or off, got '{}'", v));
+        }
+        s.planner_switches.push_back({at, v == "on" || v == "true"});
+        continue;
+      }
+      UserRequest u;
+      u.at = at;
+      u.id = r["id"] ? file_.as<std::string>(r["id"], "id", "a name") : fmt::format("request{}", ++anonymous);
+      if (!ids.insert(u.id).second) file_.fail(r["id"], fmt::format("id: '{}' is used twice", u.id));
+      if (const auto g = r["guard"]) {
+        file_.require_map(g, "guard");
+        file_.reject_unknown_keys(g, {"area", "start", "duration"}, "guard");
+        if (!g["area"] || !g["start"] || !g["duration"]) {
+          file_.fail(g, "guard: expected area (a waypoint), start (a time) and duration (seconds)");
+        }
+        u.what = GuardRequest{place(g["area"], "guard area"), time(g["start"], "guard start"),
+                              seconds_of(g["duration"], "guard duration")};
+      } else if (const auto d = r["deliver"]) {
+        file_.require_map(d, "deliver");
+        file_.reject_unknown_keys(d, {"from", "to"}, "deliver");
+        if (!d["from"] || !d["to"]) file_.fail(d, "deliver: expected from and to (waypoints)");
+        u.what = DeliverRequest{place(d["from"], "deliver from"), place(d["to"], "deliver to")};
+      } else {
+        const auto target = file_.as<std::string>(r["cancel"], "cancel", "the id of an earlier request");
+        if (!ids.contains(target)) {
+          file_.fail(r["cancel"], fmt::format("cancel: no earlier request has the id '{}'", target));
+        }
+        u.what = CancelRequest{target};
+        ids.erase(u.id);  // a cancellation's own id names nothing
+      }
+      s.requests.push_back(std::move(u));
+    }
+  }
+
+  void read_people(const YAML::Node& list, ScenarioSpec& s) const {
+    if (!list) return;
+    if (!list.IsSequence()) file_.fail(list, "people: expected a list of people");
+    for (const auto& p : list) {
+      file_.require_map(p, "person");
+      file_.reject_unknown_keys(p, {"route", "speed", "start", "radius", "loop"}, "person");
+      sim::Person person;
+      const YAML::Node route = p["route"];
+      if (!route || !route.IsSequence() || route.size() == 0) {
+        file_.fail(route ? route : p, "person: expected a route (a list of waypoints, [x, y] or {at, wait})");
+      }
+      for (const auto& step : route) {
+        if (step.IsMap()) {
+          file_.reject_unknown_keys(step, {"at", "wait"}, "route point");
+          if (!step["at"]) file_.fail(step, "route point: missing field 'at'");
+          person.route.push_back(
+              {point(step["at"], "route point"), file_.get_or<double>(step, "wait", 0.0, "a number of seconds")});
+        } else {
+          person.route.push_back({point(step, "route point"), 0.0});
+        }
+      }
+      person.speed = file_.get_or<double>(p, "speed", 1.0, "a speed in m/s");
+      person.start = p["start"] ? time(p["start"], "start") : mission_start();
+      person.radius = file_.get_or<double>(p, "radius", 0.25, "a radius in metres");
+      person.loop = file_.get_or<bool>(p, "loop", false, "true or false");
+      s.people.push_back(std::move(person));
+    }
+  }
+
+  void read_doors(const YAML::Node& list, ScenarioSpec& s) const {
+    if (!list) return;
+    if (!list.IsSequence()) file_.fail(list, "doors: expected a list of doors");
+    for (const auto& d : list) {
+      file_.require_map(d, "door");
+      file_.reject_unknown_keys(d, {"segment", "closed"}, "door");
+      const YAML::Node seg = d["segment"];
+      if (!seg || !seg.IsSequence() || seg.size() != 4)
+        file_.fail(seg ? seg : d, "door: expected segment: [x1, y1, x2, y2]");
+      sim::Door door{{file_.as<double>(seg[0], "segment", "a number"), file_.as<double>(seg[1], "segment", "a number")},
+                     {file_.as<double>(seg[2], "segment", "a number"), file_.as<double>(seg[3], "segment", "a number")},
+                     false,
+                     {}};
+      const YAML::Node closed = d["closed"];
+      if (!closed || !closed.IsSequence()) file_.fail(closed ? closed : d, "door: expected closed: [[from, to], ...]");
+      TimePoint last = mission_start();
+      for (const auto& interval : closed) {
+        if (!interval.IsSequence() || interval.size() != 2) file_.fail(interval, "closed: expected [from, to]");
+        const TimePoint from = time(interval[0], "closed from");
+        const TimePoint to = time(interval[1], "closed to");
+        if (from < last || to <= from) file_.fail(interval, "closed: intervals must be in order and not empty");
+        if (from == mission_start()) {
+          door.initially_closed = true;
+        } else {
+          door.toggles.push_back(from);
+        }
+        door.toggles.push_back(to);
+        last = to;
+      }
+      s.doors.push_back(std::move(door));
+    }
+  }
+
+  void read_sensors(const YAML::Node& node, ScenarioSpec& s) const {
+    if (!node) return;
+    file_.require_map(node, "sensors");
+    file_.reject_unknown_keys(node, {"localization", "laser_noise", "laser_dropout", "odometry_noise"}, "sensors");
+    s.localization = file_.get_or<bool>(node, "localization", true, "true or false");
+    s.laser_noise = file_.get_or<double>(node, "laser_noise", s.laser_noise, "metres");
+    s.laser_dropout = file_.get_or<double>(node, "laser_dropout", s.laser_dropout, "a probability");
+    s.odometry_noise = file_.get_or<double>(node, "odometry_noise", s.odometry_noise, "a relative error");
+  }
+
+  nlohmann::json settings(const YAML::Node& node, const std::string& what) const {
+    file_.require_map(node, what);
+    return to_json(node);
+  }
+
+  YamlFile file_;
+  nav::WaypointMap places_;
+};
+
+}  // namespace
+
+ScenarioSpec load_scenario(const std::filesystem::path& file) { return ScenarioReader{file}.read(); }
+
+}  // namespace mba

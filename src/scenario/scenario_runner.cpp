@@ -1,0 +1,216 @@
+#include "scenario/scenario_runner.hpp"
+
+#include <fmt/format.h>
+#include <fstream>
+#include <map>
+#include <memory>
+
+#include "behaviors/standard_behaviors.hpp"
+#include "core/behavior_layer.hpp"
+#include "core/motivation_host.hpp"
+#include "core/simulated_scheduler.hpp"
+#include "io/file_error.hpp"
+#include "motivations/paper_tasks.hpp"
+#include "motivations/plan_placeholder.hpp"
+#include "motivations/standard_motivations.hpp"
+#include "scenario/task_ledger.hpp"
+#include "sim/simulator.hpp"
+#include "trace/event_log.hpp"
+#include "trace/trace_recorder.hpp"
+
+namespace mba {
+
+namespace {
+
+constexpr Duration kSimStep = std::chrono::milliseconds(20);
+constexpr Duration kSensePeriod = std::chrono::milliseconds(100);
+constexpr Duration kCyclePeriod = std::chrono::milliseconds(100);
+constexpr double kRobotRadius = 0.25;
+constexpr double kPlanningRadius = 0.32;  // the robot's radius and a margin
+
+// The order the paper lists them in; it is also the order they tick in when
+// due at the same instant, which keeps runs deterministic.
+const std::vector<std::string> kMotivations{"Survive", "Obey", "Explore", "Rest", "Select Task", "Navigate", "Plan"};
+
+nlohmann::json settings_for(const nlohmann::json& all, const std::string& name) {
+  const auto it = all.find(name);
+  return it != all.end() && it->is_object() ? *it : nlohmann::json::object();
+}
+
+LaserScan to_scan(const sim::LaserReading& r) {
+  return {r.stamp, r.angle_min, r.angle_increment, r.range_max, r.ranges};
+}
+
+// Watches the robot at each Guard's area during its period: a Guard is on
+// time when the robot is there from its start to its end.
+class GuardWatch {
+ public:
+  GuardWatch(const TaskWorkspace& workspace, const WorldModel& world) : workspace_(workspace), world_(world) {}
+
+  void check(TimePoint now, Vec2 robot) {
+    for (const Task& g : workspace_.query({.type = std::string{tasks::kGuard}})) {
+      const TimePoint start = *g.params.get<TimePoint>("start");
+      const TimePoint end = start + *g.params.get<Duration>("duration");
+      if (now < start || now > end) continue;
+      const std::string& area = g.params.get<WaypointRef>("area")->name;
+      const bool there =
+          world_.is_at(area, robot) ||
+          (world_.position_of(area) && distance(*world_.position_of(area), robot) < world_.radius_of(area) + 0.3);
+      auto& verdict = verdicts_[g.id];
+      verdict = verdict.value_or(true) && there;
+    }
+  }
+  [[nodiscard]] bool on_time(TaskId guard) const {
+    const auto it = verdicts_.find(guard);
+    return it != verdicts_.end() && it->second.value_or(false);
+  }
+
+ private:
+  const TaskWorkspace& workspace_;
+  const WorldModel& world_;
+  std::map<TaskId, std::optional<bool>> verdicts_;
+};
+
+}  // namespace
+
+RunResult run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
+  const WallClock wall;  // for wall_time_s, and pacing with --realtime
+  const std::uint64_t seed = options.seed.value_or(spec.seed);
+  std::filesystem::create_directories(options.out);
+  std::ofstream trace_file(options.out / "trace.txt");
+  std::ofstream event_file(options.out / "events.jsonl");
+  if (!trace_file || !event_file) throw FileError(options.out, "cannot write the run's files into this folder");
+
+  // The world.
+  const nav::WaypointMap places = nav::load_waypoints(spec.waypoints);
+  const nav::CostMap costs{places.map.grid, {.robot_radius = kPlanningRadius}};
+  const WorldModel world{places, costs};
+  const Vec2 start = *world.position_of(spec.start);
+  sim::SimulatorConfig sim_config;
+  sim_config.step = kSimStep;
+  sim_config.seed = seed;
+  sim_config.robot.radius = kRobotRadius;
+  sim_config.robot.max_linear = spec.max_speed;
+  sim_config.laser.range_sigma = spec.laser_noise;
+  sim_config.laser.dropout = spec.laser_dropout;
+  sim_config.odometry = {spec.odometry_noise, spec.odometry_noise, 0.0};
+  sim_config.battery.initial = spec.battery;
+  sim_config.dock = places.dock;
+  sim::Simulator simulator{sim::World{places.map.grid, spec.people, spec.doors}, sim_config, {start, spec.start_yaw}};
+
+  // The architecture.
+  TaskTypeRegistry types;
+  tasks::register_paper_tasks(types);
+  SourceRegistry sources;
+  ManualClock clock;
+  TaskWorkspace workspace{types, sources, clock};
+  PerceptBuffer percepts;
+
+  MotivationRegistry motivation_registry;
+  register_standard_motivations(motivation_registry, world, spec.requests);
+  std::vector<std::unique_ptr<MotivationHost>> hosts;
+  PlanPlaceholder* plan = nullptr;
+  for (const std::string& name : kMotivations) {
+    nlohmann::json config = settings_for(spec.motivations, name);
+    if (name == "Plan") config["enabled"] = options.planner.value_or(spec.planner_enabled);
+    auto motivation = motivation_registry.create(name, config);
+    if (name == "Plan") plan = dynamic_cast<PlanPlaceholder*>(motivation.get());
+    const std::string abbreviation = config.value("abbreviation", motivation_registry.at(name).meta.abbreviation);
+    const SourceId id = sources.add({name, abbreviation, motivation->kind()});
+    hosts.push_back(std::make_unique<MotivationHost>(name, std::move(motivation), id, workspace, percepts));
+  }
+
+  BehaviorRegistry behavior_registry;
+  behaviors::register_standard_behaviors(behavior_registry, places.map.grid);
+  SystemKnowHow snow;
+  for (std::string_view type : {tasks::kAvoid, tasks::kRest, tasks::kGoto, tasks::kWander, tasks::kLocalize}) {
+    snow.bind(std::string{type}, std::string{type});
+  }
+  const auto order = spec.behaviors.value("order", behaviors::default_subsumption_order());
+  BehaviorLayer layer{workspace, snow, std::make_unique<SubsumptionArbiter>(order)};
+  // Localize first: its estimate reaches the behaviors after it in the same cycle.
+  for (const std::string name : {"Localize", "Avoid", "Rest", "Goto", "Move", "Wander"}) {
+    if (name == std::string{"Localize"} && !spec.localization) continue;
+    nlohmann::json config = settings_for(spec.behaviors, name);
+    config.emplace("seed", seed);
+    layer.add_behavior(name, behavior_registry.create(name, config));
+  }
+
+  // The records.
+  EventLog log{workspace, event_file};
+  layer.add_observer(log);
+  TaskLedger ledger{workspace};
+  GuardWatch guards{workspace, world};
+  TraceRecorder trace{workspace, [&](const std::string& row) {
+                        trace_file << row << '\n';
+                        trace_file.flush();
+                        if (options.on_row) options.on_row(row);
+                      }};
+
+  // The modules, each at its rate.
+  SimulatedScheduler scheduler{clock};
+  MotorCommand command;
+  std::optional<PoseEstimate> estimate;
+  std::size_t next_switch = 0;
+  scheduler.add({"simulator", kSimStep, [&](TimePoint) {
+                   simulator.command(command.linear, command.angular);
+                   simulator.step();
+                 }});
+  scheduler.add({"sensors", kSensePeriod, [&](TimePoint now) {
+                   Percepts p;
+                   p.stamp = now;
+                   p.odometry = simulator.odometry();
+                   p.velocity = {simulator.robot().linear(), simulator.robot().angular()};
+                   p.laser = to_scan(simulator.scan());
+                   p.battery = simulator.battery();
+                   p.bumper = simulator.bumper();
+                   p.docked = simulator.charging();
+                   p.localization = estimate;
+                   percepts.publish(std::move(p));
+                 }});
+  for (auto& host : hosts) scheduler.add(host->module());
+  scheduler.add({"behaviors", kCyclePeriod, [&](TimePoint now) {
+                   const CycleOutput out = layer.cycle(percepts.latest(), now);
+                   command = out.command;
+                   estimate = out.pose_estimate;
+                 }});
+  scheduler.add({"supervisor", seconds(1.0), [&](TimePoint now) {
+                   for (; next_switch < spec.planner_switches.size() && spec.planner_switches[next_switch].at <= now;
+                        ++next_switch) {
+                     const bool on = spec.planner_switches[next_switch].on;
+                     if (plan) plan->set_enabled(on);
+                     log.write(now, "planner", {{"enabled", on}});
+                   }
+                   guards.check(now, simulator.true_pose().position);
+                   const bool requests_made = spec.requests.empty() || now >= spec.requests.back().at;
+                   if (spec.end_when_idle && !spec.requests.empty() && requests_made && ledger.all_done()) {
+                     scheduler.request_stop();
+                   }
+                 }});
+  scheduler.after_each_tick([&](TimePoint now) {
+    trace.flush(now);
+    if (options.realtime) wall.sleep_until(now);
+  });
+  scheduler.run_until(spec.duration);
+
+  for (const auto& e : ledger.entries()) {
+    if (e.type == tasks::kGuard)
+      ledger.set_on_time(e.task, e.status == TaskStatus::Succeeded && guards.on_time(e.task));
+  }
+  RunResult result;
+  result.summary = {
+      {"scenario", spec.name},
+      {"seed", seed},
+      {"sim_time_s", to_seconds(clock.now())},
+      {"wall_time_s", to_seconds(wall.now())},
+      {"distance_m", simulator.robot().distance_travelled()},
+      {"collisions", simulator.robot().collisions()},
+      {"battery", simulator.battery()},
+      {"planner", {{"enabled", plan != nullptr && plan->enabled()}, {"calls", 0}, {"failures", 0}}},
+      {"tasks", ledger.to_json()},
+  };
+  std::ofstream(options.out / "summary.json") << result.summary.dump(2) << '\n';
+  return result;
+}
+
+}  // namespace mba

@@ -1,0 +1,30 @@
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+
+#include "scenario/scenario_spec.hpp"
+
+namespace mba {
+
+struct RunOptions {
+  std::filesystem::path out;                           // where trace.txt, events.jsonl and summary.json go
+  std::optional<std::uint64_t> seed;                   // overrides the scenario's
+  std::optional<bool> planner;                         // overrides the scenario's `planner: {enabled}`
+  bool realtime = false;                               // pace simulated time to the wall clock
+  std::function<void(const std::string& row)> on_row;  // each trace row as it is written
+};
+
+struct RunResult {
+  nlohmann::json summary;  // as written to summary.json
+};
+
+// The composition root of a simulated run: the simulator, the workspace, the
+// seven motivations, the six behaviors, SNOW and subsumption, ticked in
+// simulated time; writes the trace, the event log and the summary.
+[[nodiscard]] RunResult run_scenario(const ScenarioSpec& spec, const RunOptions& options);
+
+}  // namespace mba

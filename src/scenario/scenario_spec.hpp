@@ -1,0 +1,53 @@
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "motivations/requests.hpp"
+#include "sim/door.hpp"
+#include "sim/people.hpp"
+
+namespace mba {
+
+struct PlannerSwitch {
+  TimePoint at;
+  bool on = false;
+};
+
+// A scenario as its file describes it (docs/SCENARIOS.md).
+struct ScenarioSpec {
+  std::filesystem::path file;
+  std::string name;
+  std::filesystem::path waypoints;  // resolved against the scenario's folder
+  std::uint64_t seed = 1;
+  TimePoint duration = at_seconds(30 * 60);
+  bool end_when_idle = true;
+
+  std::string start = "p1";  // a waypoint, or the dock
+  double start_yaw = 0.0;
+  double max_speed = 0.5;
+  double battery = 1.0;  // state of charge at the start
+
+  bool planner_enabled = false;
+  nlohmann::json planner = nlohmann::json::object();  // the planner's own settings
+
+  std::vector<UserRequest> requests;
+  std::vector<PlannerSwitch> planner_switches;
+  std::vector<sim::Person> people;
+  std::vector<sim::Door> doors;
+
+  bool localization = true;
+  double laser_noise = 0.01;     // m
+  double laser_dropout = 0.0;    // probability
+  double odometry_noise = 0.02;  // relative
+
+  // Settings by behavior name (and `order`: the subsumption order) and by
+  // motivation name (and `abbreviation`), passed to the plug-ins.
+  nlohmann::json behaviors = nlohmann::json::object();
+  nlohmann::json motivations = nlohmann::json::object();
+};
+
+}  // namespace mba

@@ -1,0 +1,48 @@
+#pragma once
+
+#include <map>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/task_workspace.hpp"
+
+namespace mba {
+
+// What became of each requested task, for the run's summary: when it was
+// requested, when work on it started (it or a task under it became active),
+// when it ended and how, and, for a Guard, whether it was on time.
+class TaskLedger {
+ public:
+  struct Entry {
+    std::string request;
+    TaskId task;
+    std::string type;
+    nlohmann::json params;
+    TimePoint requested;
+    std::optional<TimePoint> started;
+    std::optional<TimePoint> ended;
+    TaskStatus status = TaskStatus::Pending;
+    std::optional<bool> on_time;  // nothing for tasks without a time constraint
+  };
+
+  explicit TaskLedger(TaskWorkspace& workspace);
+
+  [[nodiscard]] const std::vector<Entry>& entries() const { return entries_; }
+  [[nodiscard]] bool all_done() const;
+  // A Guard's verdict, from watching the robot: at the area by the start and
+  // there for the whole period.
+  void set_on_time(TaskId task, bool on_time);
+
+  [[nodiscard]] nlohmann::json to_json() const;
+
+ private:
+  void on_event(const TaskEvent& event);
+  Entry* find(TaskId task);
+
+  std::vector<Entry> entries_;
+  Subscription subscription_;
+};
+
+}  // namespace mba
