@@ -87,7 +87,7 @@ void BM_LocalizerUpdate(benchmark::State& state) {
   Pose2 odometry = start;
   for (auto _ : state) {
     const Pose2 next = odometry.compose({{0.06, 0.0}, 0.0});  // enough motion to update every time
-    filter.update(odometry, next, scan);
+    filter.update(next, scan);
     odometry = next;
   }
 }

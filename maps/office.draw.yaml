@@ -37,17 +37,24 @@ walls:
   - [26, 0.1, 26, 8.5]
   - [32.5, 0.1, 32.5, 8.5]
 boxes:
-  - [33, 14.5, 38, 17]       # conference table
-  - [8.3, 18.6, 10.8, 19.8]  # desks
-  - [0.3, 18.6, 2.8, 19.8]
-  - [16.3, 18.6, 18.8, 19.8]
-  - [24.3, 18.6, 26.8, 19.8]
-  - [0.3, 0.3, 2.3, 1.3]
-  - [13.3, 0.3, 15.3, 1.3]
-  - [19.8, 0.3, 21.8, 1.3]
-  - [26.3, 0.3, 28.3, 1.3]
-  - [32.8, 0.3, 34.8, 1.3]
-  - [21, 10.9, 23, 11.3]     # a bench along the corridor's north wall
+  # Furniture, different in every room, as in a real office: rooms that look
+  # alike would leave a localizer nothing to tell them apart by.
+  - [33, 14.5, 38, 17]         # conference table
+  - [0.3, 18.6, 2.8, 19.8]     # N1: desk and a cupboard
+  - [5.5, 12.5, 7.5, 13.3]
+  - [8.3, 18.6, 10.8, 19.8]    # N2: desk
+  - [20.0, 14.5, 22.5, 16.0]   # N3: a table in the middle
+  - [24.3, 18.6, 26.8, 19.8]   # N4: desk and a cabinet
+  - [29.2, 12.2, 29.7, 14.0]
+  - [0.3, 0.3, 2.3, 1.3]       # S1: desk
+  - [13.3, 0.3, 15.3, 1.3]     # S3: desks on two walls
+  - [17.8, 2.0, 19.2, 4.5]
+  - [19.8, 0.3, 21.8, 1.3]     # S4: desk and a cabinet
+  - [25.2, 6.0, 25.7, 7.8]
+  - [30.0, 3.0, 32.0, 4.0]     # S5: a sofa
+  - [35.0, 0.3, 39.5, 0.8]     # S6: a shelf and a round table
+  - [37.5, 5.5, 38.5, 6.5]
+  - [21, 10.9, 23, 11.3]       # a bench along the corridor's north wall
 openings:
   # north doors (1 m), conference doors (1.5 m)
   - [3.5, 11.2, 4.5, 11.8]

@@ -15,12 +15,14 @@ Avoid::Avoid(const PluginConfig& c)
 
 BehaviorOutput Avoid::compute(const Percepts& p, TimePoint) {
   BehaviorOutput out;
-  if (!p.laser || p.velocity.linear <= 0.02) return out;
+  if (!p.laser || p.velocity.linear < -0.02) return out;  // backing away is not its business
   const LaserView view{*p.laser};
-  const double ahead = view.clearance_ahead(half_width_);
-  if (ahead >= slow_distance_) return out;
-  const double share = std::clamp((ahead - stop_distance_) / (slow_distance_ - stop_distance_), 0.0, 1.0);
-  out.command = MotorCommand{max_speed_ * share * share, view.left_minus_right() >= 0.0 ? turn_speed_ : -turn_speed_};
+  const Vec2 nearest = view.nearest_ahead(half_width_);
+  if (nearest.x >= slow_distance_) return out;
+  const double share = std::clamp((nearest.x - stop_distance_) / (slow_distance_ - stop_distance_), 0.0, 1.0);
+  // Away from the obstacle's side; straight ahead, towards the roomier side.
+  const bool left = std::abs(nearest.y) < 0.05 ? view.left_minus_right() >= 0.0 : nearest.y < 0.0;
+  out.command = MotorCommand{max_speed_ * share * share, left ? turn_speed_ : -turn_speed_};
   return out;
 }
 

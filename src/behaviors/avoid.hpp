@@ -6,11 +6,11 @@
 namespace mba::behaviors {
 
 // Avoid: keeps the robot from running into things it sees with the laser.
-// It acts only while the robot moves forwards and something is in the
-// corridor it is about to sweep, closer than `slow_distance`: it slows in
-// proportion, stops `stop_distance` short, and turns towards the side with
-// more room. It gives no command otherwise, so that under subsumption it
-// takes over only when it must.
+// It acts while something is in the corridor the robot would sweep going
+// forwards, closer than `slow_distance`: it slows in proportion, stops
+// `stop_distance` short, and turns away from the obstacle's side (towards
+// the roomier side when it is dead ahead) until the way ahead is clear. It gives no command otherwise, so that under
+// subsumption it takes over only when it must.
 //
 // Settings: half_width (0.29 m: the robot's radius and a margin),
 // slow_distance (0.7 m), stop_distance (0.3 m, both from the laser, so

@@ -14,13 +14,36 @@ GotoPoint::GotoPoint(const PluginConfig& c)
       default_tolerance_(c.value("tolerance", 0.25)),
       slow_radius_(c.value("slow_radius", 0.6)),
       stuck_time_(seconds(c.value("stuck_seconds", 8.0))),
-      stuck_distance_(c.value("stuck_distance", 0.15)) {}
+      stuck_distance_(c.value("stuck_distance", 0.15)),
+      keep_away_(c.value("keep_away", 0.6)),
+      repulsion_(c.value("repulsion", 1.0)) {}
 
 void GotoPoint::activate(const Parameters& params) {
   if (const Vec2* t = params.get<Vec2>("target")) target_ = *t;
   const double* tolerance = params.get<double>("tolerance");
   tolerance_ = tolerance != nullptr ? *tolerance : default_tolerance_;
   fresh_ = true;
+}
+
+// The heading to drive: towards the target, bent away from whatever the
+// laser sees within `keep_away` (a repulsive field), so that the robot
+// keeps off door jambs and corners instead of leaving it all to Avoid.
+double GotoPoint::steer(const Percepts& p, Vec2 to_go) const {
+  Vec2 want = to_go * (1.0 / to_go.norm());
+  if (p.laser && keep_away_ > 0.0) {
+    const LaserScan& scan = *p.laser;
+    Vec2 push;
+    Vec2 direction{std::cos(p.pose().theta + scan.angle_min), std::sin(p.pose().theta + scan.angle_min)};
+    const double c = std::cos(scan.angle_increment);
+    const double s = std::sin(scan.angle_increment);
+    for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
+      if (i > 0) direction = {c * direction.x - s * direction.y, s * direction.x + c * direction.y};
+      const double r = scan.ranges[i];
+      if (r < keep_away_) push = push - direction * ((keep_away_ - r) / keep_away_);
+    }
+    if (push.norm() > 0.0) want = want + push * (repulsion_ / static_cast<double>(scan.ranges.size()) * 20.0);
+  }
+  return std::atan2(want.y, want.x);
 }
 
 BehaviorOutput GotoPoint::compute(const Percepts& p, TimePoint now) {
@@ -46,7 +69,7 @@ BehaviorOutput GotoPoint::compute(const Percepts& p, TimePoint now) {
     out.result = {BehaviorState::Failed, out.result.progress, "no headway: something is in the way"};
     return out;
   }
-  const double turn = angle_difference(std::atan2(to_go.y, to_go.x), pose.theta);
+  const double turn = angle_difference(steer(p, to_go), pose.theta);
   const double facing = std::max(0.0, std::cos(turn));
   const double speed = max_speed_ * facing * facing * std::min(1.0, d / slow_radius_ + 0.2);
   out.command = MotorCommand{std::abs(turn) > 1.0 ? 0.0 : speed, std::clamp(turn_gain_ * turn, -max_turn_, max_turn_)};

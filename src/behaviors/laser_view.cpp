@@ -5,15 +5,20 @@
 
 namespace mba::behaviors {
 
-double LaserView::clearance_ahead(double half_width) const {
-  double nearest = scan_.range_max;
+Vec2 LaserView::nearest_ahead(double half_width) const {
+  Vec2 nearest{scan_.range_max, 0.0};
+  // Beam directions by rotation, step by step: behaviors read every beam of
+  // every scan, ten times a second.
+  Vec2 direction{std::cos(scan_.angle_min), std::sin(scan_.angle_min)};
+  const double c = std::cos(scan_.angle_increment);
+  const double s = std::sin(scan_.angle_increment);
   for (std::size_t i = 0; i < scan_.ranges.size(); ++i) {
+    if (i > 0) direction = {c * direction.x - s * direction.y, s * direction.x + c * direction.y};
     const double r = scan_.ranges[i];
     if (!(r < scan_.range_max)) continue;
-    const double a = scan_.angle_of(i);
-    const double x = r * std::cos(a);
-    const double y = r * std::sin(a);
-    if (x > 0.0 && std::abs(y) < half_width) nearest = std::min(nearest, x);
+    const double x = r * direction.x;
+    const double y = r * direction.y;
+    if (x > 0.0 && std::abs(y) < half_width && x < nearest.x) nearest = {x, y};
   }
   return nearest;
 }

@@ -21,22 +21,27 @@ Localize::Localize(const nav::OccupancyGrid& map, const PluginConfig& c)
       sigma_xy_(c.value("initial_sigma_xy", 0.2)),
       sigma_theta_(c.value("initial_sigma_theta", 0.1)) {}
 
-void Localize::activate(const Parameters&) { initialized_ = false; }
+void Localize::activate(const Parameters&) {
+  initialized_ = false;
+  estimate_.reset();
+}
 
 BehaviorOutput Localize::compute(const Percepts& p, TimePoint) {
   if (!initialized_) {
     filter_.initialize(p.odometry, sigma_xy_, sigma_xy_, sigma_theta_);
-    last_odometry_ = p.odometry;
     initialized_ = true;
   }
-  if (p.laser) {
-    filter_.update(last_odometry_, p.odometry,
-                   {p.laser->angle_min, p.laser->angle_increment, p.laser->range_max, p.laser->ranges});
-    last_odometry_ = p.odometry;
+  const bool updated = p.laser && filter_.update(p.odometry, {p.laser->angle_min, p.laser->angle_increment,
+                                                              p.laser->range_max, p.laser->ranges});
+  if (updated || !estimate_) {
+    const nav::LocalizationEstimate e = filter_.estimate();
+    estimate_ = PoseEstimate{e.pose, e.covariance};
+    odometry_at_estimate_ = p.odometry;
   }
-  const nav::LocalizationEstimate e = filter_.estimate();
+  // Between updates the estimate moves with odometry.
   BehaviorOutput out;
-  out.pose_estimate = PoseEstimate{e.pose, e.covariance};
+  out.pose_estimate = *estimate_;
+  out.pose_estimate->pose = estimate_->pose.compose(odometry_at_estimate_.between(p.odometry));
   return out;
 }
 

@@ -26,7 +26,8 @@ class Localize final : public Behavior {
   double sigma_xy_;
   double sigma_theta_;
   bool initialized_ = false;
-  Pose2 last_odometry_;
+  std::optional<PoseEstimate> estimate_;  // at the filter's last update
+  Pose2 odometry_at_estimate_;
 };
 
 }  // namespace mba::behaviors

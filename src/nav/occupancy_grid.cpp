@@ -6,18 +6,26 @@
 namespace mba::nav {
 
 OccupancyGrid::OccupancyGrid(int width, int height, double resolution, Pose2 origin, std::int8_t fill)
-    : width_(width), height_(height), resolution_(resolution), origin_(origin) {
+    : width_(width),
+      height_(height),
+      resolution_(resolution),
+      origin_(origin),
+      cos_yaw_(std::cos(origin.theta)),
+      sin_yaw_(std::sin(origin.theta)) {
   if (width <= 0 || height <= 0) throw std::invalid_argument("OccupancyGrid: width and height must be positive");
   if (!(resolution > 0.0)) throw std::invalid_argument("OccupancyGrid: resolution must be positive");
   cells_.assign(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), fill);
 }
 
 Vec2 OccupancyGrid::to_grid(Vec2 world) const {
-  const Pose2 local = origin_.between({world, 0.0});
-  return local.position * (1.0 / resolution_);
+  const Vec2 d = world - origin_.position;
+  return Vec2{cos_yaw_ * d.x + sin_yaw_ * d.y, -sin_yaw_ * d.x + cos_yaw_ * d.y} * (1.0 / resolution_);
 }
 
-Vec2 OccupancyGrid::to_world(Vec2 grid) const { return origin_.transform(grid * resolution_); }
+Vec2 OccupancyGrid::to_world(Vec2 grid) const {
+  const Vec2 g = grid * resolution_;
+  return origin_.position + Vec2{cos_yaw_ * g.x - sin_yaw_ * g.y, sin_yaw_ * g.x + cos_yaw_ * g.y};
+}
 
 std::optional<Cell> OccupancyGrid::cell_of(Vec2 world) const {
   const Vec2 g = to_grid(world);

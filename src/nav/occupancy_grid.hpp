@@ -57,13 +57,20 @@ class OccupancyGrid {
   [[nodiscard]] double width_m() const { return width_ * resolution_; }
   [[nodiscard]] double height_m() const { return height_ * resolution_; }
 
-  friend bool operator==(const OccupancyGrid&, const OccupancyGrid&) = default;
+  friend bool operator==(const OccupancyGrid& a, const OccupancyGrid& b) {
+    return a.width_ == b.width_ && a.height_ == b.height_ && a.resolution_ == b.resolution_ && a.origin_ == b.origin_ &&
+           a.cells_ == b.cells_;
+  }
 
  private:
   int width_ = 0;
   int height_ = 0;
   double resolution_ = 1.0;
   Pose2 origin_;
+  // The origin's rotation, computed once: conversions run for every laser
+  // beam and every particle.
+  double cos_yaw_ = 1.0;
+  double sin_yaw_ = 0.0;
   std::vector<std::int8_t> cells_;
 };
 

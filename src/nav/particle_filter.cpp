@@ -33,7 +33,8 @@ void ParticleFilter::initialize(const Pose2& mean, double sigma_x, double sigma_
   particles_.assign(static_cast<std::size_t>(options_.particles), {});
   const double w = 1.0 / static_cast<double>(particles_.size());
   for (auto& p : particles_) p = {{{nx(rng_), ny(rng_)}, normalize_angle(nt(rng_))}, w};
-  has_moved_ = true;
+  last_odometry_.reset();
+  first_scan_ = true;
 }
 
 Pose2 ParticleFilter::random_free_pose() {
@@ -48,7 +49,8 @@ void ParticleFilter::initialize_global() {
   const std::size_t n = static_cast<std::size_t>(options_.kld ? options_.max_particles : options_.particles);
   particles_.assign(n, {});
   for (auto& p : particles_) p = {random_free_pose(), 1.0 / static_cast<double>(n)};
-  has_moved_ = true;
+  last_odometry_.reset();
+  first_scan_ = true;
 }
 
 void ParticleFilter::predict(const Pose2& previous, const Pose2& current) {
@@ -71,11 +73,6 @@ void ParticleFilter::predict(const Pose2& previous, const Pose2& current) {
     const double heading = p.pose.theta + h1;
     p.pose.position = p.pose.position + Vec2{std::cos(heading), std::sin(heading)} * t;
     p.pose.theta = normalize_angle(heading + h2);
-  }
-  moved_since_update_ = moved_since_update_.compose(delta);
-  if (moved_since_update_.position.norm() >= options_.update_distance ||
-      std::abs(moved_since_update_.theta) >= options_.update_angle) {
-    has_moved_ = true;
   }
 }
 
@@ -126,11 +123,12 @@ double ParticleFilter::weigh(const RangeScan& scan) {
     p.weight *= weight;
     total += p.weight;
   }
-  const double mean = total / static_cast<double>(particles_.size());
+  // The prior weights sum to one, so `total` is the measurement's mean
+  // likelihood, whatever the particle count: what augmented MCL compares.
   if (total > 0.0) {
     for (auto& p : particles_) p.weight /= total;
   }
-  return mean;
+  return total;
 }
 
 std::size_t ParticleFilter::kld_bound(std::size_t k) const {
@@ -189,12 +187,17 @@ void ParticleFilter::resample(double mean_weight) {
   particles_ = std::move(next);
 }
 
-bool ParticleFilter::update(const Pose2& previous_odometry, const Pose2& current_odometry, const RangeScan& scan) {
-  predict(previous_odometry, current_odometry);
-  if (!has_moved_) return false;
+bool ParticleFilter::update(const Pose2& odometry, const RangeScan& scan) {
+  if (last_odometry_) {
+    const Pose2 moved = last_odometry_->between(odometry);
+    const bool enough =
+        moved.position.norm() >= options_.update_distance || std::abs(moved.theta) >= options_.update_angle;
+    if (!enough && !first_scan_) return false;
+    predict(*last_odometry_, odometry);
+  }
+  last_odometry_ = odometry;
+  first_scan_ = false;
   resample(weigh(scan));
-  has_moved_ = false;
-  moved_since_update_ = {};
   return true;
 }
 

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <random>
 #include <vector>
 
@@ -70,10 +71,11 @@ class ParticleFilter {
   // A uniform spread over the free cells: the robot could be anywhere.
   void initialize_global();
 
-  // Odometry says the robot moved from `previous` to `current` (in the
-  // odometry frame); `scan` was taken at `current`. Returns whether the
-  // filter updated (it waits until the robot has moved enough).
-  bool update(const Pose2& previous_odometry, const Pose2& current_odometry, const RangeScan& scan);
+  // The robot's odometry now, and a scan taken here. The filter moves its
+  // particles by the odometry's change since its last update, and updates
+  // only once the robot has moved enough (the first scan after
+  // initialization always counts). Returns whether it updated.
+  bool update(const Pose2& odometry, const RangeScan& scan);
 
   [[nodiscard]] LocalizationEstimate estimate() const;
   [[nodiscard]] const std::vector<Particle>& particles() const { return particles_; }
@@ -81,7 +83,7 @@ class ParticleFilter {
 
   // The stages of update(), for tests and benchmarks.
   void predict(const Pose2& previous_odometry, const Pose2& current_odometry);
-  // Returns the mean weight before normalisation.
+  // Returns the scan's mean likelihood over the particles (prior-weighted).
   double weigh(const RangeScan& scan);
   void resample(double mean_weight);
 
@@ -96,8 +98,8 @@ class ParticleFilter {
   LocalizerOptions options_;
   std::mt19937_64 rng_;
   std::vector<Particle> particles_;
-  Pose2 moved_since_update_;
-  bool has_moved_ = true;
+  std::optional<Pose2> last_odometry_;  // at the last update
+  bool first_scan_ = true;
   double w_slow_ = 0.0;
   double w_fast_ = 0.0;
 };

@@ -113,7 +113,7 @@ class ScenarioReader {
   void read_robot(const YAML::Node& node, ScenarioSpec& s) const {
     if (!node) return;
     file_.require_map(node, "robot");
-    file_.reject_unknown_keys(node, {"start", "yaw", "max_speed", "battery"}, "robot");
+    file_.reject_unknown_keys(node, {"start", "yaw", "max_speed", "battery", "battery_wh"}, "robot");
     if (node["start"]) s.start = place(node["start"], "robot start");
     s.start_yaw = file_.get_or<double>(node, "yaw", 0.0, "a heading in radians");
     s.max_speed = file_.get_or<double>(node, "max_speed", 0.5, "a positive speed in m/s");
@@ -122,6 +122,8 @@ class ScenarioReader {
     if (s.battery < 0.0 || s.battery > 1.0) {
       file_.fail(node["battery"], "battery: expected a state of charge between 0 and 1");
     }
+    s.battery_wh = file_.get_or<double>(node, "battery_wh", s.battery_wh, "a positive capacity in watt-hours");
+    if (!(s.battery_wh > 0.0)) file_.fail(node["battery_wh"], "battery_wh: expected a positive capacity in watt-hours");
   }
 
   void read_planner(const YAML::Node& node, ScenarioSpec& s) const {

@@ -95,7 +95,9 @@ RunResult run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
   sim_config.laser.dropout = spec.laser_dropout;
   sim_config.odometry = {spec.odometry_noise, spec.odometry_noise, 0.0};
   sim_config.battery.initial = spec.battery;
+  sim_config.battery.capacity_wh = spec.battery_wh;
   sim_config.dock = places.dock;
+  sim_config.battery.dock_radius = world.radius_of(std::string{tasks::kDock});
   sim::Simulator simulator{sim::World{places.map.grid, spec.people, spec.doors}, sim_config, {start, spec.start_yaw}};
 
   // The architecture.
@@ -152,9 +154,15 @@ RunResult run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
   MotorCommand command;
   std::optional<PoseEstimate> estimate;
   std::size_t next_switch = 0;
-  scheduler.add({"simulator", kSimStep, [&](TimePoint) {
+  int collisions = 0;
+  scheduler.add({"simulator", kSimStep, [&](TimePoint now) {
                    simulator.command(command.linear, command.angular);
                    simulator.step();
+                   if (simulator.robot().collisions() > collisions) {
+                     collisions = simulator.robot().collisions();
+                     const Pose2& at = simulator.true_pose();
+                     log.write(now, "collision", {{"x", at.position.x}, {"y", at.position.y}, {"theta", at.theta}});
+                   }
                  }});
   scheduler.add({"sensors", kSensePeriod, [&](TimePoint now) {
                    Percepts p;
@@ -206,6 +214,10 @@ RunResult run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
       {"distance_m", simulator.robot().distance_travelled()},
       {"collisions", simulator.robot().collisions()},
       {"battery", simulator.battery()},
+      {"final_pose",
+       {{"x", simulator.true_pose().position.x},
+        {"y", simulator.true_pose().position.y},
+        {"theta", simulator.true_pose().theta}}},
       {"planner", {{"enabled", plan != nullptr && plan->enabled()}, {"calls", 0}, {"failures", 0}}},
       {"tasks", ledger.to_json()},
   };

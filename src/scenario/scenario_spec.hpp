@@ -29,7 +29,8 @@ struct ScenarioSpec {
   std::string start = "p1";  // a waypoint, or the dock
   double start_yaw = 0.0;
   double max_speed = 0.5;
-  double battery = 1.0;  // state of charge at the start
+  double battery = 1.0;       // state of charge at the start
+  double battery_wh = 100.0;  // capacity
 
   bool planner_enabled = false;
   nlohmann::json planner = nlohmann::json::object();  // the planner's own settings

@@ -18,9 +18,15 @@ LaserReading Laser::scan(const World& world, const Pose2& robot, TimePoint t, st
   std::normal_distribution<double> noise(0.0, config_.range_sigma);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   r.ranges.reserve(static_cast<std::size_t>(config_.beams));
+  // Beam directions by rotating the first one step by step: one sine and
+  // cosine per scan instead of one per beam.
+  const double first = sensor.theta + r.angle_min;
+  Vec2 direction{std::cos(first), std::sin(first)};
+  const double c = std::cos(r.angle_increment);
+  const double s = std::sin(r.angle_increment);
   for (int i = 0; i < config_.beams; ++i) {
-    const double heading = sensor.theta + r.angle_min + i * r.angle_increment;
-    double range = world.cast_ray(sensor.position, heading, config_.range_max, t);
+    if (i > 0) direction = {c * direction.x - s * direction.y, s * direction.x + c * direction.y};
+    double range = world.cast_ray(sensor.position, direction, config_.range_max, t);
     // Draw both every time, so that the random sequence does not depend on
     // what the beams hit.
     const double n = config_.range_sigma > 0.0 ? noise(rng) : 0.0;

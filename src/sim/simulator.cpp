@@ -17,6 +17,7 @@ Simulator::Simulator(World world, SimulatorConfig config, Pose2 start)
 }
 
 void Simulator::step() {
+  if (battery_.level() <= 0.0) robot_.command(0.0, 0.0);  // flat: the motors stop
   robot_.step(world_, config_.step, now_);
   now_ += config_.step;
   odometry_.integrate(robot_.last_motion(), rng_);

@@ -27,7 +27,8 @@ class Simulator {
   Simulator(World world, SimulatorConfig config, Pose2 start);
 
   void command(double linear, double angular) { robot_.command(linear, angular); }
-  // One fixed step: the robot moves, odometry and battery follow.
+  // One fixed step: the robot moves, odometry and battery follow. A flat
+  // battery stops the motors.
   void step();
   // Steps until at least `until`.
   void run_until(TimePoint until);

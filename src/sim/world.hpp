@@ -24,12 +24,14 @@ class World {
   // when it overlaps.
   [[nodiscard]] double clearance(Vec2 p, double radius, TimePoint t) const;
 
-  // The range to the first thing a ray from `origin` along `heading` hits at
-  // time t, up to `max_range`.
+  // The range to the first thing a ray from `origin` along `heading` (or
+  // the unit vector `direction`) hits at time t, up to `max_range`.
   [[nodiscard]] double cast_ray(Vec2 origin, double heading, double max_range, TimePoint t) const;
+  [[nodiscard]] double cast_ray(Vec2 origin, Vec2 direction, double max_range, TimePoint t) const;
 
  private:
   [[nodiscard]] double cast_ray_on_map(Vec2 origin, Vec2 direction, double max_range) const;
+  [[nodiscard]] double distance_to_walls(Vec2 p, double reach) const;
 
   nav::OccupancyGrid map_;
   nav::DistanceField walls_;

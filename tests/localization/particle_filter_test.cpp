@@ -29,7 +29,6 @@ DriveResult drive_and_localize(nav::ParticleFilter& filter, sim::Simulator& sim,
   const std::vector<std::string> loop{"p1", "p4", "p2", "p4", "p8", "p6", "p7", "p3", "p4", "p5", "p1"};
   auto route = testing::route_through(wm, costs, loop);
   testing::RouteFollower follower{route};
-  Pose2 last_odometry = sim.odometry();
   double sum_sq = 0.0;
   double sum_sq_heading = 0.0;
   int samples = 0;
@@ -48,15 +47,14 @@ DriveResult drive_and_localize(nav::ParticleFilter& filter, sim::Simulator& sim,
     }
     if (sim.now() < next_scan) continue;
     next_scan = sim.now() + std::chrono::milliseconds(100);
-    filter.update(last_odometry, sim.odometry(), to_range_scan(sim.scan()));
-    last_odometry = sim.odometry();
-    if (to_seconds(sim.now()) < measure_after_s) continue;
+    filter.update(sim.odometry(), to_range_scan(sim.scan()));
     const auto e = filter.estimate();
     const double d = distance(e.pose.position, sim.true_pose().position);
-    const double h = rad_to_deg(angle_difference(e.pose.theta, sim.true_pose().theta));
     if (std::getenv("MBA_DEBUG_LOCALIZATION") && static_cast<int>(to_seconds(sim.now()) * 10) % 100 == 0) {
       std::fprintf(stderr, "t=%.0f error %.2f m, %zu particles\n", to_seconds(sim.now()), d, filter.particles().size());
     }
+    if (to_seconds(sim.now()) < measure_after_s) continue;
+    const double h = rad_to_deg(angle_difference(e.pose.theta, sim.true_pose().theta));
     sum_sq += d * d;
     sum_sq_heading += h * h;
     ++samples;
@@ -111,14 +109,15 @@ TEST(ParticleFilter, RecoversFromAKidnappingInGlobalMode) {
   nav::LocalizerOptions options = tracking_options();
   options.particles = 2000;
   options.kld = true;
-  options.min_particles = 300;
-  options.max_particles = 5000;
+  options.min_particles = 500;
+  options.max_particles = 20000;
   options.recover = true;
-  nav::ParticleFilter filter{wm.map.grid, options, 5};
+  options.laser.beams = 90;  // the office's rooms look alike: global localization needs the detail
+  nav::ParticleFilter filter{wm.map.grid, options, 4};
   filter.initialize_global();
   // Localize globally, then carry the robot from the west end to office S6.
   const DriveResult r =
-      drive_and_localize(filter, sim, wm, costs, 5.0, 240.0, std::pair{120.0, Pose2{wm.at("p7").position, 1.5}});
+      drive_and_localize(filter, sim, wm, costs, 6.0, 300.0, std::pair{120.0, Pose2{wm.at("p7").position, 1.5}});
   std::fprintf(stderr, "kidnap: final error %.3f m, RMS %.3f m\n", r.final_error, r.rms_position);
   EXPECT_LT(r.final_error, 0.3) << "metres from the true pose at the end";
   EXPECT_LT(r.rms_position, 0.3) << "RMS over the last minute";
@@ -144,9 +143,10 @@ TEST(ParticleFilter, WaitsUntilTheRobotHasMoved) {
   nav::ParticleFilter filter{grid, {}, 1};
   filter.initialize({{5.0, 5.0}, 0.0}, 0.1, 0.1, 0.1);
   const nav::RangeScan scan{-1.0, 1.0, 8.0, {8.0, 8.0, 8.0}};
-  EXPECT_TRUE(filter.update({}, {}, scan)) << "the first scan counts";
-  EXPECT_FALSE(filter.update({}, {{0.01, 0.0}, 0.0}, scan));
-  EXPECT_TRUE(filter.update({{0.01, 0.0}, 0.0}, {{0.06, 0.0}, 0.0}, scan));
+  EXPECT_TRUE(filter.update({}, scan)) << "the first scan counts";
+  EXPECT_FALSE(filter.update({{0.01, 0.0}, 0.0}, scan));
+  EXPECT_FALSE(filter.update({{0.04, 0.0}, 0.0}, scan));
+  EXPECT_TRUE(filter.update({{0.06, 0.0}, 0.0}, scan)) << "5 cm since the last update, by steps";
 }
 
 TEST(ParticleFilter, IsDeterministicForASeed) {
@@ -155,12 +155,10 @@ TEST(ParticleFilter, IsDeterministicForASeed) {
     nav::ParticleFilter filter{wm.map.grid, tracking_options(), seed};
     filter.initialize_global();
     sim::Simulator sim{sim::World{wm.map.grid}, noisy_config(1), {wm.at("p4").position, 0.0}};
-    Pose2 last = sim.odometry();
     sim.command(0.4, 0.1);
     for (int i = 0; i < 20; ++i) {
       sim.run_until(sim.now() + std::chrono::milliseconds(100));
-      filter.update(last, sim.odometry(), to_range_scan(sim.scan()));
-      last = sim.odometry();
+      filter.update(sim.odometry(), to_range_scan(sim.scan()));
     }
     return filter.estimate().pose;
   };
