@@ -20,6 +20,9 @@ mba_add_test(nav nav)
 mba_add_test(sim sim)
 # The localizer on the simulator's readings: the nav and sim modules together.
 mba_add_test(localization nav sim)
+mba_add_test(behaviors behaviors)
+mba_add_test(motivations motivations)
+mba_add_test(scenario scenario)
 # Threaded code; .ci/run runs this label under ThreadSanitizer too.
 mba_add_test(threaded core)
 

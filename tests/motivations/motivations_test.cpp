@@ -1,0 +1,134 @@
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "motivations/explore.hpp"
+#include "motivations/obey.hpp"
+#include "motivations/paper_tasks.hpp"
+#include "motivations/select_task.hpp"
+#include "motivations/survive.hpp"
+#include "motivations/task_queries.hpp"
+
+namespace mba {
+namespace {
+
+// The office's waypoints and a workspace with the paper's sources.
+class Motivations : public ::testing::Test {
+ protected:
+  Motivations() { tasks::register_paper_tasks(types); }
+  MotivationContext context(SourceId self, Vec2 robot = {3.25, 4.5}) {
+    percepts.odometry = {robot, 0.0};
+    return {dtw, self, percepts, clock.now()};
+  }
+  std::vector<std::string> open_types() const {
+    std::vector<std::string> names;
+    for (const Task& t : dtw.query({.open_only = true})) names.push_back(t.type);
+    return names;
+  }
+
+  nav::WaypointMap places = nav::load_waypoints(MBA_SOURCE_DIR "/maps/office.waypoints.yaml");
+  nav::CostMap costs{places.map.grid, {.robot_radius = 0.32}};
+  WorldModel world{places, costs};
+  TaskTypeRegistry types;
+  SourceRegistry sources;
+  SourceId survive = sources.add({"Survive", "S", SourceKind::Instinctual});
+  SourceId obey = sources.add({"Obey", "O", SourceKind::Instinctual});
+  SourceId explore = sources.add({"Explore", "E", SourceKind::Instinctual});
+  SourceId select = sources.add({"Select Task", "ST", SourceKind::Instinctual});
+  SourceId plan = sources.add({"Plan", "P", SourceKind::Rational});
+  ManualClock clock;
+  TaskWorkspace dtw{types, sources, clock};
+  Percepts percepts;
+};
+
+TEST_F(Motivations, ObeyMakesTasksAtTheirTimesAndCancelsThem) {
+  Obey o{{{at_seconds(10), "g", GuardRequest{"p6", at_seconds(100), seconds(50)}},
+          {at_seconds(20), "m", DeliverRequest{"p3", "p8"}},
+          {at_seconds(30), "c", CancelRequest{"m"}}}};
+  auto c = context(obey);
+  o.tick(c);
+  EXPECT_TRUE(dtw.query().empty());
+  clock.set(at_seconds(20));
+  auto c2 = context(obey);
+  o.tick(c2);
+  EXPECT_THAT(open_types(), ::testing::ElementsAre("Guard", "Deliver-Message"));
+  EXPECT_TRUE(is_desired(dtw, o.tasks_by_request().at("g")));
+  clock.set(at_seconds(30));
+  auto c3 = context(obey);
+  o.tick(c3);
+  EXPECT_EQ(dtw.find(o.tasks_by_request().at("m"))->status, TaskStatus::Cancelled);
+}
+
+TEST_F(Motivations, SelectTaskProceedsToTheNearestNextPlace) {
+  Obey o{{{at_seconds(0), "g", GuardRequest{"p6", at_seconds(100), seconds(50)}},
+          {at_seconds(0), "m", DeliverRequest{"p3", "p8"}}}};
+  auto oc = context(obey);
+  o.tick(oc);
+  SelectTask st{world, PluginConfig::object()};
+  auto c = context(select, {20.0, 10.0});  // in the corridor: p3 is nearer than p6
+  st.tick(c);
+  const auto proceeds = open_tasks(dtw, tasks::kProceedTo);
+  ASSERT_EQ(proceeds.size(), 1U);
+  EXPECT_EQ(proceeds[0].params.get<WaypointRef>("destination")->name, "p3");
+  EXPECT_EQ(proceeds[0].parent, o.tasks_by_request().at("m"));
+  auto far = context(select, {34.0, 12.5});  // by p6: now the Guard is nearer
+  st.tick(far);
+  const auto now = open_tasks(dtw, tasks::kProceedTo);
+  ASSERT_EQ(now.size(), 1U);
+  EXPECT_EQ(now[0].params.get<WaypointRef>("destination")->name, "p6");
+}
+
+TEST_F(Motivations, SelectTaskStandsBackForARationalJourney) {
+  Obey o{{{at_seconds(0), "m", DeliverRequest{"p3", "p8"}}}};
+  auto oc = context(obey);
+  o.tick(oc);
+  const TaskId planned = dtw.add(plan, {std::string{tasks::kProceedTo}, {{"destination", WaypointRef{"p3"}}}, {}});
+  dtw.recommend(plan, planned, Recommendation::Recommend);
+  SelectTask st{world, PluginConfig::object()};
+  auto c = context(select, {20.0, 10.0});
+  st.tick(c);
+  EXPECT_EQ(open_tasks(dtw, tasks::kProceedTo).size(), 1U) << "only the planner's";
+}
+
+TEST_F(Motivations, SurviveRecommendsAvoidAndRechargesWhenLow) {
+  Survive s{PluginConfig::object()};
+  auto c = context(survive);
+  s.start(c);
+  EXPECT_THAT(open_types(), ::testing::ElementsAre("Avoid"));
+  EXPECT_TRUE(is_desired(dtw, dtw.query().front().id));
+  const TaskId other = dtw.add(select, {std::string{tasks::kProceedTo}, {{"destination", WaypointRef{"p3"}}}, {}});
+  dtw.recommend(select, other, Recommendation::Recommend);
+  percepts.battery = 0.2;
+  auto low = context(survive);
+  s.tick(low);
+  EXPECT_EQ(open_tasks(dtw, tasks::kRecharge).size(), 1U);
+  EXPECT_FALSE(is_desired(dtw, other)) << "charging preempts other journeys";
+}
+
+TEST_F(Motivations, ExploreWandersOnlyWhenThereIsNothingElseToDo) {
+  Explore e{PluginConfig::object()};
+  auto c = context(explore);
+  e.start(c);
+  EXPECT_THAT(open_types(), ::testing::ElementsAre("Explore", "Localize", "Wander"));
+  dtw.add(select, {std::string{tasks::kProceedTo}, {{"destination", WaypointRef{"p3"}}}, {}});
+  auto busy = context(explore);
+  e.tick(busy);
+  EXPECT_THAT(open_types(), ::testing::ElementsAre("Explore", "Localize", "ProceedTo"));
+}
+
+TEST(WorldModel, KnowsWhereTasksNeedTheRobotNext) {
+  Task d;
+  d.type = std::string{tasks::kDeliver};
+  d.params = {{"from", WaypointRef{"p3"}}, {"to", WaypointRef{"p8"}}, {"stage", std::string{"get"}}};
+  EXPECT_EQ(next_location(d), "p3");
+  d.params.set("stage", std::string{"give"});
+  EXPECT_EQ(next_location(d), "p8");
+  Task c;
+  c.type = std::string{tasks::kRecharge};
+  EXPECT_EQ(next_location(c), "dock");
+  Task w;
+  w.type = std::string{tasks::kWander};
+  EXPECT_EQ(next_location(w), std::nullopt);
+}
+
+}  // namespace
+}  // namespace mba

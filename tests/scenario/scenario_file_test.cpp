@@ -1,0 +1,123 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "io/file_error.hpp"
+#include "scenario/scenario_file.hpp"
+
+namespace mba {
+namespace {
+
+const std::string kWaypoints = MBA_SOURCE_DIR "/maps/office.waypoints.yaml";
+
+class ScenarioFiles : public ::testing::Test {
+ protected:
+  std::filesystem::path write(const std::string& body) const {
+    const auto path = std::filesystem::temp_directory_path() / "mba_scenario_test.yaml";
+    std::ofstream(path) << "name: test\nwaypoints: " << kWaypoints << "\n" << body;
+    return path;
+  }
+  std::string error_of(const std::string& body) const {
+    try {
+      (void)load_scenario(write(body));
+    } catch (const FileError& e) {
+      return e.what();
+    }
+    return "no error";
+  }
+};
+
+TEST_F(ScenarioFiles, ReadsEveryKey) {
+  const ScenarioSpec s = load_scenario(write(R"(seed: 7
+duration: "20:00"
+end_when_idle: false
+robot: {start: p4, yaw: 1.5, max_speed: 0.4, battery: 0.8, battery_wh: 50}
+planner: {enabled: true, engine: builtin}
+requests:
+  - {at: "3:20", id: guard1, guard: {area: p6, start: "8:00", duration: 200}}
+  - {at: 252, id: msg1, deliver: {from: p3, to: dock}}
+  - {at: "10:00", planner: off}
+  - {at: "12:00", cancel: msg1}
+people:
+  - {route: [p4, [20, 10.5], {at: p1, wait: 5}], speed: 0.7, start: "1:00", radius: 0.3, loop: true}
+doors:
+  - {segment: [22.25, 8.5, 23.25, 8.5], closed: [["0:00", "5:00"], ["7:00", "8:00"]]}
+sensors: {localization: false, laser_noise: 0.02, laser_dropout: 0.01, odometry_noise: 0.05}
+behaviors: {order: [Avoid, Goto, Wander], Goto: {max_speed: 0.3}}
+motivations: {Survive: {abbreviation: Sur, low_battery: 0.3}}
+)"));
+  EXPECT_EQ(s.seed, 7U);
+  EXPECT_EQ(s.duration, at_seconds(1200));
+  EXPECT_FALSE(s.end_when_idle);
+  EXPECT_EQ(s.start, "p4");
+  EXPECT_DOUBLE_EQ(s.max_speed, 0.4);
+  EXPECT_DOUBLE_EQ(s.battery_wh, 50.0);
+  EXPECT_TRUE(s.planner_enabled);
+  EXPECT_EQ(s.planner["engine"], "builtin");
+  ASSERT_EQ(s.requests.size(), 3U);
+  EXPECT_EQ(std::get<GuardRequest>(s.requests[0].what).start, at_seconds(480));
+  EXPECT_EQ(std::get<GuardRequest>(s.requests[0].what).duration, seconds(200));
+  EXPECT_EQ(s.requests[1].at, at_seconds(252));
+  EXPECT_EQ(std::get<DeliverRequest>(s.requests[1].what).to, "dock");
+  EXPECT_EQ(std::get<CancelRequest>(s.requests[2].what).id, "msg1");
+  ASSERT_EQ(s.planner_switches.size(), 1U);
+  EXPECT_FALSE(s.planner_switches[0].on);
+  ASSERT_EQ(s.people.size(), 1U);
+  EXPECT_EQ(s.people[0].route.size(), 3U);
+  EXPECT_DOUBLE_EQ(s.people[0].route[2].wait_s, 5.0);
+  ASSERT_EQ(s.doors.size(), 1U);
+  EXPECT_TRUE(s.doors[0].initially_closed);
+  EXPECT_EQ(s.doors[0].toggles.size(), 3U);
+  EXPECT_FALSE(s.localization);
+  EXPECT_EQ(s.behaviors["Goto"]["max_speed"], 0.3);
+  EXPECT_EQ(s.motivations["Survive"]["abbreviation"], "Sur");
+}
+
+TEST_F(ScenarioFiles, RefusesEachKindOfBadFileWithItsLine) {
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {"colour: red\n", ":3:1: scenario: unknown key 'colour'"},
+      {"robot: {start: p42}\n", ":3:16: robot start: unknown waypoint 'p42'"},
+      {"requests:\n  - {at: \"5:00\", guard: {area: p6, start: \"8:00\", duration: 200}}\n"
+       "  - {at: \"4:00\", deliver: {from: p3, to: p8}}\n",
+       ":5:10: at: requests must be in time order, but 04:00 comes after 05:00"},
+      {"requests:\n  - {guard: {area: p6, start: \"8:00\", duration: 200}}\n", ":4:5: request: missing field 'at'"},
+      {"requests:\n  - {at: \"4:xx\", deliver: {from: p3, to: p8}}\n",
+       "at: expected a time, \"mm:ss\" or seconds, got '4:xx'"},
+      {"requests:\n  - {at: 10, guard: {area: p6, start: \"8:00\"}}\n",
+       "guard: expected area (a waypoint), start (a time) and duration"},
+      {"requests:\n  - {at: 10, deliver: {from: p3, to: p99}}\n", "deliver to: unknown waypoint 'p99'"},
+      {"requests:\n  - {at: 10, cancel: nothing}\n", "cancel: no earlier request has the id 'nothing'"},
+      {"requests:\n  - {at: 10, id: a, deliver: {from: p3, to: p8}}\n  - {at: 11, id: a, deliver: {from: p3, to: "
+       "p8}}\n",
+       "id: 'a' is used twice"},
+      {"requests:\n  - {at: 10, planner: maybe}\n", "planner: expected on or off, got 'maybe'"},
+      {"requests:\n  - {at: 10}\n", "request: expected exactly one of guard, deliver, cancel or planner"},
+      {"robot: {battery: 1.5}\n", "battery: expected a state of charge between 0 and 1"},
+      {"doors:\n  - {segment: [1, 2, 3], closed: []}\n", "door: expected segment: [x1, y1, x2, y2]"},
+      {"doors:\n  - {segment: [1, 2, 3, 4], closed: [[\"5:00\", \"4:00\"]]}\n", "closed: intervals must be in order"},
+      {"people:\n  - {speed: 1}\n", "person: expected a route"},
+      {"duration: forever\n", ":3:11: duration: expected a time"},
+  };
+  for (const auto& [body, message] : cases) {
+    const std::string error = error_of(body);
+    EXPECT_NE(error.find(message), std::string::npos) << body << "\ngot: " << error;
+    EXPECT_NE(error.find("mba_scenario_test.yaml:"), std::string::npos) << "names the file: " << error;
+  }
+}
+
+TEST_F(ScenarioFiles, RefusesMissingNameOrWaypoints) {
+  const auto path = std::filesystem::temp_directory_path() / "mba_scenario_bare.yaml";
+  std::ofstream(path) << "seed: 1\n";
+  EXPECT_THROW((void)load_scenario(path), FileError);
+  std::ofstream(path) << "name: x\nwaypoints: nowhere.yaml\n";
+  try {
+    (void)load_scenario(path);
+    FAIL();
+  } catch (const FileError& e) {
+    EXPECT_NE(std::string{e.what()}.find(":2:12: waypoints: "), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace mba

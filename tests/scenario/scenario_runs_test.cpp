@@ -1,0 +1,162 @@
+// End-to-end runs of the shipped scenarios: the architecture driving the
+// simulated robot, checked through the files a run writes.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <sstream>
+
+#include "scenario/scenario_file.hpp"
+#include "scenario/scenario_runner.hpp"
+
+namespace mba {
+namespace {
+
+const std::filesystem::path kScenarios = MBA_SOURCE_DIR "/scenarios";
+
+std::string read(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+std::vector<nlohmann::json> events_of(const std::filesystem::path& dir) {
+  std::vector<nlohmann::json> events;
+  std::istringstream in(read(dir / "events.jsonl"));
+  for (std::string line; std::getline(in, line);) events.push_back(nlohmann::json::parse(line));
+  return events;
+}
+
+struct RunFiles {
+  std::filesystem::path dir;
+  nlohmann::json summary;
+  std::vector<std::string> trace;
+};
+
+RunFiles run(const std::string& scenario, const std::string& tag = "") {
+  RunFiles r;
+  r.dir = std::filesystem::temp_directory_path() / ("mba_run_" + std::filesystem::path(scenario).stem().string() + tag);
+  std::filesystem::remove_all(r.dir);
+  RunOptions options;
+  options.out = r.dir;
+  options.on_row = [&](const std::string& row) { r.trace.push_back(row); };
+  r.summary = run_scenario(load_scenario(kScenarios / scenario), options).summary;
+  return r;
+}
+
+const nlohmann::json& task(const RunFiles& r, const std::string& id) {
+  for (const auto& t : r.summary["tasks"]) {
+    if (t["id"] == id) return t;
+  }
+  throw std::runtime_error("no task " + id);
+}
+
+// The areas where the robot stayed (Rest tasks), in order: the visits.
+std::vector<std::string> stays(const RunFiles& r) {
+  std::vector<std::string> areas;
+  for (const auto& e : events_of(r.dir)) {
+    if (e["event"] == "task_added" && e["type"] == "Rest") areas.push_back(e["params"]["area"]["waypoint"]);
+  }
+  return areas;
+}
+
+TEST(Trial1, BehavesAsThePaperSays) {
+  const RunFiles r = run("aaai/trial1.yaml");
+  // Wanders until the Guard request at 3:20.
+  ASSERT_GE(r.trace.size(), 3U);
+  EXPECT_EQ(r.trace[1], "00:00  A(S), E(E), L(E), W(E)");
+  EXPECT_THAT(r.trace, ::testing::Contains(::testing::StartsWith("03:20  A(S), E(E), L(E), W(E), G(O/p6)")));
+  // At 4:12 the delivery's first place, p3, is nearer than p6: it goes there first.
+  EXPECT_THAT(r.trace, ::testing::Contains("04:12  A(S), E(E), L(E), G(O/p6), D(O/p3,p8), P(ST/p3)"));
+  EXPECT_THAT(stays(r), ::testing::ElementsAre("p3", "p8", "p6"));
+  // Both done, the Guard on time, nothing hit.
+  EXPECT_EQ(task(r, "guard1")["status"], "completed");
+  EXPECT_EQ(task(r, "guard1")["on_time"], true);
+  EXPECT_EQ(task(r, "msg1")["status"], "completed");
+  EXPECT_TRUE(task(r, "msg1")["on_time"].is_null());
+  EXPECT_EQ(r.summary["collisions"], 0);
+  EXPECT_DOUBLE_EQ(task(r, "guard1")["completed_at_s"].get<double>(), 8 * 60 + 200.0);
+  EXPECT_LT(r.summary["sim_time_s"].get<double>(), 30 * 60.0) << "ends once every request is done";
+}
+
+TEST(Trial1, TheSameSeedGivesByteIdenticalFiles) {
+  const RunFiles a = run("aaai/trial1.yaml", "_a");
+  const RunFiles b = run("aaai/trial1.yaml", "_b");
+  EXPECT_EQ(read(a.dir / "trace.txt"), read(b.dir / "trace.txt"));
+  EXPECT_EQ(read(a.dir / "events.jsonl"), read(b.dir / "events.jsonl"));
+  EXPECT_FALSE(read(a.dir / "events.jsonl").empty());
+}
+
+TEST(Trial1, WritesTheSummaryFields) {
+  const RunFiles r = run("aaai/trial1.yaml", "_summary");
+  const auto s = nlohmann::json::parse(read(r.dir / "summary.json"));
+  for (const char* key :
+       {"scenario", "seed", "sim_time_s", "wall_time_s", "distance_m", "collisions", "planner", "tasks"}) {
+    EXPECT_TRUE(s.contains(key)) << key;
+  }
+  EXPECT_EQ(s["planner"]["enabled"], false);
+  for (const char* key :
+       {"id", "type", "params", "requested_at_s", "status", "started_at_s", "completed_at_s", "on_time"}) {
+    EXPECT_TRUE(s["tasks"][0].contains(key)) << key;
+  }
+  EXPECT_EQ(s["tasks"][0]["requested_at_s"], 200.0);
+  EXPECT_EQ(s["tasks"][0]["params"]["area"]["waypoint"], "p6");
+}
+
+TEST(Trials2And3, RunToTheEnd) {
+  const RunFiles two = run("aaai/trial2.yaml");
+  EXPECT_EQ(two.summary["planner"]["enabled"], true);
+  EXPECT_EQ(task(two, "guard1")["status"], "completed");
+  EXPECT_EQ(task(two, "msg1")["status"], "completed");
+  const RunFiles three = run("aaai/trial3.yaml");
+  EXPECT_EQ(three.trace.front(), "00:00  A(Sur)") << "the scenario renames Survive";
+  for (const char* id : {"guard1", "msg1", "msg2", "guard2"}) EXPECT_EQ(task(three, id)["status"], "completed") << id;
+  EXPECT_EQ(three.summary["planner"]["enabled"], true) << "switched on at 21:35";
+  EXPECT_EQ(three.summary["collisions"], 0);
+}
+
+TEST(PeopleInTheWay, AvoidTakesOverAndTheMessageGetsThrough) {
+  const RunFiles r = run("people_in_corridor.yaml");
+  int avoid_exploited = 0;
+  for (const auto& e : events_of(r.dir)) {
+    if (e["event"] == "exploitation" && e["behavior"] == "Avoid" && e["exploited"] == true) ++avoid_exploited;
+  }
+  EXPECT_GT(avoid_exploited, 0);
+  EXPECT_EQ(task(r, "msg1")["status"], "completed");
+  EXPECT_EQ(r.summary["collisions"], 0);
+}
+
+TEST(ClosedDoor, TheDeliveryWaitsForTheDoor) {
+  const RunFiles r = run("closed_door.yaml");
+  EXPECT_EQ(task(r, "msg1")["status"], "completed");
+  EXPECT_GT(task(r, "msg1")["completed_at_s"].get<double>(), 300.0) << "the door opens at 5:00";
+  EXPECT_THAT(stays(r), ::testing::ElementsAre("p3", "p8"));
+  EXPECT_EQ(r.summary["collisions"], 0);
+}
+
+TEST(LowBattery, ChargingPreemptsAndTheWorkResumes) {
+  const RunFiles r = run("low_battery.yaml");
+  const auto events = events_of(r.dir);
+  double recharge_added = -1.0;
+  double recharge_done = -1.0;
+  for (const auto& e : events) {
+    if (e["type"] != "Recharge") continue;
+    if (e["event"] == "task_added") recharge_added = e["t"];
+    if (e["event"] == "task_status" && e["status"] == "succeeded") recharge_done = e["t"];
+  }
+  ASSERT_GT(recharge_added, 0.0);
+  ASSERT_GT(recharge_done, recharge_added);
+  EXPECT_THAT(r.trace, ::testing::Contains(::testing::HasSubstr("C(S), P(ST/dock)")));
+  const auto visits = stays(r);
+  ASSERT_FALSE(visits.empty());
+  EXPECT_EQ(visits.front(), "dock") << "charging before anything else";
+  EXPECT_EQ(task(r, "guard1")["status"], "completed");
+  EXPECT_EQ(task(r, "msg1")["status"], "completed");
+  EXPECT_GT(task(r, "msg1")["completed_at_s"].get<double>(), recharge_done);
+  EXPECT_GT(r.summary["battery"].get<double>(), 0.25);
+}
+
+}  // namespace
+}  // namespace mba
