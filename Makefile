@@ -18,15 +18,15 @@ configure: deps
 build: configure
 	@cmake --build $(BUILD) -j $(JOBS)
 
-# The main job.
+# The main job: the paper's trial 1 in the simulator.
 run: build
-	$(BUILD)/bin/mba demo
+	$(BUILD)/bin/mba run scenarios/aaai/trial1.yaml
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
 bench: build
-	$(BUILD)/bin/bench_decision_cycle
+	for b in $(BUILD)/bin/bench_*; do $$b; done
 
 # The test suite under AddressSanitizer and UndefinedBehaviorSanitizer.
 asan: deps

@@ -55,7 +55,7 @@ int run(const RunCommandOptions& o) {
 int list_tasks() {
   TaskTypeRegistry types;
   tasks::register_paper_tasks(types);
-  fmt::print("{:<7} {:<16} {:<44} {}\n", "letter", "name", "parameters (* shown in traces)",
+  fmt::print("{:<7} {:<16} {:<64} {}\n", "letter", "name", "parameters (* shown in traces, [optional])",
              "what, and who submits it");
   for (const auto& t : types.all()) {
     std::string params;
@@ -64,7 +64,7 @@ int list_tasks() {
                             p.shown_in_trace ? "*" : "");
       if (!p.required) params += "]";
     }
-    fmt::print("{:<7} {:<16} {:<44} {}{}\n", t.letter, t.name, params.empty() ? "-" : params, t.description,
+    fmt::print("{:<7} {:<16} {:<64} {}{}\n", t.letter, t.name, params.empty() ? "-" : params, t.description,
                t.in_trace ? "" : " [not in traces]");
   }
   return 0;

@@ -49,3 +49,27 @@ set_tests_properties(cli.map_draw PROPERTIES PASS_REGULAR_EXPRESSION "wrote .*of
 set_tests_properties(cli.map_help cli.map_check_waypoints cli.map_check_map cli.map_path cli.map_path_unknown_waypoint
                      cli.map_distances cli.map_distances_json cli.map_check_bad_file cli.map_check_bad_file_message
                      cli.map_draw PROPERTIES LABELS cli)
+
+# mba run, mba tasks
+add_test(NAME cli.run_trial1 COMMAND ${_mba} run ${PROJECT_SOURCE_DIR}/scenarios/aaai/trial1.yaml --out ${_out}/trial1)
+set_tests_properties(cli.run_trial1 PROPERTIES PASS_REGULAR_EXPRESSION
+                     "04:12  A\\(S\\), E\\(E\\), L\\(E\\), G\\(O/p6\\), D\\(O/p3,p8\\), P\\(ST/p3\\).*2 of 2 tasks completed.*0 collisions.*summary.json")
+add_test(NAME cli.run_quiet_seed COMMAND ${_mba} run ${PROJECT_SOURCE_DIR}/scenarios/aaai/trial1.yaml --quiet --seed 9
+                                         --planner off --out ${_out}/trial1_quiet)
+set_tests_properties(cli.run_quiet_seed PROPERTIES PASS_REGULAR_EXPRESSION "tasks completed" FAIL_REGULAR_EXPRESSION "00:00  A")
+add_test(NAME cli.run_bad_scenario COMMAND ${_mba} run ${CMAKE_CURRENT_SOURCE_DIR}/bad_scenario.yaml)
+set_tests_properties(cli.run_bad_scenario PROPERTIES WILL_FAIL TRUE)
+add_test(NAME cli.run_bad_scenario_message COMMAND ${_mba} run ${CMAKE_CURRENT_SOURCE_DIR}/bad_scenario.yaml)
+set_tests_properties(cli.run_bad_scenario_message PROPERTIES PASS_REGULAR_EXPRESSION
+                     "bad_scenario.yaml:5:32: guard area: unknown waypoint 'p42'")
+add_test(NAME cli.run_bad_planner_flag COMMAND ${_mba} run ${PROJECT_SOURCE_DIR}/scenarios/aaai/trial1.yaml --planner maybe)
+set_tests_properties(cli.run_bad_planner_flag PROPERTIES WILL_FAIL TRUE)
+add_test(NAME cli.tasks COMMAND ${_mba} tasks)
+set_tests_properties(cli.tasks PROPERTIES PASS_REGULAR_EXPRESSION "D +Deliver-Message +from:waypoint\\*, to:waypoint\\*")
+set_tests_properties(cli.run_trial1 cli.run_quiet_seed cli.run_bad_scenario cli.run_bad_scenario_message
+                     cli.run_bad_planner_flag cli.tasks PROPERTIES LABELS cli)
+# --realtime paces simulated time to the wall clock: two simulated seconds
+# take at least two seconds.
+add_test(NAME cli.run_realtime COMMAND ${_mba} run ${CMAKE_CURRENT_SOURCE_DIR}/short_run.yaml --realtime --quiet
+                                       --out ${_out}/short)
+set_tests_properties(cli.run_realtime PROPERTIES PASS_REGULAR_EXPRESSION "00:02 simulated in [2-9]\\.[0-9][0-9] s" LABELS cli)
