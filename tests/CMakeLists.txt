@@ -23,6 +23,7 @@ mba_add_test(localization nav sim)
 mba_add_test(behaviors behaviors)
 mba_add_test(motivations motivations)
 mba_add_test(scenario scenario)
+mba_add_test(viz viz scenario)
 # Threaded code; .ci/run runs this label under ThreadSanitizer too.
 mba_add_test(threaded core)
 

@@ -21,7 +21,7 @@ declare -A allowed=(
   [behaviors]="core nav geometry"
   [motivations]="core nav reactive planner pddl geometry"
   [scenario]="*"
-  [viz]="geometry nav trace core"
+  [viz]="geometry nav io"
 )
 
 status=0

@@ -9,5 +9,6 @@ namespace mba::cli {
 void add_demo_command(CLI::App& app, int& exit_status);
 void add_map_command(CLI::App& app, int& exit_status);
 void add_run_command(CLI::App& app, int& exit_status);
+void add_render_command(CLI::App& app, int& exit_status);
 
 }  // namespace mba::cli

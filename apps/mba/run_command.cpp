@@ -20,6 +20,7 @@ struct RunCommandOptions {
   std::string planner;
   bool realtime = false;
   bool quiet = false;
+  bool png = false;
 };
 
 int run(const RunCommandOptions& o) {
@@ -29,6 +30,7 @@ int run(const RunCommandOptions& o) {
   options.seed = o.seed;
   if (!o.planner.empty()) options.planner = o.planner == "on";
   options.realtime = o.realtime;
+  options.png = o.png;
   if (!o.quiet) {
     fmt::print("{}: {}\nTime   Primitive tasks (source/parameters)\n", spec.name, o.scenario);
     options.on_row = [](const std::string& row) {
@@ -48,7 +50,7 @@ int run(const RunCommandOptions& o) {
                t["status"].get<std::string>(),
                t["on_time"].is_null() ? "-" : (t["on_time"].get<bool>() ? "yes" : "no"));
   }
-  fmt::print("wrote {0}/trace.txt, {0}/events.jsonl and {0}/summary.json\n", options.out.string());
+  fmt::print("wrote {0}/trace.txt, events.jsonl, summary.json, map.svg and timeline.svg\n", options.out.string());
   return 0;
 }
 
@@ -82,6 +84,7 @@ void add_run_command(CLI::App& app, int& exit_status) {
       ->check(CLI::IsMember({"on", "off"}));
   cmd->add_flag("--realtime", o->realtime, "Pace simulated time to the wall clock");
   cmd->add_flag("--quiet", o->quiet, "Print only the summary, not the trace as it goes");
+  cmd->add_flag("--png", o->png, "Write map.png and timeline.png besides the SVG pictures");
   cmd->callback([o, &exit_status] {
     try {
       exit_status = run(*o);

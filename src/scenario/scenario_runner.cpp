@@ -17,6 +17,7 @@
 #include "sim/simulator.hpp"
 #include "trace/event_log.hpp"
 #include "trace/trace_recorder.hpp"
+#include "viz/render.hpp"
 
 namespace mba {
 
@@ -149,6 +150,16 @@ RunResult run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
                         if (options.on_row) options.on_row(row);
                       }};
 
+  {
+    nlohmann::json waypoints = nlohmann::json::object();
+    for (const auto& w : places.waypoints) waypoints[w.name] = {w.position.x, w.position.y};
+    waypoints[std::string{tasks::kDock}] = {places.dock.position.x, places.dock.position.y};
+    log.write(mission_start(), "run",
+              {{"scenario", spec.name},
+               {"map", std::filesystem::absolute(places.map_file).lexically_normal().string()},
+               {"waypoints", waypoints}});
+  }
+
   // The modules, each at its rate.
   SimulatedScheduler scheduler{clock};
   MotorCommand command;
@@ -190,6 +201,16 @@ RunResult run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
                      log.write(now, "planner", {{"enabled", on}});
                    }
                    guards.check(now, simulator.true_pose().position);
+                   const Pose2& pose = simulator.true_pose();
+                   log.write(now, "pose", {{"x", pose.position.x}, {"y", pose.position.y}, {"theta", pose.theta}});
+                   if (!spec.people.empty()) {
+                     auto positions = nlohmann::json::array();
+                     for (const auto& person : spec.people) {
+                       const Vec2 p = person.position_at(now);
+                       positions.push_back({p.x, p.y});
+                     }
+                     log.write(now, "people", {{"positions", positions}});
+                   }
                    const bool requests_made = spec.requests.empty() || now >= spec.requests.back().at;
                    if (spec.end_when_idle && !spec.requests.empty() && requests_made && ledger.all_done()) {
                      scheduler.request_stop();
@@ -222,6 +243,8 @@ RunResult run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
       {"tasks", ledger.to_json()},
   };
   std::ofstream(options.out / "summary.json") << result.summary.dump(2) << '\n';
+  event_file.flush();
+  viz::render_run(options.out, options.png);
   return result;
 }
 

@@ -15,6 +15,7 @@ struct RunOptions {
   std::optional<std::uint64_t> seed;                   // overrides the scenario's
   std::optional<bool> planner;                         // overrides the scenario's `planner: {enabled}`
   bool realtime = false;                               // pace simulated time to the wall clock
+  bool png = false;                                    // map.png and timeline.png besides map.svg and timeline.svg
   std::function<void(const std::string& row)> on_row;  // each trace row as it is written
 };
 
@@ -24,7 +25,8 @@ struct RunResult {
 
 // The composition root of a simulated run: the simulator, the workspace, the
 // seven motivations, the six behaviors, SNOW and subsumption, ticked in
-// simulated time; writes the trace, the event log and the summary.
+// simulated time; writes the trace, the event log, the summary and the
+// pictures (map.svg, timeline.svg).
 [[nodiscard]] RunResult run_scenario(const ScenarioSpec& spec, const RunOptions& options);
 
 }  // namespace mba

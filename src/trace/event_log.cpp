@@ -1,5 +1,7 @@
 #include "trace/event_log.hpp"
 
+#include "trace/trace_format.hpp"
+
 namespace mba {
 
 namespace {
@@ -51,6 +53,8 @@ void EventLog::on_task_event(const TaskEvent& e) {
     case TaskEventKind::Modified:
       line["params"] = to_json(e.task.params);
       if (e.task.parent) line["parent"] = e.task.parent.value;
+      line["label"] = format_task(e.task, workspace_.types(), workspace_.sources());
+      line["in_trace"] = workspace_.types().at(e.task.type).in_trace;
       break;
     case TaskEventKind::StatusChanged:
       line["status"] = to_string(e.task.status);

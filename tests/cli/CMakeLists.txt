@@ -73,3 +73,10 @@ set_tests_properties(cli.run_trial1 cli.run_quiet_seed cli.run_bad_scenario cli.
 add_test(NAME cli.run_realtime COMMAND ${_mba} run ${CMAKE_CURRENT_SOURCE_DIR}/short_run.yaml --realtime --quiet
                                        --out ${_out}/short)
 set_tests_properties(cli.run_realtime PROPERTIES PASS_REGULAR_EXPRESSION "00:02 simulated in [2-9]\\.[0-9][0-9] s" LABELS cli)
+
+# mba render
+add_test(NAME cli.render COMMAND ${_mba} render ${_out}/trial1 --png)
+set_tests_properties(cli.render PROPERTIES DEPENDS cli.run_trial1 PASS_REGULAR_EXPRESSION "map.svg and .*timeline.svg \\(and .png\\)"
+                                           LABELS cli)
+add_test(NAME cli.render_no_run COMMAND ${_mba} render ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(cli.render_no_run PROPERTIES WILL_FAIL TRUE LABELS cli)

@@ -142,7 +142,7 @@ TEST(LowBattery, ChargingPreemptsAndTheWorkResumes) {
   double recharge_added = -1.0;
   double recharge_done = -1.0;
   for (const auto& e : events) {
-    if (e["type"] != "Recharge") continue;
+    if (e.value("type", std::string{}) != "Recharge") continue;
     if (e["event"] == "task_added") recharge_added = e["t"];
     if (e["event"] == "task_status" && e["status"] == "succeeded") recharge_done = e["t"];
   }

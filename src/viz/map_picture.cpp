@@ -1,0 +1,170 @@
+#include <fmt/format.h>
+#include <cmath>
+#include <set>
+
+#include "viz/palette.hpp"
+#include "viz/pictures.hpp"
+
+namespace mba::viz {
+
+namespace {
+
+constexpr double kMargin = 24.0;
+constexpr double kLegendWidth = 240.0;
+constexpr double kMaxMapWidth = 1240.0;  // fits a screen with the legend
+
+double scale_for(const nav::OccupancyGrid& map) { return std::min(30.0, kMaxMapWidth / map.width_m()); }
+
+// Map frame (metres, y up) to picture pixels (y down).
+struct Frame {
+  const nav::OccupancyGrid& map;
+  double scale;
+  [[nodiscard]] Vec2 operator()(Vec2 world) const {
+    const Vec2 g = map.to_grid(world) * map.resolution();
+    return {kMargin + g.x * scale, kMargin + (map.height_m() - g.y) * scale};
+  }
+};
+
+// Occupied cells as one rectangle per run of a row.
+std::vector<std::pair<Vec2, Vec2>> wall_runs(const nav::OccupancyGrid& map, double scale, bool unknown) {
+  std::vector<std::pair<Vec2, Vec2>> runs;
+  const double cell = map.resolution() * scale;
+  for (int y = 0; y < map.height(); ++y) {
+    int x = 0;
+    while (x < map.width()) {
+      const auto matches = [&](int cx) {
+        const std::int8_t v = map.at({cx, y});
+        return unknown ? v < 0 : v >= 50;
+      };
+      if (!matches(x)) {
+        ++x;
+        continue;
+      }
+      const int start = x;
+      while (x < map.width() && matches(x)) ++x;
+      runs.push_back({{kMargin + start * cell, kMargin + (map.height() - 1 - y) * cell}, {(x - start) * cell, cell}});
+    }
+  }
+  return runs;
+}
+
+void legend_item(Canvas& c, double& y, double x, const Colour& colour, const std::string& label, bool ring = false) {
+  if (ring) {
+    c.circle({x + 8, y - 4}, 6, {"#ffffff", 0.0}, colour, 2.0);
+  } else {
+    c.line({x, y - 4}, {x + 16, y - 4}, colour, 4.0);
+  }
+  c.text({x + 24, y}, label, 12, {"#222222", 1.0});
+  y += 20;
+}
+
+}  // namespace
+
+Size map_picture_size(const nav::OccupancyGrid& map) {
+  const double s = scale_for(map);
+  return {2 * kMargin + map.width_m() * s + kLegendWidth, 2 * kMargin + map.height_m() * s + 24};
+}
+
+void draw_map_picture(const RunRecord& run, const nav::OccupancyGrid& map, Canvas& c) {
+  const double s = scale_for(map);
+  const Frame at{map, s};
+  const Colour ink{"#222222", 1.0};
+  c.text({kMargin, 16}, fmt::format("{} — the robot's path", run.scenario), 14, ink, Anchor::Start, true);
+  c.rects(wall_runs(map, s, true), {"#dddddd", 1.0});
+  c.rects(wall_runs(map, s, false), {"#333333", 1.0});
+
+  // People, under the robot.
+  for (const auto& track : run.people) {
+    std::vector<Vec2> points;
+    for (Vec2 p : track) points.push_back(at(p));
+    c.polyline(points, {"#888888", 0.5}, 1.5);
+  }
+
+  // Places: Guard areas and delivery points, then every waypoint.
+  std::set<std::string> guards;
+  std::set<std::string> pickups;
+  std::set<std::string> drops;
+  for (const auto& t : run.tasks) {
+    if (t.type == "Guard" && t.places.contains("area")) guards.insert(t.places.at("area"));
+    if (t.type == "Deliver-Message") {
+      if (t.places.contains("from")) pickups.insert(t.places.at("from"));
+      if (t.places.contains("to")) drops.insert(t.places.at("to"));
+    }
+  }
+  const Colour guard_colour{"#9467bd", 1.0};
+  const Colour pickup_colour{"#ff7f0e", 1.0};
+  const Colour drop_colour{"#17becf", 1.0};
+  for (const auto& [name, p] : run.waypoints) {
+    if (guards.contains(name)) c.circle(at(p), 0.8 * s, {"#9467bd", 0.15}, guard_colour, 2.0);
+    if (pickups.contains(name)) c.circle(at(p), 0.55 * s, {"#ffffff", 0.0}, pickup_colour, 2.5);
+    if (drops.contains(name)) c.circle(at(p), 0.45 * s, {"#ffffff", 0.0}, drop_colour, 2.5);
+  }
+
+  // The robot's path, a polyline per run of the same behavior in control.
+  std::vector<Vec2> segment;
+  std::string doing;
+  const auto flush = [&] {
+    if (segment.size() >= 2) c.polyline(segment, behavior_colour(doing), 2.5);
+  };
+  for (const auto& sample : run.path) {
+    if (!segment.empty() && sample.doing != doing) {
+      segment.push_back(at(sample.pose.position));  // joined to the next colour
+      flush();
+      segment = {segment.back()};
+    }
+    doing = sample.doing;
+    segment.push_back(at(sample.pose.position));
+  }
+  flush();
+  if (!run.path.empty()) {
+    c.circle(at(run.path.front().pose.position), 6, {"#ffffff", 1.0}, ink, 2.0);
+    c.circle(at(run.path.back().pose.position), 6, ink, ink, 2.0);
+  }
+
+  for (Vec2 p : run.collisions) {
+    const Vec2 q = at(p);
+    c.line(q + Vec2{-7, -7}, q + Vec2{7, 7}, {"#d62728", 1.0}, 3.0);
+    c.line(q + Vec2{-7, 7}, q + Vec2{7, -7}, {"#d62728", 1.0}, 3.0);
+  }
+  for (const auto& [name, p] : run.waypoints) {
+    const Vec2 q = at(p);
+    if (name == "dock") {
+      c.rect(q - Vec2{6, 6}, {12, 12}, {"#2ca02c", 1.0});
+    } else {
+      c.circle(q, 4, ink, ink, 1.0);
+    }
+    c.text(q + Vec2{8, -8}, name, 13, ink, Anchor::Start, true);
+  }
+
+  // The legend, right of the map.
+  const double x = 2 * kMargin + map.width_m() * s;
+  double y = kMargin + 12;
+  c.text({x, y}, "Path: behavior in control", 13, ink, Anchor::Start, true);
+  y += 22;
+  std::set<std::string> behaviors;
+  for (const auto& sample : run.path) behaviors.insert(sample.doing);
+  for (const auto& b : behaviors) legend_item(c, y, x, behavior_colour(b), b.empty() ? "none (stopped)" : b);
+  y += 10;
+  c.text({x, y}, "Places", 13, ink, Anchor::Start, true);
+  y += 22;
+  legend_item(c, y, x, guard_colour, "Guard area", true);
+  legend_item(c, y, x, pickup_colour, "message to get", true);
+  legend_item(c, y, x, drop_colour, "message to give", true);
+  c.rect({x + 2, y - 10}, {12, 12}, {"#2ca02c", 1.0});
+  c.text({x + 24, y}, "dock", 12, ink);
+  y += 20;
+  if (!run.people.empty()) legend_item(c, y, x, {"#888888", 0.5}, "people's paths");
+  if (!run.collisions.empty())
+    legend_item(c, y, x, {"#d62728", 1.0}, fmt::format("collision ({})", run.collisions.size()));
+  c.circle({x + 8, y - 4}, 5, {"#ffffff", 1.0}, ink, 2.0);
+  c.text({x + 24, y}, "start", 12, ink);
+  y += 20;
+  c.circle({x + 8, y - 4}, 5, ink, ink, 2.0);
+  c.text({x + 24, y}, "end", 12, ink);
+  const Size size = map_picture_size(map);
+  c.text({kMargin, size.height - 8},
+         fmt::format("{:.0f} m by {:.0f} m; grid {} m", map.width_m(), map.height_m(), map.resolution()), 11,
+         {"#666666", 1.0});
+}
+
+}  // namespace mba::viz
