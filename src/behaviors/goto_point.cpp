@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "behaviors/laser_view.hpp"
 #include "geometry/angle.hpp"
 
 namespace mba::behaviors {
@@ -31,17 +32,13 @@ void GotoPoint::activate(const Parameters& params) {
 double GotoPoint::steer(const Percepts& p, Vec2 to_go) const {
   Vec2 want = to_go * (1.0 / to_go.norm());
   if (p.laser && keep_away_ > 0.0) {
-    const LaserScan& scan = *p.laser;
     Vec2 push;
-    Vec2 direction{std::cos(p.pose().theta + scan.angle_min), std::sin(p.pose().theta + scan.angle_min)};
-    const double c = std::cos(scan.angle_increment);
-    const double s = std::sin(scan.angle_increment);
-    for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
-      if (i > 0) direction = {c * direction.x - s * direction.y, s * direction.x + c * direction.y};
-      const double r = scan.ranges[i];
+    LaserView{*p.laser}.for_each_beam(p.pose().theta, [&](double r, Vec2 direction) {
       if (r < keep_away_) push = push - direction * ((keep_away_ - r) / keep_away_);
-    }
-    if (push.norm() > 0.0) want = want + push * (repulsion_ / static_cast<double>(scan.ranges.size()) * 20.0);
+    });
+    // Scaled by the beam count, so that the push does not depend on the
+    // laser's resolution: 20 beams fully blocked weigh as much as the goal.
+    if (push.norm() > 0.0) want = want + push * (repulsion_ * 20.0 / static_cast<double>(p.laser->ranges.size()));
   }
   return std::atan2(want.y, want.x);
 }

@@ -7,19 +7,11 @@ namespace mba::behaviors {
 
 Vec2 LaserView::nearest_ahead(double half_width) const {
   Vec2 nearest{scan_.range_max, 0.0};
-  // Beam directions by rotation, step by step: behaviors read every beam of
-  // every scan, ten times a second.
-  Vec2 direction{std::cos(scan_.angle_min), std::sin(scan_.angle_min)};
-  const double c = std::cos(scan_.angle_increment);
-  const double s = std::sin(scan_.angle_increment);
-  for (std::size_t i = 0; i < scan_.ranges.size(); ++i) {
-    if (i > 0) direction = {c * direction.x - s * direction.y, s * direction.x + c * direction.y};
-    const double r = scan_.ranges[i];
-    if (!(r < scan_.range_max)) continue;
-    const double x = r * direction.x;
-    const double y = r * direction.y;
-    if (x > 0.0 && std::abs(y) < half_width && x < nearest.x) nearest = {x, y};
-  }
+  for_each_beam(0.0, [&](double r, Vec2 direction) {
+    if (!(r < scan_.range_max)) return;
+    const Vec2 hit = direction * r;
+    if (hit.x > 0.0 && std::abs(hit.y) < half_width && hit.x < nearest.x) nearest = hit;
+  });
   return nearest;
 }
 

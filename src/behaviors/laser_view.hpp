@@ -1,5 +1,7 @@
 #pragma once
 
+#include <cmath>
+
 #include "core/percepts.hpp"
 
 namespace mba::behaviors {
@@ -21,6 +23,20 @@ class LaserView {
   [[nodiscard]] double left_minus_right() const;
   // The range along the beam nearest to `angle` (radians, robot frame).
   [[nodiscard]] double range_towards(double angle) const;
+
+  // Calls visit(range, unit direction) for every beam, the directions
+  // turned by `heading` (0: the robot's frame). One sine and cosine per
+  // scan: the directions come by rotation, beam after beam.
+  template <class Visit>
+  void for_each_beam(double heading, Visit&& visit) const {
+    Vec2 direction{std::cos(heading + scan_.angle_min), std::sin(heading + scan_.angle_min)};
+    const double c = std::cos(scan_.angle_increment);
+    const double s = std::sin(scan_.angle_increment);
+    for (std::size_t i = 0; i < scan_.ranges.size(); ++i) {
+      if (i > 0) direction = {c * direction.x - s * direction.y, s * direction.x + c * direction.y};
+      visit(scan_.ranges[i], direction);
+    }
+  }
 
  private:
   const LaserScan& scan_;
