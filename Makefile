@@ -1,11 +1,12 @@
 # The README's two commands are `make run` and `make test`; each installs
 # what is missing, configures and builds first. The other targets are for
 # developers and CI.
+SHELL := /bin/bash
 BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: all deps configure build run test bench asan tsan format clean
+.PHONY: all deps configure build run test bench asan tsan fuzz format clean
 
 all: build
 
@@ -33,7 +34,7 @@ asan: deps
 	@cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMBA_SANITIZE=address,undefined \
 	  -DMBA_BUILD_BENCHMARKS=OFF > /dev/null
 	@cmake --build build-asan -j $(JOBS)
-	cd build-asan && ctest --output-on-failure -j $(JOBS) -LE checks
+	cd build-asan && LSAN_OPTIONS=suppressions=$(CURDIR)/tools/lsan.supp ctest --output-on-failure -j $(JOBS) -LE checks
 
 # The threaded tests under ThreadSanitizer.
 tsan: deps
@@ -42,8 +43,23 @@ tsan: deps
 	@cmake --build build-tsan -j $(JOBS) --target test_threaded
 	cd build-tsan && ctest --output-on-failure -L threaded
 
+# The parsers under libFuzzer (clang, with AddressSanitizer and UBSan), each
+# for FUZZ_SECONDS from the seed corpora in fuzz/corpus/.
+FUZZ_SECONDS ?= 30
+fuzz: deps
+	@CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DMBA_SANITIZE=address,undefined,fuzzer-no-link -DMBA_BUILD_FUZZERS=ON -DMBA_BUILD_TESTS=OFF -DMBA_BUILD_BENCHMARKS=OFF > /dev/null
+	@cmake --build build-fuzz -j $(JOBS) --target fuzz_image fuzz_map_file fuzz_scenario_file fuzz_event_log
+	@for f in image map_file scenario_file event_log; do \
+	  mkdir -p build-fuzz/corpus/$$f && cp -n fuzz/corpus/$$f/* build-fuzz/corpus/$$f/ 2>/dev/null; \
+	  echo "fuzz_$$f: $(FUZZ_SECONDS) s"; \
+	  build-fuzz/bin/fuzz_$$f -max_total_time=$(FUZZ_SECONDS) -print_final_stats=1 -artifact_prefix=build-fuzz/ \
+	    build-fuzz/corpus/$$f > build-fuzz/fuzz_$$f.log 2>&1 || { tail -40 build-fuzz/fuzz_$$f.log; exit 1; }; \
+	  grep -E "stat::number_of_executed_units" build-fuzz/fuzz_$$f.log; \
+	done
+
 format: deps
 	tools/check-format.sh --fix
 
 clean:
-	rm -rf $(BUILD) build-asan build-tsan
+	rm -rf $(BUILD) build-asan build-tsan build-fuzz

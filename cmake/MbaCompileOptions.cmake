@@ -11,8 +11,9 @@ target_compile_options(mba_compile_options INTERFACE
 if(MBA_SANITIZE)
   string(REPLACE "," ";" _mba_sanitizers "${MBA_SANITIZE}")
   foreach(_san IN LISTS _mba_sanitizers)
-    if(NOT _san MATCHES "^(address|undefined|thread)$")
-      message(FATAL_ERROR "MBA_SANITIZE: unknown sanitizer '${_san}' (expected address, undefined or thread)")
+    if(NOT _san MATCHES "^(address|undefined|thread|fuzzer-no-link)$")
+      message(FATAL_ERROR
+              "MBA_SANITIZE: unknown sanitizer '${_san}' (expected address, undefined, thread or fuzzer-no-link)")
     endif()
   endforeach()
   target_compile_options(mba_compile_options INTERFACE

@@ -44,7 +44,8 @@ std::optional<std::string> TaskTypeRegistry::check(std::string_view type, const 
                          to_string(kind_of(*value)));
     }
   }
-  for (const auto& [name, value] : params) {
+  for (const auto& entry : params) {
+    const std::string& name = entry.first;  // not a structured binding: clang 14 cannot capture those
     const bool declared =
         std::any_of(info->params.begin(), info->params.end(), [&](const ParamSpec& s) { return s.name == name; });
     if (!declared) return fmt::format("{}: unknown parameter '{}'", type, name);

@@ -13,6 +13,16 @@ namespace mba::nav {
 
 namespace {
 
+// Larger images are refused before anything is allocated for them: a
+// corrupt header must not ask for gigabytes.
+constexpr std::size_t kMaxPixels = std::size_t{1} << 28;
+
+void check_size(const std::filesystem::path& file, std::size_t width, std::size_t height) {
+  if (width * height > kMaxPixels) {
+    throw FileError(file, fmt::format("{} x {} pixels is more than MBA reads ({} at most)", width, height, kMaxPixels));
+  }
+}
+
 bool has_png_extension(const std::filesystem::path& file) {
   std::string ext = file.extension().string();
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -62,7 +72,15 @@ GrayImage read_pgm(const std::filesystem::path& file) {
   image.height = header_number(in, file, "height");
   const int maxval = header_number(in, file, "maximum value");
   if (maxval > 255) throw FileError(file, fmt::format("16-bit PGM (maximum value {}) is not supported", maxval));
+  check_size(file, static_cast<std::size_t>(image.width), static_cast<std::size_t>(image.height));
   const std::size_t count = static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height);
+  if (magic == "P5") {
+    const auto here = in.tellg();
+    in.seekg(0, std::ios::end);
+    const auto left = static_cast<std::size_t>(in.tellg() - here);
+    in.seekg(here);
+    if (left < count) throw FileError(file, fmt::format("truncated: expected {} pixels, found {}", count, left));
+  }
   image.pixels.resize(count);
   const auto scale = [maxval](int v) { return static_cast<std::uint8_t>((v * 255 + maxval / 2) / maxval); };
   if (magic == "P5") {
@@ -96,6 +114,12 @@ GrayImage read_png(const std::filesystem::path& file) {
     const std::string why = png.message;
     png_image_free(&png);
     throw FileError(file, fmt::format("cannot read the PNG image: {}", why));
+  }
+  try {
+    check_size(file, png.width, png.height);
+  } catch (const FileError&) {
+    png_image_free(&png);
+    throw;
   }
   png.format = PNG_FORMAT_GRAY;
   GrayImage image;

@@ -64,6 +64,11 @@ MapDescription load_map_description(const std::filesystem::path& path) {
   if (!(d.size.x > 0.0 && d.size.y > 0.0)) file.fail(size, "size: expected a positive width and height");
   d.resolution = file.get_or<double>(root, "resolution", d.resolution, "a positive number of metres per cell");
   if (!(d.resolution > 0.0)) file.fail(root["resolution"], "resolution: expected a positive number of metres per cell");
+  const double cells = (d.size.x / d.resolution) * (d.size.y / d.resolution);
+  if (d.size.x / d.resolution < 1.0 || d.size.y / d.resolution < 1.0 || cells > 4e8) {
+    file.fail(size, fmt::format("size: {} x {} m at {} m a cell is not a map (1 to 400 million cells)", d.size.x,
+                                d.size.y, d.resolution));
+  }
   d.wall_thickness = file.get_or<double>(root, "wall_thickness", d.wall_thickness, "a positive number of metres");
   d.walls = list_of<WallSegment>(file, root, "walls", [](const auto& v) {
     return WallSegment{{v[0], v[1]}, {v[2], v[3]}};

@@ -106,6 +106,7 @@ TEST_F(MapFiles, RefusesEachKindOfBadFile) {
       {"image: none.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n", ":1:8: image: "},
       {"image: garbage.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n", "not a PGM image"},
       {"image: short.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n", "truncated: expected 4 pixels, found 2"},
+      {"image: huge.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n", "99999 x 99999 pixels is more than MBA reads"},
       {"image: garbage.png\nresolution: 0.05\norigin: [0, 0, 0]\n", "cannot read the PNG image"},
       {base + "free_thresh: 0.7\n", ":4:14: thresholds out of order: free_thresh (0.7)"},
       {base + "occupied_thresh: 1.5\n", ":4:18: occupied_thresh: expected a number between 0 and 1"},
@@ -116,6 +117,7 @@ TEST_F(MapFiles, RefusesEachKindOfBadFile) {
   write("garbage.pgm", "hello world");
   write("garbage.png", "hello world");
   write("short.pgm", "P5\n2 2\n255\n\x01\x02");
+  write("huge.pgm", "P5\n99999 99999\n255\n\x01\x02");
   for (const auto& c : cases) {
     const auto yaml = write("bad.yaml", c.yaml);
     const std::string error = error_of(yaml);

@@ -102,6 +102,18 @@ TEST(OfficeMap, IsWhatItsDescriptionDraws) {
   EXPECT_EQ(office.grid.height(), 400);
 }
 
+TEST(MapDrawing, RefusesSizesThatAreNotAMap) {
+  const auto file = std::filesystem::temp_directory_path() / "mba_tiny_map.yaml";
+  std::ofstream(file) << "size: [0.01, 2]\nresolution: 0.05\n";
+  try {
+    (void)load_map_description(file);
+    FAIL();
+  } catch (const FileError& e) {
+    EXPECT_NE(std::string{e.what()}.find(":1:7: size: 0.01 x 2 m at 0.05 m a cell is not a map"), std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(MapDrawing, DrawsWallsBoxesAndOpenings) {
   MapDescription d;
   d.size = {2.0, 1.0};

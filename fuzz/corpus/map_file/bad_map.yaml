@@ -1,0 +1,3 @@
+image: office.pgm
+resolution: fine
+origin: [0, 0, 0]

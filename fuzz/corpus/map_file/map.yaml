@@ -1,0 +1,4 @@
+image: office.pgm
+resolution: 0.05
+origin: [0, 0, 0]
+mode: scale
