@@ -19,6 +19,10 @@ BehaviorOutput Avoid::compute(const Percepts& p, TimePoint) {
   const LaserView view{*p.laser};
   const Vec2 nearest = view.nearest_ahead(half_width_);
   if (nearest.x >= slow_distance_) return out;
+  // Between the two distances it only slows a robot that is moving: one
+  // turning on the spot (a disc) hits nothing, and must be let to turn
+  // towards its way out of a doorway. Closer than stop_distance it always acts.
+  if (nearest.x >= stop_distance_ && p.velocity.linear < 0.05) return out;
   const double share = std::clamp((nearest.x - stop_distance_) / (slow_distance_ - stop_distance_), 0.0, 1.0);
   // Away from the obstacle's side; straight ahead, towards the roomier side.
   const bool left = std::abs(nearest.y) < 0.05 ? view.left_minus_right() >= 0.0 : nearest.y < 0.0;

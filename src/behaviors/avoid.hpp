@@ -7,9 +7,10 @@ namespace mba::behaviors {
 
 // Avoid: keeps the robot from running into things it sees with the laser.
 // It acts while something is in the corridor the robot would sweep going
-// forwards, closer than `slow_distance`: it slows in proportion, stops
-// `stop_distance` short, and turns away from the obstacle's side (towards
-// the roomier side when it is dead ahead) until the way ahead is clear. It gives no command otherwise, so that under
+// forwards, closer than `slow_distance` while the robot moves (closer than
+// `stop_distance`, always): it slows in proportion, stops `stop_distance`
+// short, and turns away from the obstacle's side (towards the roomier side
+// when it is dead ahead) until the way ahead is clear. It gives no command otherwise, so that under
 // subsumption it takes over only when it must.
 //
 // Settings: half_width (0.29 m: the robot's radius and a margin),
