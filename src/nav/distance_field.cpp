@@ -82,9 +82,8 @@ DistanceField::DistanceField(const OccupancyGrid& grid, bool unknown_is_obstacle
 
 double DistanceField::at_world(Vec2 p) const {
   const Vec2 g = frame_.to_grid(p);
-  const Cell c{static_cast<int>(std::floor(g.x)), static_cast<int>(std::floor(g.y))};
-  if (c.x < 0 || c.y < 0 || c.x >= width_ || c.y >= height_) return 0.0;
-  return at(c);
+  if (!(g.x >= 0.0 && g.y >= 0.0 && g.x < width_ && g.y < height_)) return 0.0;  // NaN too
+  return at({static_cast<int>(g.x), static_cast<int>(g.y)});
 }
 
 }  // namespace mba::nav

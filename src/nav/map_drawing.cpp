@@ -37,10 +37,14 @@ Rect rect_of(const std::array<double, 4>& v) {
 template <class Paint>
 void for_cells_in(const OccupancyGrid& grid, Vec2 lo, Vec2 hi, Paint&& paint) {
   const double r = grid.resolution();
-  const int x0 = std::max(0, static_cast<int>(std::ceil(lo.x / r - 0.5)));
-  const int y0 = std::max(0, static_cast<int>(std::ceil(lo.y / r - 0.5)));
-  const int x1 = std::min(grid.width() - 1, static_cast<int>(std::floor(hi.x / r - 0.5)));
-  const int y1 = std::min(grid.height() - 1, static_cast<int>(std::floor(hi.y / r - 0.5)));
+  // Clamped in doubles before the casts: a shape far off the map does not fit an int.
+  const auto index = [](double v, int limit) {
+    return static_cast<int>(std::clamp(v, -1.0, static_cast<double>(limit)));
+  };
+  const int x0 = std::max(0, index(std::ceil(lo.x / r - 0.5), grid.width()));
+  const int y0 = std::max(0, index(std::ceil(lo.y / r - 0.5), grid.height()));
+  const int x1 = std::min(grid.width() - 1, index(std::floor(hi.x / r - 0.5), grid.width()));
+  const int y1 = std::min(grid.height() - 1, index(std::floor(hi.y / r - 0.5), grid.height()));
   for (int y = y0; y <= y1; ++y) {
     for (int x = x0; x <= x1; ++x) paint(Cell{x, y});
   }

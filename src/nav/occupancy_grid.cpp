@@ -29,9 +29,9 @@ Vec2 OccupancyGrid::to_world(Vec2 grid) const {
 
 std::optional<Cell> OccupancyGrid::cell_of(Vec2 world) const {
   const Vec2 g = to_grid(world);
-  const Cell c{static_cast<int>(std::floor(g.x)), static_cast<int>(std::floor(g.y))};
-  if (!contains(c)) return std::nullopt;
-  return c;
+  // In doubles first: a point far off the map (or NaN) does not fit an int.
+  if (!(g.x >= 0.0 && g.y >= 0.0 && g.x < width_ && g.y < height_)) return std::nullopt;
+  return Cell{static_cast<int>(g.x), static_cast<int>(g.y)};
 }
 
 Vec2 OccupancyGrid::center_of(Cell c) const { return to_world({c.x + 0.5, c.y + 0.5}); }

@@ -78,10 +78,8 @@ void ParticleFilter::predict(const Pose2& previous, const Pose2& current) {
 
 double ParticleFilter::hit_likelihood(Vec2 world) const {
   const Vec2 g = frame_.to_grid(world);
-  const int x = static_cast<int>(std::floor(g.x));
-  const int y = static_cast<int>(std::floor(g.y));
-  if (x < 0 || y < 0 || x >= frame_.width() || y >= frame_.height()) return 0.0;
-  return hit_table_[frame_.index({x, y})];
+  if (!(g.x >= 0.0 && g.y >= 0.0 && g.x < frame_.width() && g.y < frame_.height())) return 0.0;
+  return hit_table_[frame_.index({static_cast<int>(g.x), static_cast<int>(g.y)})];
 }
 
 double ParticleFilter::weigh(const RangeScan& scan) {

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -132,6 +133,8 @@ TEST(OccupancyGrid, ConvertsBetweenTheMapFrameAndCells) {
   EXPECT_EQ(grid.cell_of({1.1, 2.1}), (Cell{0, 0}));
   EXPECT_EQ(grid.cell_of({5.9, 4.4}), (Cell{9, 4}));
   EXPECT_EQ(grid.cell_of({0.9, 2.1}), std::nullopt);
+  EXPECT_EQ(grid.cell_of({1.2e10, 2.1}), std::nullopt) << "far off the map, not an int overflow";
+  EXPECT_EQ(grid.cell_of({std::nan(""), 2.1}), std::nullopt);
   EXPECT_EQ(grid.center_of({2, 1}), (Vec2{2.25, 2.75}));
   EXPECT_THROW(OccupancyGrid(0, 5, 0.5), std::invalid_argument);
   EXPECT_THROW(OccupancyGrid(5, 5, 0.0), std::invalid_argument);
