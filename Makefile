@@ -44,16 +44,20 @@ tsan: deps
 	cd build-tsan && ctest --output-on-failure -L threaded
 
 # The parsers under libFuzzer (clang, with AddressSanitizer and UBSan), each
-# for FUZZ_SECONDS from the seed corpora in fuzz/corpus/.
+# for FUZZ_SECONDS from the seed corpora in fuzz/corpus/; or, with FUZZ_RUNS
+# set, for that many inputs from a fixed seed, which CI uses so that its
+# verdict is the same on every run of the same commit.
 FUZZ_SECONDS ?= 30
+FUZZ_RUNS ?=
+FUZZ_LIMIT = $(if $(FUZZ_RUNS),-runs=$(FUZZ_RUNS) -seed=1,-max_total_time=$(FUZZ_SECONDS))
 fuzz: deps
 	@CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
 	  -DMBA_SANITIZE=address,undefined,fuzzer-no-link -DMBA_BUILD_FUZZERS=ON -DMBA_BUILD_TESTS=OFF -DMBA_BUILD_BENCHMARKS=OFF > /dev/null
 	@cmake --build build-fuzz -j $(JOBS) --target fuzz_image fuzz_map_file fuzz_scenario_file fuzz_event_log
 	@for f in image map_file scenario_file event_log; do \
 	  mkdir -p build-fuzz/corpus/$$f && cp -n fuzz/corpus/$$f/* build-fuzz/corpus/$$f/ 2>/dev/null; \
-	  echo "fuzz_$$f: $(FUZZ_SECONDS) s"; \
-	  build-fuzz/bin/fuzz_$$f -max_total_time=$(FUZZ_SECONDS) -print_final_stats=1 -artifact_prefix=build-fuzz/ \
+	  echo "fuzz_$$f: $(FUZZ_LIMIT)"; \
+	  build-fuzz/bin/fuzz_$$f $(FUZZ_LIMIT) -print_final_stats=1 -artifact_prefix=build-fuzz/ \
 	    build-fuzz/corpus/$$f > build-fuzz/fuzz_$$f.log 2>&1 || { tail -40 build-fuzz/fuzz_$$f.log; exit 1; }; \
 	  grep -E "stat::number_of_executed_units" build-fuzz/fuzz_$$f.log; \
 	done
