@@ -43,7 +43,7 @@ void print_grid_summary(const nav::LoadedMap& map) {
   for (std::int8_t v : g.data()) {
     if (v < 0) {
       ++unknown;
-    } else if (v >= 50) {
+    } else if (nav::OccupancyGrid::is_occupied_value(v)) {
       ++occupied;
     } else {
       ++free;

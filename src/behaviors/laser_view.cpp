@@ -33,11 +33,4 @@ double LaserView::left_minus_right() const {
   return (nl > 0 ? left / nl : 0.0) - (nr > 0 ? right / nr : 0.0);
 }
 
-double LaserView::range_towards(double angle) const {
-  if (scan_.ranges.empty() || scan_.angle_increment == 0.0) return scan_.range_max;
-  const double index = std::round((angle - scan_.angle_min) / scan_.angle_increment);
-  if (index < 0.0 || index >= static_cast<double>(scan_.ranges.size())) return scan_.range_max;
-  return scan_.ranges[static_cast<std::size_t>(index)];
-}
-
 }  // namespace mba::behaviors

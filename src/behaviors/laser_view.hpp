@@ -21,8 +21,6 @@ class LaserView {
   // The mean range over the left half of the scan minus the right half's:
   // positive when there is more room to the left.
   [[nodiscard]] double left_minus_right() const;
-  // The range along the beam nearest to `angle` (radians, robot frame).
-  [[nodiscard]] double range_towards(double angle) const;
 
   // Calls visit(range, unit direction) for every beam, the directions
   // turned by `heading` (0: the robot's frame). One sine and cosine per

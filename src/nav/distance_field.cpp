@@ -54,7 +54,7 @@ DistanceField::DistanceField(const OccupancyGrid& grid, bool unknown_is_obstacle
   std::vector<double> squared(grid.size());
   for (std::size_t i = 0; i < grid.size(); ++i) {
     const std::int8_t value = grid.data()[i];
-    const bool obstacle = value >= 50 || (unknown_is_obstacle && value < 0);
+    const bool obstacle = OccupancyGrid::is_occupied_value(value) || (unknown_is_obstacle && value < 0);
     squared[i] = obstacle ? 0.0 : kInfinity;
   }
   const std::size_t longest = std::max(w, h);

@@ -45,9 +45,12 @@ class OccupancyGrid {
   void set(Cell c, std::int8_t value) { cells_[index(c)] = value; }
   [[nodiscard]] const std::vector<std::int8_t>& data() const { return cells_; }
 
-  // Occupied at or above 50; unknown counts as occupied for anything that
-  // must not drive there.
-  [[nodiscard]] bool is_free(Cell c) const { return contains(c) && at(c) >= 0 && at(c) < 50; }
+  // What a value means, in one place: occupied at or above 50; free below
+  // it; unknown (negative) is neither, and counts as blocked for anything
+  // that must not drive there.
+  [[nodiscard]] static constexpr bool is_occupied_value(std::int8_t v) { return v >= 50; }
+  [[nodiscard]] static constexpr bool is_free_value(std::int8_t v) { return v >= 0 && !is_occupied_value(v); }
+  [[nodiscard]] bool is_free(Cell c) const { return contains(c) && is_free_value(at(c)); }
 
   // The map frame (metres) against grid coordinates (cells, continuous).
   [[nodiscard]] Vec2 to_grid(Vec2 world) const;

@@ -54,9 +54,9 @@ class GuardWatch {
       const TimePoint end = start + *g.params.get<Duration>("duration");
       if (now < start || now > end) continue;
       const std::string& area = g.params.get<WaypointRef>("area")->name;
-      const bool there =
-          world_.is_at(area, robot) ||
-          (world_.position_of(area) && distance(*world_.position_of(area), robot) < world_.radius_of(area) + 0.3);
+      // At the area, with 0.3 m of slack for a robot jostled by Avoid.
+      const auto centre = world_.position_of(area);
+      const bool there = centre && distance(*centre, robot) < world_.radius_of(area) + 0.3;
       auto& verdict = verdicts_[g.id];
       verdict = verdict.value_or(true) && there;
     }

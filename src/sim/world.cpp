@@ -71,7 +71,7 @@ double World::cast_ray_on_map(Vec2 origin, Vec2 direction, double max_range) con
     const auto uy = static_cast<unsigned>(y);
     if (ux >= w || uy >= h) return std::min(travelled, max_range);
     const std::int8_t v = cells[static_cast<std::size_t>(uy) * w + ux];
-    if (v < 0 || v >= 50) return std::min(travelled, max_range);
+    if (!nav::OccupancyGrid::is_free_value(v)) return std::min(travelled, max_range);
     if (next_x < next_y) {
       travelled = next_x;
       next_x += delta_x;

@@ -34,7 +34,7 @@ std::vector<std::pair<Vec2, Vec2>> wall_runs(const nav::OccupancyGrid& map, doub
     while (x < map.width()) {
       const auto matches = [&](int cx) {
         const std::int8_t v = map.at({cx, y});
-        return unknown ? v < 0 : v >= 50;
+        return unknown ? v < 0 : nav::OccupancyGrid::is_occupied_value(v);
       };
       if (!matches(x)) {
         ++x;
