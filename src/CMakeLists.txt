@@ -2,6 +2,7 @@
 add_subdirectory(geometry)
 add_subdirectory(io)
 add_subdirectory(nav)
+add_subdirectory(pddl)
 add_subdirectory(sim)
 add_subdirectory(core)
 add_subdirectory(trace)

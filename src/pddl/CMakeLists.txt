@@ -1,0 +1,1 @@
+mba_add_module(NAME pddl LIBS fmt::fmt)

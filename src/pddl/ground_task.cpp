@@ -1,0 +1,374 @@
+#include "pddl/ground_task.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "pddl/writer.hpp"
+
+namespace mba::pddl {
+
+double GroundExpression::evaluate(std::span<const double> values, double duration, double total_time) const {
+  switch (kind) {
+    case ExprKind::Number: return value;
+    case ExprKind::Fluent: return values[static_cast<std::size_t>(fluent)];
+    case ExprKind::Duration: return duration;
+    case ExprKind::TotalTime: return total_time;
+    case ExprKind::Neg: return -operands[0].evaluate(values, duration, total_time);
+    case ExprKind::Add:
+      return operands[0].evaluate(values, duration, total_time) + operands[1].evaluate(values, duration, total_time);
+    case ExprKind::Sub:
+      return operands[0].evaluate(values, duration, total_time) - operands[1].evaluate(values, duration, total_time);
+    case ExprKind::Mul:
+      return operands[0].evaluate(values, duration, total_time) * operands[1].evaluate(values, duration, total_time);
+    case ExprKind::Div: {
+      const double divisor = operands[1].evaluate(values, duration, total_time);
+      // Division by zero leaves the value undefined, as VAL has it.
+      return divisor == 0.0 ? kUndefined : operands[0].evaluate(values, duration, total_time) / divisor;
+    }
+  }
+  return kUndefined;
+}
+
+void GroundExpression::collect_fluents(std::vector<int>& out) const {
+  if (kind == ExprKind::Fluent) out.push_back(fluent);
+  for (const auto& o : operands) o.collect_fluents(out);
+}
+
+namespace {
+
+bool compare(Comparator c, double left, double right) {
+  switch (c) {
+    case Comparator::Less: return left < right;
+    case Comparator::LessEqual: return left <= right;
+    case Comparator::Equal: return left == right;
+    case Comparator::GreaterEqual: return left >= right;
+    case Comparator::Greater: return left > right;
+  }
+  return false;
+}
+
+}  // namespace
+
+bool NumericCondition::holds(std::span<const double> values, double duration) const {
+  const double l = left.evaluate(values, duration);
+  const double r = right.evaluate(values, duration);
+  if (std::isnan(l) || std::isnan(r)) return false;  // undefined: neither true nor its negation
+  return compare(comparator, l, r) != negated;
+}
+
+bool GroundCondition::holds(const State& state, double duration) const {
+  if (never) return false;
+  for (const auto& l : literals)
+    if (state.atoms[static_cast<std::size_t>(l.atom)] != l.positive) return false;
+  for (const auto& n : numeric)
+    if (!n.holds(state.values, duration)) return false;
+  return true;
+}
+
+bool GroundEffects::apply(State& state, double duration) const {
+  std::vector<double> updated;
+  updated.reserve(numeric.size());
+  for (const auto& e : numeric) {
+    const double current = state.values[static_cast<std::size_t>(e.fluent)];
+    const double v = e.value.evaluate(state.values, duration);
+    double result = kUndefined;
+    switch (e.kind) {
+      case EffectKind::Assign: result = v; break;
+      case EffectKind::Increase: result = current + v; break;
+      case EffectKind::Decrease: result = current - v; break;
+      case EffectKind::ScaleUp: result = current * v; break;
+      case EffectKind::ScaleDown: result = v == 0.0 ? kUndefined : current / v; break;
+      case EffectKind::Add:
+      case EffectKind::Delete: break;
+    }
+    if (std::isnan(result)) return false;
+    updated.push_back(result);
+  }
+  for (const int a : del) state.atoms[static_cast<std::size_t>(a)] = false;
+  for (const int a : add) state.atoms[static_cast<std::size_t>(a)] = true;
+  for (std::size_t i = 0; i < numeric.size(); ++i) state.values[static_cast<std::size_t>(numeric[i].fluent)] = updated[i];
+  return true;
+}
+
+std::string GroundAction::signature() const {
+  std::string out = "(" + name;
+  for (const auto& a : args) out += " " + a;
+  return out + ")";
+}
+
+std::optional<int> GroundTask::find_action(const std::string& name, const std::vector<std::string>& args) const {
+  std::string key = "(" + name;
+  for (const auto& a : args) key += " " + a;
+  key += ")";
+  const auto it = action_index.find(key);
+  if (it == action_index.end()) return std::nullopt;
+  return it->second;
+}
+
+std::string GroundTask::first_unmet(const GroundCondition& condition, const State& state, double duration) const {
+  if (condition.never) return "a condition on facts that never change";
+  for (const auto& l : condition.literals)
+    if (state.atoms[static_cast<std::size_t>(l.atom)] != l.positive)
+      return l.positive ? atom_names[static_cast<std::size_t>(l.atom)]
+                        : fmt::format("(not {})", atom_names[static_cast<std::size_t>(l.atom)]);
+  for (const auto& n : condition.numeric) {
+    if (n.holds(state.values, duration)) continue;
+    std::vector<int> fluents;
+    n.left.collect_fluents(fluents);
+    n.right.collect_fluents(fluents);
+    std::string values;
+    for (const int f : fluents)
+      values += fmt::format(" {}={}", fluent_names[static_cast<std::size_t>(f)], state.values[static_cast<std::size_t>(f)]);
+    return fmt::format("a numeric condition{}{}", n.negated ? " (negated)" : "", values.empty() ? "" : " with" + values);
+  }
+  return "";
+}
+
+namespace {
+
+std::string key_of(const std::string& name, const std::vector<std::string>& args) {
+  std::string out = "(" + name;
+  for (const auto& a : args) out += " " + a;
+  return out + ")";
+}
+
+class Grounder {
+ public:
+  Grounder(const Domain& domain, const Problem& problem) : domain_(domain), problem_(problem) {
+    for (const auto& a : domain.actions)
+      for (const auto& e : a.effects) {
+        if (e.kind == EffectKind::Add || e.kind == EffectKind::Delete) {
+          changing_predicates_.insert(e.atom.name);
+        } else {
+          changing_functions_.insert(e.atom.name);
+        }
+      }
+    for (const auto& t : problem.timed_literals) changing_predicates_.insert(t.atom.name);
+    for (const auto& a : problem.init) initial_keys_.insert(key_of(a.name, a.args));
+    for (const auto& v : problem.init_values) initial_values_[key_of(v.fluent.name, v.fluent.args)] = v.value;
+    for (const auto& c : domain.constants) objects_.push_back(c);
+    for (const auto& o : problem.objects) objects_.push_back(o);
+  }
+
+  GroundTask run() {
+    for (const auto& a : domain_.actions) ground_action(a);
+    const std::vector<std::string> none;
+    task_.goal = condition_of(problem_.goal, none, {});
+    for (const auto& t : problem_.timed_literals)
+      task_.timed_literals.push_back(GroundTimedLiteral{t.time, atom_id(key_of(t.atom.name, t.atom.args)), t.positive});
+    std::ranges::stable_sort(task_.timed_literals, {}, &GroundTimedLiteral::time);
+    if (problem_.metric)
+      task_.metric = GroundMetric{problem_.metric->minimize, expression_of(problem_.metric->expression, none, {})};
+    task_.initial.atoms.assign(task_.atom_names.size(), false);
+    for (std::size_t i = 0; i < task_.atom_names.size(); ++i)
+      task_.initial.atoms[i] = initial_keys_.contains(task_.atom_names[i]);
+    task_.initial.values.assign(task_.fluent_names.size(), kUndefined);
+    for (std::size_t i = 0; i < task_.fluent_names.size(); ++i)
+      if (const auto it = initial_values_.find(task_.fluent_names[i]); it != initial_values_.end())
+        task_.initial.values[i] = it->second;
+    return std::move(task_);
+  }
+
+ private:
+  using Binding = std::vector<std::string>;  // parameter index -> object
+
+  void ground_action(const Action& a) {
+    std::vector<std::vector<std::string>> candidates;
+    for (const auto& p : a.parameters) {
+      auto& list = candidates.emplace_back();
+      for (const auto& o : objects_)
+        if (domain_.is_subtype(o.type, p.type)) list.push_back(o.name);
+    }
+    Binding binding(a.parameters.size());
+    bind(a, candidates, binding, 0);
+  }
+
+  // Static conditions prune as soon as their variables are bound: with 30
+  // waypoints, (not (= ?from ?to)) and (connected ?from ?to) keep grounding
+  // from instantiating what can never apply.
+  void bind(const Action& a, const std::vector<std::vector<std::string>>& candidates, Binding& binding,
+            std::size_t index) {
+    if (index == binding.size()) {
+      instantiate(a, binding);
+      return;
+    }
+    for (const auto& object : candidates[index]) {
+      binding[index] = object;
+      if (static_conditions_hold(a, binding, index + 1)) bind(a, candidates, binding, index + 1);
+    }
+  }
+
+  bool static_conditions_hold(const Action& a, const Binding& binding, std::size_t bound) const {
+    for (const auto& c : a.conditions)
+      if (!static_holds(c.condition, true, a, binding, bound)) return false;
+    return true;
+  }
+
+  // False only when a static literal whose arguments are all bound is false.
+  bool static_holds(const Condition& c, bool positive, const Action& a, const Binding& binding,
+                    std::size_t bound) const {
+    switch (c.kind) {
+      case ConditionKind::And:
+        return std::ranges::all_of(c.children,
+                                   [&](const Condition& child) { return static_holds(child, positive, a, binding, bound); });
+      case ConditionKind::Not: return static_holds(c.children[0], !positive, a, binding, bound);
+      case ConditionKind::Atom:
+      case ConditionKind::Equality: {
+        if (c.kind == ConditionKind::Atom && changing_predicates_.contains(c.atom.name)) return true;
+        std::vector<std::string> args;
+        for (const auto& t : c.atom.args) {
+          const auto object = resolve(t, a, binding, bound);
+          if (!object) return true;
+          args.push_back(*object);
+        }
+        const bool value = c.kind == ConditionKind::Equality ? args[0] == args[1]
+                                                             : initial_keys_.contains(key_of(c.atom.name, args));
+        return value == positive;
+      }
+      case ConditionKind::Compare: return true;
+    }
+    return true;
+  }
+
+  std::optional<std::string> resolve(const std::string& term, const Action& a, const Binding& binding,
+                                     std::size_t bound) const {
+    if (term.empty() || term[0] != '?') return term;
+    for (std::size_t i = 0; i < a.parameters.size(); ++i)
+      if (a.parameters[i].name == term) return i < bound ? std::optional<std::string>(binding[i]) : std::nullopt;
+    return std::nullopt;
+  }
+
+  std::vector<std::string> args_of(const Atom& atom, const std::vector<std::string>& names, const Binding& binding) const {
+    std::vector<std::string> out;
+    for (const auto& t : atom.args) {
+      if (!t.empty() && t[0] == '?') {
+        const auto it = std::ranges::find(names, t);
+        out.push_back(binding[static_cast<std::size_t>(it - names.begin())]);
+      } else {
+        out.push_back(t);
+      }
+    }
+    return out;
+  }
+
+  void instantiate(const Action& a, const Binding& binding) {
+    std::vector<std::string> names;
+    for (const auto& p : a.parameters) names.push_back(p.name);
+    GroundAction g;
+    g.name = a.name;
+    g.args = binding;
+    g.durative = a.durative;
+    if (a.durative) g.duration = expression_of(a.duration, names, binding);
+    for (const auto& c : a.conditions) {
+      GroundCondition& target = c.when == TimeSpec::AtStart ? g.at_start
+                                : c.when == TimeSpec::OverAll ? g.over_all
+                                                              : g.at_end;
+      flatten(c.condition, true, names, binding, target);
+    }
+    if (g.at_start.never || g.over_all.never || g.at_end.never) return;
+    if (g.durative && g.duration.is_constant() && !(g.duration.value > 0.0)) return;  // never a legal duration
+    for (const auto& e : a.effects) {
+      GroundEffects& target = e.when == TimeSpec::AtEnd ? g.end_effects : g.start_effects;
+      if (e.kind == EffectKind::Add || e.kind == EffectKind::Delete) {
+        const int id = atom_id(key_of(e.atom.name, args_of(e.atom, names, binding)));
+        (e.kind == EffectKind::Add ? target.add : target.del).push_back(id);
+      } else {
+        target.numeric.push_back(NumericEffect{fluent_id(key_of(e.atom.name, args_of(e.atom, names, binding))), e.kind,
+                                               expression_of(e.value, names, binding)});
+      }
+    }
+    task_.action_index[g.signature()] = static_cast<int>(task_.actions.size());
+    task_.actions.push_back(std::move(g));
+  }
+
+  GroundCondition condition_of(const Condition& c, const std::vector<std::string>& names, const Binding& binding) {
+    GroundCondition out;
+    flatten(c, true, names, binding, out);
+    return out;
+  }
+
+  void flatten(const Condition& c, bool positive, const std::vector<std::string>& names, const Binding& binding,
+               GroundCondition& out) {
+    switch (c.kind) {
+      case ConditionKind::And:
+        for (const auto& child : c.children) flatten(child, positive, names, binding, out);
+        return;
+      case ConditionKind::Not: flatten(c.children[0], !positive, names, binding, out); return;
+      case ConditionKind::Equality: {
+        const auto args = args_of(c.atom, names, binding);
+        if ((args[0] == args[1]) != positive) out.never = true;
+        return;
+      }
+      case ConditionKind::Atom: {
+        const std::string key = key_of(c.atom.name, args_of(c.atom, names, binding));
+        if (!changing_predicates_.contains(c.atom.name)) {
+          if (initial_keys_.contains(key) != positive) out.never = true;
+          return;
+        }
+        out.literals.push_back(Literal{atom_id(key), positive});
+        return;
+      }
+      case ConditionKind::Compare: {
+        NumericCondition n{c.comparator, !positive, expression_of(c.sides[0], names, binding),
+                           expression_of(c.sides[1], names, binding)};
+        if (n.left.is_constant() && n.right.is_constant()) {
+          if (!n.holds({})) out.never = true;
+          return;
+        }
+        out.numeric.push_back(std::move(n));
+        return;
+      }
+    }
+  }
+
+  GroundExpression expression_of(const Expression& e, const std::vector<std::string>& names, const Binding& binding) {
+    GroundExpression g;
+    g.kind = e.kind;
+    g.value = e.value;
+    if (e.kind == ExprKind::Fluent) {
+      const std::string key = key_of(e.fluent.name, args_of(e.fluent, names, binding));
+      if (!changing_functions_.contains(e.fluent.name)) {
+        const auto it = initial_values_.find(key);
+        return GroundExpression{.kind = ExprKind::Number, .value = it == initial_values_.end() ? kUndefined : it->second};
+      }
+      g.fluent = fluent_id(key);
+      return g;
+    }
+    bool constant = !e.operands.empty();
+    for (const auto& o : e.operands) {
+      g.operands.push_back(expression_of(o, names, binding));
+      constant = constant && g.operands.back().is_constant();
+    }
+    if (constant) return GroundExpression{.kind = ExprKind::Number, .value = g.evaluate({})};
+    return g;
+  }
+
+  int atom_id(const std::string& key) { return intern(key, atoms_, task_.atom_names); }
+  int fluent_id(const std::string& key) { return intern(key, fluents_, task_.fluent_names); }
+
+  static int intern(const std::string& key, std::map<std::string, int, std::less<>>& index, std::vector<std::string>& names) {
+    const auto [it, inserted] = index.try_emplace(key, static_cast<int>(names.size()));
+    if (inserted) names.push_back(key);
+    return it->second;
+  }
+
+  const Domain& domain_;
+  const Problem& problem_;
+  std::vector<TypedName> objects_;
+  std::set<std::string, std::less<>> changing_predicates_;
+  std::set<std::string, std::less<>> changing_functions_;
+  std::set<std::string, std::less<>> initial_keys_;
+  std::map<std::string, double, std::less<>> initial_values_;
+  std::map<std::string, int, std::less<>> atoms_;
+  std::map<std::string, int, std::less<>> fluents_;
+  GroundTask task_;
+};
+
+}  // namespace
+
+GroundTask ground(const Domain& domain, const Problem& problem) { return Grounder(domain, problem).run(); }
+
+}  // namespace mba::pddl

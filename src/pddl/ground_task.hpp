@@ -1,0 +1,132 @@
+#pragma once
+
+#include <limits>
+#include <map>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "pddl/model.hpp"
+
+namespace mba::pddl {
+
+inline constexpr double kUndefined = std::numeric_limits<double>::quiet_NaN();
+
+// The facts and numeric values at one moment. An undefined fluent is NaN:
+// any condition that reads it is false, any effect that reads it an error.
+struct State {
+  std::vector<bool> atoms;
+  std::vector<double> values;
+  bool operator==(const State&) const = default;
+};
+
+// A numeric expression over ground fluents (indices into State::values);
+// fluents that no effect changes are already folded into numbers.
+struct GroundExpression {
+  ExprKind kind = ExprKind::Number;
+  double value = 0.0;
+  int fluent = -1;
+  std::vector<GroundExpression> operands;
+
+  [[nodiscard]] double evaluate(std::span<const double> values, double duration = kUndefined,
+                                double total_time = kUndefined) const;
+  [[nodiscard]] bool is_constant() const { return kind == ExprKind::Number; }
+  void collect_fluents(std::vector<int>& out) const;
+};
+
+struct Literal {
+  int atom = -1;
+  bool positive = true;
+};
+
+struct NumericCondition {
+  Comparator comparator = Comparator::Equal;
+  bool negated = false;
+  GroundExpression left;
+  GroundExpression right;
+
+  [[nodiscard]] bool holds(std::span<const double> values, double duration = kUndefined) const;
+};
+
+// A conjunction of literals and numeric comparisons. Static facts are already
+// decided: `never` marks a condition that a static fact makes false.
+struct GroundCondition {
+  std::vector<Literal> literals;
+  std::vector<NumericCondition> numeric;
+  bool never = false;
+
+  [[nodiscard]] bool holds(const State& state, double duration = kUndefined) const;
+  [[nodiscard]] bool empty() const { return literals.empty() && numeric.empty() && !never; }
+};
+
+struct NumericEffect {
+  int fluent = -1;
+  EffectKind kind = EffectKind::Assign;
+  GroundExpression value;
+};
+
+struct GroundEffects {
+  std::vector<int> add;
+  std::vector<int> del;
+  std::vector<NumericEffect> numeric;
+
+  // Applies the effects to `state` as one happening: every value is computed
+  // from the state before it, deletions come before additions. Returns false
+  // (and changes nothing numeric) when an effect reads an undefined fluent.
+  bool apply(State& state, double duration = kUndefined) const;
+  [[nodiscard]] bool empty() const { return add.empty() && del.empty() && numeric.empty(); }
+};
+
+struct GroundAction {
+  std::string name;
+  std::vector<std::string> args;
+  bool durative = false;
+  GroundExpression duration;
+  GroundCondition at_start;
+  GroundCondition over_all;
+  GroundCondition at_end;
+  GroundEffects start_effects;
+  GroundEffects end_effects;
+
+  [[nodiscard]] std::string signature() const;  // "(goto r p1 p3)"
+};
+
+struct GroundTimedLiteral {
+  double time = 0.0;
+  int atom = -1;
+  bool positive = true;
+};
+
+struct GroundMetric {
+  bool minimize = true;
+  GroundExpression expression;
+};
+
+// A problem with every action instantiated over the objects: the common
+// ground of the validator and the planner, so that both read PDDL the same
+// way. Atoms and fluents that never change are folded away.
+struct GroundTask {
+  std::vector<std::string> atom_names;
+  std::vector<std::string> fluent_names;
+  State initial;
+  std::vector<GroundAction> actions;
+  std::vector<GroundTimedLiteral> timed_literals;  // by time
+  GroundCondition goal;
+  std::optional<GroundMetric> metric;
+
+  // The action with this name and these arguments, if any instance of it can
+  // ever apply.
+  [[nodiscard]] std::optional<int> find_action(const std::string& name, const std::vector<std::string>& args) const;
+  // The first part of `condition` that is false in `state`, as text; "" if none.
+  [[nodiscard]] std::string first_unmet(const GroundCondition& condition, const State& state,
+                                        double duration = kUndefined) const;
+
+  std::map<std::string, int, std::less<>> action_index;  // signature -> action
+};
+
+// Instantiates `problem` over `domain`. Both come from the parser, which has
+// already checked names, arities and types.
+GroundTask ground(const Domain& domain, const Problem& problem);
+
+}  // namespace mba::pddl

@@ -1,0 +1,25 @@
+#include "pddl/model.hpp"
+
+#include <algorithm>
+
+namespace mba::pddl {
+
+const Action* Domain::find_action(const std::string& action_name) const {
+  const auto it = std::ranges::find(actions, action_name, &Action::name);
+  return it == actions.end() ? nullptr : &*it;
+}
+
+bool Domain::is_subtype(const std::string& type, const std::string& ancestor) const {
+  std::string current = type;
+  // A type hierarchy is a tree; the bound stops a cycle in a bad domain.
+  for (std::size_t step = 0; step <= types.size() + 1; ++step) {
+    if (current == ancestor) return true;
+    if (current == "object") return false;
+    const auto it = std::ranges::find(types, current, &TypedName::name);
+    if (it == types.end()) return false;
+    current = it->type;
+  }
+  return false;
+}
+
+}  // namespace mba::pddl

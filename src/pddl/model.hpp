@@ -1,0 +1,139 @@
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace mba::pddl {
+
+// The lifted PDDL 2.2 model the parser produces and the writer prints. It is
+// plain data: every struct compares by value, which is what a round trip
+// (parse, write, parse) is checked with. Names are lower-case.
+
+struct TypedName {
+  std::string name;
+  std::string type = "object";
+  bool operator==(const TypedName&) const = default;
+};
+
+// A predicate or function applied to terms: (at ?r ?p), (distance p1 p2).
+// A term is a variable ("?r") or an object or constant name ("p1").
+struct Atom {
+  std::string name;
+  std::vector<std::string> args;
+  bool operator==(const Atom&) const = default;
+};
+
+enum class ExprKind { Number, Fluent, Duration, TotalTime, Add, Sub, Mul, Div, Neg };
+
+// A numeric expression: a number, a fluent such as (distance ?a ?b),
+// ?duration, total-time, or an arithmetic operation on operands.
+struct Expression {
+  ExprKind kind = ExprKind::Number;
+  double value = 0.0;
+  Atom fluent;
+  std::vector<Expression> operands;
+  bool operator==(const Expression&) const = default;
+};
+
+enum class Comparator { Less, LessEqual, Equal, GreaterEqual, Greater };
+
+enum class ConditionKind { And, Atom, Not, Equality, Compare };
+
+// A goal description: a conjunction of literals (atoms, their negations,
+// equality of terms) and numeric comparisons. `Not` wraps one child.
+struct Condition {
+  ConditionKind kind = ConditionKind::And;
+  Atom atom;                         // Atom; Equality uses args[0] == args[1]
+  Comparator comparator = Comparator::Equal;  // Compare
+  std::vector<Expression> sides;     // Compare: left, right
+  std::vector<Condition> children;   // And, Not
+  bool operator==(const Condition&) const = default;
+};
+
+// When a condition or effect of a durative action applies. An instantaneous
+// (:action) has only AtStart.
+enum class TimeSpec { AtStart, OverAll, AtEnd };
+
+struct TimedCondition {
+  TimeSpec when = TimeSpec::AtStart;
+  Condition condition;
+  bool operator==(const TimedCondition&) const = default;
+};
+
+enum class EffectKind { Add, Delete, Assign, Increase, Decrease, ScaleUp, ScaleDown };
+
+// One effect: an atom added or deleted, or a numeric fluent changed by value.
+struct Effect {
+  TimeSpec when = TimeSpec::AtStart;
+  EffectKind kind = EffectKind::Add;
+  Atom atom;  // the atom, or the fluent that changes
+  Expression value;
+  bool operator==(const Effect&) const = default;
+};
+
+struct Action {
+  std::string name;
+  std::vector<TypedName> parameters;
+  bool durative = false;
+  Expression duration;  // (= ?duration <expression>); durative only
+  std::vector<TimedCondition> conditions;
+  std::vector<Effect> effects;
+  bool operator==(const Action&) const = default;
+};
+
+struct Skeleton {
+  std::string name;
+  std::vector<TypedName> parameters;
+  bool operator==(const Skeleton&) const = default;
+};
+
+struct Domain {
+  std::string name;
+  std::vector<std::string> requirements;
+  std::vector<TypedName> types;  // each type with its parent
+  std::vector<TypedName> constants;
+  std::vector<Skeleton> predicates;
+  std::vector<Skeleton> functions;
+  std::vector<Action> actions;
+  bool operator==(const Domain&) const = default;
+
+  [[nodiscard]] const Action* find_action(const std::string& action_name) const;
+  // True when `type` is `ancestor` or descends from it.
+  [[nodiscard]] bool is_subtype(const std::string& type, const std::string& ancestor) const;
+};
+
+struct FluentValue {
+  Atom fluent;
+  double value = 0.0;
+  bool operator==(const FluentValue&) const = default;
+};
+
+// (at 989 (window-open p6)): an atom that becomes true (or false) at a time.
+struct TimedLiteral {
+  double time = 0.0;
+  Atom atom;
+  bool positive = true;
+  bool operator==(const TimedLiteral&) const = default;
+};
+
+struct Metric {
+  bool minimize = true;
+  Expression expression;
+  bool operator==(const Metric&) const = default;
+};
+
+struct Problem {
+  std::string name;
+  std::string domain_name;
+  std::vector<std::string> requirements;
+  std::vector<TypedName> objects;
+  std::vector<Atom> init;
+  std::vector<FluentValue> init_values;
+  std::vector<TimedLiteral> timed_literals;
+  Condition goal;
+  std::optional<Metric> metric;
+  bool operator==(const Problem&) const = default;
+};
+
+}  // namespace mba::pddl

@@ -1,0 +1,570 @@
+#include "pddl/parser.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "pddl/number.hpp"
+#include "pddl/sexpr.hpp"
+#include "pddl/syntax_error.hpp"
+
+namespace mba::pddl {
+namespace {
+
+// Requirements PDDL defines that MBA does not implement, so that a domain
+// using them is refused by name rather than misread.
+const std::set<std::string, std::less<>> kKnownUnsupported = {
+    ":adl", ":disjunctive-preconditions", ":existential-preconditions", ":universal-preconditions",
+    ":quantified-preconditions", ":conditional-effects", ":derived-predicates", ":duration-inequalities",
+    ":continuous-effects", ":preferences", ":constraints", ":action-costs", ":object-fluents",
+    ":timed-initial-fluents", ":numeric-fluents-with-objects"};
+
+struct Signature {
+  std::vector<TypedName> parameters;
+};
+
+// What names an expression may use where it is parsed.
+struct Scope {
+  const std::vector<TypedName>* variables = nullptr;
+  bool ground = false;            // a problem's goal or init: no variables
+  bool duration_allowed = false;  // ?duration, inside a durative action
+  bool total_time_allowed = false;  // total-time, inside a metric
+};
+
+class Parser {
+ public:
+  explicit Parser(const std::string& file) : file_(file) {}
+
+  Domain domain(std::string_view text) {
+    const SExpr& root = single_define(text);
+    Domain d;
+    d.name = header_name(root, "domain");
+    for (std::size_t i = 2; i < root.items.size(); ++i) domain_section(root.items[i], d);
+    return d;
+  }
+
+  Problem problem(std::string_view text, const Domain& domain) {
+    domain_ = &domain;
+    for (const auto& p : domain.predicates) predicates_[p.name] = p;
+    for (const auto& f : domain.functions) functions_[f.name] = f;
+    for (const auto& c : domain.constants) objects_[c.name] = c.type;
+    const SExpr& root = single_define(text);
+    Problem p;
+    p.name = header_name(root, "problem");
+    bool has_goal = false;
+    for (std::size_t i = 2; i < root.items.size(); ++i) {
+      const SExpr& section = root.items[i];
+      const std::string& key = section.head();
+      if (key == ":domain") {
+        expect_size(section, 2, "(:domain NAME)");
+        p.domain_name = symbol(section.items[1], "a domain name");
+        if (p.domain_name != domain.name)
+          fail(section.items[1], fmt::format("problem is for domain '{}', but the domain is '{}'", p.domain_name,
+                                             domain.name));
+      } else if (key == ":requirements") {
+        p.requirements = requirements(section);
+      } else if (key == ":objects") {
+        p.objects = typed_list(section, 1, true);
+        for (const auto& o : p.objects) {
+          if (objects_.contains(o.name)) fail(section, fmt::format("object '{}' is declared twice", o.name));
+          objects_[o.name] = o.type;
+        }
+      } else if (key == ":init") {
+        for (std::size_t j = 1; j < section.items.size(); ++j) init_item(section.items[j], p);
+      } else if (key == ":goal") {
+        expect_size(section, 2, "(:goal CONDITION)");
+        p.goal = condition(section.items[1], Scope{.ground = true});
+        has_goal = true;
+      } else if (key == ":metric") {
+        expect_size(section, 3, "(:metric minimize|maximize EXPRESSION)");
+        Metric m;
+        const std::string direction = symbol(section.items[1], "minimize or maximize");
+        if (direction != "minimize" && direction != "maximize")
+          fail(section.items[1], fmt::format("expected minimize or maximize, found '{}'", direction));
+        m.minimize = direction == "minimize";
+        m.expression = expression(section.items[2], Scope{.ground = true, .total_time_allowed = true});
+        p.metric = m;
+      } else {
+        fail(section, fmt::format("unknown problem section '{}' (expected :domain, :requirements, :objects, :init, "
+                                  ":goal or :metric)",
+                                  describe(section)));
+      }
+    }
+    if (p.domain_name.empty()) fail(root, "the problem names no (:domain ...)");
+    if (!has_goal) fail(root, "the problem has no (:goal ...)");
+    return p;
+  }
+
+ private:
+  [[noreturn]] void fail(const SExpr& at, const std::string& message) const {
+    throw SyntaxError(file_, at.line, at.column, message);
+  }
+
+  static std::string describe(const SExpr& e) {
+    if (e.is_atom()) return e.atom;
+    if (!e.head().empty()) return e.head();
+    return "(...)";
+  }
+
+  const SExpr& single_define(std::string_view text) {
+    top_ = read_sexprs(text, file_);
+    if (top_.empty()) throw SyntaxError(file_, 1, 1, "expected (define ...), found an empty text");
+    if (top_.size() > 1) fail(top_[1], "expected one (define ...) only; this text goes on after it");
+    const SExpr& root = top_.front();
+    if (root.head() != "define") fail(root, "expected (define ...)");
+    if (root.items.size() < 2) fail(root, "expected (define (domain NAME) ...) or (define (problem NAME) ...)");
+    return root;
+  }
+
+  std::string header_name(const SExpr& root, const char* what) {
+    const SExpr& header = root.items[1];
+    if (header.head() != what || header.items.size() != 2)
+      fail(header, fmt::format("expected ({} NAME)", what));
+    return symbol(header.items[1], fmt::format("a {} name", what));
+  }
+
+  std::string symbol(const SExpr& e, const std::string& expected) const {
+    if (e.is_list || e.atom.empty()) fail(e, fmt::format("expected {}, found {}", expected, e.is_list ? "a list" : "nothing"));
+    return e.atom;
+  }
+
+  void expect_size(const SExpr& e, std::size_t n, const char* form) const {
+    if (!e.is_list || e.items.size() != n) fail(e, fmt::format("expected {}", form));
+  }
+
+  std::vector<std::string> requirements(const SExpr& section) const {
+    std::vector<std::string> out;
+    for (std::size_t i = 1; i < section.items.size(); ++i) {
+      const std::string flag = symbol(section.items[i], "a requirement such as :strips");
+      if (std::ranges::find(kSupportedRequirements, flag) == std::end(kSupportedRequirements)) {
+        if (kKnownUnsupported.contains(flag))
+          fail(section.items[i], fmt::format("requirement {} is not supported by MBA's PDDL reader", flag));
+        fail(section.items[i], fmt::format("unknown requirement '{}'", flag));
+      }
+      out.push_back(flag);
+    }
+    return out;
+  }
+
+  // name* [- type] ... ; `either` types are refused by name.
+  std::vector<TypedName> typed_list(const SExpr& list, std::size_t from, bool check_types,
+                                    const char* default_type = "object") {
+    std::vector<TypedName> out;
+    std::size_t untyped_from = 0;
+    for (std::size_t i = from; i < list.items.size(); ++i) {
+      const SExpr& item = list.items[i];
+      if (item.is_symbol("-")) {
+        if (i + 1 >= list.items.size()) fail(item, "expected a type after '-'");
+        const SExpr& type = list.items[i + 1];
+        if (type.head() == "either") fail(type, "(either ...) types are not supported");
+        const std::string name = symbol(type, "a type name");
+        if (check_types) check_type(type, name);
+        for (std::size_t k = untyped_from; k < out.size(); ++k) out[k].type = name;
+        untyped_from = out.size();
+        ++i;
+        continue;
+      }
+      out.push_back(TypedName{symbol(item, "a name"), default_type});
+    }
+    return out;
+  }
+
+  void check_type(const SExpr& at, const std::string& name) const {
+    if (name == "object" || name == "number") return;
+    if (std::ranges::find(types_, name, &TypedName::name) == types_.end() &&
+        (domain_ == nullptr || std::ranges::find(domain_->types, name, &TypedName::name) == domain_->types.end()))
+      fail(at, fmt::format("type '{}' is not declared in (:types ...)", name));
+  }
+
+  void domain_section(const SExpr& section, Domain& d) {
+    const std::string& key = section.head();
+    if (key == ":requirements") {
+      d.requirements = requirements(section);
+    } else if (key == ":types") {
+      for (auto& t : typed_list(section, 1, false)) {
+        if (std::ranges::find(d.types, t.name, &TypedName::name) != d.types.end())
+          fail(section, fmt::format("type '{}' is declared twice", t.name));
+        d.types.push_back(t);
+      }
+      // A parent named only after '-' is a type too, a child of object.
+      for (std::size_t i = 0; i < d.types.size(); ++i) {
+        const std::string parent = d.types[i].type;
+        if (parent != "object" && std::ranges::find(d.types, parent, &TypedName::name) == d.types.end())
+          d.types.push_back(TypedName{parent, "object"});
+      }
+      types_ = d.types;
+    } else if (key == ":constants") {
+      d.constants = typed_list(section, 1, true);
+      for (const auto& c : d.constants) objects_[c.name] = c.type;
+    } else if (key == ":predicates") {
+      for (std::size_t i = 1; i < section.items.size(); ++i) {
+        Skeleton s = skeleton(section.items[i], "a predicate (name ?parameter - type ...)");
+        if (predicates_.contains(s.name)) fail(section.items[i], fmt::format("predicate '{}' is declared twice", s.name));
+        predicates_[s.name] = s;
+        d.predicates.push_back(std::move(s));
+      }
+    } else if (key == ":functions") {
+      for (std::size_t i = 1; i < section.items.size(); ++i) {
+        const SExpr& item = section.items[i];
+        if (item.is_symbol("-")) {  // "- number" after a group of functions
+          if (i + 1 >= section.items.size() || !section.items[i + 1].is_symbol("number"))
+            fail(item, "expected '- number' (only numeric functions are supported)");
+          ++i;
+          continue;
+        }
+        Skeleton s = skeleton(item, "a function (name ?parameter - type ...)");
+        if (functions_.contains(s.name)) fail(item, fmt::format("function '{}' is declared twice", s.name));
+        functions_[s.name] = s;
+        d.functions.push_back(std::move(s));
+      }
+    } else if (key == ":action" || key == ":durative-action") {
+      Action a = action(section, key == ":durative-action");
+      if (d.find_action(a.name) != nullptr) fail(section, fmt::format("action '{}' is declared twice", a.name));
+      d.actions.push_back(std::move(a));
+    } else if (key == ":derived") {
+      fail(section, "derived predicates (:derived) are not supported");
+    } else if (key == ":constraints") {
+      fail(section, "(:constraints ...) are not supported");
+    } else {
+      fail(section, fmt::format("unknown domain section '{}' (expected :requirements, :types, :constants, "
+                                ":predicates, :functions, :action or :durative-action)",
+                                describe(section)));
+    }
+  }
+
+  Skeleton skeleton(const SExpr& e, const char* expected) {
+    if (!e.is_list || e.items.empty()) fail(e, fmt::format("expected {}", expected));
+    Skeleton s;
+    s.name = symbol(e.items[0], "a name");
+    s.parameters = typed_list(e, 1, true);
+    for (const auto& p : s.parameters)
+      if (p.name.empty() || p.name[0] != '?') fail(e, fmt::format("parameter '{}' must start with '?'", p.name));
+    return s;
+  }
+
+  Action action(const SExpr& section, bool durative) {
+    if (section.items.size() < 2) fail(section, "expected an action name");
+    Action a;
+    a.name = symbol(section.items[1], "an action name");
+    a.durative = durative;
+    bool has_duration = false;
+    for (std::size_t i = 2; i < section.items.size(); i += 2) {
+      const SExpr& key = section.items[i];
+      if (i + 1 >= section.items.size()) fail(key, fmt::format("expected a value after '{}'", describe(key)));
+      const SExpr& value = section.items[i + 1];
+      const std::string k = symbol(key, "a keyword such as :parameters");
+      if (k == ":parameters") {
+        if (!value.is_list) fail(value, "expected (?parameter - type ...)");
+        a.parameters = typed_list(value, 0, true);
+        for (const auto& p : a.parameters)
+          if (p.name.empty() || p.name[0] != '?') fail(value, fmt::format("parameter '{}' must start with '?'", p.name));
+      } else if (k == ":duration" && durative) {
+        a.duration = duration(value, a);
+        has_duration = true;
+      } else if (k == ":condition" && durative) {
+        timed_conditions(value, a);
+      } else if (k == ":precondition" && !durative) {
+        // A top-level conjunction is kept as its conjuncts, the form the writer prints.
+        Condition pre = value.is_list && value.items.empty() ? Condition{} : condition(value, scope_of(a));
+        if (pre.kind == ConditionKind::And) {
+          for (auto& c : pre.children) a.conditions.push_back(TimedCondition{TimeSpec::AtStart, std::move(c)});
+        } else {
+          a.conditions.push_back(TimedCondition{TimeSpec::AtStart, std::move(pre)});
+        }
+      } else if (k == ":effect") {
+        if (durative) {
+          timed_effects(value, a);
+        } else {
+          effects(value, TimeSpec::AtStart, scope_of(a), a.effects);
+        }
+      } else {
+        fail(key, fmt::format("unexpected '{}' (expected {})", k,
+                              durative ? ":parameters, :duration, :condition or :effect"
+                                       : ":parameters, :precondition or :effect"));
+      }
+    }
+    if (durative && !has_duration) fail(section, fmt::format("durative action '{}' has no :duration", a.name));
+    return a;
+  }
+
+  Scope scope_of(const Action& a) const { return Scope{.variables = &a.parameters, .duration_allowed = a.durative}; }
+
+  Expression duration(const SExpr& e, const Action& a) {
+    if (e.head() == "and" || e.head() == "<=" || e.head() == ">=" || e.head() == "at")
+      fail(e, "duration inequalities are not supported; expected (= ?duration EXPRESSION)");
+    if (e.head() != "=" || e.items.size() != 3 || !e.items[1].is_symbol("?duration"))
+      fail(e, "expected (= ?duration EXPRESSION)");
+    Scope scope = scope_of(a);
+    scope.duration_allowed = false;  // a duration defined by itself means nothing
+    return expression(e.items[2], scope);
+  }
+
+  void timed_conditions(const SExpr& e, Action& a) {
+    if (e.is_list && e.items.empty()) return;
+    if (e.head() == "and") {
+      for (std::size_t i = 1; i < e.items.size(); ++i) timed_conditions(e.items[i], a);
+      return;
+    }
+    const auto [when, body] = time_spec(e, true);
+    a.conditions.push_back(TimedCondition{when, condition(*body, scope_of(a))});
+  }
+
+  void timed_effects(const SExpr& e, Action& a) {
+    if (e.is_list && e.items.empty()) return;
+    if (e.head() == "and") {
+      for (std::size_t i = 1; i < e.items.size(); ++i) timed_effects(e.items[i], a);
+      return;
+    }
+    if (e.head() == "forall" || e.head() == "when")
+      fail(e, fmt::format("'{}' effects are not supported", e.head()));
+    const auto [when, body] = time_spec(e, false);
+    effects(*body, when, scope_of(a), a.effects);
+  }
+
+  std::pair<TimeSpec, const SExpr*> time_spec(const SExpr& e, bool condition_side) const {
+    const char* expected = condition_side ? "(at start ...), (over all ...) or (at end ...)"
+                                          : "(at start ...) or (at end ...)";
+    if (!e.is_list || e.items.size() != 3) fail(e, fmt::format("expected {}", expected));
+    if (e.items[0].is_symbol("at") && e.items[1].is_symbol("start")) return {TimeSpec::AtStart, &e.items[2]};
+    if (e.items[0].is_symbol("at") && e.items[1].is_symbol("end")) return {TimeSpec::AtEnd, &e.items[2]};
+    if (condition_side && e.items[0].is_symbol("over") && e.items[1].is_symbol("all"))
+      return {TimeSpec::OverAll, &e.items[2]};
+    fail(e, fmt::format("expected {}", expected));
+  }
+
+  void effects(const SExpr& e, TimeSpec when, const Scope& scope, std::vector<Effect>& out) {
+    if (!e.is_list) fail(e, "expected an effect");
+    if (e.items.empty()) return;
+    const std::string& head = e.head();
+    if (head == "and") {
+      for (std::size_t i = 1; i < e.items.size(); ++i) effects(e.items[i], when, scope, out);
+      return;
+    }
+    if (head == "forall" || head == "when") fail(e, fmt::format("'{}' effects are not supported", head));
+    if (head == "at" && e.items.size() == 3 && (e.items[1].is_symbol("start") || e.items[1].is_symbol("end")))
+      fail(e, "a timed effect belongs in a :durative-action");
+    if (head == "not") {
+      if (e.items.size() != 2) fail(e, "expected (not ATOM)");
+      out.push_back(Effect{when, EffectKind::Delete, atom(e.items[1], scope), {}});
+      return;
+    }
+    static const std::map<std::string, EffectKind, std::less<>> numeric = {
+        {"assign", EffectKind::Assign},     {"increase", EffectKind::Increase},
+        {"decrease", EffectKind::Decrease}, {"scale-up", EffectKind::ScaleUp},
+        {"scale-down", EffectKind::ScaleDown}};
+    if (const auto it = numeric.find(head); it != numeric.end()) {
+      if (e.items.size() != 3) fail(e, fmt::format("expected ({} (FUNCTION ...) EXPRESSION)", head));
+      if (e.items[2].is_symbol("#t") || (e.items[2].is_list && e.items[2].items.size() == 3 &&
+                                         (e.items[2].items[1].is_symbol("#t") || e.items[2].items[2].is_symbol("#t"))))
+        fail(e.items[2], "continuous effects (#t) are not supported");
+      Expression target = expression(e.items[1], scope);
+      if (target.kind != ExprKind::Fluent) fail(e.items[1], "expected a numeric fluent such as (battery ?r)");
+      out.push_back(Effect{when, it->second, target.fluent, expression(e.items[2], scope)});
+      return;
+    }
+    out.push_back(Effect{when, EffectKind::Add, atom(e, scope), {}});
+  }
+
+  Condition condition(const SExpr& e, const Scope& scope) {
+    if (!e.is_list || e.items.empty()) fail(e, "expected a condition such as (at ?r ?p)");
+    const std::string& head = e.head();
+    if (head == "and") {
+      Condition c{.kind = ConditionKind::And};
+      for (std::size_t i = 1; i < e.items.size(); ++i) c.children.push_back(condition(e.items[i], scope));
+      return c;
+    }
+    if (head == "or" || head == "imply") fail(e, fmt::format("disjunctive conditions ('{}') are not supported", head));
+    if (head == "exists" || head == "forall")
+      fail(e, fmt::format("quantified conditions ('{}') are not supported", head));
+    if (head == "not") {
+      if (e.items.size() != 2) fail(e, "expected (not CONDITION)");
+      Condition inner = condition(e.items[1], scope);
+      if (inner.kind == ConditionKind::And) fail(e.items[1], "only an atom, an equality or a comparison can be negated");
+      return Condition{.kind = ConditionKind::Not, .children = {std::move(inner)}};
+    }
+    static const std::map<std::string, Comparator, std::less<>> comparators = {
+        {"<", Comparator::Less},          {"<=", Comparator::LessEqual}, {"=", Comparator::Equal},
+        {">=", Comparator::GreaterEqual}, {">", Comparator::Greater}};
+    if (const auto it = comparators.find(head); it != comparators.end()) {
+      if (e.items.size() != 3) fail(e, fmt::format("expected ({} LEFT RIGHT)", head));
+      const SExpr& left = e.items[1];
+      const SExpr& right = e.items[2];
+      const bool terms = head == "=" && left.is_atom() && right.is_atom() && !parse_number(left.atom) &&
+                         !parse_number(right.atom) && left.atom != "?duration" && right.atom != "?duration";
+      if (terms) {
+        Condition c{.kind = ConditionKind::Equality};
+        c.atom.name = "=";
+        c.atom.args = {term(left, scope), term(right, scope)};
+        return c;
+      }
+      return Condition{.kind = ConditionKind::Compare,
+                       .comparator = it->second,
+                       .sides = {expression(left, scope), expression(right, scope)}};
+    }
+    if (head == "at" && e.items.size() == 3 && (e.items[1].is_symbol("start") || e.items[1].is_symbol("end")))
+      fail(e, "a timed condition belongs in a :durative-action's :condition");
+    return Condition{.kind = ConditionKind::Atom, .atom = atom(e, scope)};
+  }
+
+  Atom atom(const SExpr& e, const Scope& scope) {
+    if (!e.is_list || e.items.empty()) fail(e, "expected an atom such as (at ?r ?p)");
+    Atom a;
+    a.name = symbol(e.items[0], "a predicate name");
+    const auto it = predicates_.find(a.name);
+    if (it == predicates_.end()) fail(e.items[0], fmt::format("predicate '{}' is not declared", a.name));
+    arguments(e, it->second, scope, a);
+    return a;
+  }
+
+  void arguments(const SExpr& e, const Skeleton& skeleton, const Scope& scope, Atom& a) {
+    if (e.items.size() - 1 != skeleton.parameters.size())
+      fail(e, fmt::format("'{}' takes {} argument(s), found {}", a.name, skeleton.parameters.size(),
+                          e.items.size() - 1));
+    for (std::size_t i = 1; i < e.items.size(); ++i) {
+      a.args.push_back(term(e.items[i], scope));
+      const std::string type = type_of(a.args.back(), scope);
+      const std::string& wanted = skeleton.parameters[i - 1].type;
+      if (!type.empty() && !is_subtype(type, wanted))
+        fail(e.items[i], fmt::format("'{}' is a {}, but '{}' wants a {} here", a.args.back(), type, a.name, wanted));
+    }
+  }
+
+  std::string type_of(const std::string& name, const Scope& scope) const {
+    if (!name.empty() && name[0] == '?') {
+      for (const auto& v : *scope.variables)
+        if (v.name == name) return v.type;
+      return {};
+    }
+    const auto it = objects_.find(name);
+    return it == objects_.end() ? std::string{} : it->second;
+  }
+
+  bool is_subtype(const std::string& type, const std::string& ancestor) const {
+    if (domain_ != nullptr) return domain_->is_subtype(type, ancestor);
+    Domain partial;
+    partial.types = types_;
+    return partial.is_subtype(type, ancestor);
+  }
+
+  std::string term(const SExpr& e, const Scope& scope) const {
+    const std::string name = symbol(e, "a variable or an object");
+    if (name[0] == '?') {
+      if (scope.ground) fail(e, fmt::format("variable '{}' in a problem; expected an object", name));
+      if (scope.variables == nullptr || std::ranges::find(*scope.variables, name, &TypedName::name) == scope.variables->end())
+        fail(e, fmt::format("'{}' is not a parameter of this action", name));
+      return name;
+    }
+    if (!objects_.contains(name))
+      fail(e, fmt::format("'{}' is not a declared {}", name, scope.ground ? "object or constant" : "constant"));
+    return name;
+  }
+
+  Expression expression(const SExpr& e, const Scope& scope) {
+    if (e.is_atom()) {
+      if (const auto value = parse_number(e.atom)) return Expression{.kind = ExprKind::Number, .value = *value};
+      if (e.atom == "?duration") {
+        if (!scope.duration_allowed) fail(e, "?duration is not allowed here");
+        return Expression{.kind = ExprKind::Duration};
+      }
+      if (e.atom == "total-time") {
+        if (!scope.total_time_allowed) fail(e, "total-time is allowed only in a :metric");
+        return Expression{.kind = ExprKind::TotalTime};
+      }
+      if (e.atom == "#t") fail(e, "continuous effects (#t) are not supported");
+      fail(e, fmt::format("expected a number or a (function ...), found '{}'", e.atom));
+    }
+    if (e.items.empty()) fail(e, "expected a numeric expression, found ()");
+    const std::string& head = e.head();
+    static const std::map<std::string, ExprKind, std::less<>> operators = {
+        {"+", ExprKind::Add}, {"-", ExprKind::Sub}, {"*", ExprKind::Mul}, {"/", ExprKind::Div}};
+    if (const auto it = operators.find(head); it != operators.end()) {
+      if (head == "-" && e.items.size() == 2)
+        return Expression{.kind = ExprKind::Neg, .operands = {expression(e.items[1], scope)}};
+      if (e.items.size() != 3) fail(e, fmt::format("expected ({} LEFT RIGHT)", head));
+      return Expression{.kind = it->second,
+                        .operands = {expression(e.items[1], scope), expression(e.items[2], scope)}};
+    }
+    if (head == "total-time" && e.items.size() == 1) {
+      if (!scope.total_time_allowed) fail(e, "total-time is allowed only in a :metric");
+      return Expression{.kind = ExprKind::TotalTime};
+    }
+    if (head == "is-violated") fail(e, "preferences (is-violated) are not supported");
+    if (head.empty()) fail(e, "expected a numeric expression such as (distance ?a ?b)");
+    const auto it = functions_.find(head);
+    if (it == functions_.end()) fail(e.items[0], fmt::format("function '{}' is not declared", head));
+    Expression f{.kind = ExprKind::Fluent};
+    f.fluent.name = head;
+    arguments(e, it->second, scope, f.fluent);
+    return f;
+  }
+
+  void init_item(const SExpr& e, Problem& p) {
+    const Scope ground{.ground = true};
+    if (!e.is_list || e.items.empty()) fail(e, "expected an initial fact such as (at r1 p1)");
+    const std::string& head = e.head();
+    if (head == "=") {
+      if (e.items.size() != 3) fail(e, "expected (= (FUNCTION ...) NUMBER)");
+      Expression f = expression(e.items[1], ground);
+      if (f.kind != ExprKind::Fluent) fail(e.items[1], "expected a function such as (distance p1 p2)");
+      const auto value = e.items[2].is_atom() ? parse_number(e.items[2].atom) : std::nullopt;
+      if (!value) fail(e.items[2], "expected a number");
+      if (std::ranges::find(p.init_values, f.fluent, &FluentValue::fluent) != p.init_values.end())
+        fail(e, "this function is given a value twice");
+      p.init_values.push_back(FluentValue{f.fluent, *value});
+      return;
+    }
+    if (head == "at" && e.items.size() == 3 && e.items[1].is_atom() && parse_number(e.items[1].atom) &&
+        e.items[2].is_list) {
+      TimedLiteral til;
+      til.time = *parse_number(e.items[1].atom);
+      if (til.time < 0) fail(e.items[1], "a timed initial literal cannot happen before time 0");
+      const SExpr* literal = &e.items[2];
+      if (literal->head() == "not") {
+        if (literal->items.size() != 2) fail(*literal, "expected (not ATOM)");
+        til.positive = false;
+        literal = &literal->items[1];
+      }
+      til.atom = atom(*literal, ground);
+      p.timed_literals.push_back(std::move(til));
+      return;
+    }
+    if (head == "not") fail(e, "the initial state lists true facts only; (not ...) is not expected here");
+    p.init.push_back(atom(e, ground));
+  }
+
+  const std::string& file_;
+  std::vector<SExpr> top_;
+  const Domain* domain_ = nullptr;
+  std::vector<TypedName> types_;
+  std::map<std::string, Skeleton, std::less<>> predicates_;
+  std::map<std::string, Skeleton, std::less<>> functions_;
+  std::map<std::string, std::string, std::less<>> objects_;  // name -> type
+};
+
+}  // namespace
+
+Domain parse_domain(std::string_view text, const std::string& file) { return Parser(file).domain(text); }
+
+Problem parse_problem(std::string_view text, const std::string& file, const Domain& domain) {
+  return Parser(file).problem(text, domain);
+}
+
+std::string read_text_file(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw SyntaxError(path.string(), 0, 0, "cannot open the file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+Domain load_domain(const std::filesystem::path& path) { return parse_domain(read_text_file(path), path.string()); }
+
+Problem load_problem(const std::filesystem::path& path, const Domain& domain) {
+  return parse_problem(read_text_file(path), path.string(), domain);
+}
+
+}  // namespace mba::pddl

@@ -1,0 +1,40 @@
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "pddl/ground_task.hpp"
+#include "pddl/plan.hpp"
+
+namespace mba::pddl {
+
+struct ValidationOptions {
+  // Happenings closer than this are simultaneous; VAL's default is 0.01 s.
+  // Simultaneous happenings that interfere make a plan invalid (PDDL 2.1's
+  // mutual exclusion), so a planner must separate them by more than this.
+  double tolerance = 0.01;
+};
+
+struct Violation {
+  int plan_line = 0;  // of the step at fault; 0 for the goal or a timed literal
+  std::string message;
+};
+
+struct ValidationResult {
+  bool valid = false;
+  double makespan = 0.0;
+  std::optional<double> metric;
+  std::optional<Violation> violation;
+
+  // "valid: makespan 63.2, metric 63.2", or "invalid: line 3: ..."
+  [[nodiscard]] std::string describe() const;
+};
+
+// Checks a temporal plan against PDDL 2.1/2.2 semantics as VAL applies them:
+// at-start conditions before a start, at-end conditions before an end,
+// invariants over the open interval between, effects at their happenings,
+// timed initial literals at their times, durations as the domain defines
+// them, no interfering happenings within the tolerance, the goal at the end.
+ValidationResult validate(const GroundTask& task, const Plan& plan, const ValidationOptions& options = {});
+
+}  // namespace mba::pddl
