@@ -4,7 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <set>
+#include "pddl/interference.hpp"
 
 namespace mba::pddl {
 
@@ -26,53 +26,6 @@ struct Happening {
   HappeningKind kind = HappeningKind::Start;
   std::size_t index = 0;  // plan step or timed literal
 };
-
-// What one happening reads and writes, for PDDL 2.1's mutual exclusion.
-struct Footprint {
-  std::set<int> reads;
-  std::set<int> adds;
-  std::set<int> deletes;
-  std::set<int> fluents_read;
-  std::set<int> fluents_assigned;  // assign, scale: order matters
-  std::set<int> fluents_added;     // increase, decrease: commute with each other
-};
-
-void read_condition(const GroundCondition& c, Footprint& f) {
-  for (const auto& l : c.literals) f.reads.insert(l.atom);
-  std::vector<int> fluents;
-  for (const auto& n : c.numeric) {
-    n.left.collect_fluents(fluents);
-    n.right.collect_fluents(fluents);
-  }
-  f.fluents_read.insert(fluents.begin(), fluents.end());
-}
-
-void write_effects(const GroundEffects& e, Footprint& f) {
-  f.adds.insert(e.add.begin(), e.add.end());
-  f.deletes.insert(e.del.begin(), e.del.end());
-  for (const auto& n : e.numeric) {
-    std::vector<int> fluents;
-    n.value.collect_fluents(fluents);
-    f.fluents_read.insert(fluents.begin(), fluents.end());
-    const bool additive = n.kind == EffectKind::Increase || n.kind == EffectKind::Decrease;
-    (additive ? f.fluents_added : f.fluents_assigned).insert(n.fluent);
-  }
-}
-
-bool meets(const std::set<int>& a, const std::set<int>& b) {
-  return std::ranges::any_of(a, [&](int x) { return b.contains(x); });
-}
-
-bool interfere(const Footprint& a, const Footprint& b) {
-  const auto one_way = [](const Footprint& x, const Footprint& y) {
-    std::set<int> written = x.fluents_assigned;
-    written.insert(x.fluents_added.begin(), x.fluents_added.end());
-    return meets(x.adds, y.deletes) || meets(x.adds, y.reads) || meets(x.deletes, y.reads) ||
-           meets(written, y.fluents_read) || meets(x.fluents_assigned, y.fluents_assigned) ||
-           meets(x.fluents_assigned, y.fluents_added);
-  };
-  return one_way(a, b) || one_way(b, a);
-}
 
 class Validator {
  public:
@@ -144,24 +97,8 @@ class Validator {
   }
 
   Footprint footprint(const Happening& h) const {
-    Footprint f;
-    if (h.kind == HappeningKind::TimedLiteral) {
-      const auto& t = task_.timed_literals[h.index];
-      (t.positive ? f.adds : f.deletes).insert(t.atom);
-      return f;
-    }
-    const GroundAction& a = action_of(h.index);
-    if (h.kind == HappeningKind::Start) {
-      read_condition(a.at_start, f);
-      std::vector<int> fluents;
-      a.duration.collect_fluents(fluents);
-      f.fluents_read.insert(fluents.begin(), fluents.end());
-      write_effects(a.start_effects, f);
-    } else {
-      read_condition(a.at_end, f);
-      write_effects(a.end_effects, f);
-    }
-    return f;
+    if (h.kind == HappeningKind::TimedLiteral) return timed_literal_footprint(task_.timed_literals[h.index]);
+    return h.kind == HappeningKind::Start ? start_footprint(action_of(h.index)) : end_footprint(action_of(h.index));
   }
 
   std::string describe(const Happening& h) const {

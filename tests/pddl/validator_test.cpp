@@ -75,7 +75,7 @@ TEST_F(Validator, RejectsAGuardThatTheWindowClosesOn) {
   // Ending exactly as the window closes is fine: the invariant covers the open interval.
   const auto on_the_edge = check("150.000: (guard r g1 p1) [50.000]\n");
   EXPECT_EQ(on_the_edge.violation->plan_line, 0);
-  EXPECT_THAT(on_the_edge.violation->message, HasSubstr("the goal is not met: (delivered m1)"));
+  EXPECT_THAT(on_the_edge.violation->message, HasSubstr("the goal is not met at the end of the plan: (delivered m1)"));
 }
 
 TEST_F(Validator, RejectsInterferingHappeningsWithinTheTolerance) {

@@ -1,0 +1,1 @@
+mba_add_module(NAME planner DEPENDS pddl LIBS fmt::fmt)

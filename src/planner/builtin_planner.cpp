@@ -1,0 +1,46 @@
+#include "planner/builtin_planner.hpp"
+
+#include <fmt/format.h>
+
+#include "pddl/ground_task.hpp"
+#include "pddl/validator.hpp"
+
+namespace mba::planner {
+
+PlanResult BuiltinPlanner::plan(const PlanRequest& request, std::stop_token stop) {
+  PlanResult result;
+  if (request.domain == nullptr || request.problem == nullptr) {
+    result.message = "no domain or problem given";
+    return result;
+  }
+  const pddl::GroundTask task = pddl::ground(*request.domain, *request.problem);
+  SearchOptions options = options_;
+  options.anytime = request.anytime;
+  options.deadline = std::chrono::steady_clock::now() + request.time_limit;
+  TemporalSearch search(task, options);
+  const SearchOutcome outcome = search.run(stop);
+  result.statistics = outcome.statistics;
+  if (!outcome.best) {
+    result.status = outcome.cancelled   ? PlanStatus::Cancelled
+                    : outcome.timed_out ? PlanStatus::NoPlanInTime
+                                        : PlanStatus::Unsolvable;
+    result.message = outcome.cancelled   ? "cancelled before a plan was found"
+                     : outcome.timed_out ? fmt::format("no plan within {} ms", request.time_limit.count())
+                                         : "the search space is exhausted: no plan exists";
+    return result;
+  }
+  const pddl::ValidationResult check =
+      pddl::validate(task, *outcome.best, pddl::ValidationOptions{.tolerance = options.tolerance});
+  if (!check.valid) {
+    result.status = PlanStatus::Failed;
+    result.message = "the built-in planner produced a plan that does not validate: " + check.describe();
+    return result;
+  }
+  result.status = outcome.proven_optimal ? PlanStatus::SolvedOptimal : PlanStatus::Solved;
+  result.plan = outcome.best;
+  result.makespan = check.makespan;
+  result.metric = check.metric;
+  return result;
+}
+
+}  // namespace mba::planner

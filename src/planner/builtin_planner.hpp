@@ -1,0 +1,21 @@
+#pragma once
+
+#include "planner/planner.hpp"
+#include "planner/temporal_search.hpp"
+
+namespace mba::planner {
+
+// The default planner: grounds the problem, runs the anytime temporal search
+// and validates what it returns, so that a search bug shows as a failure
+// rather than as a wrong plan given to the robot.
+class BuiltinPlanner : public Planner {
+ public:
+  explicit BuiltinPlanner(SearchOptions options = {}) : options_(std::move(options)) {}
+  [[nodiscard]] std::string name() const override { return "builtin"; }
+  PlanResult plan(const PlanRequest& request, std::stop_token stop) override;
+
+ private:
+  SearchOptions options_;
+};
+
+}  // namespace mba::planner

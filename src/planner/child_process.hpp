@@ -1,0 +1,30 @@
+#pragma once
+
+#include <chrono>
+#include <filesystem>
+#include <stop_token>
+#include <string>
+
+namespace mba::planner {
+
+struct ProcessOutcome {
+  bool started = false;
+  bool exited = false;  // exited by itself, with exit_code
+  int exit_code = -1;
+  int signal = 0;  // the signal that ended it, if any
+  bool timed_out = false;
+  bool cancelled = false;
+  double seconds = 0.0;
+  std::string error;  // why it could not start
+};
+
+// Runs `command` with /bin/sh in `directory`, in a process group of its own,
+// stdout and stderr to the files given. At the deadline, or when `stop` is
+// requested, the whole group gets SIGTERM, then SIGKILL after `grace`: a
+// planner that forks helpers (TFD's driver does) cannot outlive the call.
+ProcessOutcome run_child_process(const std::string& command, const std::filesystem::path& directory,
+                                 const std::filesystem::path& stdout_file, const std::filesystem::path& stderr_file,
+                                 std::chrono::steady_clock::time_point deadline, std::stop_token stop,
+                                 std::chrono::milliseconds grace = std::chrono::milliseconds(500));
+
+}  // namespace mba::planner

@@ -1,0 +1,194 @@
+#include "planner/external_planner.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cstdlib>
+#include <fstream>
+
+#include "pddl/ground_task.hpp"
+#include "pddl/parser.hpp"
+#include "pddl/syntax_error.hpp"
+#include "pddl/validator.hpp"
+#include "pddl/writer.hpp"
+#include "planner/child_process.hpp"
+
+namespace mba::planner {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Preset {
+  std::string_view name;
+  std::string_view command;
+};
+
+// What each planner is usually called as, on its own command line.
+constexpr std::array<Preset, 4> kPresets = {{
+    {"popf", "popf {domain} {problem}"},
+    {"optic", "optic-clp -N {domain} {problem}"},
+    {"lpg-td", "lpg-td -o {domain} -f {problem} -out {plan} -n 3"},
+    {"tfd", "plan.py {domain} {problem} {plan}"},
+}};
+
+std::string replace_all(std::string text, std::string_view from, const std::string& to) {
+  for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size()))
+    text.replace(at, from.size(), to);
+  return text;
+}
+
+std::string quoted(const fs::path& p) { return fmt::format("'{}'", replace_all(p.string(), "'", "'\\''")); }
+
+// Planners print much besides their plans; only lines shaped like a plan
+// step ("12.5: (...") and announcements of a new plan are kept for the
+// strict plan reader.
+std::string plan_lines(const std::string& text) {
+  std::string kept;
+  std::size_t begin = 0;
+  while (begin < text.size()) {
+    std::size_t end = text.find('\n', begin);
+    if (end == std::string::npos) end = text.size();
+    const std::string_view line(text.data() + begin, end - begin);
+    std::size_t i = line.find_first_not_of(" \t");
+    const bool comment = i != std::string_view::npos && line[i] == ';';
+    bool step = false;
+    if (i != std::string_view::npos && std::isdigit(static_cast<unsigned char>(line[i])) != 0) {
+      const std::size_t colon = line.find(':', i);
+      const std::size_t paren = line.find('(', i);
+      step = colon != std::string_view::npos && paren != std::string_view::npos && colon < paren &&
+             line.find_first_not_of("0123456789.eE+- \t", i) == colon;
+    }
+    if (comment || step) {
+      kept.append(line);
+      kept.push_back('\n');
+    } else {
+      kept.push_back('\n');  // keep line numbers
+    }
+    begin = end + 1;
+  }
+  return kept;
+}
+
+fs::path make_work_directory() {
+  std::string pattern = (fs::temp_directory_path() / "mba-plan-XXXXXX").string();
+  if (mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("cannot create a working directory for the planner");
+  return pattern;
+}
+
+std::string read_or_empty(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+}  // namespace
+
+std::optional<ExternalPlannerConfig> external_preset(std::string_view name) {
+  for (const auto& p : kPresets)
+    if (p.name == name) return ExternalPlannerConfig{std::string(p.command), std::string(p.name)};
+  return std::nullopt;
+}
+
+std::string external_preset_names() {
+  std::string out;
+  for (const auto& p : kPresets) out += fmt::format("{}{}", out.empty() ? "" : ", ", p.name);
+  return out;
+}
+
+ExternalPlanner::ExternalPlanner(ExternalPlannerConfig config) : config_(std::move(config)) {
+  if (config_.command.find("{domain}") == std::string::npos || config_.command.find("{problem}") == std::string::npos)
+    throw std::invalid_argument(
+        fmt::format("planner command '{}' must contain {{domain}} and {{problem}}", config_.command));
+}
+
+PlanResult ExternalPlanner::plan(const PlanRequest& request, std::stop_token stop) {
+  PlanResult result;
+  const auto began = std::chrono::steady_clock::now();
+  fs::path dir;
+  try {
+    dir = make_work_directory();
+  } catch (const std::exception& e) {
+    result.message = e.what();
+    return result;
+  }
+  const fs::path domain_file = dir / "domain.pddl";
+  const fs::path problem_file = dir / "problem.pddl";
+  const fs::path plan_file = dir / "plan.txt";
+  std::ofstream(domain_file) << pddl::write_domain(*request.domain);
+  std::ofstream(problem_file) << pddl::write_problem(*request.problem);
+  std::string command = config_.command;
+  command = replace_all(command, "{domain}", quoted(domain_file));
+  command = replace_all(command, "{problem}", quoted(problem_file));
+  command = replace_all(command, "{plan}", quoted(plan_file));
+
+  const ProcessOutcome run = run_child_process(command, dir, dir / "stdout.txt", dir / "stderr.txt",
+                                               began + request.time_limit, stop);
+  result.statistics.total_seconds = run.seconds;
+
+  // Every plan it left: on stdout, in {plan}, in {plan}.N and {plan}_N.SOL.
+  std::vector<std::pair<std::string, std::string>> sources;  // name, text
+  sources.emplace_back("stdout", plan_lines(read_or_empty(dir / "stdout.txt")));
+  std::vector<fs::path> files;
+  for (const auto& entry : fs::directory_iterator(dir))
+    if (entry.path().filename().string().starts_with("plan.txt")) files.push_back(entry.path());
+  std::ranges::sort(files);
+  for (const auto& f : files) sources.emplace_back(f.filename().string(), plan_lines(read_or_empty(f)));
+
+  const pddl::GroundTask task = pddl::ground(*request.domain, *request.problem);
+  std::optional<double> best_objective;
+  std::string first_problem;
+  for (const auto& [source, text] : sources) {
+    std::vector<pddl::Plan> plans;
+    try {
+      plans = pddl::parse_plans(text, config_.name + " " + source);
+    } catch (const pddl::SyntaxError& e) {
+      if (first_problem.empty()) first_problem = fmt::format("unreadable plan: {}", e.what());
+      continue;
+    }
+    for (auto& plan : plans) {
+      const auto check = pddl::validate(task, plan);
+      if (!check.valid) {
+        if (first_problem.empty()) first_problem = fmt::format("its plan in {} is invalid: {}", source, check.describe());
+        continue;
+      }
+      const double objective = check.metric.value_or(check.makespan);
+      const bool minimise = !request.problem->metric || request.problem->metric->minimize;
+      if (!best_objective || (minimise ? objective < *best_objective : objective > *best_objective)) {
+        best_objective = objective;
+        result.plan = std::move(plan);
+        result.makespan = check.makespan;
+        result.metric = check.metric;
+        ++result.statistics.plans_found;
+      }
+    }
+  }
+  std::error_code ignored;
+  fs::remove_all(dir, ignored);
+
+  if (result.plan) {
+    result.status = PlanStatus::Solved;
+    return result;
+  }
+  if (!run.started) {
+    result.message = run.error;
+  } else if (run.cancelled) {
+    result.status = PlanStatus::Cancelled;
+    result.message = fmt::format("{} was cancelled and stopped", config_.name);
+  } else if (run.timed_out) {
+    result.status = PlanStatus::NoPlanInTime;
+    result.message = fmt::format("{} found no plan within {} ms and was stopped", config_.name,
+                                 request.time_limit.count());
+  } else if (run.signal != 0) {
+    result.message = fmt::format("{} crashed (signal {})", config_.name, run.signal);
+  } else if (!first_problem.empty()) {
+    result.message = fmt::format("{}: {}", config_.name, first_problem);
+  } else if (run.exit_code == 127) {
+    result.message = fmt::format("{}: command not found or not runnable: {}", config_.name, config_.command);
+  } else {
+    result.message = fmt::format("{} printed no plan (exit status {})", config_.name, run.exit_code);
+  }
+  return result;
+}
+
+}  // namespace mba::planner

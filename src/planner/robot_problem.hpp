@@ -1,0 +1,58 @@
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "pddl/model.hpp"
+
+namespace mba::planner {
+
+// The planner's world model of the paper: waypoints, the shortest-path
+// distance between every pair (metres), the robot's average speed.
+struct RobotWorld {
+  std::vector<std::string> waypoints;
+  std::vector<std::vector<double>> distances;  // [from][to], in the order of `waypoints`
+  double speed = 0.5;          // m/s
+  double message_time = 2.0;   // s to get or give a message once there
+  double distance_weight = 0.001;  // the metric's secondary term, per metre
+};
+
+// The robot now: where it is (its nearest waypoint) and the time, in seconds
+// of the mission clock.
+struct RobotNow {
+  std::string at;
+  double time = 0.0;
+  std::optional<std::string> carrying;  // the delivery whose message it has
+};
+
+struct DeliveryGoal {
+  std::string name;  // e.g. "m1"
+  std::string from;
+  std::string to;
+};
+
+// A Guard at `place` that must start no earlier than `start` and end no
+// later than `latest_end` (absolute mission times), lasting `duration`.
+struct GuardGoal {
+  std::string name;  // e.g. "g1"
+  std::string place;
+  double start = 0.0;
+  double duration = 0.0;
+  double latest_end = 0.0;
+};
+
+struct RobotGoals {
+  std::vector<DeliveryGoal> deliveries;
+  std::vector<GuardGoal> guards;
+};
+
+// The problem for domains/mba/domain.pddl. Every absolute time is re-based to
+// `now`: planning at 10:00 for a window that opens at 26:29 gives a timed
+// literal at 989 s. A window already open is open in the initial state; one
+// already closed never opens, and the problem is unsolvable, as it should be.
+// Throws std::invalid_argument on a waypoint that is not in the world.
+pddl::Problem make_robot_problem(const pddl::Domain& domain, const RobotWorld& world, const RobotNow& now,
+                                 const RobotGoals& goals);
+
+}  // namespace mba::planner

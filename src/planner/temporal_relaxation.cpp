@@ -1,0 +1,119 @@
+#include "planner/temporal_relaxation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+
+namespace mba::planner {
+
+TemporalRelaxation::TemporalRelaxation(const pddl::GroundTask& task)
+    : task_(task), needed_by_(task.atom_names.size()), precondition_count_(task.actions.size(), 0) {
+  for (std::size_t a = 0; a < task.actions.size(); ++a) {
+    const auto& action = task.actions[a];
+    const double d = action.duration.is_constant() ? action.duration.value : std::nan("");
+    constant_duration_.push_back(action.durative ? d : 0.0);
+    const auto need = [&](const pddl::GroundCondition& c, bool at_end) {
+      for (const auto& l : c.literals) {
+        if (!l.positive) continue;  // relaxed: negative conditions are assumed reachable
+        needed_by_[static_cast<std::size_t>(l.atom)].push_back(
+            Precondition{static_cast<int>(a), at_end ? std::max(0.0, constant_duration_.back()) : 0.0});
+        ++precondition_count_[a];
+      }
+    };
+    need(action.at_start, false);
+    need(action.over_all, false);
+    need(action.at_end, !std::isnan(constant_duration_.back()));
+  }
+}
+
+void TemporalRelaxation::achieve(int atom, double time, int action) {
+  auto& t = fact_time_[static_cast<std::size_t>(atom)];
+  if (time >= t) return;
+  t = time;
+  supporter_[static_cast<std::size_t>(atom)] = Supporter{action};
+  heap_.emplace_back(time, atom);
+  std::ranges::push_heap(heap_, std::greater<>{});
+}
+
+RelaxedEstimate TemporalRelaxation::estimate(const pddl::State& state, double now,
+                                             std::span<const ScheduledEnd> pending, std::size_t next_timed_literal) {
+  const std::size_t atoms = task_.atom_names.size();
+  const std::size_t actions = task_.actions.size();
+  fact_time_.assign(atoms, kUnreachable);
+  supporter_.assign(atoms, Supporter{});
+  unmet_ = precondition_count_;
+  earliest_start_.assign(actions, 0.0);
+  duration_.resize(actions);
+  heap_.clear();
+  for (std::size_t a = 0; a < actions; ++a) {
+    const double d = std::isnan(constant_duration_[a]) ? task_.actions[a].duration.evaluate(state.values)
+                                                       : constant_duration_[a];
+    duration_[a] = d;
+  }
+  for (std::size_t i = 0; i < atoms; ++i)
+    if (state.atoms[i]) achieve(static_cast<int>(i), 0.0, -1);
+  double last_pending = 0.0;
+  for (const auto& p : pending) {
+    last_pending = std::max(last_pending, p.time - now);
+    for (const int add : task_.actions[static_cast<std::size_t>(p.action)].end_effects.add)
+      achieve(add, std::max(0.0, p.time - now), -1);
+  }
+  for (std::size_t i = next_timed_literal; i < task_.timed_literals.size(); ++i) {
+    const auto& til = task_.timed_literals[i];
+    if (til.positive) achieve(til.atom, std::max(0.0, til.time - now), -1);
+  }
+  const auto fire = [&](std::size_t a) {
+    const double d = duration_[a];
+    if (std::isnan(d) || d < 0.0) return;
+    const double start = earliest_start_[a];
+    const auto& action = task_.actions[a];
+    for (const int add : action.start_effects.add) achieve(add, start, static_cast<int>(a));
+    for (const int add : action.end_effects.add) achieve(add, start + d, static_cast<int>(a));
+  };
+  for (std::size_t a = 0; a < actions; ++a)
+    if (unmet_[a] == 0) fire(a);
+  while (!heap_.empty()) {
+    std::ranges::pop_heap(heap_, std::greater<>{});
+    const auto [time, atom] = heap_.back();
+    heap_.pop_back();
+    if (time > fact_time_[static_cast<std::size_t>(atom)]) continue;  // a stale entry
+    for (const auto& need : needed_by_[static_cast<std::size_t>(atom)]) {
+      const auto a = static_cast<std::size_t>(need.action);
+      if (unmet_[a] <= 0) continue;
+      earliest_start_[a] = std::max(earliest_start_[a], time - need.offset);
+      if (--unmet_[a] == 0) fire(a);
+    }
+  }
+
+  RelaxedEstimate estimate;
+  double goal_time = last_pending;
+  for (const auto& l : task_.goal.literals) {
+    if (!l.positive) continue;
+    goal_time = std::max(goal_time, fact_time_[static_cast<std::size_t>(l.atom)]);
+  }
+  if (task_.goal.never || goal_time == kUnreachable) return estimate;
+  estimate.earliest_goal = goal_time;
+
+  // The relaxed plan: the earliest supporter of each goal, recursively.
+  in_plan_.assign(actions, 0);
+  std::vector<int> open;
+  for (const auto& l : task_.goal.literals)
+    if (l.positive) open.push_back(l.atom);
+  double total = 0.0;
+  while (!open.empty()) {
+    const int atom = open.back();
+    open.pop_back();
+    const int a = supporter_[static_cast<std::size_t>(atom)].action;
+    if (a < 0 || in_plan_[static_cast<std::size_t>(a)] != 0) continue;
+    in_plan_[static_cast<std::size_t>(a)] = 1;
+    total += duration_[static_cast<std::size_t>(a)];
+    const auto& action = task_.actions[static_cast<std::size_t>(a)];
+    for (const auto* c : {&action.at_start, &action.over_all, &action.at_end})
+      for (const auto& l : c->literals)
+        if (l.positive) open.push_back(l.atom);
+  }
+  estimate.relaxed_plan = std::max(total, last_pending);
+  return estimate;
+}
+
+}  // namespace mba::planner

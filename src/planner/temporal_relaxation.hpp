@@ -1,0 +1,62 @@
+#pragma once
+
+#include <limits>
+#include <span>
+#include <vector>
+
+#include "pddl/ground_task.hpp"
+
+namespace mba::planner {
+
+inline constexpr double kUnreachable = std::numeric_limits<double>::infinity();
+
+// An action end already scheduled when the relaxation is evaluated.
+struct ScheduledEnd {
+  double time = 0.0;
+  int action = -1;
+};
+
+struct RelaxedEstimate {
+  double earliest_goal = kUnreachable;  // h_max: admissible lower bound on the time still needed
+  double relaxed_plan = kUnreachable;   // the durations of a relaxed plan: informative, not admissible
+  [[nodiscard]] bool dead_end() const { return earliest_goal == kUnreachable; }
+};
+
+// The temporal relaxed planning graph of Sapa and POPF: ignoring deletions
+// and numeric conditions, the earliest time each fact can hold, with action
+// ends at start + duration and timed literals at their times. Its goal time
+// is admissible for makespan; the relaxed plan extracted from it adds up
+// durations, which is what guides a one-robot-does-everything domain best.
+class TemporalRelaxation {
+ public:
+  explicit TemporalRelaxation(const pddl::GroundTask& task);
+
+  RelaxedEstimate estimate(const pddl::State& state, double now, std::span<const ScheduledEnd> pending,
+                           std::size_t next_timed_literal);
+
+ private:
+  struct Precondition {
+    int action;
+    double offset;  // how long after its start the action needs the fact
+  };
+  struct Supporter {
+    int action = -1;  // -1: true now, a timed literal, or a scheduled end
+  };
+
+  void achieve(int atom, double time, int action);
+
+  const pddl::GroundTask& task_;
+  std::vector<std::vector<Precondition>> needed_by_;  // atom -> actions
+  std::vector<int> precondition_count_;
+  std::vector<double> constant_duration_;  // NaN when it depends on the state
+  // Scratch, reused between calls.
+  std::vector<double> fact_time_;
+  std::vector<Supporter> supporter_;
+  std::vector<int> unmet_;
+  std::vector<double> earliest_start_;
+  std::vector<double> duration_;
+  std::vector<char> in_plan_;
+  std::vector<std::pair<double, int>> heap_;
+};
+
+}  // namespace mba::planner

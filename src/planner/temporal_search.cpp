@@ -1,0 +1,342 @@
+#include "planner/temporal_search.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <queue>
+#include <unordered_map>
+
+namespace mba::planner {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+void collect_reads(const pddl::GroundCondition& c, std::vector<int>& out) {
+  for (const auto& n : c.numeric) {
+    n.left.collect_fluents(out);
+    n.right.collect_fluents(out);
+  }
+}
+
+// True when the expression can only grow as time passes and accumulators
+// grow: sums and non-negative multiples of total-time and such fluents.
+bool is_monotone(const pddl::GroundExpression& e, const std::vector<char>& accumulator) {
+  switch (e.kind) {
+    case pddl::ExprKind::Number: return true;
+    case pddl::ExprKind::TotalTime: return true;
+    case pddl::ExprKind::Fluent: return accumulator[static_cast<std::size_t>(e.fluent)] != 0;
+    case pddl::ExprKind::Add: return is_monotone(e.operands[0], accumulator) && is_monotone(e.operands[1], accumulator);
+    case pddl::ExprKind::Mul:
+      return (e.operands[0].is_constant() && e.operands[0].value >= 0 && is_monotone(e.operands[1], accumulator)) ||
+             (e.operands[1].is_constant() && e.operands[1].value >= 0 && is_monotone(e.operands[0], accumulator));
+    default: return false;
+  }
+}
+
+}  // namespace
+
+TemporalSearch::TemporalSearch(const pddl::GroundTask& task, SearchOptions options)
+    : task_(task), options_(std::move(options)), relaxation_(task) {
+  for (const auto& a : task.actions) {
+    start_footprints_.push_back(pddl::start_footprint(a));
+    end_footprints_.push_back(pddl::end_footprint(a));
+  }
+  for (const auto& t : task.timed_literals) til_footprints_.push_back(pddl::timed_literal_footprint(t));
+
+  // A fluent that no condition, duration or other fluent's effect reads only
+  // accumulates (like the distance travelled): it belongs to the objective,
+  // not to the state's identity.
+  std::vector<int> read;
+  for (const auto& a : task.actions) {
+    for (const auto* c : {&a.at_start, &a.over_all, &a.at_end}) collect_reads(*c, read);
+    a.duration.collect_fluents(read);
+    for (const auto* effects : {&a.start_effects, &a.end_effects})
+      for (const auto& n : effects->numeric) n.value.collect_fluents(read);
+  }
+  collect_reads(task.goal, read);
+  fluent_in_key_.assign(task.fluent_names.size(), 0);
+  for (const int f : read) fluent_in_key_[static_cast<std::size_t>(f)] = 1;
+  std::vector<char> accumulator(task.fluent_names.size(), 1);
+  for (std::size_t f = 0; f < accumulator.size(); ++f) accumulator[f] = fluent_in_key_[f] == 0 ? 1 : 0;
+  for (const auto& a : task.actions)
+    for (const auto* effects : {&a.start_effects, &a.end_effects})
+      for (const auto& n : effects->numeric) {
+        const bool grows = n.kind == pddl::EffectKind::Increase && n.value.is_constant() && n.value.value >= 0;
+        if (!grows) accumulator[static_cast<std::size_t>(n.fluent)] = 0;
+      }
+  metric_monotone_ = !task.metric || (task.metric->minimize && is_monotone(task.metric->expression, accumulator));
+}
+
+const pddl::Footprint& TemporalSearch::footprint(int happening) const {
+  if (happening < 0) return til_footprints_[static_cast<std::size_t>(-happening - 1)];
+  const auto a = static_cast<std::size_t>(happening / 2);
+  return happening % 2 == 0 ? start_footprints_[a] : end_footprints_[a];
+}
+
+double TemporalSearch::objective(const Node& node, double total_time) const {
+  if (!task_.metric) return total_time;
+  const double v = task_.metric->expression.evaluate(node.state.values, pddl::kUndefined, total_time);
+  return task_.metric->minimize ? v : -v;
+}
+
+std::string TemporalSearch::key(const Node& node) const {
+  std::string k;
+  k.reserve(task_.atom_names.size() / 8 + 16 + 16 * node.pending.size());
+  unsigned char byte = 0;
+  for (std::size_t i = 0; i < node.state.atoms.size(); ++i) {
+    if (node.state.atoms[i]) byte = static_cast<unsigned char>(byte | (1U << (i % 8)));
+    if (i % 8 == 7) {
+      k.push_back(static_cast<char>(byte));
+      byte = 0;
+    }
+  }
+  k.push_back(static_cast<char>(byte));
+  const auto append = [&k](const auto& value) {
+    char bytes[sizeof(value)];
+    std::memcpy(bytes, &value, sizeof(value));
+    k.append(bytes, sizeof(value));
+  };
+  for (std::size_t f = 0; f < node.state.values.size(); ++f)
+    if (fluent_in_key_[f] != 0) append(node.state.values[f]);
+  append(node.next_til);
+  for (const auto& p : node.pending) {
+    append(p.action);
+    append(static_cast<std::int64_t>(std::llround((p.end - node.time) * 1e6)));
+  }
+  return k;
+}
+
+bool TemporalSearch::conflicts_with_last(const Node& node, double time, int happening) const {
+  if (time - node.time > options_.tolerance) return false;
+  return std::ranges::any_of(node.last,
+                             [&](int other) { return pddl::interfere(footprint(other), footprint(happening)); });
+}
+
+bool TemporalSearch::conflicts_with_pending(const Node& node, double time, int happening) const {
+  for (const auto& p : node.pending) {
+    if (std::abs(p.end - time) <= options_.tolerance &&
+        pddl::interfere(footprint(2 * p.action + 1), footprint(happening)))
+      return true;
+  }
+  for (std::size_t k = node.next_til; k < task_.timed_literals.size(); ++k) {
+    const double t = task_.timed_literals[k].time;
+    if (t > time + options_.tolerance) break;
+    if (std::abs(t - time) <= options_.tolerance &&
+        pddl::interfere(footprint(-static_cast<int>(k) - 1), footprint(happening)))
+      return true;
+  }
+  return false;
+}
+
+bool TemporalSearch::invariants_hold(const Node& node) const {
+  return std::ranges::all_of(node.pending, [&](const Pending& p) {
+    return task_.actions[static_cast<std::size_t>(p.action)].over_all.holds(node.state, p.duration);
+  });
+}
+
+bool TemporalSearch::is_goal(const Node& node) const {
+  if (!node.pending.empty() || !task_.goal.holds(node.state)) return false;
+  // The validator applies no timed literal after the plan's end: a goal
+  // reached by waiting for one without acting after it is not a goal there.
+  return node.next_til == 0 || task_.timed_literals[node.next_til - 1].time <= node.makespan;
+}
+
+void TemporalSearch::start_successors(const Node& node, std::vector<Node>& successors) const {
+  double next_event = kUnreachable;
+  if (!node.pending.empty()) next_event = node.pending.front().end;
+  if (node.next_til < task_.timed_literals.size())
+    next_event = std::min(next_event, task_.timed_literals[node.next_til].time);
+  for (std::size_t a = 0; a < task_.actions.size(); ++a) {
+    const auto& action = task_.actions[a];
+    if (!action.at_start.holds(node.state)) continue;
+    const double d = action.durative ? action.duration.evaluate(node.state.values) : 0.0;
+    if (std::isnan(d) || (action.durative && d <= 0.0)) continue;
+    const int start = static_cast<int>(2 * a);
+    const double s = node.time + (conflicts_with_last(node, node.time, start) ? options_.epsilon : 0.0);
+    if (s > next_event) continue;  // that event must happen first: advance to it
+    if (conflicts_with_pending(node, s, start)) continue;
+    if (action.durative && conflicts_with_pending(node, s + d, start + 1)) continue;
+    Node next;
+    next.state = node.state;
+    if (!action.start_effects.apply(next.state, d)) continue;
+    if (action.durative && !action.over_all.holds(next.state, d)) continue;
+    next.pending = node.pending;
+    if (!invariants_hold(next)) continue;
+    next.time = s;
+    next.last = s == node.time ? node.last : std::vector<int>{};
+    next.last.push_back(start);
+    next.next_til = node.next_til;
+    next.makespan = std::max(node.makespan, s + d);
+    next.action = static_cast<int>(a);
+    next.start = s;
+    next.duration = d;
+    if (action.durative) {
+      const Pending p{s + d, static_cast<int>(a), d};
+      next.pending.insert(std::ranges::upper_bound(next.pending, p.end, {}, &Pending::end), p);
+    }
+    successors.push_back(std::move(next));
+  }
+}
+
+std::optional<TemporalSearch::Node> TemporalSearch::advance(const Node& node) const {
+  const bool has_til = node.next_til < task_.timed_literals.size();
+  if (node.pending.empty() && !has_til) return std::nullopt;
+  Node next;
+  next.state = node.state;
+  next.pending = node.pending;
+  next.next_til = node.next_til;
+  next.makespan = node.makespan;
+  int happening = 0;
+  // At one instant, action ends come before timed literals, as in the validator.
+  if (!node.pending.empty() && (!has_til || node.pending.front().end <= task_.timed_literals[node.next_til].time)) {
+    const Pending p = node.pending.front();
+    next.pending.erase(next.pending.begin());
+    const auto& action = task_.actions[static_cast<std::size_t>(p.action)];
+    if (!action.at_end.holds(node.state, p.duration)) return std::nullopt;
+    if (!action.end_effects.apply(next.state, p.duration)) return std::nullopt;
+    next.time = p.end;
+    happening = 2 * p.action + 1;
+  } else {
+    const auto& til = task_.timed_literals[node.next_til];
+    next.state.atoms[static_cast<std::size_t>(til.atom)] = til.positive;
+    ++next.next_til;
+    next.time = std::max(node.time, til.time);
+    happening = -static_cast<int>(node.next_til) - 1;
+  }
+  if (next.time != node.time && conflicts_with_last(node, next.time, happening)) return std::nullopt;
+  next.last = next.time == node.time ? node.last : std::vector<int>{};
+  next.last.push_back(happening);
+  if (!invariants_hold(next)) return std::nullopt;
+  return next;
+}
+
+void TemporalSearch::expand(const Node& node, std::vector<Node>& successors) const {
+  start_successors(node, successors);
+  if (auto next = advance(node)) successors.push_back(std::move(*next));
+}
+
+bool TemporalSearch::evaluate(Node& node) {
+  std::vector<ScheduledEnd> pending;
+  pending.reserve(node.pending.size());
+  for (const auto& p : node.pending) pending.push_back(ScheduledEnd{p.end, p.action});
+  const RelaxedEstimate e = relaxation_.estimate(node.state, node.time, pending, node.next_til);
+  if (e.dead_end()) return false;
+  node.h = std::max(e.earliest_goal, e.relaxed_plan);
+  const double makespan_bound = std::max(node.makespan, node.time + e.earliest_goal);
+  node.bound = metric_monotone_ ? objective(node, makespan_bound) : -kUnreachable;
+  node.cost = objective(node, node.time);
+  return true;
+}
+
+pddl::Plan TemporalSearch::extract(const std::vector<Node>& nodes, int index) const {
+  pddl::Plan plan;
+  for (int i = index; i >= 0; i = nodes[static_cast<std::size_t>(i)].parent) {
+    const Node& n = nodes[static_cast<std::size_t>(i)];
+    if (n.action < 0) continue;
+    const auto& a = task_.actions[static_cast<std::size_t>(n.action)];
+    pddl::PlanStep step{n.start, a.name, a.args, std::nullopt};
+    if (a.durative) step.duration = n.duration;
+    plan.steps.push_back(std::move(step));
+  }
+  std::ranges::reverse(plan.steps);
+  return plan;
+}
+
+bool TemporalSearch::run_phase(double weight, bool last_phase, std::stop_token stop, SearchOutcome& out) {
+  struct Entry {
+    double f;
+    double h;
+    int index;
+    bool operator>(const Entry& o) const { return f != o.f ? f > o.f : h > o.h; }
+  };
+  std::vector<Node> nodes;
+  std::unordered_map<std::string, double> best_cost;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+  const auto improves = [&](double bound) { return bound < out.best_objective - 1e-9; };
+
+  Node root;
+  root.state = task_.initial;
+  if (!evaluate(root)) return true;  // no relaxed plan: unsolvable, space exhausted
+  if (is_goal(root)) {
+    out.best = pddl::Plan{};
+    out.best_objective = objective(root, 0.0);
+    ++out.statistics.plans_found;
+    out.statistics.first_plan_seconds = out.statistics.best_plan_seconds = seconds_since(began_);
+    return true;
+  }
+  best_cost[key(root)] = root.cost;
+  nodes.push_back(root);
+  open.push(Entry{root.time + weight * root.h, root.h, 0});
+  std::vector<Node> successors;
+  std::size_t pops = 0;
+  while (!open.empty()) {
+    if (++pops % 128 == 0) {
+      if (stop.stop_requested()) {
+        out.cancelled = true;
+        return false;
+      }
+      if (Clock::now() >= options_.deadline) {
+        out.timed_out = true;
+        return false;
+      }
+    }
+    const Entry entry = open.top();
+    open.pop();
+    const Node node = nodes[static_cast<std::size_t>(entry.index)];
+    if (!improves(node.bound)) continue;
+    if (const auto it = best_cost.find(key(node)); it != best_cost.end() && it->second < node.cost - 1e-9) continue;
+    ++out.statistics.expanded;
+    successors.clear();
+    expand(node, successors);
+    for (auto& s : successors) {
+      ++out.statistics.generated;
+      s.parent = entry.index;
+      if (!evaluate(s) || !improves(s.bound)) continue;
+      if (is_goal(s)) {
+        const double value = objective(s, s.makespan);
+        if (value < out.best_objective - 1e-9) {
+          nodes.push_back(s);
+          out.best = extract(nodes, static_cast<int>(nodes.size()) - 1);
+          out.best_objective = value;
+          ++out.statistics.plans_found;
+          out.statistics.best_plan_seconds = seconds_since(began_);
+          if (!out.statistics.first_plan_seconds) out.statistics.first_plan_seconds = out.statistics.best_plan_seconds;
+          if (options_.on_plan) options_.on_plan(*out.best, value);
+          if (!options_.anytime) return false;
+          if (!last_phase) return false;  // restart with the next weight
+        }
+        continue;
+      }
+      std::string k = key(s);
+      const auto [it, inserted] = best_cost.try_emplace(std::move(k), s.cost);
+      if (!inserted) {
+        if (it->second <= s.cost + 1e-9) continue;
+        it->second = s.cost;
+      }
+      nodes.push_back(std::move(s));
+      const Node& added = nodes.back();
+      open.push(Entry{added.time + weight * added.h, added.h, static_cast<int>(nodes.size()) - 1});
+    }
+  }
+  return true;
+}
+
+SearchOutcome TemporalSearch::run(std::stop_token stop) {
+  began_ = Clock::now();
+  SearchOutcome out;
+  for (std::size_t i = 0; i < options_.weights.size(); ++i) {
+    const bool last = i + 1 == options_.weights.size();
+    if (run_phase(options_.weights[i], last, stop, out)) {
+      out.exhausted = true;
+      break;
+    }
+    if (out.cancelled || out.timed_out || (!options_.anytime && out.best)) break;
+  }
+  out.proven_optimal = out.exhausted && out.best.has_value() && metric_monotone_;
+  out.statistics.total_seconds = seconds_since(began_);
+  return out;
+}
+
+}  // namespace mba::planner

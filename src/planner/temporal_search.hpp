@@ -1,0 +1,98 @@
+#pragma once
+
+#include <chrono>
+#include <functional>
+#include <optional>
+#include <stop_token>
+#include <vector>
+
+#include "pddl/ground_task.hpp"
+#include "pddl/interference.hpp"
+#include "pddl/plan.hpp"
+#include "planner/planner.hpp"
+#include "planner/temporal_relaxation.hpp"
+
+namespace mba::planner {
+
+struct SearchOptions {
+  // Dependent happenings are this far apart, more than the validator's (and
+  // VAL's) tolerance of 0.01 s, so that VAL accepts every plan.
+  double epsilon = 0.02;
+  double tolerance = 0.01;
+  bool anytime = true;
+  // Restarting weighted A*: each weight runs until it improves on the best
+  // plan; the last one runs until the space is exhausted or time is up.
+  std::vector<double> weights = {5.0, 2.0, 1.5, 1.2, 1.0};
+  std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
+  std::function<void(const pddl::Plan&, double objective)> on_plan;  // each improvement, as it is found
+};
+
+struct SearchOutcome {
+  std::optional<pddl::Plan> best;
+  double best_objective = kUnreachable;
+  bool exhausted = false;  // the space was searched to the end
+  bool proven_optimal = false;  // exhausted, with a bound that is safe for the metric
+  bool timed_out = false;
+  bool cancelled = false;
+  SearchStatistics statistics;
+};
+
+// Forward search over timed states, as in Sapa and Temporal Fast Downward: a
+// state is the facts at a decision epoch with the action ends still pending;
+// its successors start an applicable action now, or advance time to the next
+// pending end or timed literal (so waiting for a window to open is a step).
+// Guided by the temporal relaxation, pruned by its admissible bound against
+// the best plan so far, with duplicate states kept at their cheapest.
+class TemporalSearch {
+ public:
+  TemporalSearch(const pddl::GroundTask& task, SearchOptions options);
+  SearchOutcome run(std::stop_token stop);
+
+ private:
+  struct Pending {
+    double end = 0.0;
+    int action = -1;
+    double duration = 0.0;  // for effects that read ?duration
+  };
+  struct Node {
+    pddl::State state;
+    std::vector<Pending> pending;  // by end time
+    std::vector<int> last;         // happenings at `time`: 2a start, 2a+1 end, -(k+1) timed literal k
+    double time = 0.0;
+    double makespan = 0.0;
+    std::uint32_t next_til = 0;
+    int parent = -1;
+    int action = -1;  // the action this node started, if any
+    double start = 0.0;
+    double duration = 0.0;
+    double cost = 0.0;  // objective so far, for duplicates
+    double bound = 0.0;  // admissible lower bound on the objective of any plan through it
+    double h = 0.0;
+  };
+
+  bool run_phase(double weight, bool last_phase, std::stop_token stop, SearchOutcome& out);
+  void expand(const Node& node, std::vector<Node>& successors) const;
+  void start_successors(const Node& node, std::vector<Node>& successors) const;
+  std::optional<Node> advance(const Node& node) const;
+  bool conflicts_with_last(const Node& node, double time, int happening) const;
+  bool conflicts_with_pending(const Node& node, double time, int happening) const;
+  bool invariants_hold(const Node& node) const;
+  bool is_goal(const Node& node) const;
+  const pddl::Footprint& footprint(int happening) const;
+  std::string key(const Node& node) const;
+  double objective(const Node& node, double total_time) const;
+  pddl::Plan extract(const std::vector<Node>& nodes, int index) const;
+  bool evaluate(Node& node);
+
+  const pddl::GroundTask& task_;
+  SearchOptions options_;
+  TemporalRelaxation relaxation_;
+  std::vector<pddl::Footprint> start_footprints_;
+  std::vector<pddl::Footprint> end_footprints_;
+  std::vector<pddl::Footprint> til_footprints_;
+  std::vector<char> fluent_in_key_;  // fluents some condition reads; accumulators such as (travelled) are not
+  bool metric_monotone_ = true;      // the bound may prune by the metric
+  std::chrono::steady_clock::time_point began_;
+};
+
+}  // namespace mba::planner
