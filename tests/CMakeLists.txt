@@ -18,6 +18,7 @@ mba_add_test(trace trace)
 mba_add_test(io io)
 mba_add_test(nav nav)
 mba_add_test(pddl pddl)
+mba_add_test(planner planner)
 mba_add_test(sim sim)
 # The localizer on the simulator's readings: the nav and sim modules together.
 mba_add_test(localization nav sim)

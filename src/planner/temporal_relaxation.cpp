@@ -24,6 +24,60 @@ TemporalRelaxation::TemporalRelaxation(const pddl::GroundTask& task)
     need(action.over_all, false);
     need(action.at_end, !std::isnan(constant_duration_.back()));
   }
+  window_only_.assign(task.atom_names.size(), 0);
+  for (const auto& t : task.timed_literals) window_only_[static_cast<std::size_t>(t.atom)] = 1;
+  for (const auto& a : task.actions)
+    for (const auto* effects : {&a.start_effects, &a.end_effects}) {
+      for (const int x : effects->add) window_only_[static_cast<std::size_t>(x)] = 0;
+      for (const int x : effects->del) window_only_[static_cast<std::size_t>(x)] = 0;
+    }
+  window_needs_.resize(task.actions.size());
+  for (std::size_t a = 0; a < task.actions.size(); ++a) {
+    const auto& action = task.actions[a];
+    for (const auto& l : action.at_start.literals)
+      if (l.positive && window_only_[static_cast<std::size_t>(l.atom)] != 0) window_needs_[a].emplace_back(l.atom, false);
+    for (const auto& l : action.over_all.literals)
+      if (l.positive && window_only_[static_cast<std::size_t>(l.atom)] != 0) window_needs_[a].emplace_back(l.atom, true);
+  }
+}
+
+void TemporalRelaxation::open_windows(const pddl::State& state, double now, std::size_t next_timed_literal) {
+  windows_.resize(task_.atom_names.size());
+  for (std::size_t atom = 0; atom < windows_.size(); ++atom) {
+    if (window_only_[atom] == 0) continue;
+    auto& w = windows_[atom];
+    w.clear();
+    if (state.atoms[atom]) w.push_back(Window{0.0, kUnreachable});
+  }
+  for (std::size_t i = next_timed_literal; i < task_.timed_literals.size(); ++i) {
+    const auto& til = task_.timed_literals[i];
+    auto& w = windows_[static_cast<std::size_t>(til.atom)];
+    const double t = std::max(0.0, til.time - now);
+    const bool open = !w.empty() && w.back().close == kUnreachable;
+    if (til.positive && !open) w.push_back(Window{t, kUnreachable});
+    if (!til.positive && open) w.back().close = t;
+  }
+}
+
+double TemporalRelaxation::fit_in_windows(std::size_t action, double start, double duration) const {
+  // Raise the start until one window of every needed fact covers it; each
+  // raise moves forward through finitely many windows, so this ends.
+  for (bool moved = true; moved;) {
+    moved = false;
+    for (const auto& [atom, over_all] : window_needs_[action]) {
+      const double need = over_all ? duration : 0.0;
+      const auto& windows = windows_[static_cast<std::size_t>(atom)];
+      const auto fits = std::ranges::find_if(windows, [&](const Window& w) {
+        return std::max(start, w.open) + need <= w.close + 1e-9;
+      });
+      if (fits == windows.end()) return kUnreachable;
+      if (fits->open > start) {
+        start = fits->open;
+        moved = true;
+      }
+    }
+  }
+  return start;
 }
 
 void TemporalRelaxation::achieve(int atom, double time, int action) {
@@ -62,10 +116,12 @@ RelaxedEstimate TemporalRelaxation::estimate(const pddl::State& state, double no
     const auto& til = task_.timed_literals[i];
     if (til.positive) achieve(til.atom, std::max(0.0, til.time - now), -1);
   }
+  open_windows(state, now, next_timed_literal);
   const auto fire = [&](std::size_t a) {
     const double d = duration_[a];
     if (std::isnan(d) || d < 0.0) return;
-    const double start = earliest_start_[a];
+    const double start = window_needs_[a].empty() ? earliest_start_[a] : fit_in_windows(a, earliest_start_[a], d);
+    if (start == kUnreachable) return;
     const auto& action = task_.actions[a];
     for (const int add : action.start_effects.add) achieve(add, start, static_cast<int>(a));
     for (const int add : action.end_effects.add) achieve(add, start + d, static_cast<int>(a));

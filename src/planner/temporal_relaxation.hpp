@@ -44,11 +44,26 @@ class TemporalRelaxation {
   };
 
   void achieve(int atom, double time, int action);
+  void open_windows(const pddl::State& state, double now, std::size_t next_timed_literal);
+  // The earliest start at or after `start` at which every window-only fact
+  // the action needs holds long enough; infinity when no window fits.
+  double fit_in_windows(std::size_t action, double start, double duration) const;
+
+  struct Window {
+    double open;
+    double close;
+  };
 
   const pddl::GroundTask& task_;
   std::vector<std::vector<Precondition>> needed_by_;  // atom -> actions
   std::vector<int> precondition_count_;
   std::vector<double> constant_duration_;  // NaN when it depends on the state
+  // Facts only timed literals change (a Guard's window): an action that needs
+  // one must fit inside one of its windows, which is what makes a missed
+  // deadline a dead end here instead of a surprise deep in the search.
+  std::vector<char> window_only_;
+  std::vector<std::vector<std::pair<int, bool>>> window_needs_;  // action -> (atom, needed over all)
+  std::vector<std::vector<Window>> windows_;                      // atom -> windows, relative to now
   // Scratch, reused between calls.
   std::vector<double> fact_time_;
   std::vector<Supporter> supporter_;

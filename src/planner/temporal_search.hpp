@@ -22,7 +22,7 @@ struct SearchOptions {
   bool anytime = true;
   // Restarting weighted A*: each weight runs until it improves on the best
   // plan; the last one runs until the space is exhausted or time is up.
-  std::vector<double> weights = {5.0, 2.0, 1.5, 1.2, 1.0};
+  std::vector<double> weights = {100.0, 5.0, 2.0, 1.5, 1.2, 1.0};
   std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
   std::function<void(const pddl::Plan&, double objective)> on_plan;  // each improvement, as it is found
 };

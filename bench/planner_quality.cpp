@@ -1,0 +1,64 @@
+// bench_planner: planning time and plan quality of the built-in planner on
+// generated robot problems, against the optimum computed independently by
+// dynamic programming. Prints one row per instance.
+#include <fmt/format.h>
+
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <string>
+
+#include "pddl/parser.hpp"
+#include "planner/builtin_planner.hpp"
+#include "planner/robot_instances.hpp"
+
+namespace {
+
+struct Row {
+  int waypoints;
+  int deliveries;
+  int guards;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Planning time and quality of the built-in planner on generated robot problems", "bench_planner"};
+  double limit = 10.0;
+  int seeds = 1;
+  int max_tasks = 24;
+  app.add_option("--time-limit", limit, "seconds per instance (anytime)")->capture_default_str();
+  app.add_option("--seeds", seeds, "instances per size")->capture_default_str();
+  app.add_option("--max-tasks", max_tasks, "largest instance, in tasks")->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+
+  const auto domain = mba::pddl::load_domain(std::string(MBA_SOURCE_DIR) + "/domains/mba/domain.pddl");
+  const Row rows[] = {{8, 1, 1}, {8, 3, 1}, {8, 6, 2}, {12, 9, 3}, {16, 12, 4}, {30, 12, 4}, {30, 18, 6}};
+  fmt::print("{:>4} {:>5} {:>4} {:>4} {:>10} {:>10} {:>10} {:>10} {:>10} {:>8} {:>9}\n", "wps", "tasks", "seed",
+             "opt?", "first[s]", "first/opt", "best[s]", "best/opt", "optimum", "expanded", "status");
+  for (const Row& row : rows) {
+    const int tasks = row.deliveries + row.guards;
+    if (tasks > max_tasks) continue;
+    for (int seed = 1; seed <= seeds; ++seed) {
+      const auto inst = mba::planner::make_robot_instance(
+          {row.waypoints, row.deliveries, row.guards, static_cast<std::uint32_t>(seed)});
+      const auto problem = mba::planner::make_robot_problem(domain, inst.world, inst.now, inst.goals);
+      const double optimum = tasks <= 16 ? mba::planner::optimal_makespan(inst) : NAN;
+      double first_makespan = NAN;
+      mba::planner::SearchOptions options;
+      options.on_plan = [&](const mba::pddl::Plan& p, double) {
+        if (std::isnan(first_makespan)) first_makespan = p.makespan();
+      };
+      mba::planner::BuiltinPlanner planner(options);
+      mba::planner::PlanRequest request{&domain, &problem, std::chrono::milliseconds(static_cast<long>(limit * 1000)),
+                                        true};
+      const auto r = planner.plan(request, std::stop_token{});
+      const auto& s = r.statistics;
+      fmt::print("{:>4} {:>5} {:>4} {:>4} {:>10.4f} {:>10.4f} {:>10.3f} {:>10.4f} {:>10.1f} {:>8} {:>9}\n",
+                 row.waypoints, tasks, seed, r.status == mba::planner::PlanStatus::SolvedOptimal ? "yes" : "no",
+                 s.first_plan_seconds.value_or(NAN), first_makespan / optimum, s.best_plan_seconds.value_or(NAN),
+                 r.makespan / optimum, optimum, s.expanded, mba::planner::to_string(r.status));
+      std::fflush(stdout);
+    }
+  }
+  return 0;
+}

@@ -1,0 +1,34 @@
+#pragma once
+
+#include <cstdint>
+
+#include "planner/robot_problem.hpp"
+
+namespace mba::planner {
+
+// A random robot problem of the paper's kind, for benchmarks and tests:
+// waypoints scattered over an office-sized floor (straight-line distances),
+// deliveries between random waypoints, Guards with windows spread over time.
+struct RobotInstance {
+  RobotWorld world;
+  RobotNow now;
+  RobotGoals goals;
+};
+
+struct RobotInstanceShape {
+  int waypoints = 8;
+  int deliveries = 1;
+  int guards = 1;
+  std::uint32_t seed = 1;
+};
+
+RobotInstance make_robot_instance(const RobotInstanceShape& shape);
+
+// The optimal makespan, independently of any planner: a dynamic programme
+// over (tasks done, message carried, place) keeping the earliest time, which
+// is exact because the robot may always wait. Ignores the planner's epsilon
+// separations. Returns infinity when no order meets every window. Exponential
+// in the number of tasks: meant for up to about 16.
+double optimal_makespan(const RobotInstance& instance);
+
+}  // namespace mba::planner

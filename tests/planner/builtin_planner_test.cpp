@@ -1,0 +1,143 @@
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "pddl/ground_task.hpp"
+#include "pddl/parser.hpp"
+#include "pddl/validator.hpp"
+#include "planner/builtin_planner.hpp"
+#include "planner/robot_instances.hpp"
+#include "planner/robot_problem.hpp"
+
+namespace mba::planner {
+namespace {
+
+using namespace std::chrono_literals;
+
+pddl::Domain robot_domain() { return pddl::load_domain(std::string(MBA_SOURCE_DIR) + "/domains/mba/domain.pddl"); }
+
+PlanResult solve(const pddl::Domain& d, const pddl::Problem& p, bool anytime = true,
+                 std::chrono::milliseconds limit = 5000ms) {
+  BuiltinPlanner planner;
+  return planner.plan(PlanRequest{&d, &p, limit, anytime}, std::stop_token{});
+}
+
+// Small robot problems whose optimum the dynamic programme computes
+// independently; the planner must prove the same optimum (up to its epsilon
+// separations, 0.02 s per step) and every plan must validate.
+TEST(BuiltinPlanner, FindsTheIndependentlyComputedOptimum) {
+  const auto domain = robot_domain();
+  for (std::uint32_t seed = 1; seed <= 6; ++seed) {
+    const auto inst = make_robot_instance({5, 2, 1, seed});
+    const auto problem = make_robot_problem(domain, inst.world, inst.now, inst.goals);
+    const double optimum = optimal_makespan(inst);
+    const auto r = solve(domain, problem);
+    ASSERT_TRUE(r.has_plan()) << "seed " << seed << ": " << r.message;
+    EXPECT_EQ(r.status, PlanStatus::SolvedOptimal) << "seed " << seed;
+    EXPECT_GE(r.makespan, optimum - 1e-6) << "seed " << seed;
+    EXPECT_LE(r.makespan, optimum + 0.02 * static_cast<double>(r.plan->steps.size()) + 1e-6) << "seed " << seed;
+    const auto check = pddl::validate(pddl::ground(domain, problem), *r.plan);
+    EXPECT_TRUE(check.valid) << check.describe();
+  }
+}
+
+TEST(BuiltinPlanner, WaitsForATimedLiteralToOpenAWindow) {
+  const auto domain = robot_domain();
+  RobotWorld world{{"p1", "p2"}, {{0, 10}, {10, 0}}, 1.0, 2.0};
+  const auto problem = make_robot_problem(domain, world, RobotNow{"p1", 0.0}, {{}, {GuardGoal{"g", "p2", 100, 50, 200}}});
+  const auto r = solve(domain, problem);
+  ASSERT_TRUE(r.has_plan()) << r.message;
+  EXPECT_EQ(r.status, PlanStatus::SolvedOptimal);
+  ASSERT_EQ(r.plan->steps.size(), 2U);
+  EXPECT_EQ(r.plan->steps[1].action, "guard");
+  // The window opens at 100; the guard reads it, so it starts one epsilon later.
+  EXPECT_NEAR(r.plan->steps[1].time, 100.02, 1e-9);
+  EXPECT_NEAR(r.makespan, 150.02, 1e-9);
+}
+
+TEST(BuiltinPlanner, RebasesAbsoluteTimesToNow) {
+  const auto domain = robot_domain();
+  RobotWorld world{{"p1", "p6"}, {{0, 10}, {10, 0}}, 1.0, 2.0};
+  // Planning at 10:00 for a window that opens at 26:29.
+  const auto problem = make_robot_problem(domain, world, RobotNow{"p1", 600.0},
+                                          {{}, {GuardGoal{"g", "p6", 26 * 60 + 29, 200, 26 * 60 + 29 + 260}}});
+  ASSERT_EQ(problem.timed_literals.size(), 2U);
+  EXPECT_DOUBLE_EQ(problem.timed_literals[0].time, 989.0);
+  EXPECT_DOUBLE_EQ(problem.timed_literals[1].time, 1249.0);
+}
+
+TEST(BuiltinPlanner, ReportsAMissedWindowAsUnsolvable) {
+  const auto domain = robot_domain();
+  RobotWorld world{{"p1", "p2"}, {{0, 100}, {100, 0}}, 1.0, 2.0};
+  // 100 s away, but the window closes 80 s from now.
+  const auto problem = make_robot_problem(domain, world, RobotNow{"p1", 0.0}, {{}, {GuardGoal{"g", "p2", 0, 30, 80}}});
+  const auto r = solve(domain, problem);
+  EXPECT_EQ(r.status, PlanStatus::Unsolvable);
+  EXPECT_FALSE(r.has_plan());
+}
+
+const char* kMatchDomain = R"(
+(define (domain cellar) (:requirements :durative-actions)
+  (:predicates (light) (unused) (mended) (handfree))
+  (:durative-action light-match :parameters () :duration (= ?duration 5)
+    :condition (at start (unused))
+    :effect (and (at start (not (unused))) (at start (light)) (at end (not (light)))))
+  (:durative-action mend-fuse :parameters () :duration (= ?duration 3)
+    :condition (and (at start (handfree)) (over all (light)))
+    :effect (and (at start (not (handfree))) (at end (mended)) (at end (handfree)))))
+)";
+
+// Mending needs light over all, which only a burning match gives: the two
+// actions must overlap.
+TEST(BuiltinPlanner, SchedulesActionsThatMustRunConcurrently) {
+  const auto domain = pddl::parse_domain(kMatchDomain, "cellar.pddl");
+  const auto problem = pddl::parse_problem(
+      "(define (problem c) (:domain cellar) (:init (unused) (handfree)) (:goal (mended)))", "c.pddl", domain);
+  const auto r = solve(domain, problem);
+  ASSERT_TRUE(r.has_plan()) << r.message;
+  EXPECT_EQ(r.status, PlanStatus::SolvedOptimal);
+  ASSERT_EQ(r.plan->steps.size(), 2U);
+  EXPECT_EQ(r.plan->steps[0].action, "light-match");
+  // Mending reads the light only over all (the open interval after its
+  // start), so it may start with the match; it must end while it burns.
+  EXPECT_NEAR(r.plan->steps[1].time, 0.0, 1e-9);
+  EXPECT_LT(r.plan->steps[1].end(), r.plan->steps[0].end());
+  EXPECT_NEAR(r.makespan, 5.0, 1e-9);
+}
+
+TEST(BuiltinPlanner, ProvesUnsolvableWhenNothingReachesTheGoal) {
+  const auto domain = pddl::parse_domain(kMatchDomain, "cellar.pddl");
+  // No match: no light, no mending.
+  const auto problem =
+      pddl::parse_problem("(define (problem c) (:domain cellar) (:init (handfree)) (:goal (mended)))", "c.pddl", domain);
+  EXPECT_EQ(solve(domain, problem).status, PlanStatus::Unsolvable);
+}
+
+TEST(BuiltinPlanner, StopsAtTheFirstPlanUnlessAnytime) {
+  const auto domain = robot_domain();
+  const auto inst = make_robot_instance({8, 5, 1, 3});
+  const auto problem = make_robot_problem(domain, inst.world, inst.now, inst.goals);
+  const auto first = solve(domain, problem, false);
+  ASSERT_TRUE(first.has_plan());
+  EXPECT_EQ(first.statistics.plans_found, 1U);
+  const auto best = solve(domain, problem, true);
+  ASSERT_TRUE(best.has_plan());
+  EXPECT_LE(best.makespan, first.makespan + 1e-9);
+  ASSERT_TRUE(best.statistics.best_plan_seconds.has_value());
+  EXPECT_GE(*best.statistics.best_plan_seconds, *best.statistics.first_plan_seconds);
+}
+
+TEST(BuiltinPlanner, ACancelledCallReturnsCancelled) {
+  const auto domain = robot_domain();
+  const auto inst = make_robot_instance({30, 12, 4, 1});
+  const auto problem = make_robot_problem(domain, inst.world, inst.now, inst.goals);
+  std::stop_source stop;
+  stop.request_stop();
+  BuiltinPlanner planner;
+  const auto r = planner.plan(PlanRequest{&domain, &problem, 5000ms, true}, stop.get_token());
+  // Cancelled at once: either before any plan, or with the plan found so far.
+  EXPECT_TRUE(r.status == PlanStatus::Cancelled || r.status == PlanStatus::Solved) << to_string(r.status);
+  EXPECT_LT(r.statistics.total_seconds, 1.0);
+}
+
+}  // namespace
+}  // namespace mba::planner

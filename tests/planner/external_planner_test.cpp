@@ -1,0 +1,126 @@
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#include "pddl/parser.hpp"
+#include "planner/external_planner.hpp"
+#include "planner/planner_factory.hpp"
+#include "planner/robot_problem.hpp"
+
+namespace mba::planner {
+namespace {
+
+using namespace std::chrono_literals;
+using ::testing::HasSubstr;
+
+// Fake planners: shell commands that behave as broken (or working) planners do.
+class ExternalPlannerTest : public ::testing::Test {
+ protected:
+  PlanResult run(const std::string& command, std::chrono::milliseconds limit = 3000ms) {
+    ExternalPlanner planner({command, "fake"});
+    return planner.plan(PlanRequest{&domain_, &problem_, limit, true}, std::stop_token{});
+  }
+
+  pddl::Domain domain_ = pddl::load_domain(std::string(MBA_SOURCE_DIR) + "/domains/mba/domain.pddl");
+  pddl::Problem problem_ = make_robot_problem(domain_, RobotWorld{{"p1", "p2"}, {{0, 10}, {10, 0}}, 1.0, 2.0},
+                                              RobotNow{"p1", 0.0}, {{DeliveryGoal{"m", "p1", "p2"}}, {}});
+  // A correct plan for it: get at p1, go to p2, give.
+  std::string good_ = "0.000: (get-message r m p1) [2.000]\n2.020: (goto r p1 p2) [10.000]\n"
+                      "12.040: (give-message r m p2) [2.000]\n";
+};
+
+TEST_F(ExternalPlannerTest, ReadsAPlanFromStdoutAmongOtherOutput) {
+  const auto r = run("echo 'Initial heuristic = 3'; printf '; Plan found\\n" + good_ + "' ; echo done {domain} {problem}");
+  ASSERT_TRUE(r.has_plan()) << r.message;
+  EXPECT_EQ(r.status, PlanStatus::Solved);
+  EXPECT_NEAR(r.makespan, 14.04, 1e-9);
+}
+
+TEST_F(ExternalPlannerTest, ReadsPlanFilesAndKeepsTheBest) {
+  // Two plans as an anytime planner writes them: {plan}.1 worse, {plan}.2 better.
+  const std::string worse = "0.000: (goto r p1 p2) [10.000]\n10.020: (goto r p2 p1) [10.000]\n"
+                            "20.040: (get-message r m p1) [2.000]\n22.060: (goto r p1 p2) [10.000]\n"
+                            "32.080: (give-message r m p2) [2.000]\n";
+  const auto r = run("test -f {domain} && printf '" + worse + "' > {plan}.1 && printf '" + good_ + "' > {plan}.2 # {problem}");
+  ASSERT_TRUE(r.has_plan()) << r.message;
+  EXPECT_NEAR(r.makespan, 14.04, 1e-9);
+  EXPECT_EQ(r.statistics.plans_found, 2U);
+}
+
+TEST_F(ExternalPlannerTest, ACrashIsACleanFailure) {
+  const auto r = run("kill -SEGV $$ # {domain} {problem}");
+  EXPECT_EQ(r.status, PlanStatus::Failed);
+  EXPECT_THAT(r.message, HasSubstr("crashed (signal 11)"));
+}
+
+TEST_F(ExternalPlannerTest, AHangIsKilledAtTheDeadline) {
+  const auto began = std::chrono::steady_clock::now();
+  // The planner forks a helper that would outlive it; the group is killed.
+  const auto r = run("sleep 30 & sleep 30 # {domain} {problem}", 300ms);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+  EXPECT_EQ(r.status, PlanStatus::NoPlanInTime);
+  EXPECT_THAT(r.message, HasSubstr("was stopped"));
+  EXPECT_LT(seconds, 3.0);
+}
+
+TEST_F(ExternalPlannerTest, ATermIgnoringHangIsKilledToo) {
+  const auto began = std::chrono::steady_clock::now();
+  const auto r = run("trap '' TERM; sleep 30 # {domain} {problem}", 300ms);
+  EXPECT_EQ(r.status, PlanStatus::NoPlanInTime);
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count(), 3.0);
+}
+
+TEST_F(ExternalPlannerTest, CancellationStopsTheProcess) {
+  ExternalPlanner planner({"sleep 30 # {domain} {problem}", "fake"});
+  std::stop_source stop;
+  std::jthread canceller([&] {
+    std::this_thread::sleep_for(100ms);
+    stop.request_stop();
+  });
+  const auto r = planner.plan(PlanRequest{&domain_, &problem_, 10000ms, true}, stop.get_token());
+  EXPECT_EQ(r.status, PlanStatus::Cancelled);
+  EXPECT_LT(r.statistics.total_seconds, 3.0);
+}
+
+TEST_F(ExternalPlannerTest, GarbageIsACleanFailure) {
+  const auto r = run("head -c 2000 /dev/urandom | tr -dc 'a-z()0-9:. \\n'; echo; echo '1.0: (((' # {domain} {problem}");
+  EXPECT_EQ(r.status, PlanStatus::Failed);
+  EXPECT_FALSE(r.has_plan());
+  EXPECT_FALSE(r.message.empty());
+}
+
+TEST_F(ExternalPlannerTest, AWrongPlanIsRejectedByTheValidator) {
+  // Gives the message before getting it.
+  const auto r = run("echo '0.000: (goto r p1 p2) [10.000]'; echo '10.020: (give-message r m p2) [2.000]' # {domain} {problem}");
+  EXPECT_EQ(r.status, PlanStatus::Failed);
+  EXPECT_THAT(r.message, HasSubstr("invalid"));
+  EXPECT_THAT(r.message, HasSubstr("(carrying r m) is false"));
+}
+
+TEST_F(ExternalPlannerTest, AMissingProgramIsNamed) {
+  const auto r = run("/nonexistent/planner {domain} {problem}");
+  EXPECT_EQ(r.status, PlanStatus::Failed);
+  EXPECT_THAT(r.message, HasSubstr("command not found"));
+}
+
+TEST(PlannerFactory, KnowsTheBuiltinTheExternalAndThePresets) {
+  EXPECT_EQ(make_planner({"builtin", ""})->name(), "builtin");
+  EXPECT_EQ(make_planner({"popf", ""})->name(), "popf");
+  EXPECT_EQ(make_planner({"tfd", ""})->name(), "tfd");
+  EXPECT_EQ(external_preset("lpg-td")->command, "lpg-td -o {domain} -f {problem} -out {plan} -n 3");
+  EXPECT_THROW(make_planner({"external", ""}), std::invalid_argument);
+  EXPECT_THROW(make_planner({"external", "planner-without-placeholders"}), std::invalid_argument);
+  try {
+    make_planner({"sapa", ""});
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_THAT(e.what(), HasSubstr("expected builtin, external, or one of popf, optic, lpg-td, tfd"));
+  }
+}
+
+}  // namespace
+}  // namespace mba::planner
