@@ -108,12 +108,13 @@ void add_plan_command(CLI::App& app, int& exit_status) {
   CLI::App* cmd = app.add_subcommand("plan", "Plan for a PDDL 2.2 domain and problem; print the plan in IPC format");
   cmd->add_option("domain", o->domain, "PDDL domain file")->required();
   cmd->add_option("problem", o->problem, "PDDL problem file")->required();
-  cmd->add_option("--timeout", o->timeout, "seconds the planner may take")->capture_default_str()->check(CLI::PositiveNumber);
+  cmd->add_option("--timeout", o->timeout, "seconds the planner may take")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   cmd->add_option("--planner", o->planner,
                   "builtin, external (with --command), or a preset: " + planner::external_preset_names())
       ->capture_default_str();
-  cmd->add_option("--command", o->command,
-                  "external planner command with {domain}, {problem} and {plan} placeholders");
+  cmd->add_option("--command", o->command, "external planner command with {domain}, {problem} and {plan} placeholders");
   cmd->add_flag("--anytime", o->anytime, "keep improving the plan until the timeout");
   cmd->footer(
       "Exit status: 0 a plan was found; 1 the problem is unsolvable or no plan was found in time; 2 bad input.\n"
@@ -128,8 +129,9 @@ void add_plan_command(CLI::App& app, int& exit_status) {
   val->add_option("--tolerance", v->tolerance, "seconds within which happenings are simultaneous (VAL's default)")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
-  val->footer("Prints 'valid' with the makespan and metric, or the first violation with its plan line.\n"
-              "Exit status: 0 valid; 1 invalid; 2 bad input.");
+  val->footer(
+      "Prints 'valid' with the makespan and metric, or the first violation with its plan line.\n"
+      "Exit status: 0 valid; 1 invalid; 2 bad input.");
   val->callback([v, &exit_status] { exit_status = validate(*v); });
 }
 

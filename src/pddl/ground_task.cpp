@@ -89,7 +89,8 @@ bool GroundEffects::apply(State& state, double duration) const {
   }
   for (const int a : del) state.atoms[static_cast<std::size_t>(a)] = false;
   for (const int a : add) state.atoms[static_cast<std::size_t>(a)] = true;
-  for (std::size_t i = 0; i < numeric.size(); ++i) state.values[static_cast<std::size_t>(numeric[i].fluent)] = updated[i];
+  for (std::size_t i = 0; i < numeric.size(); ++i)
+    state.values[static_cast<std::size_t>(numeric[i].fluent)] = updated[i];
   return true;
 }
 
@@ -121,8 +122,10 @@ std::string GroundTask::first_unmet(const GroundCondition& condition, const Stat
     n.right.collect_fluents(fluents);
     std::string values;
     for (const int f : fluents)
-      values += fmt::format(" {}={}", fluent_names[static_cast<std::size_t>(f)], state.values[static_cast<std::size_t>(f)]);
-    return fmt::format("a numeric condition{}{}", n.negated ? " (negated)" : "", values.empty() ? "" : " with" + values);
+      values +=
+          fmt::format(" {}={}", fluent_names[static_cast<std::size_t>(f)], state.values[static_cast<std::size_t>(f)]);
+    return fmt::format("a numeric condition{}{}", n.negated ? " (negated)" : "",
+                       values.empty() ? "" : " with" + values);
   }
   return "";
 }
@@ -212,8 +215,8 @@ class Grounder {
                     std::size_t bound) const {
     switch (c.kind) {
       case ConditionKind::And:
-        return std::ranges::all_of(c.children,
-                                   [&](const Condition& child) { return static_holds(child, positive, a, binding, bound); });
+        return std::ranges::all_of(
+            c.children, [&](const Condition& child) { return static_holds(child, positive, a, binding, bound); });
       case ConditionKind::Not: return static_holds(c.children[0], !positive, a, binding, bound);
       case ConditionKind::Atom:
       case ConditionKind::Equality: {
@@ -224,8 +227,8 @@ class Grounder {
           if (!object) return true;
           args.push_back(*object);
         }
-        const bool value = c.kind == ConditionKind::Equality ? args[0] == args[1]
-                                                             : initial_keys_.contains(key_of(c.atom.name, args));
+        const bool value =
+            c.kind == ConditionKind::Equality ? args[0] == args[1] : initial_keys_.contains(key_of(c.atom.name, args));
         return value == positive;
       }
       case ConditionKind::Compare: return true;
@@ -241,7 +244,8 @@ class Grounder {
     return std::nullopt;
   }
 
-  std::vector<std::string> args_of(const Atom& atom, const std::vector<std::string>& names, const Binding& binding) const {
+  std::vector<std::string> args_of(const Atom& atom, const std::vector<std::string>& names,
+                                   const Binding& binding) const {
     std::vector<std::string> out;
     for (const auto& t : atom.args) {
       if (!t.empty() && t[0] == '?') {
@@ -263,7 +267,7 @@ class Grounder {
     g.durative = a.durative;
     if (a.durative) g.duration = expression_of(a.duration, names, binding);
     for (const auto& c : a.conditions) {
-      GroundCondition& target = c.when == TimeSpec::AtStart ? g.at_start
+      GroundCondition& target = c.when == TimeSpec::AtStart   ? g.at_start
                                 : c.when == TimeSpec::OverAll ? g.over_all
                                                               : g.at_end;
       flatten(c.condition, true, names, binding, target);
@@ -332,7 +336,8 @@ class Grounder {
       const std::string key = key_of(e.fluent.name, args_of(e.fluent, names, binding));
       if (!changing_functions_.contains(e.fluent.name)) {
         const auto it = initial_values_.find(key);
-        return GroundExpression{.kind = ExprKind::Number, .value = it == initial_values_.end() ? kUndefined : it->second};
+        return GroundExpression{.kind = ExprKind::Number,
+                                .value = it == initial_values_.end() ? kUndefined : it->second};
       }
       g.fluent = fluent_id(key);
       return g;
@@ -349,7 +354,8 @@ class Grounder {
   int atom_id(const std::string& key) { return intern(key, atoms_, task_.atom_names); }
   int fluent_id(const std::string& key) { return intern(key, fluents_, task_.fluent_names); }
 
-  static int intern(const std::string& key, std::map<std::string, int, std::less<>>& index, std::vector<std::string>& names) {
+  static int intern(const std::string& key, std::map<std::string, int, std::less<>>& index,
+                    std::vector<std::string>& names) {
     const auto [it, inserted] = index.try_emplace(key, static_cast<int>(names.size()));
     if (inserted) names.push_back(key);
     return it->second;

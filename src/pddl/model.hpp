@@ -44,10 +44,10 @@ enum class ConditionKind { And, Atom, Not, Equality, Compare };
 // equality of terms) and numeric comparisons. `Not` wraps one child.
 struct Condition {
   ConditionKind kind = ConditionKind::And;
-  Atom atom;                         // Atom; Equality uses args[0] == args[1]
+  Atom atom;                                  // Atom; Equality uses args[0] == args[1]
   Comparator comparator = Comparator::Equal;  // Compare
-  std::vector<Expression> sides;     // Compare: left, right
-  std::vector<Condition> children;   // And, Not
+  std::vector<Expression> sides;              // Compare: left, right
+  std::vector<Condition> children;            // And, Not
   bool operator==(const Condition&) const = default;
 };
 

@@ -17,11 +17,21 @@ namespace {
 
 // Requirements PDDL defines that MBA does not implement, so that a domain
 // using them is refused by name rather than misread.
-const std::set<std::string, std::less<>> kKnownUnsupported = {
-    ":adl", ":disjunctive-preconditions", ":existential-preconditions", ":universal-preconditions",
-    ":quantified-preconditions", ":conditional-effects", ":derived-predicates", ":duration-inequalities",
-    ":continuous-effects", ":preferences", ":constraints", ":action-costs", ":object-fluents",
-    ":timed-initial-fluents", ":numeric-fluents-with-objects"};
+const std::set<std::string, std::less<>> kKnownUnsupported = {":adl",
+                                                              ":disjunctive-preconditions",
+                                                              ":existential-preconditions",
+                                                              ":universal-preconditions",
+                                                              ":quantified-preconditions",
+                                                              ":conditional-effects",
+                                                              ":derived-predicates",
+                                                              ":duration-inequalities",
+                                                              ":continuous-effects",
+                                                              ":preferences",
+                                                              ":constraints",
+                                                              ":action-costs",
+                                                              ":object-fluents",
+                                                              ":timed-initial-fluents",
+                                                              ":numeric-fluents-with-objects"};
 
 struct Signature {
   std::vector<TypedName> parameters;
@@ -30,8 +40,8 @@ struct Signature {
 // What names an expression may use where it is parsed.
 struct Scope {
   const std::vector<TypedName>* variables = nullptr;
-  bool ground = false;            // a problem's goal or init: no variables
-  bool duration_allowed = false;  // ?duration, inside a durative action
+  bool ground = false;              // a problem's goal or init: no variables
+  bool duration_allowed = false;    // ?duration, inside a durative action
   bool total_time_allowed = false;  // total-time, inside a metric
 };
 
@@ -63,8 +73,8 @@ class Parser {
         expect_size(section, 2, "(:domain NAME)");
         p.domain_name = symbol(section.items[1], "a domain name");
         if (p.domain_name != domain.name)
-          fail(section.items[1], fmt::format("problem is for domain '{}', but the domain is '{}'", p.domain_name,
-                                             domain.name));
+          fail(section.items[1],
+               fmt::format("problem is for domain '{}', but the domain is '{}'", p.domain_name, domain.name));
       } else if (key == ":requirements") {
         p.requirements = requirements(section);
       } else if (key == ":objects") {
@@ -122,13 +132,13 @@ class Parser {
 
   std::string header_name(const SExpr& root, const char* what) {
     const SExpr& header = root.items[1];
-    if (header.head() != what || header.items.size() != 2)
-      fail(header, fmt::format("expected ({} NAME)", what));
+    if (header.head() != what || header.items.size() != 2) fail(header, fmt::format("expected ({} NAME)", what));
     return symbol(header.items[1], fmt::format("a {} name", what));
   }
 
   std::string symbol(const SExpr& e, const std::string& expected) const {
-    if (e.is_list || e.atom.empty()) fail(e, fmt::format("expected {}, found {}", expected, e.is_list ? "a list" : "nothing"));
+    if (e.is_list || e.atom.empty())
+      fail(e, fmt::format("expected {}, found {}", expected, e.is_list ? "a list" : "nothing"));
     return e.atom;
   }
 
@@ -203,7 +213,8 @@ class Parser {
     } else if (key == ":predicates") {
       for (std::size_t i = 1; i < section.items.size(); ++i) {
         Skeleton s = skeleton(section.items[i], "a predicate (name ?parameter - type ...)");
-        if (predicates_.contains(s.name)) fail(section.items[i], fmt::format("predicate '{}' is declared twice", s.name));
+        if (predicates_.contains(s.name))
+          fail(section.items[i], fmt::format("predicate '{}' is declared twice", s.name));
         predicates_[s.name] = s;
         d.predicates.push_back(std::move(s));
       }
@@ -261,7 +272,8 @@ class Parser {
         if (!value.is_list) fail(value, "expected (?parameter - type ...)");
         a.parameters = typed_list(value, 0, true);
         for (const auto& p : a.parameters)
-          if (p.name.empty() || p.name[0] != '?') fail(value, fmt::format("parameter '{}' must start with '?'", p.name));
+          if (p.name.empty() || p.name[0] != '?')
+            fail(value, fmt::format("parameter '{}' must start with '?'", p.name));
       } else if (k == ":duration" && durative) {
         a.duration = duration(value, a);
         has_duration = true;
@@ -319,15 +331,14 @@ class Parser {
       for (std::size_t i = 1; i < e.items.size(); ++i) timed_effects(e.items[i], a);
       return;
     }
-    if (e.head() == "forall" || e.head() == "when")
-      fail(e, fmt::format("'{}' effects are not supported", e.head()));
+    if (e.head() == "forall" || e.head() == "when") fail(e, fmt::format("'{}' effects are not supported", e.head()));
     const auto [when, body] = time_spec(e, false);
     effects(*body, when, scope_of(a), a.effects);
   }
 
   std::pair<TimeSpec, const SExpr*> time_spec(const SExpr& e, bool condition_side) const {
-    const char* expected = condition_side ? "(at start ...), (over all ...) or (at end ...)"
-                                          : "(at start ...) or (at end ...)";
+    const char* expected =
+        condition_side ? "(at start ...), (over all ...) or (at end ...)" : "(at start ...) or (at end ...)";
     if (!e.is_list || e.items.size() != 3) fail(e, fmt::format("expected {}", expected));
     if (e.items[0].is_symbol("at") && e.items[1].is_symbol("start")) return {TimeSpec::AtStart, &e.items[2]};
     if (e.items[0].is_symbol("at") && e.items[1].is_symbol("end")) return {TimeSpec::AtEnd, &e.items[2]};
@@ -352,10 +363,11 @@ class Parser {
       out.push_back(Effect{when, EffectKind::Delete, atom(e.items[1], scope), {}});
       return;
     }
-    static const std::map<std::string, EffectKind, std::less<>> numeric = {
-        {"assign", EffectKind::Assign},     {"increase", EffectKind::Increase},
-        {"decrease", EffectKind::Decrease}, {"scale-up", EffectKind::ScaleUp},
-        {"scale-down", EffectKind::ScaleDown}};
+    static const std::map<std::string, EffectKind, std::less<>> numeric = {{"assign", EffectKind::Assign},
+                                                                           {"increase", EffectKind::Increase},
+                                                                           {"decrease", EffectKind::Decrease},
+                                                                           {"scale-up", EffectKind::ScaleUp},
+                                                                           {"scale-down", EffectKind::ScaleDown}};
     if (const auto it = numeric.find(head); it != numeric.end()) {
       if (e.items.size() != 3) fail(e, fmt::format("expected ({} (FUNCTION ...) EXPRESSION)", head));
       if (e.items[2].is_symbol("#t") || (e.items[2].is_list && e.items[2].items.size() == 3 &&
@@ -383,12 +395,15 @@ class Parser {
     if (head == "not") {
       if (e.items.size() != 2) fail(e, "expected (not CONDITION)");
       Condition inner = condition(e.items[1], scope);
-      if (inner.kind == ConditionKind::And) fail(e.items[1], "only an atom, an equality or a comparison can be negated");
+      if (inner.kind == ConditionKind::And)
+        fail(e.items[1], "only an atom, an equality or a comparison can be negated");
       return Condition{.kind = ConditionKind::Not, .children = {std::move(inner)}};
     }
-    static const std::map<std::string, Comparator, std::less<>> comparators = {
-        {"<", Comparator::Less},          {"<=", Comparator::LessEqual}, {"=", Comparator::Equal},
-        {">=", Comparator::GreaterEqual}, {">", Comparator::Greater}};
+    static const std::map<std::string, Comparator, std::less<>> comparators = {{"<", Comparator::Less},
+                                                                               {"<=", Comparator::LessEqual},
+                                                                               {"=", Comparator::Equal},
+                                                                               {">=", Comparator::GreaterEqual},
+                                                                               {">", Comparator::Greater}};
     if (const auto it = comparators.find(head); it != comparators.end()) {
       if (e.items.size() != 3) fail(e, fmt::format("expected ({} LEFT RIGHT)", head));
       const SExpr& left = e.items[1];
@@ -422,8 +437,8 @@ class Parser {
 
   void arguments(const SExpr& e, const Skeleton& skeleton, const Scope& scope, Atom& a) {
     if (e.items.size() - 1 != skeleton.parameters.size())
-      fail(e, fmt::format("'{}' takes {} argument(s), found {}", a.name, skeleton.parameters.size(),
-                          e.items.size() - 1));
+      fail(e,
+           fmt::format("'{}' takes {} argument(s), found {}", a.name, skeleton.parameters.size(), e.items.size() - 1));
     for (std::size_t i = 1; i < e.items.size(); ++i) {
       a.args.push_back(term(e.items[i], scope));
       const std::string type = type_of(a.args.back(), scope);
@@ -454,7 +469,8 @@ class Parser {
     const std::string name = symbol(e, "a variable or an object");
     if (name[0] == '?') {
       if (scope.ground) fail(e, fmt::format("variable '{}' in a problem; expected an object", name));
-      if (scope.variables == nullptr || std::ranges::find(*scope.variables, name, &TypedName::name) == scope.variables->end())
+      if (scope.variables == nullptr ||
+          std::ranges::find(*scope.variables, name, &TypedName::name) == scope.variables->end())
         fail(e, fmt::format("'{}' is not a parameter of this action", name));
       return name;
     }
@@ -485,8 +501,7 @@ class Parser {
       if (head == "-" && e.items.size() == 2)
         return Expression{.kind = ExprKind::Neg, .operands = {expression(e.items[1], scope)}};
       if (e.items.size() != 3) fail(e, fmt::format("expected ({} LEFT RIGHT)", head));
-      return Expression{.kind = it->second,
-                        .operands = {expression(e.items[1], scope), expression(e.items[2], scope)}};
+      return Expression{.kind = it->second, .operands = {expression(e.items[1], scope), expression(e.items[2], scope)}};
     }
     if (head == "total-time" && e.items.size() == 1) {
       if (!scope.total_time_allowed) fail(e, "total-time is allowed only in a :metric");

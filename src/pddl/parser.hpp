@@ -11,8 +11,8 @@ namespace mba::pddl {
 // The PDDL 2.2 subset MBA reads, by requirement flag. A domain or problem
 // that declares any other requirement is refused with its name.
 inline constexpr std::string_view kSupportedRequirements[] = {
-    ":strips",          ":typing",        ":negative-preconditions", ":equality",
-    ":durative-actions", ":numeric-fluents", ":fluents",               ":timed-initial-literals",
+    ":strips",          ":typing",  ":negative-preconditions", ":equality", ":durative-actions",
+    ":numeric-fluents", ":fluents", ":timed-initial-literals",
 };
 
 // Parse a domain or problem text; `file` names it in errors. Throws

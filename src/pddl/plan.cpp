@@ -134,7 +134,8 @@ void for_each_step(std::string_view text, const std::string& file, OnStep on_ste
 
 Plan parse_plan(std::string_view text, const std::string& file) {
   Plan plan;
-  for_each_step(text, file, [&](PlanStep s) { plan.steps.push_back(std::move(s)); }, [] {});
+  for_each_step(
+      text, file, [&](PlanStep s) { plan.steps.push_back(std::move(s)); }, [] {});
   return plan;
 }
 

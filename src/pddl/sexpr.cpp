@@ -94,8 +94,6 @@ class Reader {
 
 }  // namespace
 
-std::vector<SExpr> read_sexprs(std::string_view text, const std::string& file) {
-  return Reader(text, file).read_all();
-}
+std::vector<SExpr> read_sexprs(std::string_view text, const std::string& file) { return Reader(text, file).read_all(); }
 
 }  // namespace mba::pddl

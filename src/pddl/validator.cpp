@@ -13,7 +13,8 @@ std::string ValidationResult::describe() const {
     return metric ? fmt::format("valid: makespan {:.6f}, metric {:.6f}", makespan, *metric)
                   : fmt::format("valid: makespan {:.6f}", makespan);
   if (!violation) return "invalid";
-  if (violation->plan_line > 0) return fmt::format("invalid: plan line {}: {}", violation->plan_line, violation->message);
+  if (violation->plan_line > 0)
+    return fmt::format("invalid: plan line {}: {}", violation->plan_line, violation->message);
   return "invalid: " + violation->message;
 }
 
@@ -46,12 +47,14 @@ class Validator {
         if (!running[i]) continue;
         const GroundAction& a = action_of(i);
         if (!a.over_all.holds(state, duration_of(i)))
-          return fail(i, fmt::format("{} at {:.6f}: its invariant {} is false at {:.6f}", plan_.steps[i].signature(),
-                                     plan_.steps[i].time, task_.first_unmet(a.over_all, state, duration_of(i)), h.time));
+          return fail(i,
+                      fmt::format("{} at {:.6f}: its invariant {} is false at {:.6f}", plan_.steps[i].signature(),
+                                  plan_.steps[i].time, task_.first_unmet(a.over_all, state, duration_of(i)), h.time));
       }
     }
     if (!task_.goal.holds(state))
-      return fail_plan(fmt::format("the goal is not met at the end of the plan: {}", task_.first_unmet(task_.goal, state)));
+      return fail_plan(
+          fmt::format("the goal is not met at the end of the plan: {}", task_.first_unmet(task_.goal, state)));
     result_.valid = true;
     if (task_.metric) result_.metric = task_.metric->expression.evaluate(state.values, kUndefined, result_.makespan);
     return result_;
@@ -121,14 +124,13 @@ class Validator {
         const Happening& a = happenings_[i];
         const Happening& b = happenings_[j];
         if (b.time - a.time > options_.tolerance + 1e-9) break;
-        const bool same_step = a.kind != HappeningKind::TimedLiteral && b.kind != HappeningKind::TimedLiteral &&
-                               a.index == b.index;
+        const bool same_step =
+            a.kind != HappeningKind::TimedLiteral && b.kind != HappeningKind::TimedLiteral && a.index == b.index;
         if (same_step || (a.kind == HappeningKind::TimedLiteral && b.kind == HappeningKind::TimedLiteral)) continue;
         if (!interfere(footprints[i], footprints[j])) continue;
         const Happening& later = b.kind == HappeningKind::TimedLiteral ? a : b;
-        fail(later.index,
-             fmt::format("{} and {} interfere and are not separated by more than the tolerance {}", describe(a),
-                         describe(b), options_.tolerance));
+        fail(later.index, fmt::format("{} and {} interfere and are not separated by more than the tolerance {}",
+                                      describe(a), describe(b), options_.tolerance));
         return false;
       }
     }

@@ -2,8 +2,8 @@
 
 #include <fmt/format.h>
 
-#include <charconv>
 #include <array>
+#include <charconv>
 
 namespace mba::pddl {
 namespace {

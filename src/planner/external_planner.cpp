@@ -122,8 +122,8 @@ PlanResult ExternalPlanner::plan(const PlanRequest& request, std::stop_token sto
   command = replace_all(command, "{problem}", quoted(problem_file));
   command = replace_all(command, "{plan}", quoted(plan_file));
 
-  const ProcessOutcome run = run_child_process(command, dir, dir / "stdout.txt", dir / "stderr.txt",
-                                               began + request.time_limit, stop);
+  const ProcessOutcome run =
+      run_child_process(command, dir, dir / "stdout.txt", dir / "stderr.txt", began + request.time_limit, stop);
   result.statistics.total_seconds = run.seconds;
 
   // Every plan it left: on stdout, in {plan}, in {plan}.N and {plan}_N.SOL.
@@ -149,7 +149,8 @@ PlanResult ExternalPlanner::plan(const PlanRequest& request, std::stop_token sto
     for (auto& plan : plans) {
       const auto check = pddl::validate(task, plan);
       if (!check.valid) {
-        if (first_problem.empty()) first_problem = fmt::format("its plan in {} is invalid: {}", source, check.describe());
+        if (first_problem.empty())
+          first_problem = fmt::format("its plan in {} is invalid: {}", source, check.describe());
         continue;
       }
       const double objective = check.metric.value_or(check.makespan);
@@ -177,8 +178,8 @@ PlanResult ExternalPlanner::plan(const PlanRequest& request, std::stop_token sto
     result.message = fmt::format("{} was cancelled and stopped", config_.name);
   } else if (run.timed_out) {
     result.status = PlanStatus::NoPlanInTime;
-    result.message = fmt::format("{} found no plan within {} ms and was stopped", config_.name,
-                                 request.time_limit.count());
+    result.message =
+        fmt::format("{} found no plan within {} ms and was stopped", config_.name, request.time_limit.count());
   } else if (run.signal != 0) {
     result.message = fmt::format("{} crashed (signal {})", config_.name, run.signal);
   } else if (!first_problem.empty()) {

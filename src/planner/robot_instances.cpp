@@ -1,8 +1,8 @@
 #include "planner/robot_instances.hpp"
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <cmath>
-#include <fmt/format.h>
 #include <limits>
 #include <random>
 #include <unordered_map>
@@ -32,7 +32,8 @@ RobotInstance make_robot_instance(const RobotInstanceShape& shape) {
     const int from = place(rng);
     int to = place(rng);
     if (to == from) to = (from + 1) % shape.waypoints;
-    inst.goals.deliveries.push_back(DeliveryGoal{fmt::format("m{}", d + 1), inst.world.waypoints[static_cast<std::size_t>(from)],
+    inst.goals.deliveries.push_back(DeliveryGoal{fmt::format("m{}", d + 1),
+                                                 inst.world.waypoints[static_cast<std::size_t>(from)],
                                                  inst.world.waypoints[static_cast<std::size_t>(to)]});
   }
   // Windows spread over the time the deliveries take, each wide enough to
@@ -41,8 +42,9 @@ RobotInstance make_robot_instance(const RobotInstanceShape& shape) {
   std::uniform_real_distribution<double> start(60.0, std::max(61.0, horizon));
   for (int g = 0; g < shape.guards; ++g) {
     const double s = start(rng);
-    inst.goals.guards.push_back(
-        GuardGoal{fmt::format("g{}", g + 1), inst.world.waypoints[static_cast<std::size_t>(place(rng))], s, 60.0, s + 60.0 + 240.0});
+    inst.goals.guards.push_back(GuardGoal{fmt::format("g{}", g + 1),
+                                          inst.world.waypoints[static_cast<std::size_t>(place(rng))], s, 60.0,
+                                          s + 60.0 + 240.0});
   }
   return inst;
 }
@@ -52,13 +54,16 @@ double optimal_makespan(const RobotInstance& inst) {
   const auto index = [&](const std::string& name) {
     return static_cast<int>(std::ranges::find(w.waypoints, name) - w.waypoints.begin());
   };
-  const auto travel = [&](int a, int b) { return a == b ? 0.0 : w.distances[static_cast<std::size_t>(a)][static_cast<std::size_t>(b)] / w.speed; };
+  const auto travel = [&](int a, int b) {
+    return a == b ? 0.0 : w.distances[static_cast<std::size_t>(a)][static_cast<std::size_t>(b)] / w.speed;
+  };
   const int deliveries = static_cast<int>(inst.goals.deliveries.size());
   const int tasks = deliveries + static_cast<int>(inst.goals.guards.size());
   const std::uint32_t all = (1U << tasks) - 1U;
   // State: done mask, carried delivery + 1 (0: none), place.
   const auto key = [](std::uint32_t mask, int carried, int at) {
-    return (static_cast<std::uint64_t>(mask) << 16) | (static_cast<std::uint64_t>(carried) << 8) | static_cast<std::uint64_t>(at);
+    return (static_cast<std::uint64_t>(mask) << 16) | (static_cast<std::uint64_t>(carried) << 8) |
+           static_cast<std::uint64_t>(at);
   };
   using Layer = std::unordered_map<std::uint64_t, double>;
   Layer layer;

@@ -8,7 +8,9 @@
 namespace mba::planner {
 namespace {
 
-pddl::Atom atom(std::string name, std::vector<std::string> args) { return pddl::Atom{std::move(name), std::move(args)}; }
+pddl::Atom atom(std::string name, std::vector<std::string> args) {
+  return pddl::Atom{std::move(name), std::move(args)};
+}
 
 pddl::Expression fluent(std::string name, std::vector<std::string> args = {}) {
   return pddl::Expression{.kind = pddl::ExprKind::Fluent, .fluent = atom(std::move(name), std::move(args))};
@@ -74,10 +76,11 @@ pddl::Problem make_robot_problem(const pddl::Domain& domain, const RobotWorld& w
   p.init_values.push_back({atom("message-time", {}), world.message_time});
   p.init_values.push_back({atom("travelled", {}), 0.0});
   p.metric = pddl::Metric{
-      true, pddl::Expression{.kind = pddl::ExprKind::Add,
-                             .operands = {pddl::Expression{.kind = pddl::ExprKind::TotalTime},
-                                          pddl::Expression{.kind = pddl::ExprKind::Mul,
-                                                           .operands = {number(world.distance_weight), fluent("travelled")}}}}};
+      true, pddl::Expression{
+                .kind = pddl::ExprKind::Add,
+                .operands = {pddl::Expression{.kind = pddl::ExprKind::TotalTime},
+                             pddl::Expression{.kind = pddl::ExprKind::Mul,
+                                              .operands = {number(world.distance_weight), fluent("travelled")}}}}};
   return p;
 }
 

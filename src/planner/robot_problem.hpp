@@ -13,9 +13,9 @@ namespace mba::planner {
 struct RobotWorld {
   std::vector<std::string> waypoints;
   std::vector<std::vector<double>> distances;  // [from][to], in the order of `waypoints`
-  double speed = 0.5;          // m/s
-  double message_time = 2.0;   // s to get or give a message once there
-  double distance_weight = 0.001;  // the metric's secondary term, per metre
+  double speed = 0.5;                          // m/s
+  double message_time = 2.0;                   // s to get or give a message once there
+  double distance_weight = 0.001;              // the metric's secondary term, per metre
 };
 
 // The robot now: where it is (its nearest waypoint) and the time, in seconds

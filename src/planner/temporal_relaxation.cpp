@@ -35,9 +35,11 @@ TemporalRelaxation::TemporalRelaxation(const pddl::GroundTask& task)
   for (std::size_t a = 0; a < task.actions.size(); ++a) {
     const auto& action = task.actions[a];
     for (const auto& l : action.at_start.literals)
-      if (l.positive && window_only_[static_cast<std::size_t>(l.atom)] != 0) window_needs_[a].emplace_back(l.atom, false);
+      if (l.positive && window_only_[static_cast<std::size_t>(l.atom)] != 0)
+        window_needs_[a].emplace_back(l.atom, false);
     for (const auto& l : action.over_all.literals)
-      if (l.positive && window_only_[static_cast<std::size_t>(l.atom)] != 0) window_needs_[a].emplace_back(l.atom, true);
+      if (l.positive && window_only_[static_cast<std::size_t>(l.atom)] != 0)
+        window_needs_[a].emplace_back(l.atom, true);
   }
 }
 
@@ -67,9 +69,8 @@ double TemporalRelaxation::fit_in_windows(std::size_t action, double start, doub
     for (const auto& [atom, over_all] : window_needs_[action]) {
       const double need = over_all ? duration : 0.0;
       const auto& windows = windows_[static_cast<std::size_t>(atom)];
-      const auto fits = std::ranges::find_if(windows, [&](const Window& w) {
-        return std::max(start, w.open) + need <= w.close + 1e-9;
-      });
+      const auto fits = std::ranges::find_if(
+          windows, [&](const Window& w) { return std::max(start, w.open) + need <= w.close + 1e-9; });
       if (fits == windows.end()) return kUnreachable;
       if (fits->open > start) {
         start = fits->open;
@@ -100,8 +101,8 @@ RelaxedEstimate TemporalRelaxation::estimate(const pddl::State& state, double no
   duration_.resize(actions);
   heap_.clear();
   for (std::size_t a = 0; a < actions; ++a) {
-    const double d = std::isnan(constant_duration_[a]) ? task_.actions[a].duration.evaluate(state.values)
-                                                       : constant_duration_[a];
+    const double d =
+        std::isnan(constant_duration_[a]) ? task_.actions[a].duration.evaluate(state.values) : constant_duration_[a];
     duration_[a] = d;
   }
   for (std::size_t i = 0; i < atoms; ++i)

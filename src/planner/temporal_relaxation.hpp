@@ -63,7 +63,7 @@ class TemporalRelaxation {
   // deadline a dead end here instead of a surprise deep in the search.
   std::vector<char> window_only_;
   std::vector<std::vector<std::pair<int, bool>>> window_needs_;  // action -> (atom, needed over all)
-  std::vector<std::vector<Window>> windows_;                      // atom -> windows, relative to now
+  std::vector<std::vector<Window>> windows_;                     // atom -> windows, relative to now
   // Scratch, reused between calls.
   std::vector<double> fact_time_;
   std::vector<Supporter> supporter_;

@@ -30,7 +30,7 @@ struct SearchOptions {
 struct SearchOutcome {
   std::optional<pddl::Plan> best;
   double best_objective = kUnreachable;
-  bool exhausted = false;  // the space was searched to the end
+  bool exhausted = false;       // the space was searched to the end
   bool proven_optimal = false;  // exhausted, with a bound that is safe for the metric
   bool timed_out = false;
   bool cancelled = false;
@@ -65,7 +65,7 @@ class TemporalSearch {
     int action = -1;  // the action this node started, if any
     double start = 0.0;
     double duration = 0.0;
-    double cost = 0.0;  // objective so far, for duplicates
+    double cost = 0.0;   // objective so far, for duplicates
     double bound = 0.0;  // admissible lower bound on the objective of any plan through it
     double h = 0.0;
   };

@@ -80,3 +80,22 @@ set_tests_properties(cli.render PROPERTIES DEPENDS cli.run_trial1 PASS_REGULAR_E
                                            LABELS cli)
 add_test(NAME cli.render_no_run COMMAND ${_mba} render ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(cli.render_no_run PROPERTIES WILL_FAIL TRUE LABELS cli)
+
+# mba plan and mba validate, on the robot domain's small example.
+set(_domain ${PROJECT_SOURCE_DIR}/domains/mba/domain.pddl)
+set(_examples ${PROJECT_SOURCE_DIR}/domains/mba/examples)
+add_test(NAME cli.plan_small COMMAND ${_mba} plan ${_domain} ${_examples}/small.pddl --anytime --timeout 5)
+set_tests_properties(cli.plan_small PROPERTIES PASS_REGULAR_EXPRESSION
+                     "100.020000: \\(guard r g1 p1\\) \\[50.000000\\].*; makespan 150.020000, metric 150.080000 \\(solved optimally\\)")
+add_test(NAME cli.plan_bad_input COMMAND ${_mba} plan ${_domain} ${_domain})
+set_tests_properties(cli.plan_bad_input PROPERTIES WILL_FAIL TRUE)
+add_test(NAME cli.plan_bad_input_says_where COMMAND ${_mba} plan ${_domain} ${_domain})
+set_tests_properties(cli.plan_bad_input_says_where PROPERTIES PASS_REGULAR_EXPRESSION "domain.pddl:13:9: expected \\(problem NAME\\)")
+add_test(NAME cli.validate_good COMMAND ${_mba} validate ${_domain} ${_examples}/small.pddl ${_examples}/small.plan)
+set_tests_properties(cli.validate_good PROPERTIES PASS_REGULAR_EXPRESSION "^valid: makespan 150.020000, metric 150.080000")
+add_test(NAME cli.validate_wrong COMMAND ${_mba} validate ${_domain} ${_examples}/small.pddl ${_examples}/small-wrong.plan)
+set_tests_properties(cli.validate_wrong PROPERTIES WILL_FAIL TRUE)
+add_test(NAME cli.validate_wrong_says_line COMMAND ${_mba} validate ${_domain} ${_examples}/small.pddl ${_examples}/small-wrong.plan)
+set_tests_properties(cli.validate_wrong_says_line PROPERTIES PASS_REGULAR_EXPRESSION "invalid: plan line 3: \\(give-message r m1 p3\\) at 30.020000: its condition \\(carrying r m1\\) is false")
+set_tests_properties(cli.plan_small cli.plan_bad_input cli.plan_bad_input_says_where cli.validate_good cli.validate_wrong
+                     cli.validate_wrong_says_line PROPERTIES LABELS cli)

@@ -137,12 +137,14 @@ INSTANTIATE_TEST_SUITE_P(
         BadText{"(define (domain d)\n  (:predicates (p ?x - thing)))", "2:24", "type 'thing' is not declared"},
         BadText{"(define (domain d) (:predicates (p)) (:action a :parameters () :precondition (q) :effect (p)))",
                 "1:79", "predicate 'q' is not declared"},
-        BadText{"(define (domain d) (:predicates (p ?x)) (:action a :parameters (?y) :precondition (p ?z) :effect ())) ",
-                "1:86", "'?z' is not a parameter"},
+        BadText{
+            "(define (domain d) (:predicates (p ?x)) (:action a :parameters (?y) :precondition (p ?z) :effect ())) ",
+            "1:86", "'?z' is not a parameter"},
         BadText{"(define (domain d) (:predicates (p ?x)) (:action a :parameters (?y) :precondition (p) :effect ()))",
                 "1:83", "takes 1 argument(s), found 0"},
-        BadText{"(define (domain d) (:predicates (p)) (:action a :parameters () :precondition (or (p) (p)) :effect ()))",
-                "1:78", "disjunctive conditions ('or') are not supported"},
+        BadText{
+            "(define (domain d) (:predicates (p)) (:action a :parameters () :precondition (or (p) (p)) :effect ()))",
+            "1:78", "disjunctive conditions ('or') are not supported"},
         BadText{"(define (domain d) (:predicates (p)) (:action a :parameters () :precondition (forall (?x) (p)) "
                 ":effect ()))",
                 "1:78", "quantified conditions"},
@@ -166,8 +168,9 @@ INSTANTIATE_TEST_SUITE_P(
                 "1:84", "expected a number or a (function ...), found 'x'"},
         BadText{"(define (domain d) (:functions (f)) (:action a :parameters () :precondition (< (g) 1) :effect ()))",
                 "1:81", "function 'g' is not declared"},
-        BadText{"(define (domain d) (:predicates (p)) (:action a :parameters () :precondition (p) :effect (p) :cost 3))",
-                "1:94", "unexpected ':cost'"},
+        BadText{
+            "(define (domain d) (:predicates (p)) (:action a :parameters () :precondition (p) :effect (p) :cost 3))",
+            "1:94", "unexpected ':cost'"},
         BadText{"(define (domain d) (:derived (p) (p)))", "1:20", "derived predicates"},
         BadText{"(define (domain d) (:types a - (either b c)))", "1:32", "(either ...) types are not supported"},
         BadText{"(define (domain d) (:predicates (p) (p)))", "1:37", "declared twice"},
@@ -206,8 +209,9 @@ INSTANTIATE_TEST_SUITE_P(
                 "2:13", "before time 0"},
         BadText{"(define (problem x) (:domain mba) (:objects r - robot) (:init) (:goal (idle ?r)))", "1:77",
                 "variable '?r' in a problem"},
-        BadText{"(define (problem x) (:domain mba) (:objects r - robot) (:init) (:goal (and)) (:metric most (total-time)))",
-                "1:87", "expected minimize or maximize"},
+        BadText{
+            "(define (problem x) (:domain mba) (:objects r - robot) (:init) (:goal (and)) (:metric most (total-time)))",
+            "1:87", "expected minimize or maximize"},
         BadText{"(define (problem x) (:domain mba) (:objects r - droid) (:init) (:goal (and)))", "1:49",
                 "type 'droid' is not declared"},
         BadText{"(define (problem x) (:domain mba) (:objects r r - robot) (:init) (:goal (and)))", "1:35",
@@ -223,8 +227,8 @@ TEST(PddlParser, AFileThatCannotBeReadIsNamed) {
 }
 
 TEST(PddlParser, NamesAreCaseInsensitive) {
-  const Domain d = parse_domain("(DEFINE (DOMAIN Up) (:PREDICATES (P ?X)) (:ACTION A :PARAMETERS (?Y) :EFFECT (P ?Y)))",
-                                "up.pddl");
+  const Domain d =
+      parse_domain("(DEFINE (DOMAIN Up) (:PREDICATES (P ?X)) (:ACTION A :PARAMETERS (?Y) :EFFECT (P ?Y)))", "up.pddl");
   EXPECT_EQ(d.name, "up");
   EXPECT_EQ(d.actions[0].effects[0].atom.args[0], "?y");
 }

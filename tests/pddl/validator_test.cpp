@@ -102,8 +102,9 @@ TEST_F(Validator, RejectsAnInvariantBrokenByAnotherAction) {
   // A goto that starts while the get is running takes the robot away from
   // p2, which the get needs over all; the goto's start needs (idle r), so the
   // domain forbids it twice. The start is what VAL reports first.
-  const auto r = check("0.000: (goto r p1 p2) [10.000]\n10.020: (get-message r m1 p2) [2.000]\n"
-                       "11.000: (goto r p2 p3) [20.000]\n");
+  const auto r = check(
+      "0.000: (goto r p1 p2) [10.000]\n10.020: (get-message r m1 p2) [2.000]\n"
+      "11.000: (goto r p2 p3) [20.000]\n");
   ASSERT_FALSE(r.valid);
   EXPECT_EQ(r.violation->plan_line, 3);
   EXPECT_THAT(r.violation->message, HasSubstr("condition (idle r) is false"));

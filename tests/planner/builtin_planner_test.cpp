@@ -43,7 +43,8 @@ TEST(BuiltinPlanner, FindsTheIndependentlyComputedOptimum) {
 TEST(BuiltinPlanner, WaitsForATimedLiteralToOpenAWindow) {
   const auto domain = robot_domain();
   RobotWorld world{{"p1", "p2"}, {{0, 10}, {10, 0}}, 1.0, 2.0};
-  const auto problem = make_robot_problem(domain, world, RobotNow{"p1", 0.0}, {{}, {GuardGoal{"g", "p2", 100, 50, 200}}});
+  const auto problem =
+      make_robot_problem(domain, world, RobotNow{"p1", 0.0}, {{}, {GuardGoal{"g", "p2", 100, 50, 200}}});
   const auto r = solve(domain, problem);
   ASSERT_TRUE(r.has_plan()) << r.message;
   EXPECT_EQ(r.status, PlanStatus::SolvedOptimal);
@@ -107,8 +108,8 @@ TEST(BuiltinPlanner, SchedulesActionsThatMustRunConcurrently) {
 TEST(BuiltinPlanner, ProvesUnsolvableWhenNothingReachesTheGoal) {
   const auto domain = pddl::parse_domain(kMatchDomain, "cellar.pddl");
   // No match: no light, no mending.
-  const auto problem =
-      pddl::parse_problem("(define (problem c) (:domain cellar) (:init (handfree)) (:goal (mended)))", "c.pddl", domain);
+  const auto problem = pddl::parse_problem("(define (problem c) (:domain cellar) (:init (handfree)) (:goal (mended)))",
+                                           "c.pddl", domain);
   EXPECT_EQ(solve(domain, problem).status, PlanStatus::Unsolvable);
 }
 

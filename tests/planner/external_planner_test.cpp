@@ -29,12 +29,14 @@ class ExternalPlannerTest : public ::testing::Test {
   pddl::Problem problem_ = make_robot_problem(domain_, RobotWorld{{"p1", "p2"}, {{0, 10}, {10, 0}}, 1.0, 2.0},
                                               RobotNow{"p1", 0.0}, {{DeliveryGoal{"m", "p1", "p2"}}, {}});
   // A correct plan for it: get at p1, go to p2, give.
-  std::string good_ = "0.000: (get-message r m p1) [2.000]\n2.020: (goto r p1 p2) [10.000]\n"
-                      "12.040: (give-message r m p2) [2.000]\n";
+  std::string good_ =
+      "0.000: (get-message r m p1) [2.000]\n2.020: (goto r p1 p2) [10.000]\n"
+      "12.040: (give-message r m p2) [2.000]\n";
 };
 
 TEST_F(ExternalPlannerTest, ReadsAPlanFromStdoutAmongOtherOutput) {
-  const auto r = run("echo 'Initial heuristic = 3'; printf '; Plan found\\n" + good_ + "' ; echo done {domain} {problem}");
+  const auto r =
+      run("echo 'Initial heuristic = 3'; printf '; Plan found\\n" + good_ + "' ; echo done {domain} {problem}");
   ASSERT_TRUE(r.has_plan()) << r.message;
   EXPECT_EQ(r.status, PlanStatus::Solved);
   EXPECT_NEAR(r.makespan, 14.04, 1e-9);
@@ -42,10 +44,12 @@ TEST_F(ExternalPlannerTest, ReadsAPlanFromStdoutAmongOtherOutput) {
 
 TEST_F(ExternalPlannerTest, ReadsPlanFilesAndKeepsTheBest) {
   // Two plans as an anytime planner writes them: {plan}.1 worse, {plan}.2 better.
-  const std::string worse = "0.000: (goto r p1 p2) [10.000]\n10.020: (goto r p2 p1) [10.000]\n"
-                            "20.040: (get-message r m p1) [2.000]\n22.060: (goto r p1 p2) [10.000]\n"
-                            "32.080: (give-message r m p2) [2.000]\n";
-  const auto r = run("test -f {domain} && printf '" + worse + "' > {plan}.1 && printf '" + good_ + "' > {plan}.2 # {problem}");
+  const std::string worse =
+      "0.000: (goto r p1 p2) [10.000]\n10.020: (goto r p2 p1) [10.000]\n"
+      "20.040: (get-message r m p1) [2.000]\n22.060: (goto r p1 p2) [10.000]\n"
+      "32.080: (give-message r m p2) [2.000]\n";
+  const auto r =
+      run("test -f {domain} && printf '" + worse + "' > {plan}.1 && printf '" + good_ + "' > {plan}.2 # {problem}");
   ASSERT_TRUE(r.has_plan()) << r.message;
   EXPECT_NEAR(r.makespan, 14.04, 1e-9);
   EXPECT_EQ(r.statistics.plans_found, 2U);
@@ -95,7 +99,8 @@ TEST_F(ExternalPlannerTest, GarbageIsACleanFailure) {
 
 TEST_F(ExternalPlannerTest, AWrongPlanIsRejectedByTheValidator) {
   // Gives the message before getting it.
-  const auto r = run("echo '0.000: (goto r p1 p2) [10.000]'; echo '10.020: (give-message r m p2) [2.000]' # {domain} {problem}");
+  const auto r =
+      run("echo '0.000: (goto r p1 p2) [10.000]'; echo '10.020: (give-message r m p2) [2.000]' # {domain} {problem}");
   EXPECT_EQ(r.status, PlanStatus::Failed);
   EXPECT_THAT(r.message, HasSubstr("invalid"));
   EXPECT_THAT(r.message, HasSubstr("(carrying r m) is false"));

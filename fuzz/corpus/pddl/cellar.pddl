@@ -1,0 +1,8 @@
+(define (domain cellar) (:requirements :durative-actions)
+  (:predicates (light) (unused) (mended) (handfree))
+  (:durative-action light-match :parameters () :duration (= ?duration 5)
+    :condition (at start (unused))
+    :effect (and (at start (not (unused))) (at start (light)) (at end (not (light)))))
+  (:durative-action mend-fuse :parameters () :duration (= ?duration 3)
+    :condition (and (at start (handfree)) (over all (light)))
+    :effect (and (at start (not (handfree))) (at end (mended)) (at end (handfree)))))
