@@ -143,6 +143,7 @@ RelaxedEstimate TemporalRelaxation::estimate(const pddl::State& state, double no
   }
 
   RelaxedEstimate estimate;
+  in_plan_.assign(actions, 0);
   double goal_time = last_pending;
   for (const auto& l : task_.goal.literals) {
     if (!l.positive) continue;
@@ -152,7 +153,6 @@ RelaxedEstimate TemporalRelaxation::estimate(const pddl::State& state, double no
   estimate.earliest_goal = goal_time;
 
   // The relaxed plan: the earliest supporter of each goal, recursively.
-  in_plan_.assign(actions, 0);
   std::vector<int> open;
   for (const auto& l : task_.goal.literals)
     if (l.positive) open.push_back(l.atom);

@@ -33,6 +33,9 @@ class TemporalRelaxation {
 
   RelaxedEstimate estimate(const pddl::State& state, double now, std::span<const ScheduledEnd> pending,
                            std::size_t next_timed_literal);
+  // Whether the relaxed plan of the last estimate uses `action`: starting it
+  // is a helpful action (FF), which the search tries first.
+  [[nodiscard]] bool in_relaxed_plan(int action) const { return in_plan_[static_cast<std::size_t>(action)] != 0; }
 
  private:
   struct Precondition {

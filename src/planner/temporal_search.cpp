@@ -38,7 +38,7 @@ bool is_monotone(const pddl::GroundExpression& e, const std::vector<char>& accum
 }  // namespace
 
 TemporalSearch::TemporalSearch(const pddl::GroundTask& task, SearchOptions options)
-    : task_(task), options_(std::move(options)), relaxation_(task) {
+    : task_(task), options_(std::move(options)), relaxation_(task), sequential_(task) {
   for (const auto& a : task.actions) {
     start_footprints_.push_back(pddl::start_footprint(a));
     end_footprints_.push_back(pddl::end_footprint(a));
@@ -223,8 +223,9 @@ bool TemporalSearch::evaluate(Node& node) {
   for (const auto& p : node.pending) pending.push_back(ScheduledEnd{p.end, p.action});
   const RelaxedEstimate e = relaxation_.estimate(node.state, node.time, pending, node.next_til);
   if (e.dead_end()) return false;
-  node.h = std::max(e.earliest_goal, e.relaxed_plan);
-  const double makespan_bound = std::max(node.makespan, node.time + e.earliest_goal);
+  const double lower = std::max(e.earliest_goal, sequential_.estimate(node.state, node.time, pending));
+  node.h = std::max(lower, e.relaxed_plan);
+  const double makespan_bound = std::max(node.makespan, node.time + lower);
   node.bound = metric_monotone_ ? objective(node, makespan_bound) : -kUnreachable;
   node.cost = objective(node, node.time);
   return true;
@@ -247,32 +248,44 @@ pddl::Plan TemporalSearch::extract(const std::vector<Node>& nodes, int index) co
 bool TemporalSearch::run_phase(double weight, bool last_phase, std::stop_token stop, SearchOutcome& out) {
   struct Entry {
     double f;
-    double h;
+    double g;
     int index;
-    bool operator>(const Entry& o) const { return f != o.f ? f > o.f : h > o.h; }
+    bool operator>(const Entry& o) const { return f != o.f ? f > o.f : g < o.g; }
   };
+  using Queue = std::priority_queue<Entry, std::vector<Entry>, std::greater<>>;
   std::vector<Node> nodes;
   std::unordered_map<std::string, double> best_cost;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+  // Fast Downward's alternation: helpful successors and all successors in
+  // two queues, popped in turn.
+  Queue preferred;
+  Queue all;
   const auto improves = [&](double bound) { return bound < out.best_objective - 1e-9; };
+  const auto record = [&](const Node& goal_node) {
+    nodes.push_back(goal_node);
+    out.best = extract(nodes, static_cast<int>(nodes.size()) - 1);
+    out.best_objective = objective(goal_node, goal_node.makespan);
+    ++out.statistics.plans_found;
+    out.statistics.best_plan_seconds = seconds_since(began_);
+    if (!out.statistics.first_plan_seconds) out.statistics.first_plan_seconds = out.statistics.best_plan_seconds;
+    if (options_.on_plan) options_.on_plan(*out.best, out.best_objective);
+  };
 
   Node root;
   root.state = task_.initial;
-  if (!evaluate(root)) return true;  // no relaxed plan: unsolvable, space exhausted
   if (is_goal(root)) {
-    out.best = pddl::Plan{};
-    out.best_objective = objective(root, 0.0);
-    ++out.statistics.plans_found;
-    out.statistics.first_plan_seconds = out.statistics.best_plan_seconds = seconds_since(began_);
+    record(root);
     return true;
   }
+  root.cost = objective(root, 0.0);
   best_cost[key(root)] = root.cost;
   nodes.push_back(root);
-  open.push(Entry{root.time + weight * root.h, root.h, 0});
+  all.push(Entry{0.0, 0.0, 0});
   std::vector<Node> successors;
   std::size_t pops = 0;
-  while (!open.empty()) {
-    if (++pops % 128 == 0) {
+  double best_h = kUnreachable;
+  int boost = 0;
+  while (!preferred.empty() || !all.empty()) {
+    if (++pops % 64 == 0) {
       if (stop.stop_requested()) {
         out.cancelled = true;
         return false;
@@ -282,31 +295,34 @@ bool TemporalSearch::run_phase(double weight, bool last_phase, std::stop_token s
         return false;
       }
     }
-    const Entry entry = open.top();
-    open.pop();
-    const Node node = nodes[static_cast<std::size_t>(entry.index)];
-    if (!improves(node.bound)) continue;
-    if (const auto it = best_cost.find(key(node)); it != best_cost.end() && it->second < node.cost - 1e-9) continue;
+    // Progress (a state better than any seen) earns the helpful queue a
+    // run of pops of its own, as Fast Downward's preferred-operator boost.
+    const bool take_preferred = !preferred.empty() && (boost > 0 || pops % 2 == 0 || all.empty());
+    if (boost > 0) --boost;
+    Queue& from = take_preferred ? preferred : all;
+    const Entry entry = from.top();
+    from.pop();
+    Node& stored = nodes[static_cast<std::size_t>(entry.index)];
+    if (stored.closed) continue;
+    stored.closed = true;
+    if (const auto it = best_cost.find(key(stored)); it != best_cost.end() && it->second < stored.cost - 1e-9) continue;
+    if (!evaluate(stored) || !improves(stored.bound)) continue;
+    if (stored.h < best_h) {
+      best_h = stored.h;
+      boost = 1000;
+    }
+    const Node node = stored;
     ++out.statistics.expanded;
     successors.clear();
     expand(node, successors);
     for (auto& s : successors) {
       ++out.statistics.generated;
       s.parent = entry.index;
-      if (!evaluate(s) || !improves(s.bound)) continue;
+      s.cost = objective(s, s.time);
       if (is_goal(s)) {
-        const double value = objective(s, s.makespan);
-        if (value < out.best_objective - 1e-9) {
-          nodes.push_back(s);
-          out.best = extract(nodes, static_cast<int>(nodes.size()) - 1);
-          out.best_objective = value;
-          ++out.statistics.plans_found;
-          out.statistics.best_plan_seconds = seconds_since(began_);
-          if (!out.statistics.first_plan_seconds) out.statistics.first_plan_seconds = out.statistics.best_plan_seconds;
-          if (options_.on_plan) options_.on_plan(*out.best, value);
-          if (!options_.anytime) return false;
-          if (!last_phase) return false;  // restart with the next weight
-        }
+        if (!improves(objective(s, s.makespan))) continue;
+        record(s);
+        if (!options_.anytime || !last_phase) return false;  // done, or restart with the next weight
         continue;
       }
       std::string k = key(s);
@@ -315,9 +331,12 @@ bool TemporalSearch::run_phase(double weight, bool last_phase, std::stop_token s
         if (it->second <= s.cost + 1e-9) continue;
         it->second = s.cost;
       }
+      s.preferred = s.action < 0 || relaxation_.in_relaxed_plan(s.action);
       nodes.push_back(std::move(s));
       const Node& added = nodes.back();
-      open.push(Entry{added.time + weight * added.h, added.h, static_cast<int>(nodes.size()) - 1});
+      const Entry e{added.time + weight * node.h, added.time, static_cast<int>(nodes.size()) - 1};
+      all.push(e);
+      if (added.preferred) preferred.push(e);
     }
   }
   return true;

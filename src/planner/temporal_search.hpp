@@ -10,6 +10,7 @@
 #include "pddl/interference.hpp"
 #include "pddl/plan.hpp"
 #include "planner/planner.hpp"
+#include "planner/sequential_bound.hpp"
 #include "planner/temporal_relaxation.hpp"
 
 namespace mba::planner {
@@ -22,7 +23,7 @@ struct SearchOptions {
   bool anytime = true;
   // Restarting weighted A*: each weight runs until it improves on the best
   // plan; the last one runs until the space is exhausted or time is up.
-  std::vector<double> weights = {100.0, 5.0, 2.0, 1.5, 1.2, 1.0};
+  std::vector<double> weights = {5.0, 2.0, 1.5, 1.2, 1.0};
   std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
   std::function<void(const pddl::Plan&, double objective)> on_plan;  // each improvement, as it is found
 };
@@ -41,8 +42,10 @@ struct SearchOutcome {
 // state is the facts at a decision epoch with the action ends still pending;
 // its successors start an applicable action now, or advance time to the next
 // pending end or timed literal (so waiting for a window to open is a step).
-// Guided by the temporal relaxation, pruned by its admissible bound against
-// the best plan so far, with duplicate states kept at their cheapest.
+// Guided by the temporal relaxation, with helpful actions first and lazy
+// evaluation (a state is evaluated when expanded, its children queued with
+// its estimate, as in Fast Downward); pruned by admissible bounds against the
+// best plan so far, with duplicate states kept at their cheapest.
 class TemporalSearch {
  public:
   TemporalSearch(const pddl::GroundTask& task, SearchOptions options);
@@ -68,6 +71,8 @@ class TemporalSearch {
     double cost = 0.0;   // objective so far, for duplicates
     double bound = 0.0;  // admissible lower bound on the objective of any plan through it
     double h = 0.0;
+    bool preferred = false;  // made by a helpful action of its parent
+    bool closed = false;     // popped once already (it may sit in both queues)
   };
 
   bool run_phase(double weight, bool last_phase, std::stop_token stop, SearchOutcome& out);
@@ -87,6 +92,7 @@ class TemporalSearch {
   const pddl::GroundTask& task_;
   SearchOptions options_;
   TemporalRelaxation relaxation_;
+  SequentialBound sequential_;
   std::vector<pddl::Footprint> start_footprints_;
   std::vector<pddl::Footprint> end_footprints_;
   std::vector<pddl::Footprint> til_footprints_;

@@ -1,0 +1,148 @@
+#include "planner/sequential_bound.hpp"
+
+#include <algorithm>
+#include <deque>
+#include <map>
+
+namespace mba::planner {
+namespace {
+
+bool has(const std::vector<int>& v, int x) { return std::ranges::find(v, x) != v.end(); }
+
+bool needs_at_start(const pddl::GroundAction& a, int atom) {
+  return std::ranges::any_of(a.at_start.literals, [&](const pddl::Literal& l) { return l.atom == atom && l.positive; });
+}
+
+bool touches(const pddl::GroundAction& a, int atom) {
+  for (const auto* c : {&a.at_start, &a.over_all, &a.at_end})
+    for (const auto& l : c->literals)
+      if (l.atom == atom) return true;
+  for (const auto* e : {&a.start_effects, &a.end_effects})
+    if (has(e->add, atom) || has(e->del, atom)) return true;
+  return false;
+}
+
+// The actions touching `atom`, if each holds it exactly for its duration.
+std::vector<char> unit_group(const pddl::GroundTask& task, int atom) {
+  std::vector<char> group(task.actions.size(), 0);
+  for (const auto& t : task.timed_literals)
+    if (t.atom == atom) return {};
+  for (std::size_t i = 0; i < task.actions.size(); ++i) {
+    const auto& a = task.actions[i];
+    if (!touches(a, atom)) continue;
+    const bool holds = a.durative && needs_at_start(a, atom) && has(a.start_effects.del, atom) &&
+                       has(a.end_effects.add, atom) && !has(a.start_effects.add, atom) && !has(a.end_effects.del, atom);
+    if (!holds) return {};
+    group[i] = 1;
+  }
+  return group;
+}
+
+}  // namespace
+
+SequentialBound::SequentialBound(const pddl::GroundTask& task) : task_(task) {
+  std::size_t best = 0;
+  for (std::size_t atom = 0; atom < task.atom_names.size(); ++atom) {
+    auto group = unit_group(task, static_cast<int>(atom));
+    const auto size = static_cast<std::size_t>(std::ranges::count(group, 1));
+    if (size > best) {
+      best = size;
+      in_group_ = std::move(group);
+    }
+  }
+  if (best == 0) return;
+
+  std::vector<std::vector<int>> achievers(task.atom_names.size());
+  for (std::size_t i = 0; i < task.actions.size(); ++i)
+    for (const auto* e : {&task.actions[i].start_effects, &task.actions[i].end_effects})
+      for (const int add : e->add) achievers[static_cast<std::size_t>(add)].push_back(static_cast<int>(i));
+  std::vector<char> by_til(task.atom_names.size(), 0);
+  for (const auto& t : task.timed_literals) by_til[static_cast<std::size_t>(t.atom)] = 1;
+
+  std::map<int, std::size_t> index;  // atom -> landmark
+  std::vector<char> used(task.actions.size(), 0);
+  std::deque<std::pair<int, int>> open;  // atom, parent landmark (-1: a goal)
+  for (const auto& l : task.goal.literals)
+    if (l.positive) open.emplace_back(l.atom, -1);
+  while (!open.empty()) {
+    const auto [atom, parent] = open.front();
+    open.pop_front();
+    if (const auto it = index.find(atom); it != index.end()) {
+      if (parent >= 0 && !has(landmarks_[it->second].parents, parent)) landmarks_[it->second].parents.push_back(parent);
+      if (parent < 0) landmarks_[it->second].goal = true;
+      continue;
+    }
+    const auto& by = achievers[static_cast<std::size_t>(atom)];
+    if (by.empty() || by_til[static_cast<std::size_t>(atom)] != 0) continue;
+    if (!std::ranges::all_of(by, [&](int a) { return in_group_[static_cast<std::size_t>(a)] != 0; })) continue;
+    double cheapest = kUnreachable;
+    for (const int a : by) {
+      const auto& d = task.actions[static_cast<std::size_t>(a)].duration;
+      cheapest = std::min(cheapest, d.is_constant() ? d.value : 0.0);
+    }
+    Landmark lm;
+    lm.atom = atom;
+    lm.goal = parent < 0;
+    lm.cheapest = cheapest;
+    if (parent >= 0) lm.parents.push_back(parent);
+    lm.counted = std::ranges::none_of(by, [&](int a) { return used[static_cast<std::size_t>(a)] != 0; });
+    if (lm.counted)
+      for (const int a : by) used[static_cast<std::size_t>(a)] = 1;
+    const int self = static_cast<int>(landmarks_.size());
+    index[atom] = landmarks_.size();
+    landmarks_.push_back(std::move(lm));
+    // What every achiever needs is needed too.
+    std::vector<int> common;
+    const auto conditions = [&](int a) {
+      std::vector<int> atoms;
+      const auto& act = task.actions[static_cast<std::size_t>(a)];
+      for (const auto* c : {&act.at_start, &act.over_all, &act.at_end})
+        for (const auto& l : c->literals)
+          if (l.positive) atoms.push_back(l.atom);
+      std::ranges::sort(atoms);
+      return atoms;
+    };
+    common = conditions(by.front());
+    for (std::size_t k = 1; k < by.size() && !common.empty(); ++k) {
+      const auto other = conditions(by[k]);
+      std::vector<int> both;
+      std::ranges::set_intersection(common, other, std::back_inserter(both));
+      common = std::move(both);
+    }
+    for (const int c : common) open.emplace_back(c, self);
+  }
+}
+
+bool SequentialBound::needed(std::size_t i, const pddl::State& state, std::span<const char> arriving,
+                             std::vector<signed char>& memo) const {
+  if (memo[i] >= 0) return memo[i] != 0;
+  memo[i] = 0;  // a cycle counts as not needed: the bound stays admissible
+  const Landmark& lm = landmarks_[i];
+  const auto atom = static_cast<std::size_t>(lm.atom);
+  if (state.atoms[atom] || arriving[atom] != 0) return false;
+  bool result = lm.goal;
+  for (const int p : lm.parents) {
+    if (result) break;
+    result = needed(static_cast<std::size_t>(p), state, arriving, memo);
+  }
+  memo[i] = result ? 1 : 0;
+  return result;
+}
+
+double SequentialBound::estimate(const pddl::State& state, double now, std::span<const ScheduledEnd> pending) const {
+  if (landmarks_.empty()) return 0.0;
+  std::vector<char> arriving(task_.atom_names.size(), 0);
+  double busy = 0.0;
+  for (const auto& p : pending) {
+    const auto& a = task_.actions[static_cast<std::size_t>(p.action)];
+    for (const int add : a.end_effects.add) arriving[static_cast<std::size_t>(add)] = 1;
+    if (in_group_[static_cast<std::size_t>(p.action)] != 0) busy = std::max(busy, p.time - now);
+  }
+  std::vector<signed char> memo(landmarks_.size(), -1);
+  double total = busy;
+  for (std::size_t i = 0; i < landmarks_.size(); ++i)
+    if (landmarks_[i].counted && needed(i, state, arriving, memo)) total += landmarks_[i].cheapest;
+  return total;
+}
+
+}  // namespace mba::planner

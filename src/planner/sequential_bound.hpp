@@ -1,0 +1,45 @@
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "pddl/ground_task.hpp"
+#include "planner/temporal_relaxation.hpp"
+
+namespace mba::planner {
+
+// An admissible bound for agents that do one thing at a time. When every
+// action that touches some fact u needs it at start, deletes it at start
+// and gives it back at end (the robot domain's `idle`), those actions never
+// overlap. Facts that every plan must still achieve, each only by such
+// actions (action landmarks: (delivered m1) by its give-message, (at r p3)
+// by some goto to p3), then need at least the sum of their cheapest
+// achievers' durations, one after the other. The relaxed planning graph's
+// bound takes the longest chain; this takes the sum, which is what makes
+// pruning bite when one robot has many tasks.
+class SequentialBound {
+ public:
+  explicit SequentialBound(const pddl::GroundTask& task);
+
+  // Time still needed from `state` at `now`; 0 when the task has no such
+  // one-at-a-time group.
+  [[nodiscard]] double estimate(const pddl::State& state, double now, std::span<const ScheduledEnd> pending) const;
+
+ private:
+  struct Landmark {
+    int atom = -1;
+    bool goal = false;
+    bool counted = false;  // its achievers are disjoint from those of every counted landmark before it
+    double cheapest = 0.0;
+    std::vector<int> parents;  // landmarks whose achievers all need this one
+  };
+
+  bool needed(std::size_t landmark, const pddl::State& state, std::span<const char> arriving,
+              std::vector<signed char>& memo) const;
+
+  const pddl::GroundTask& task_;
+  std::vector<char> in_group_;
+  std::vector<Landmark> landmarks_;
+};
+
+}  // namespace mba::planner
