@@ -8,7 +8,10 @@
 #include <string>
 
 #include "pddl/parser.hpp"
+#include "pddl/ground_task.hpp"
 #include "planner/builtin_planner.hpp"
+#include "planner/sequential_bound.hpp"
+#include "planner/temporal_relaxation.hpp"
 #include "planner/robot_instances.hpp"
 
 namespace {
@@ -43,6 +46,13 @@ int main(int argc, char** argv) {
           {row.waypoints, row.deliveries, row.guards, static_cast<std::uint32_t>(seed)});
       const auto problem = mba::planner::make_robot_problem(domain, inst.world, inst.now, inst.goals);
       const double optimum = tasks <= 16 ? mba::planner::optimal_makespan(inst) : NAN;
+      // Beyond the dynamic programme's reach, an admissible lower bound
+      // (the planner's own, at the initial state) bounds the gap from above.
+      const auto task = mba::pddl::ground(domain, problem);
+      mba::planner::TemporalRelaxation relaxation(task);
+      const double lower_bound =
+          std::max(relaxation.estimate(task.initial, 0.0, {}, 0).earliest_goal,
+                   mba::planner::SequentialBound(task).estimate(task.initial, 0.0, {}));
       double first_makespan = NAN;
       mba::planner::SearchOptions options;
       options.on_plan = [&](const mba::pddl::Plan& p, double) {
@@ -53,10 +63,10 @@ int main(int argc, char** argv) {
                                         true};
       const auto r = planner.plan(request, std::stop_token{});
       const auto& s = r.statistics;
-      fmt::print("{:>4} {:>5} {:>4} {:>4} {:>10.4f} {:>10.4f} {:>10.3f} {:>10.4f} {:>10.1f} {:>8} {:>9}\n",
+      fmt::print("{:>4} {:>5} {:>4} {:>4} {:>10.4f} {:>10.4f} {:>10.3f} {:>10.4f} {:>10.1f} {:>8.3f} {:>8} {:>9}\n",
                  row.waypoints, tasks, seed, r.status == mba::planner::PlanStatus::SolvedOptimal ? "yes" : "no",
                  s.first_plan_seconds.value_or(NAN), first_makespan / optimum, s.best_plan_seconds.value_or(NAN),
-                 r.makespan / optimum, optimum, s.expanded, mba::planner::to_string(r.status));
+                 r.makespan / optimum, optimum, r.makespan / lower_bound, s.expanded, mba::planner::to_string(r.status));
       std::fflush(stdout);
     }
   }

@@ -17,6 +17,7 @@ PlanResult BuiltinPlanner::plan(const PlanRequest& request, std::stop_token stop
   SearchOptions options = options_;
   options.anytime = request.anytime;
   options.deadline = std::chrono::steady_clock::now() + request.time_limit;
+  if (request.max_expansions > 0) options.max_expansions = request.max_expansions;
   TemporalSearch search(task, options);
   const SearchOutcome outcome = search.run(stop);
   result.statistics = outcome.statistics;
@@ -25,7 +26,8 @@ PlanResult BuiltinPlanner::plan(const PlanRequest& request, std::stop_token stop
                     : outcome.timed_out ? PlanStatus::NoPlanInTime
                                         : PlanStatus::Unsolvable;
     result.message = outcome.cancelled   ? "cancelled before a plan was found"
-                     : outcome.timed_out ? fmt::format("no plan within {} ms", request.time_limit.count())
+                     : outcome.timed_out ? fmt::format("no plan within {} ms or {} expanded states", request.time_limit.count(),
+                                                       outcome.statistics.expanded)
                                          : "the search space is exhausted: no plan exists";
     return result;
   }

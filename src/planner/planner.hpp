@@ -19,6 +19,10 @@ struct PlanRequest {
   const pddl::Problem* problem = nullptr;
   std::chrono::milliseconds time_limit{10'000};
   bool anytime = true;
+  // A budget of expanded states instead of time, for the built-in planner:
+  // the same request then gives the same plan on any machine, which keeps
+  // simulated runs deterministic. 0: no budget. External planners ignore it.
+  std::size_t max_expansions = 0;
 };
 
 enum class PlanStatus {

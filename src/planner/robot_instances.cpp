@@ -36,9 +36,10 @@ RobotInstance make_robot_instance(const RobotInstanceShape& shape) {
                                                  inst.world.waypoints[static_cast<std::size_t>(from)],
                                                  inst.world.waypoints[static_cast<std::size_t>(to)]});
   }
-  // Windows spread over the time the deliveries take, each wide enough to
-  // be met, not so wide that the order does not matter.
-  const double horizon = 120.0 * (shape.deliveries + shape.guards);
+  // Windows spread over the first half of the time the deliveries take
+  // (about 100 s each), so that routing, not waiting for the last window,
+  // decides the makespan; each window is wide enough to be met.
+  const double horizon = 50.0 * (shape.deliveries + shape.guards);
   std::uniform_real_distribution<double> start(60.0, std::max(61.0, horizon));
   for (int g = 0; g < shape.guards; ++g) {
     const double s = start(rng);

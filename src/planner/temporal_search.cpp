@@ -312,6 +312,10 @@ bool TemporalSearch::run_phase(double weight, bool last_phase, std::stop_token s
       boost = 1000;
     }
     const Node node = stored;
+    if (options_.max_expansions > 0 && out.statistics.expanded >= options_.max_expansions) {
+      out.timed_out = true;
+      return false;
+    }
     ++out.statistics.expanded;
     successors.clear();
     expand(node, successors);

@@ -25,6 +25,7 @@ struct SearchOptions {
   // plan; the last one runs until the space is exhausted or time is up.
   std::vector<double> weights = {5.0, 2.0, 1.5, 1.2, 1.0};
   std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
+  std::size_t max_expansions = 0;  // 0: none; reaching it ends the search as a deadline does
   std::function<void(const pddl::Plan&, double objective)> on_plan;  // each improvement, as it is found
 };
 

@@ -1,0 +1,1 @@
+mba_add_module(NAME reactive DEPENDS planner pddl LIBS fmt::fmt)

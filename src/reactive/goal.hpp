@@ -1,0 +1,27 @@
+#pragma once
+
+#include <string>
+#include <variant>
+
+#include "planner/robot_problem.hpp"
+
+namespace mba::reactive {
+
+// The paper's "preferences among goals": charging beats everything, a Guard
+// beats a delivery. A scenario may set other values.
+struct GoalPriorities {
+  int guard = 10;
+  int delivery = 1;
+};
+
+// One goal G of Algorithm 1: a high-level task the plan must achieve. `id`
+// is its name in the PDDL problem (a message or guard object).
+struct Goal {
+  std::string id;
+  int priority = 1;
+  std::variant<planner::DeliveryGoal, planner::GuardGoal> what;
+
+  [[nodiscard]] bool is_guard() const { return std::holds_alternative<planner::GuardGoal>(what); }
+};
+
+}  // namespace mba::reactive

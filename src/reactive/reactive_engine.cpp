@@ -1,0 +1,204 @@
+#include "reactive/reactive_engine.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <utility>
+
+#include "pddl/ground_task.hpp"
+#include "pddl/validator.hpp"
+
+namespace mba::reactive {
+
+// One planner call in flight. Deferred (simulated time): computed at once,
+// delivered at `ready_at`. Threaded: computed on `worker`, delivered when
+// `done`; cancelling requests its stop.
+struct ReactiveEngine::Call {
+  std::string reason;
+  double ready_at = 0.0;
+  std::mutex mutex;
+  std::optional<GoalPlan> result;  // guarded by mutex when threaded
+  std::jthread worker;
+};
+
+ReactiveEngine::ReactiveEngine(const pddl::Domain& domain, planner::Planner& planner, planner::RobotWorld world,
+                               EngineOptions options)
+    : domain_(domain), planner_(planner), world_(std::move(world)), options_(options) {}
+
+ReactiveEngine::~ReactiveEngine() { cancel_call(); }
+
+const PlannedAction* ReactiveEngine::current() const { return index_ < plan_.size() ? &plan_[index_] : nullptr; }
+
+std::vector<EngineNotice> ReactiveEngine::take_notices() { return std::exchange(notices_, {}); }
+
+void ReactiveEngine::cancel_call() {
+  if (!call_) return;
+  if (call_->worker.joinable()) {
+    call_->worker.request_stop();
+    call_->worker.join();
+  }
+  call_.reset();
+}
+
+void ReactiveEngine::clear() {
+  cancel_call();
+  goals_.clear();
+  plan_.clear();
+  index_ = 0;
+}
+
+void ReactiveEngine::request(const std::string& reason, const planner::RobotNow& now,
+                             std::optional<std::string> drop_first) {
+  cancel_call();  // a newer event: the call still running is superseded
+  if (goals_.empty()) {
+    plan_.clear();
+    index_ = 0;
+    return;
+  }
+  auto call = std::make_unique<Call>();
+  call->reason = reason;
+  GoalPlanningRequest job{world_, now, goals_, std::move(drop_first), options_.time_limit, options_.max_expansions,
+                          options_.anytime};
+  if (options_.threaded) {
+    Call* target = call.get();
+    call->worker = std::jthread([this, target, job = std::move(job)](std::stop_token stop) {
+      GoalPlan r = plan_for_goals(domain_, planner_, job, stop);
+      const std::lock_guard lock(target->mutex);
+      target->result = std::move(r);
+    });
+  } else {
+    call->result = plan_for_goals(domain_, planner_, job, std::stop_token{});
+    call->ready_at = now.time + options_.latency.value_or(call->result->cpu_seconds);
+  }
+  call_ = std::move(call);
+}
+
+void ReactiveEngine::adopt(const GoalPlan& r, const std::string& reason, double now) {
+  calls_ += r.calls;
+  failures_ += r.failures;
+  notices_.push_back({now, "planner_call", "", fmt::format("{}: {}", reason, r.summary)});
+  if (r.cancelled) return;
+  if (r.planner_failed) {
+    plan_.clear();  // the robot goes on with Select Task alone
+    index_ = 0;
+    return;
+  }
+  for (const auto& d : r.dropped) {
+    std::erase_if(goals_, [&](const Goal& g) { return g.id == d.goal.id; });
+    notices_.push_back({now, "goal_cancelled", d.goal.id, fmt::format("goal {} cancelled: {}", d.goal.id, d.reason)});
+  }
+  if (!r.found) {
+    plan_.clear();
+    index_ = 0;
+    return;
+  }
+  // The plan was made for the state at the request; it starts now.
+  plan_ = to_actions(r.plan, now);
+  index_ = 0;
+  current_since_ = now;
+}
+
+void ReactiveEngine::new_goal(Goal goal, const planner::RobotNow& now) {
+  const std::string id = goal.id;
+  std::erase_if(goals_, [&](const Goal& g) { return g.id == id; });
+  goals_.push_back(std::move(goal));
+  request(fmt::format("new goal {}", id), now);
+}
+
+void ReactiveEngine::cancelled_goal(const std::string& id, const planner::RobotNow& now) {
+  if (std::erase_if(goals_, [&](const Goal& g) { return g.id == id; }) == 0) return;
+  request(fmt::format("cancelled goal {}", id), now);
+}
+
+void ReactiveEngine::action_completed(const planner::RobotNow& now) {
+  if (index_ >= plan_.size()) return;
+  ++index_;
+  current_since_ = now.time;
+}
+
+void ReactiveEngine::action_failed(const planner::RobotNow& now) {
+  const PlannedAction* a = current();
+  if (a == nullptr) return;
+  request(fmt::format("action {} failed", a->describe()), now, a->goal);
+}
+
+void ReactiveEngine::sensed(const planner::RobotNow& now, double eta) {
+  if (call_ || current() == nullptr) return;
+  if (projection_valid(now, eta)) return;
+  notices_.push_back({now.time, "plan_invalid", "", "the rest of the plan, projected from the sensed state, fails"});
+  request("sensed data", now);
+}
+
+void ReactiveEngine::tick(const planner::RobotNow& now) {
+  if (call_) {
+    std::optional<GoalPlan> ready;
+    if (options_.threaded) {
+      const std::lock_guard lock(call_->mutex);
+      if (call_->result) ready = std::move(call_->result);
+    } else if (now.time >= call_->ready_at) {
+      ready = std::move(call_->result);
+    }
+    if (ready) {
+      const std::string reason = call_->reason;
+      cancel_call();
+      adopt(*ready, reason, now.time);
+    }
+    return;
+  }
+  const PlannedAction* a = current();
+  if (a == nullptr) return;
+  const double allowed = a->duration * (1.0 + options_.timeout_margin) + options_.timeout_slack;
+  const double deadline = std::max(current_since_ + allowed, a->end() + options_.timeout_slack);
+  if (now.time > deadline)
+    request(fmt::format("action {} timed out ({:.0f} s, {:.0f} s planned)", a->describe(), now.time - current_since_,
+                        a->duration),
+            now, a->goal);
+}
+
+bool ReactiveEngine::projection_valid(const planner::RobotNow& now, double eta) const {
+  const PlannedAction* a = current();
+  // The state at the end of the current action, when it is a Goto under way;
+  // other actions are short or held by a window, and end as planned.
+  if (a == nullptr || a->kind != ActionKind::Goto) return true;
+  planner::RobotNow projected{a->place, now.time + std::max(0.0, eta), now.carrying};
+  std::vector<Goal> goals = goals_;
+  planner::RobotGoals robot;
+  for (const auto& g : goals) {
+    if (const auto* d = std::get_if<planner::DeliveryGoal>(&g.what)) robot.deliveries.push_back(*d);
+    if (const auto* guard = std::get_if<planner::GuardGoal>(&g.what)) robot.guards.push_back(*guard);
+  }
+  pddl::Problem problem;
+  try {
+    problem = planner::make_robot_problem(domain_, world_, projected, robot);
+  } catch (const std::invalid_argument&) {
+    return false;
+  }
+  // The rest of the plan, each step no earlier than planned and after the
+  // one before it.
+  pddl::Plan rest;
+  double t = 0.0;
+  std::string at = projected.at;
+  constexpr double kSeparation = 0.02;
+  for (std::size_t i = index_ + 1; i < plan_.size(); ++i) {
+    const PlannedAction& s = plan_[i];
+    const double start = std::max(t + (i == index_ + 1 ? 0.0 : kSeparation), s.start - projected.time);
+    pddl::PlanStep step;
+    step.time = std::max(0.0, start);
+    step.duration = s.duration;
+    switch (s.kind) {
+      case ActionKind::Goto:
+        step.action = "goto";
+        step.args = {"r", at, s.place};
+        at = s.place;
+        break;
+      case ActionKind::GetMessage: step.action = "get-message"; step.args = {"r", s.goal, s.place}; break;
+      case ActionKind::GiveMessage: step.action = "give-message"; step.args = {"r", s.goal, s.place}; break;
+      case ActionKind::Guard: step.action = "guard"; step.args = {"r", s.goal, s.place}; break;
+    }
+    t = step.time + s.duration;
+    rest.steps.push_back(std::move(step));
+  }
+  return pddl::validate(pddl::ground(domain_, problem), rest).valid;
+}
+
+}  // namespace mba::reactive

@@ -1,0 +1,102 @@
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "pddl/model.hpp"
+#include "planner/planner.hpp"
+#include "planner/robot_problem.hpp"
+#include "reactive/goal.hpp"
+#include "reactive/goal_planning.hpp"
+#include "reactive/planned_action.hpp"
+
+namespace mba::reactive {
+
+struct EngineOptions {
+  // ActionTimedOut: an action running this much longer than planned
+  // (fraction of its duration, plus seconds).
+  double timeout_margin = 0.5;
+  double timeout_slack = 15.0;
+  // The planner's latency in simulated runs: a stated figure (seconds), or
+  // the call's measured CPU time when empty. Results arrive that much later.
+  std::optional<double> latency = 1.0;
+  // Real time: calls run on a thread and arrive when they finish.
+  bool threaded = false;
+  std::chrono::milliseconds time_limit{5000};
+  std::size_t max_expansions = 100'000;  // built-in planner: determinism over speed
+  bool anytime = true;
+};
+
+// What the engine did, for the event log.
+struct EngineNotice {
+  double time = 0.0;
+  std::string kind;  // "planner_call", "goal_cancelled", "plan_invalid"
+  std::string goal;  // for goal_cancelled
+  std::string text;
+};
+
+// Algorithm 1 of the paper as an event-driven engine. It holds the plan P,
+// the goals G, the current action a and the state S, and answers the events
+// NewGoal, CancelledGoal, ActionCompleted, ActionFailed, SensedData and
+// ActionTimedOut. Planner calls are asynchronous: an event that needs a plan
+// starts a call, whose result arrives later (after the stated latency, or
+// when its thread finishes), and a newer event cancels a call still running.
+// Until a result arrives the previous plan stands.
+class ReactiveEngine {
+ public:
+  ReactiveEngine(const pddl::Domain& domain, planner::Planner& planner, planner::RobotWorld world,
+                 EngineOptions options = {});
+  ~ReactiveEngine();
+  ReactiveEngine(const ReactiveEngine&) = delete;
+  ReactiveEngine& operator=(const ReactiveEngine&) = delete;
+
+  void new_goal(Goal goal, const planner::RobotNow& now);
+  void cancelled_goal(const std::string& id, const planner::RobotNow& now);
+  void action_completed(const planner::RobotNow& now);
+  void action_failed(const planner::RobotNow& now);
+  // SensedData: replans only when the rest of the plan, projected from the
+  // new state, is invalid. `eta`: seconds until a Goto under way arrives.
+  void sensed(const planner::RobotNow& now, double eta);
+  // Time passes: delivers a planner result that is due, and raises
+  // ActionTimedOut for an action running too long.
+  void tick(const planner::RobotNow& now);
+  // Forgets goals, plan and any call (the planner is switched off).
+  void clear();
+
+  [[nodiscard]] const PlannedAction* current() const;
+  [[nodiscard]] const std::vector<PlannedAction>& plan() const { return plan_; }
+  [[nodiscard]] const std::vector<Goal>& goals() const { return goals_; }
+  [[nodiscard]] bool planning() const { return call_ != nullptr; }
+  [[nodiscard]] int calls() const { return calls_; }
+  [[nodiscard]] int failures() const { return failures_; }
+  std::vector<EngineNotice> take_notices();
+
+ private:
+  struct Call;
+
+  void request(const std::string& reason, const planner::RobotNow& now, std::optional<std::string> drop_first = {});
+  void cancel_call();
+  void adopt(const GoalPlan& result, const std::string& reason, double now);
+  bool projection_valid(const planner::RobotNow& now, double eta) const;
+
+  const pddl::Domain& domain_;
+  planner::Planner& planner_;
+  planner::RobotWorld world_;
+  EngineOptions options_;
+  std::vector<Goal> goals_;
+  std::vector<PlannedAction> plan_;
+  std::size_t index_ = 0;
+  double current_since_ = 0.0;
+  std::unique_ptr<Call> call_;
+  std::vector<EngineNotice> notices_;
+  int calls_ = 0;
+  int failures_ = 0;
+};
+
+}  // namespace mba::reactive
