@@ -21,7 +21,7 @@ build: configure
 
 # The main job: the paper's trial 1 in the simulator.
 run: build
-	$(BUILD)/bin/mba run scenarios/aaai/trial1.yaml
+	$(BUILD)/bin/mba run scenarios/aaai/trial2.yaml
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)

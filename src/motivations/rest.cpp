@@ -76,6 +76,13 @@ void RestMotivation::tick(MotivationContext& c) {
         if (task.status == TaskStatus::Pending) dtw.set_status(task.id, TaskStatus::Active);
         continue;
       }
+      // Waiting for a Guard to begin, the robot may be sent elsewhere first
+      // (the planner does so): the stay ends, and starts again on return.
+      if (type == tasks::kGuard && c.now() < *task.params.get<TimePoint>("start") && place &&
+          !world_.is_at(*place, robot)) {
+        end_stay(c, task.id, TaskStatus::Cancelled);
+        continue;
+      }
       if (stay_done(c, task, stay->second.since)) complete(c, task);
     }
   }

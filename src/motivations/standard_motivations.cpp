@@ -3,7 +3,7 @@
 #include "motivations/explore.hpp"
 #include "motivations/navigate.hpp"
 #include "motivations/obey.hpp"
-#include "motivations/plan_placeholder.hpp"
+#include "motivations/plan_motivation.hpp"
 #include "motivations/rest.hpp"
 #include "motivations/select_task.hpp"
 #include "motivations/survive.hpp"
@@ -34,10 +34,10 @@ void register_standard_motivations(MotivationRegistry& registry, const WorldMode
       {"N"}, "plans paths for ProceedTo tasks and submits their Goto legs");
   registry.add(
       "Plan",
-      [](const PluginConfig& c) -> std::unique_ptr<Motivation> {
-        return std::make_unique<PlanPlaceholder>(c.value("enabled", false));
+      [&world](const PluginConfig& c) -> std::unique_ptr<Motivation> {
+        return std::make_unique<PlanMotivation>(world, c);
       },
-      {"P"}, "the planner's influence (a placeholder until the reactive planner)");
+      {"P"}, "the reactive planner (Algorithm 1) over a PDDL planner: ProceedTo and Rest as the plan says");
 }
 
 }  // namespace mba

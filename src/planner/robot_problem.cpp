@@ -55,9 +55,11 @@ pddl::Problem make_robot_problem(const pddl::Domain& domain, const RobotWorld& w
   for (const auto& g : goals.guards) {
     check(g.place, "guard " + g.name + "'s place");
     p.init.push_back(atom("guard-at", {g.name, g.place}));
-    p.init_values.push_back({atom("guard-duration", {g.name}), g.duration});
-    const double opens = g.start - now.time;
+    const bool under_way = now.guarding == g.name;
     const double closes = g.latest_end - now.time;
+    const double opens = under_way ? 0.0 : g.start - now.time;
+    const double duration = under_way ? std::max(0.1, closes - 0.05) : g.duration;
+    p.init_values.push_back({atom("guard-duration", {g.name}), duration});
     if (closes > 0.0) {
       if (opens <= 0.0) {
         p.init.push_back(atom("guard-open", {g.name}));

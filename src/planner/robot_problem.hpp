@@ -24,6 +24,9 @@ struct RobotNow {
   std::string at;
   double time = 0.0;
   std::optional<std::string> carrying;  // the delivery whose message it has
+  // The Guard under way, the robot at its place: it holds the robot until
+  // the Guard's latest end, whatever its start said.
+  std::optional<std::string> guarding;
 };
 
 struct DeliveryGoal {

@@ -105,9 +105,9 @@ void ReactiveEngine::new_goal(Goal goal, const planner::RobotNow& now) {
   request(fmt::format("new goal {}", id), now);
 }
 
-void ReactiveEngine::cancelled_goal(const std::string& id, const planner::RobotNow& now) {
+void ReactiveEngine::cancelled_goal(const std::string& id, const planner::RobotNow& now, const std::string& why) {
   if (std::erase_if(goals_, [&](const Goal& g) { return g.id == id; }) == 0) return;
-  request(fmt::format("cancelled goal {}", id), now);
+  request(fmt::format("goal {} {}", id, why), now);
 }
 
 void ReactiveEngine::action_completed(const planner::RobotNow& now) {

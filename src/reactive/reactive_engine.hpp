@@ -57,7 +57,8 @@ class ReactiveEngine {
   ReactiveEngine& operator=(const ReactiveEngine&) = delete;
 
   void new_goal(Goal goal, const planner::RobotNow& now);
-  void cancelled_goal(const std::string& id, const planner::RobotNow& now);
+  // A goal withdrawn, or achieved (the DTW says which); `why` goes in the log.
+  void cancelled_goal(const std::string& id, const planner::RobotNow& now, const std::string& why = "cancelled");
   void action_completed(const planner::RobotNow& now);
   void action_failed(const planner::RobotNow& now);
   // SensedData: replans only when the rest of the plan, projected from the
@@ -66,6 +67,9 @@ class ReactiveEngine {
   // Time passes: delivers a planner result that is due, and raises
   // ActionTimedOut for an action running too long.
   void tick(const planner::RobotNow& now);
+  // Operating conditions changed (the robot was away charging): plan again
+  // from `now` for the same goals.
+  void replan(const std::string& reason, const planner::RobotNow& now) { request(reason, now); }
   // Forgets goals, plan and any call (the planner is switched off).
   void clear();
 

@@ -11,7 +11,7 @@
 #include "core/simulated_scheduler.hpp"
 #include "io/file_error.hpp"
 #include "motivations/paper_tasks.hpp"
-#include "motivations/plan_placeholder.hpp"
+#include "motivations/plan_motivation.hpp"
 #include "motivations/standard_motivations.hpp"
 #include "scenario/task_ledger.hpp"
 #include "sim/simulator.hpp"
@@ -112,12 +112,15 @@ RunResult run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
   MotivationRegistry motivation_registry;
   register_standard_motivations(motivation_registry, world, spec.requests);
   std::vector<std::unique_ptr<MotivationHost>> hosts;
-  PlanPlaceholder* plan = nullptr;
+  PlanMotivation* plan = nullptr;
   for (const std::string& name : kMotivations) {
     nlohmann::json config = settings_for(spec.motivations, name);
-    if (name == "Plan") config["enabled"] = options.planner.value_or(spec.planner_enabled);
+    if (name == "Plan") {
+      for (const auto& [key, value] : spec.planner.items()) config[key] = value;
+      config["enabled"] = options.planner.value_or(spec.planner_enabled);
+    }
     auto motivation = motivation_registry.create(name, config);
-    if (name == "Plan") plan = dynamic_cast<PlanPlaceholder*>(motivation.get());
+    if (name == "Plan") plan = dynamic_cast<PlanMotivation*>(motivation.get());
     const std::string abbreviation = config.value("abbreviation", motivation_registry.at(name).meta.abbreviation);
     const SourceId id = sources.add({name, abbreviation, motivation->kind()});
     hosts.push_back(std::make_unique<MotivationHost>(name, std::move(motivation), id, workspace, percepts));
@@ -217,6 +220,13 @@ RunResult run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
                    }
                  }});
   scheduler.after_each_tick([&](TimePoint now) {
+    if (plan != nullptr) {
+      for (const auto& n : plan->take_notices()) {
+        nlohmann::json fields = {{"summary", n.text}};
+        if (!n.goal.empty()) fields["goal"] = n.goal;
+        log.write(now, n.kind, fields);
+      }
+    }
     trace.flush(now);
     if (options.realtime) wall.sleep_until(now);
   });
@@ -239,7 +249,10 @@ RunResult run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
        {{"x", simulator.true_pose().position.x},
         {"y", simulator.true_pose().position.y},
         {"theta", simulator.true_pose().theta}}},
-      {"planner", {{"enabled", plan != nullptr && plan->enabled()}, {"calls", 0}, {"failures", 0}}},
+      {"planner",
+       {{"enabled", plan != nullptr && plan->enabled()},
+        {"calls", plan != nullptr ? plan->calls() : 0},
+        {"failures", plan != nullptr ? plan->failures() : 0}}},
       {"tasks", ledger.to_json()},
   };
   std::ofstream(options.out / "summary.json") << result.summary.dump(2) << '\n';
