@@ -10,7 +10,8 @@ void register_paper_tasks(TaskTypeRegistry& types) {
              {{"from", ParamKind::Waypoint, true, true},
               {"to", ParamKind::Waypoint, true, true},
               {"stage", ParamKind::Text, false, false},
-              {"request", ParamKind::Text, false, false}},
+              {"request", ParamKind::Text, false, false},
+              {"priority", ParamKind::Number, false, false}},
              false,
              "get a message at `from` and give it at `to` (Obey)"});
   types.add({s(kExplore), "E", {}, false, "discover the environment (Explore)"});
@@ -25,7 +26,8 @@ void register_paper_tasks(TaskTypeRegistry& types) {
              {{"area", ParamKind::Waypoint, true, true},
               {"start", ParamKind::Time, true, false},
               {"duration", ParamKind::Interval, true, false},
-              {"request", ParamKind::Text, false, false}},
+              {"request", ParamKind::Text, false, false},
+              {"priority", ParamKind::Number, false, false}},
              false,
              "guard an area from a time for a period (Obey)"});
   types.add({s(kLocalize), "L", {}, true, "localize on the map (Explore)"});

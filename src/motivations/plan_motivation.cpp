@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <limits>
 
@@ -86,27 +88,43 @@ planner::RobotNow PlanMotivation::robot_now(const MotivationContext& c) const {
   const TaskWorkspace& dtw = c.workspace();
   for (const Task& t : open_tasks(dtw, tasks::kDeliver)) {
     const auto* stage = t.params.get<std::string>("stage");
-    if (stage != nullptr && *stage == tasks::kStageGive && !now.carrying) now.carrying = fmt::format("m{}", t.id.value);
+    if (stage != nullptr && *stage == tasks::kStageGive && !now.carrying) now.carrying = goal_name(t, 'm');
   }
   for (const Task& t : open_tasks(dtw, tasks::kGuard)) {
     const double start = to_seconds(*t.params.get<TimePoint>("start"));
     const std::string& area = t.params.get<WaypointRef>("area")->name;
-    if (now.time >= start - guard_early_ && world_.is_at(area, robot)) now.guarding = fmt::format("g{}", t.id.value);
+    if (now.time >= start - guard_early_ && world_.is_at(area, robot)) now.guarding = goal_name(t, 'g');
   }
   return now;
 }
 
+// A goal's name in PDDL: the request's id when it is a plain name that no
+// waypoint has, else one made from the task's id.
+std::string PlanMotivation::goal_name(const Task& t, char prefix) const {
+  const auto* request = t.params.get<std::string>("request");
+  const auto plain = [](const std::string& s) {
+    return !s.empty() && std::isalpha(static_cast<unsigned char>(s[0])) != 0 &&
+           std::ranges::all_of(s, [](char ch) {
+             return std::islower(static_cast<unsigned char>(ch)) != 0 || std::isdigit(static_cast<unsigned char>(ch)) != 0 ||
+                    ch == '-' || ch == '_';
+           });
+  };
+  if (request != nullptr && plain(*request) && *request != "r" && world_.places.find(*request) == nullptr) return *request;
+  return fmt::format("{}{}", prefix, t.id.value);
+}
+
 std::optional<reactive::Goal> PlanMotivation::goal_of(const Task& t) const {
   reactive::Goal g;
+  const auto* priority = t.params.get<double>("priority");
   if (t.type == tasks::kDeliver) {
-    g.id = fmt::format("m{}", t.id.value);
-    g.priority = priorities_.delivery;
+    g.id = goal_name(t, 'm');
+    g.priority = priority != nullptr ? *priority : priorities_.delivery;
     g.what = planner::DeliveryGoal{g.id, t.params.get<WaypointRef>("from")->name, t.params.get<WaypointRef>("to")->name};
     return g;
   }
   if (t.type == tasks::kGuard) {
-    g.id = fmt::format("g{}", t.id.value);
-    g.priority = priorities_.guard;
+    g.id = goal_name(t, 'g');
+    g.priority = priority != nullptr ? *priority : priorities_.guard;
     const double start = to_seconds(*t.params.get<TimePoint>("start"));
     const double duration = to_seconds(*t.params.get<Duration>("duration"));
     // On time means there from the start: the Guard may begin a little

@@ -51,6 +51,7 @@ class PlanMotivation final : public Motivation {
   void express(MotivationContext& c);
   void withdraw(MotivationContext& c);
   std::optional<reactive::Goal> goal_of(const Task& task) const;
+  std::string goal_name(const Task& task, char prefix) const;
 
   const WorldModel& world_;
   Duration period_;

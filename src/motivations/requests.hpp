@@ -1,5 +1,6 @@
 #pragma once
 
+#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -12,11 +13,13 @@ struct GuardRequest {
   std::string area;
   TimePoint start;
   Duration duration{};
+  std::optional<double> priority;  // for the planner; its default by type when absent
 };
 
 struct DeliverRequest {
   std::string from;
   std::string to;
+  std::optional<double> priority;
 };
 
 struct CancelRequest {

@@ -10,15 +10,15 @@ namespace mba::reactive {
 // The paper's "preferences among goals": charging beats everything, a Guard
 // beats a delivery. A scenario may set other values.
 struct GoalPriorities {
-  int guard = 10;
-  int delivery = 1;
+  double guard = 10.0;
+  double delivery = 1.0;
 };
 
 // One goal G of Algorithm 1: a high-level task the plan must achieve. `id`
 // is its name in the PDDL problem (a message or guard object).
 struct Goal {
   std::string id;
-  int priority = 1;
+  double priority = 1.0;
   std::variant<planner::DeliveryGoal, planner::GuardGoal> what;
 
   [[nodiscard]] bool is_guard() const { return std::holds_alternative<planner::GuardGoal>(what); }

@@ -68,7 +68,7 @@ GoalPlan plan_for_goals(const pddl::Domain& domain, planner::Planner& planner, c
   if (!out.found && !out.planner_failed && !out.cancelled && request.drop_first) {
     const auto it = std::ranges::find(goals, *request.drop_first, &Goal::id);
     if (it != goals.end()) {
-      drop(static_cast<std::size_t>(it - goals.begin()), "its action failed and no plan reaches it any more");
+      drop(static_cast<std::size_t>(it - goals.begin()), request.drop_reason);
       if (goals.empty()) {
         out.found = true;
         out.summary = "no goal left";

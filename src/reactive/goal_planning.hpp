@@ -41,6 +41,7 @@ struct GoalPlanningRequest {
   // Algorithm 1: when the plan cannot be mended after an action failed or
   // timed out, the goal that action served goes first.
   std::optional<std::string> drop_first;
+  std::string drop_reason = "its action failed and no plan reaches it any more";
   std::chrono::milliseconds time_limit{5000};
   std::size_t max_expansions = 0;
   bool anytime = true;

@@ -48,7 +48,7 @@ void ReactiveEngine::clear() {
 }
 
 void ReactiveEngine::request(const std::string& reason, const planner::RobotNow& now,
-                             std::optional<std::string> drop_first) {
+                             std::optional<std::string> drop_first, std::string drop_reason) {
   cancel_call();  // a newer event: the call still running is superseded
   if (goals_.empty()) {
     plan_.clear();
@@ -57,8 +57,8 @@ void ReactiveEngine::request(const std::string& reason, const planner::RobotNow&
   }
   auto call = std::make_unique<Call>();
   call->reason = reason;
-  GoalPlanningRequest job{world_, now, goals_, std::move(drop_first), options_.time_limit, options_.max_expansions,
-                          options_.anytime};
+  GoalPlanningRequest job{world_,         now, goals_, std::move(drop_first), std::move(drop_reason),
+                          options_.time_limit, options_.max_expansions, options_.anytime};
   if (options_.threaded) {
     Call* target = call.get();
     call->worker = std::jthread([this, target, job = std::move(job)](std::stop_token stop) {
@@ -152,7 +152,7 @@ void ReactiveEngine::tick(const planner::RobotNow& now) {
   if (now.time > deadline)
     request(fmt::format("action {} timed out ({:.0f} s, {:.0f} s planned)", a->describe(), now.time - current_since_,
                         a->duration),
-            now, a->goal);
+            now, a->goal, "its action timed out and no plan reaches it any more");
 }
 
 bool ReactiveEngine::projection_valid(const planner::RobotNow& now, double eta) const {

@@ -84,7 +84,8 @@ class ReactiveEngine {
  private:
   struct Call;
 
-  void request(const std::string& reason, const planner::RobotNow& now, std::optional<std::string> drop_first = {});
+  void request(const std::string& reason, const planner::RobotNow& now, std::optional<std::string> drop_first = {},
+               std::string drop_reason = "its action failed and no plan reaches it any more");
   void cancel_call();
   void adopt(const GoalPlan& result, const std::string& reason, double now);
   bool projection_valid(const planner::RobotNow& now, double eta) const;

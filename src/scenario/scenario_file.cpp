@@ -91,6 +91,12 @@ class ScenarioReader {
     return seconds(s);
   }
 
+  // A request's value to the planner: a goal it drops first when not all fit.
+  std::optional<double> priority_of(const YAML::Node& request) const {
+    if (!request["priority"]) return std::nullopt;
+    return file_.as<double>(request["priority"], "priority", "a number (higher is kept first)");
+  }
+
   std::string place(const YAML::Node& node, const std::string& what) const {
     const auto name = file_.as<std::string>(node, what, "a waypoint name");
     if (name != "dock" && places_.find(name) == nullptr) {
@@ -166,17 +172,17 @@ class ScenarioReader {
       if (!ids.insert(u.id).second) file_.fail(r["id"], fmt::format("id: '{}' is used twice", u.id));
       if (const auto g = r["guard"]) {
         file_.require_map(g, "guard");
-        file_.reject_unknown_keys(g, {"area", "start", "duration"}, "guard");
+        file_.reject_unknown_keys(g, {"area", "start", "duration", "priority"}, "guard");
         if (!g["area"] || !g["start"] || !g["duration"]) {
           file_.fail(g, "guard: expected area (a waypoint), start (a time) and duration (seconds)");
         }
         u.what = GuardRequest{place(g["area"], "guard area"), time(g["start"], "guard start"),
-                              seconds_of(g["duration"], "guard duration")};
+                              seconds_of(g["duration"], "guard duration"), priority_of(g)};
       } else if (const auto d = r["deliver"]) {
         file_.require_map(d, "deliver");
-        file_.reject_unknown_keys(d, {"from", "to"}, "deliver");
+        file_.reject_unknown_keys(d, {"from", "to", "priority"}, "deliver");
         if (!d["from"] || !d["to"]) file_.fail(d, "deliver: expected from and to (waypoints)");
-        u.what = DeliverRequest{place(d["from"], "deliver from"), place(d["to"], "deliver to")};
+        u.what = DeliverRequest{place(d["from"], "deliver from"), place(d["to"], "deliver to"), priority_of(d)};
       } else {
         const auto target = file_.as<std::string>(r["cancel"], "cancel", "the id of an earlier request");
         if (!ids.contains(target)) {
