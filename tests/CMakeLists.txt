@@ -19,6 +19,7 @@ mba_add_test(io io)
 mba_add_test(nav nav)
 mba_add_test(pddl pddl)
 mba_add_test(planner planner)
+mba_add_test(reactive reactive)
 mba_add_test(sim sim)
 # The localizer on the simulator's readings: the nav and sim modules together.
 mba_add_test(localization nav sim)
@@ -27,7 +28,7 @@ mba_add_test(motivations motivations)
 mba_add_test(scenario scenario)
 mba_add_test(viz viz scenario)
 # Threaded code; .ci/run runs this label under ThreadSanitizer too.
-mba_add_test(threaded core)
+mba_add_test(threaded core reactive)
 
 # Whole-project checks.
 add_test(NAME check.format COMMAND ${PROJECT_SOURCE_DIR}/tools/check-format.sh)

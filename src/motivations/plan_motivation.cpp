@@ -54,9 +54,15 @@ PlanMotivation::PlanMotivation(const WorldModel& world, const PluginConfig& c)
   const nav::DistanceTable table(world.costs, world.places.waypoints);
   model.waypoints = table.names();
   model.distances.assign(table.size(), std::vector<double>(table.size(), 0.0));
+  // Each leg costs a little more than its length (the robot slows down at
+  // a waypoint), so that a plan goes straight rather than through a
+  // waypoint on the way.
+  const double leg_overhead = c.value("leg_overhead", 1.0);
   for (std::size_t i = 0; i < table.size(); ++i)
-    for (std::size_t j = 0; j < table.size(); ++j)
-      model.distances[i][j] = table.between(i, j).value_or(1e6);  // unreachable: far beyond any window
+    for (std::size_t j = 0; j < table.size(); ++j) {
+      const auto d = table.between(i, j);
+      model.distances[i][j] = i == j ? 0.0 : d ? *d + leg_overhead : 1e6;  // unreachable: beyond any window
+    }
   model.speed = speed_;
   model.message_time = c.value("message_seconds", 5.0);
   engine_ = std::make_unique<reactive::ReactiveEngine>(domain_, *planner_, std::move(model), engine_options(c));

@@ -15,6 +15,7 @@ namespace mba::reactive {
 // `done`; cancelling requests its stop.
 struct ReactiveEngine::Call {
   std::string reason;
+  double requested_at = 0.0;  // the plan's time zero: the state it was made from
   double ready_at = 0.0;
   std::mutex mutex;
   std::optional<GoalPlan> result;  // guarded by mutex when threaded
@@ -57,6 +58,7 @@ void ReactiveEngine::request(const std::string& reason, const planner::RobotNow&
   }
   auto call = std::make_unique<Call>();
   call->reason = reason;
+  call->requested_at = now.time;
   GoalPlanningRequest job{world_,         now, goals_, std::move(drop_first), std::move(drop_reason),
                           options_.time_limit, options_.max_expansions, options_.anytime};
   if (options_.threaded) {
@@ -73,7 +75,7 @@ void ReactiveEngine::request(const std::string& reason, const planner::RobotNow&
   call_ = std::move(call);
 }
 
-void ReactiveEngine::adopt(const GoalPlan& r, const std::string& reason, double now) {
+void ReactiveEngine::adopt(const GoalPlan& r, const std::string& reason, double origin, double now) {
   calls_ += r.calls;
   failures_ += r.failures;
   notices_.push_back({now, "planner_call", "", fmt::format("{}: {}", reason, r.summary)});
@@ -92,8 +94,9 @@ void ReactiveEngine::adopt(const GoalPlan& r, const std::string& reason, double 
     index_ = 0;
     return;
   }
-  // The plan was made for the state at the request; it starts now.
-  plan_ = to_actions(r.plan, now);
+  // The plan's times are those of the state it was made from; the robot is
+  // behind it by the latency, which the projection and timeouts allow for.
+  plan_ = to_actions(r.plan, origin);
   index_ = 0;
   current_since_ = now;
 }
@@ -140,8 +143,9 @@ void ReactiveEngine::tick(const planner::RobotNow& now) {
     }
     if (ready) {
       const std::string reason = call_->reason;
+      const double origin = call_->requested_at;
       cancel_call();
-      adopt(*ready, reason, now.time);
+      adopt(*ready, reason, origin, now.time);
     }
     return;
   }

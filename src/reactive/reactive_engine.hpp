@@ -87,7 +87,7 @@ class ReactiveEngine {
   void request(const std::string& reason, const planner::RobotNow& now, std::optional<std::string> drop_first = {},
                std::string drop_reason = "its action failed and no plan reaches it any more");
   void cancel_call();
-  void adopt(const GoalPlan& result, const std::string& reason, double now);
+  void adopt(const GoalPlan& result, const std::string& reason, double origin, double now);
   bool projection_valid(const planner::RobotNow& now, double eta) const;
 
   const pddl::Domain& domain_;

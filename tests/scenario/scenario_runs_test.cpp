@@ -9,58 +9,10 @@
 #include <regex>
 #include <sstream>
 
-#include "scenario/scenario_file.hpp"
-#include "scenario/scenario_runner.hpp"
+#include "run_helpers.hpp"
 
 namespace mba {
 namespace {
-
-const std::filesystem::path kScenarios = MBA_SOURCE_DIR "/scenarios";
-
-std::string read(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
-
-std::vector<nlohmann::json> events_of(const std::filesystem::path& dir) {
-  std::vector<nlohmann::json> events;
-  std::istringstream in(read(dir / "events.jsonl"));
-  for (std::string line; std::getline(in, line);) events.push_back(nlohmann::json::parse(line));
-  return events;
-}
-
-struct RunFiles {
-  std::filesystem::path dir;
-  nlohmann::json summary;
-  std::vector<std::string> trace;
-};
-
-RunFiles run(const std::string& scenario, const std::string& tag = "") {
-  RunFiles r;
-  r.dir = std::filesystem::temp_directory_path() / ("mba_run_" + std::filesystem::path(scenario).stem().string() + tag);
-  std::filesystem::remove_all(r.dir);
-  RunOptions options;
-  options.out = r.dir;
-  options.on_row = [&](const std::string& row) { r.trace.push_back(row); };
-  r.summary = run_scenario(load_scenario(kScenarios / scenario), options).summary;
-  return r;
-}
-
-const nlohmann::json& task(const RunFiles& r, const std::string& id) {
-  for (const auto& t : r.summary["tasks"]) {
-    if (t["id"] == id) return t;
-  }
-  throw std::runtime_error("no task " + id);
-}
-
-// The areas where the robot stayed (Rest tasks), in order: the visits.
-std::vector<std::string> stays(const RunFiles& r) {
-  std::vector<std::string> areas;
-  for (const auto& e : events_of(r.dir)) {
-    if (e["event"] == "task_added" && e["type"] == "Rest") areas.push_back(e["params"]["area"]["waypoint"]);
-  }
-  return areas;
-}
 
 TEST(Trial1, BehavesAsThePaperSays) {
   const RunFiles r = run("aaai/trial1.yaml");

@@ -1,0 +1,211 @@
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "fake_planner.hpp"
+#include "pddl/parser.hpp"
+#include "planner/robot_domain.hpp"
+#include "reactive/reactive_engine.hpp"
+
+namespace mba::reactive {
+namespace {
+
+using ::testing::HasSubstr;
+using testing::FakePlanner;
+using testing::has;
+
+// A line of three places, 10 m apart, and a robot at 1 m/s:
+// p1 -10- p2 -10- p3 (p1 to p3: 20 m).
+planner::RobotWorld line_world() {
+  return {{"p1", "p2", "p3"}, {{0, 10, 20}, {10, 0, 10}, {20, 10, 0}}, 1.0, 2.0};
+}
+
+Goal delivery(const std::string& id, const std::string& from, const std::string& to, double priority = 1) {
+  return Goal{id, priority, planner::DeliveryGoal{id, from, to}};
+}
+
+// Guarding from `start` for `duration`; the robot may take up position 5 s early.
+Goal guard(const std::string& id, const std::string& place, double start, double duration, double priority = 10) {
+  return Goal{id, priority, planner::GuardGoal{id, place, start - 5, duration, start + duration}};
+}
+
+planner::RobotNow at(const std::string& place, double time) { return planner::RobotNow{place, time}; }
+
+class EngineTest : public ::testing::Test {
+ protected:
+  explicit EngineTest(EngineOptions options = {}) : engine_(domain_, fake_, line_world(), options) {}
+
+  std::string current() const { return engine_.current() == nullptr ? "none" : engine_.current()->describe(); }
+  std::vector<std::string> notices_of(const std::string& kind) {
+    std::vector<std::string> out;
+    for (const auto& n : engine_.take_notices())
+      if (n.kind == kind) out.push_back(n.text);
+    return out;
+  }
+
+  pddl::Domain domain_ = pddl::parse_domain(planner::robot_domain_text(), "domain.pddl");
+  FakePlanner fake_;
+  ReactiveEngine engine_;
+};
+
+TEST_F(EngineTest, NewGoalPlansAndTheResultArrivesAfterTheLatency) {
+  engine_.new_goal(delivery("m1", "p2", "p3"), at("p1", 0));
+  EXPECT_EQ(fake_.calls, 1);
+  EXPECT_TRUE(engine_.planning());
+  engine_.tick(at("p1", 0.5));
+  EXPECT_EQ(current(), "none") << "the planner's latency is 1 s";
+  engine_.tick(at("p1", 1.0));
+  EXPECT_FALSE(engine_.planning());
+  EXPECT_EQ(current(), "goto p2");
+  ASSERT_EQ(engine_.plan().size(), 4U);
+  EXPECT_DOUBLE_EQ(engine_.plan()[0].start, 0.0) << "in the times of the state it was made from";
+  EXPECT_EQ(engine_.plan()[0].goal, "m1") << "a goto serves the goal of what follows it";
+  EXPECT_THAT(notices_of("planner_call"), ::testing::ElementsAre(HasSubstr("new goal m1: 4 steps for m1")));
+}
+
+TEST_F(EngineTest, ANewerEventCancelsACallStillRunning) {
+  engine_.new_goal(delivery("m1", "p2", "p3"), at("p1", 0));
+  engine_.new_goal(delivery("m2", "p3", "p1"), at("p1", 0.5));
+  EXPECT_EQ(fake_.calls, 2);
+  engine_.tick(at("p1", 1.0));
+  EXPECT_EQ(current(), "none") << "the first call's result is dropped";
+  engine_.tick(at("p1", 1.5));
+  EXPECT_EQ(current(), "goto p2");
+  EXPECT_EQ(engine_.plan().size(), 7U) << "the plan is for both goals";
+  EXPECT_EQ(notices_of("planner_call").size(), 1U);
+}
+
+TEST_F(EngineTest, ActionCompletedAdvancesWithoutPlanning) {
+  engine_.new_goal(delivery("m1", "p2", "p3"), at("p1", 0));
+  engine_.tick(at("p1", 1));
+  engine_.action_completed(at("p2", 11));
+  EXPECT_EQ(current(), "get-message m1 at p2");
+  engine_.action_completed(at("p2", 13));
+  EXPECT_EQ(current(), "goto p3");
+  EXPECT_EQ(fake_.calls, 1);
+  engine_.action_completed(at("p3", 23));
+  engine_.action_completed(at("p3", 25));
+  EXPECT_EQ(current(), "none") << "the plan is done";
+}
+
+TEST_F(EngineTest, CancelledGoalReplansForTheRest) {
+  engine_.new_goal(delivery("m1", "p2", "p3"), at("p1", 0));
+  engine_.new_goal(delivery("m2", "p1", "p2"), at("p1", 0));
+  engine_.tick(at("p1", 1));
+  engine_.cancelled_goal("m2", at("p1", 2));
+  EXPECT_EQ(fake_.calls, 3);
+  EXPECT_FALSE(has(fake_.asked.back(), "m2"));
+  engine_.tick(at("p1", 3));
+  EXPECT_EQ(engine_.plan().size(), 4U);
+  EXPECT_EQ(current(), "goto p2");
+}
+
+TEST_F(EngineTest, ActionFailedReplansAndDropsItsGoalWhenNoPlanExists) {
+  engine_.new_goal(delivery("m1", "p2", "p3"), at("p1", 0));
+  engine_.new_goal(delivery("m2", "p3", "p1"), at("p1", 0));
+  engine_.tick(at("p1", 1));
+  ASSERT_EQ(current(), "goto p2");
+  // From now on, m1 cannot be planned for.
+  fake_.refuse = [](const std::vector<std::string>& objects) { return has(objects, "m1"); };
+  engine_.take_notices();
+  engine_.action_failed(at("p1", 5));
+  engine_.tick(at("p1", 6));
+  EXPECT_THAT(notices_of("goal_cancelled"),
+              ::testing::ElementsAre("goal m1 cancelled: its action failed and no plan reaches it any more"));
+  ASSERT_EQ(engine_.goals().size(), 1U);
+  EXPECT_EQ(engine_.goals()[0].id, "m2");
+  EXPECT_EQ(current(), "goto p3");
+}
+
+TEST_F(EngineTest, ActionFailedReplansAndKeepsItsGoalWhenAPlanExists) {
+  engine_.new_goal(delivery("m1", "p2", "p3"), at("p1", 0));
+  engine_.tick(at("p1", 1));
+  engine_.action_failed(at("p1", 5));
+  EXPECT_EQ(fake_.calls, 2);
+  engine_.tick(at("p1", 6));
+  EXPECT_EQ(current(), "goto p2");
+  EXPECT_EQ(engine_.goals().size(), 1U);
+}
+
+TEST_F(EngineTest, SensedDataReplansOnlyWhenTheProjectionFails) {
+  // A Guard at p3 from 30 s: going now (20 s) is in time.
+  engine_.new_goal(guard("g1", "p3", 30, 20), at("p1", 0));
+  engine_.tick(at("p1", 1));
+  ASSERT_EQ(current(), "goto p3");
+  engine_.sensed(at("p1", 5), 16.0);  // arrives at 21 s: fine
+  EXPECT_EQ(fake_.calls, 1);
+  engine_.sensed(at("p2", 20), 8.0);  // arrives at 28 s: still fine
+  EXPECT_EQ(fake_.calls, 1);
+  engine_.sensed(at("p2", 25), 10.0);  // arrives at 35 s, after the Guard must begin
+  EXPECT_EQ(fake_.calls, 2);
+  EXPECT_THAT(notices_of("plan_invalid"), ::testing::SizeIs(1));
+}
+
+TEST_F(EngineTest, ActionTimedOutReplansAndDropsItsGoalWhenNoPlanExists) {
+  // A Guard at p3 from 22 s: only going there at once (20 s) is in time;
+  // a delivery from p2 to p1 after it.
+  engine_.new_goal(guard("g1", "p3", 22, 20), at("p1", 0));
+  engine_.new_goal(delivery("m1", "p2", "p1", 1), at("p1", 0));
+  engine_.tick(at("p1", 1));
+  ASSERT_EQ(current(), "goto p3");
+  const PlannedAction first = *engine_.current();
+  EXPECT_EQ(first.goal, "g1");
+  // Planned 20 s; allowed 1.5 x 20 + 15 s = 45 s: no timeout at 40 s.
+  engine_.tick(at("p1", first.start + 40));
+  EXPECT_EQ(fake_.calls, 2);
+  // At 50 s, a timeout; the Guard is out of reach now.
+  fake_.refuse = [](const std::vector<std::string>& objects) { return has(objects, "g1"); };
+  engine_.take_notices();
+  engine_.tick(at("p1", first.start + 50));
+  EXPECT_EQ(fake_.calls, 4) << "all goals, then without the timed-out action's goal";
+  engine_.tick(at("p1", first.start + 51));
+  EXPECT_THAT(notices_of("planner_call"), ::testing::ElementsAre(HasSubstr("action goto p3 timed out (")));
+  ASSERT_EQ(engine_.goals().size(), 1U);
+  EXPECT_EQ(engine_.goals()[0].id, "m1");
+  EXPECT_EQ(current(), "goto p2");
+}
+
+TEST_F(EngineTest, KeepsTheMostValuableGoalsThatCanBeMet) {
+  // Three goals; the planner finds no plan with both Guards (they clash).
+  fake_.refuse = [](const std::vector<std::string>& objects) { return has(objects, "g1") && has(objects, "g2"); };
+  engine_.new_goal(guard("g1", "p1", 100, 50, 20), at("p2", 0));
+  engine_.new_goal(guard("g2", "p3", 110, 50, 10), at("p2", 0));
+  engine_.new_goal(delivery("m1", "p2", "p3"), at("p2", 0));
+  engine_.tick(at("p2", 1));
+  const auto cancelled = notices_of("goal_cancelled");
+  ASSERT_EQ(cancelled.size(), 1U);
+  EXPECT_EQ(cancelled[0], "goal g2 cancelled: it cannot be met together with g1, m1");
+  ASSERT_EQ(engine_.goals().size(), 2U);
+  EXPECT_NE(current(), "none");
+}
+
+TEST_F(EngineTest, APlannerThatFailsLeavesNoPlanAndDropsNothing) {
+  fake_.broken = true;
+  engine_.new_goal(delivery("m1", "p2", "p3"), at("p1", 0));
+  engine_.tick(at("p1", 1));
+  EXPECT_EQ(current(), "none");
+  EXPECT_EQ(engine_.goals().size(), 1U);
+  EXPECT_THAT(notices_of("planner_call"), ::testing::ElementsAre(HasSubstr("the fake is broken")));
+  EXPECT_EQ(engine_.failures(), 1);
+}
+
+TEST_F(EngineTest, ClearForgetsEverything) {
+  engine_.new_goal(delivery("m1", "p2", "p3"), at("p1", 0));
+  engine_.clear();
+  engine_.tick(at("p1", 5));
+  EXPECT_EQ(current(), "none");
+  EXPECT_TRUE(engine_.goals().empty());
+}
+
+class MeasuredLatency : public EngineTest {
+ protected:
+  MeasuredLatency() : EngineTest(EngineOptions{.latency = std::nullopt}) {}
+};
+
+TEST_F(MeasuredLatency, TheResultArrivesAfterTheCallsCpuTime) {
+  engine_.new_goal(delivery("m1", "p2", "p3"), at("p1", 0));
+  engine_.tick(at("p1", 0.5));  // a tiny problem: far less than half a second of CPU
+  EXPECT_EQ(current(), "goto p2");
+}
+
+}  // namespace
+}  // namespace mba::reactive

@@ -1,0 +1,141 @@
+// End-to-end runs with the reactive planner as the Plan motivation: the
+// paper's trials 2 and 3, and the planner meeting what the world does.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "run_helpers.hpp"
+
+namespace mba {
+namespace {
+
+using ::testing::HasSubstr;
+
+// Plan's ProceedTo tasks, as (time, destination).
+std::vector<std::pair<double, std::string>> plan_journeys(const RunFiles& r) {
+  std::vector<std::pair<double, std::string>> out;
+  for (const auto& e : events_named(r, "task_added"))
+    if (e["type"] == "ProceedTo" && e["source"] == "Plan")
+      out.emplace_back(e["t"].get<double>(), e["params"]["destination"]["waypoint"].get<std::string>());
+  return out;
+}
+
+TEST(Trial2, GetsTheMessageGuardsOnTimeThenDelivers) {
+  const RunFiles r = run("aaai/trial2.yaml");
+  constexpr double kGuardStart = 4 * 60 + 19;
+  constexpr double kGuardEnd = kGuardStart + 360;
+  EXPECT_EQ(task(r, "guard1")["status"], "completed");
+  EXPECT_EQ(task(r, "guard1")["on_time"], true);
+  EXPECT_EQ(task(r, "msg1")["status"], "completed");
+  // The message is got at p3 before the Guard; the delivery at p8 after it.
+  const double got = message_got_at(r, "msg1");
+  EXPECT_GT(got, 150.0);
+  EXPECT_LT(got, kGuardStart);
+  EXPECT_GT(task(r, "msg1")["completed_at_s"].get<double>(), kGuardEnd);
+  // The planner sends it to p3, back to p6 (not on to p8), then to p8 after the Guard.
+  std::vector<std::string> after_request;
+  for (const auto& [t, where] : plan_journeys(r))
+    if (t >= 150.0) after_request.push_back(where);
+  EXPECT_THAT(after_request, ::testing::ElementsAre("p3", "p6", "p8"));
+  const auto calls = events_named(r, "planner_call");
+  ASSERT_GE(calls.size(), 2U);
+  EXPECT_THAT(calls[1]["summary"].get<std::string>(), HasSubstr("new goal msg1"));
+  EXPECT_EQ(r.summary["planner"]["calls"].get<int>(), static_cast<int>(calls.size()));
+  EXPECT_EQ(r.summary["collisions"], 0);
+}
+
+TEST(Trial2, WithoutThePlannerTheMessageWaitsForTheGuard) {
+  const RunFiles r = run("aaai/trial2.yaml", "_off", false);
+  EXPECT_EQ(task(r, "guard1")["on_time"], true);
+  EXPECT_GT(message_got_at(r, "msg1"), 4 * 60 + 19 + 360.0) << "Select Task alone: p3 only after the Guard";
+  EXPECT_TRUE(plan_journeys(r).empty());
+  EXPECT_EQ(r.summary["planner"]["calls"], 0);
+}
+
+TEST(Trial2, TheSameSeedGivesByteIdenticalFiles) {
+  const RunFiles a = run("aaai/trial2.yaml", "_a");
+  const RunFiles b = run("aaai/trial2.yaml", "_b");
+  EXPECT_EQ(read(a.dir / "events.jsonl"), read(b.dir / "events.jsonl"));
+  EXPECT_EQ(read(a.dir / "trace.txt"), read(b.dir / "trace.txt"));
+}
+
+TEST(Trial3, ThePlannerSwitchedOnTakesTheRobotToTheLastGuard) {
+  const RunFiles r = run("aaai/trial3.yaml");
+  for (const char* id : {"guard1", "msg1", "msg2", "guard2"}) EXPECT_EQ(task(r, id)["status"], "completed") << id;
+  EXPECT_EQ(task(r, "guard1")["on_time"], true);
+  EXPECT_EQ(task(r, "guard2")["on_time"], true);
+  // Inhibited until 21:35: no call before; then it plans and leads to p6.
+  const auto calls = events_named(r, "planner_call");
+  ASSERT_FALSE(calls.empty());
+  EXPECT_GE(calls.front()["t"].get<double>(), 21 * 60 + 35.0);
+  const auto journeys = plan_journeys(r);
+  ASSERT_FALSE(journeys.empty());
+  EXPECT_EQ(journeys.back().second, "p6");
+  EXPECT_EQ(stays(r).back(), "p6");
+}
+
+TEST(BlockedCorridor, AnActionTimesOutAndThePlanChanges) {
+  const RunFiles r = run("planner/blocked_corridor.yaml");
+  bool timed_out = false;
+  double when = 0.0;
+  for (const auto& e : events_named(r, "planner_call")) {
+    if (e["summary"].get<std::string>().find("goto p7 timed out") != std::string::npos) {
+      timed_out = true;
+      when = e["t"].get<double>();
+    }
+  }
+  ASSERT_TRUE(timed_out);
+  const auto cancelled = events_named(r, "goal_cancelled");
+  ASSERT_EQ(cancelled.size(), 1U);
+  EXPECT_EQ(cancelled[0]["goal"], "guard1");
+  EXPECT_THAT(cancelled[0]["summary"].get<std::string>(), HasSubstr("its action timed out"));
+  EXPECT_EQ(task(r, "guard1")["status"], "cancelled");
+  EXPECT_EQ(task(r, "msg1")["status"], "completed");
+  // Before: east to p7; after the timeout: west, for the delivery.
+  const auto journeys = plan_journeys(r);
+  ASSERT_GE(journeys.size(), 2U);
+  EXPECT_EQ(journeys.front().second, "p7");
+  bool west_after = false;
+  for (const auto& [t, where] : journeys) west_after = west_after || (t >= when && where == "p5");
+  EXPECT_TRUE(west_after);
+  EXPECT_EQ(r.summary["collisions"], 0);
+}
+
+TEST(TooManyTasks, TheLowerPriorityGuardIsCancelledAndTheRestDoneOnTime) {
+  const RunFiles r = run("planner/too_many_tasks.yaml");
+  const auto cancelled = events_named(r, "goal_cancelled");
+  ASSERT_EQ(cancelled.size(), 1U);
+  EXPECT_EQ(cancelled[0]["goal"], "guard2");
+  EXPECT_EQ(cancelled[0]["summary"], "goal guard2 cancelled: it cannot be met together with guard1, msg1");
+  EXPECT_EQ(task(r, "guard2")["status"], "cancelled");
+  EXPECT_EQ(task(r, "guard1")["status"], "completed");
+  EXPECT_EQ(task(r, "guard1")["on_time"], true);
+  EXPECT_EQ(task(r, "msg1")["status"], "completed");
+}
+
+TEST(BatteryMidPlan, ChargingComesFirstThenThePlanResumes) {
+  const RunFiles r = run("planner/battery_mid_plan.yaml");
+  double recharge_added = -1.0;
+  double recharge_done = -1.0;
+  for (const auto& e : events_of(r.dir)) {
+    if (e.value("type", std::string{}) != "Recharge") continue;
+    if (e["event"] == "task_added") recharge_added = e["t"];
+    if (e["event"] == "task_status" && e["status"] == "succeeded") recharge_done = e["t"];
+  }
+  ASSERT_GT(recharge_added, 0.0);
+  ASSERT_GT(recharge_done, recharge_added);
+  // The plan was under way before, stood back while charging, and resumed.
+  const auto journeys = plan_journeys(r);
+  EXPECT_TRUE(std::ranges::any_of(journeys, [&](const auto& j) { return j.first < recharge_added; }));
+  EXPECT_TRUE(std::ranges::none_of(
+      journeys, [&](const auto& j) { return j.first > recharge_added + 1.0 && j.first < recharge_done; }));
+  EXPECT_TRUE(std::ranges::any_of(journeys, [&](const auto& j) { return j.first >= recharge_done; }));
+  bool resumed = false;
+  for (const auto& e : events_named(r, "planner_call"))
+    resumed = resumed || (e["t"].get<double>() >= recharge_done && e["summary"].get<std::string>().starts_with("charged"));
+  EXPECT_TRUE(resumed);
+  EXPECT_EQ(task(r, "msg1")["status"], "completed");
+  EXPECT_EQ(task(r, "msg2")["status"], "completed");
+}
+
+}  // namespace
+}  // namespace mba

@@ -1,0 +1,81 @@
+#pragma once
+
+// Helpers of the end-to-end tests: run a shipped scenario into a temporary
+// folder and read back what it wrote.
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "scenario/scenario_file.hpp"
+#include "scenario/scenario_runner.hpp"
+
+namespace mba {
+
+inline const std::filesystem::path kScenarios = MBA_SOURCE_DIR "/scenarios";
+
+inline std::string read(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+inline std::vector<nlohmann::json> events_of(const std::filesystem::path& dir) {
+  std::vector<nlohmann::json> events;
+  std::istringstream in(read(dir / "events.jsonl"));
+  for (std::string line; std::getline(in, line);) events.push_back(nlohmann::json::parse(line));
+  return events;
+}
+
+struct RunFiles {
+  std::filesystem::path dir;
+  nlohmann::json summary;
+  std::vector<std::string> trace;
+};
+
+inline RunFiles run(const std::string& scenario, const std::string& tag = "", std::optional<bool> planner = {}) {
+  RunFiles r;
+  r.dir = std::filesystem::temp_directory_path() / ("mba_run_" + std::filesystem::path(scenario).stem().string() + tag);
+  std::filesystem::remove_all(r.dir);
+  RunOptions options;
+  options.out = r.dir;
+  options.planner = planner;
+  options.on_row = [&](const std::string& row) { r.trace.push_back(row); };
+  r.summary = run_scenario(load_scenario(kScenarios / scenario), options).summary;
+  return r;
+}
+
+inline const nlohmann::json& task(const RunFiles& r, const std::string& id) {
+  for (const auto& t : r.summary["tasks"]) {
+    if (t["id"] == id) return t;
+  }
+  throw std::runtime_error("no task " + id);
+}
+
+// The areas where the robot stayed (Rest tasks), in order: the visits.
+inline std::vector<std::string> stays(const RunFiles& r) {
+  std::vector<std::string> areas;
+  for (const auto& e : events_of(r.dir)) {
+    if (e["event"] == "task_added" && e["type"] == "Rest") areas.push_back(e["params"]["area"]["waypoint"]);
+  }
+  return areas;
+}
+
+// The events of one kind, in order.
+inline std::vector<nlohmann::json> events_named(const RunFiles& r, const std::string& name) {
+  std::vector<nlohmann::json> out;
+  for (auto& e : events_of(r.dir))
+    if (e["event"] == name) out.push_back(std::move(e));
+  return out;
+}
+
+// When a Deliver-Message got its message (its stage turned to give); -1 if never.
+inline double message_got_at(const RunFiles& r, const std::string& request) {
+  for (const auto& e : events_named(r, "task_modified"))
+    if (e["params"].value("request", std::string{}) == request && e["params"].value("stage", std::string{}) == "give")
+      return e["t"].get<double>();
+  return -1.0;
+}
+
+}  // namespace mba

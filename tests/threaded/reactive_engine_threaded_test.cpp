@@ -1,0 +1,53 @@
+// The reactive engine with planner calls on threads, as in real-time runs:
+// a newer event cancels the call still running, and only its own result
+// is used. Runs under ThreadSanitizer in CI.
+#include <gtest/gtest.h>
+
+#include <thread>
+
+#include "../reactive/fake_planner.hpp"
+#include "pddl/parser.hpp"
+#include "planner/robot_domain.hpp"
+#include "reactive/reactive_engine.hpp"
+
+namespace mba::reactive {
+namespace {
+
+using namespace std::chrono_literals;
+
+TEST(ReactiveEngineThreaded, ANewerEventCancelsTheRunningCallAndItsResultIsUsed) {
+  const auto domain = pddl::parse_domain(planner::robot_domain_text(), "domain.pddl");
+  testing::FakePlanner fake;
+  fake.delay = 300ms;
+  ReactiveEngine engine(domain, fake, {{"p1", "p2", "p3"}, {{0, 10, 20}, {10, 0, 10}, {20, 10, 0}}, 1.0, 2.0},
+                        EngineOptions{.threaded = true});
+  engine.new_goal(Goal{"m1", 1, planner::DeliveryGoal{"m1", "p2", "p3"}}, {"p1", 0});
+  std::this_thread::sleep_for(50ms);
+  engine.new_goal(Goal{"m2", 1, planner::DeliveryGoal{"m2", "p3", "p1"}}, {"p1", 0.05});
+  EXPECT_EQ(fake.stopped, 1) << "the first call saw its stop";
+  // The second call's result arrives when its thread is done.
+  for (int i = 0; i < 200 && engine.planning(); ++i) {
+    std::this_thread::sleep_for(10ms);
+    engine.tick({"p1", 1.0});
+  }
+  ASSERT_FALSE(engine.planning());
+  ASSERT_NE(engine.current(), nullptr);
+  EXPECT_EQ(engine.plan().size(), 7U) << "a plan for both goals";
+  EXPECT_EQ(fake.calls, 2);
+}
+
+TEST(ReactiveEngineThreaded, DestroyingTheEngineStopsItsCall) {
+  const auto domain = pddl::parse_domain(planner::robot_domain_text(), "domain.pddl");
+  testing::FakePlanner fake;
+  fake.delay = 10s;
+  const auto began = std::chrono::steady_clock::now();
+  {
+    ReactiveEngine engine(domain, fake, {{"p1", "p2"}, {{0, 10}, {10, 0}}, 1.0, 2.0}, EngineOptions{.threaded = true});
+    engine.new_goal(Goal{"m1", 1, planner::DeliveryGoal{"m1", "p1", "p2"}}, {"p1", 0});
+  }
+  EXPECT_LT(std::chrono::steady_clock::now() - began, 2s);
+  EXPECT_EQ(fake.stopped, 1);
+}
+
+}  // namespace
+}  // namespace mba::reactive
