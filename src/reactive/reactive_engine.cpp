@@ -9,18 +9,42 @@
 #include "pddl/validator.hpp"
 
 namespace mba::reactive {
+namespace {
+constexpr double kNoPlan = 1e300;
+}  // namespace
 
 // One planner call in flight. Deferred (simulated time): computed at once,
 // delivered at `ready_at`. Threaded: computed on `worker`, delivered when
 // `done`; cancelling requests its stop.
+// One planner call in flight: a first plan fast, then (anytime) a better
+// one for the same goals. Deferred (simulated time): both computed at once,
+// delivered after their latencies. Threaded: computed on `worker`, each
+// delivered when ready; cancelling requests the worker's stop.
 struct ReactiveEngine::Call {
   std::string reason;
-  double requested_at = 0.0;  // the plan's time zero: the state it was made from
+  double requested_at = 0.0;  // the plans' time zero: the state they were made from
+  double quick_ready_at = 0.0;
   double ready_at = 0.0;
-  std::mutex mutex;
-  std::optional<GoalPlan> result;  // guarded by mutex when threaded
+  std::mutex mutex;  // guards the three below when threaded
+  std::optional<GoalPlan> quick;
+  std::optional<GoalPlan> improved;
+  bool finished = false;
+  bool quick_taken = false;
   std::jthread worker;
 };
+
+namespace {
+
+// The anytime improvement of a first plan: the same goals, the best plan
+// the budget allows.
+GoalPlanningRequest improvement_of(GoalPlanningRequest job, const GoalPlan& quick) {
+  job.goals = quick.kept;
+  job.drop_first.reset();
+  job.anytime = true;
+  return job;
+}
+
+}  // namespace
 
 ReactiveEngine::ReactiveEngine(const pddl::Domain& domain, planner::Planner& planner, planner::RobotWorld world,
                                EngineOptions options)
@@ -60,17 +84,34 @@ void ReactiveEngine::request(const std::string& reason, const planner::RobotNow&
   call->reason = reason;
   call->requested_at = now.time;
   GoalPlanningRequest job{world_,         now, goals_, std::move(drop_first), std::move(drop_reason),
-                          options_.time_limit, options_.max_expansions, options_.anytime};
+                          options_.time_limit, options_.max_expansions, false};
+  const bool improve = options_.anytime;
   if (options_.threaded) {
     Call* target = call.get();
-    call->worker = std::jthread([this, target, job = std::move(job)](std::stop_token stop) {
-      GoalPlan r = plan_for_goals(domain_, planner_, job, stop);
+    call->worker = std::jthread([this, target, job = std::move(job), improve](std::stop_token stop) {
+      GoalPlan quick = plan_for_goals(domain_, planner_, job, stop);
+      const bool go_on = improve && quick.found && !quick.kept.empty() && !stop.stop_requested();
+      const GoalPlanningRequest better = go_on ? improvement_of(job, quick) : job;
+      {
+        const std::lock_guard lock(target->mutex);
+        target->quick = std::move(quick);
+      }
+      std::optional<GoalPlan> improved;
+      if (go_on) improved = plan_for_goals(domain_, planner_, better, stop);
       const std::lock_guard lock(target->mutex);
-      target->result = std::move(r);
+      target->improved = std::move(improved);
+      target->finished = true;
     });
   } else {
-    call->result = plan_for_goals(domain_, planner_, job, std::stop_token{});
-    call->ready_at = now.time + options_.latency.value_or(call->result->cpu_seconds);
+    call->quick = plan_for_goals(domain_, planner_, job, std::stop_token{});
+    double cpu = call->quick->cpu_seconds;
+    call->quick_ready_at = now.time + options_.latency.value_or(cpu);
+    if (improve && call->quick->found && !call->quick->kept.empty()) {
+      call->improved = plan_for_goals(domain_, planner_, improvement_of(job, *call->quick), std::stop_token{});
+      cpu += call->improved->cpu_seconds;
+    }
+    call->ready_at = now.time + options_.latency.value_or(cpu);
+    call->finished = true;
   }
   call_ = std::move(call);
 }
@@ -134,18 +175,40 @@ void ReactiveEngine::sensed(const planner::RobotNow& now, double eta) {
 
 void ReactiveEngine::tick(const planner::RobotNow& now) {
   if (call_) {
-    std::optional<GoalPlan> ready;
-    if (options_.threaded) {
-      const std::lock_guard lock(call_->mutex);
-      if (call_->result) ready = std::move(call_->result);
-    } else if (now.time >= call_->ready_at) {
-      ready = std::move(call_->result);
+    std::optional<GoalPlan> quick;
+    std::optional<GoalPlan> improved;
+    bool finished = false;
+    {
+      std::unique_lock lock(call_->mutex, std::defer_lock);
+      if (options_.threaded) lock.lock();
+      const bool quick_due = options_.threaded || now.time >= call_->quick_ready_at;
+      const bool all_due = call_->finished && (options_.threaded || now.time >= call_->ready_at);
+      if (all_due) {
+        finished = true;
+        improved = std::move(call_->improved);
+        if (!call_->quick_taken) quick = std::move(call_->quick);
+      } else if (quick_due && call_->quick && !call_->quick_taken) {
+        quick = std::move(call_->quick);
+        call_->quick_taken = true;
+      }
     }
-    if (ready) {
-      const std::string reason = call_->reason;
-      const double origin = call_->requested_at;
-      cancel_call();
-      adopt(*ready, reason, origin, now.time);
+    const std::string reason = call_->reason;
+    const double origin = call_->requested_at;
+    if (finished) cancel_call();
+    double makespan = kNoPlan;
+    if (quick) {
+      makespan = quick->found ? quick->makespan : kNoPlan;
+      adopt(*quick, reason, origin, now.time);
+    }
+    if (improved) {
+      const bool better = improved->found && improved->makespan < makespan - 1e-6 && !plan_.empty();
+      calls_ += improved->calls;
+      failures_ += improved->failures;
+      if (better || !quick) {
+        improved->calls = 0;
+        improved->failures = 0;
+        adopt(*improved, reason + " (improved)", origin, now.time);
+      }
     }
     return;
   }

@@ -4,6 +4,7 @@
 #include "fake_planner.hpp"
 #include "pddl/parser.hpp"
 #include "planner/robot_domain.hpp"
+#include "planner/robot_instances.hpp"
 #include "reactive/reactive_engine.hpp"
 
 namespace mba::reactive {
@@ -32,7 +33,8 @@ planner::RobotNow at(const std::string& place, double time) { return planner::Ro
 
 class EngineTest : public ::testing::Test {
  protected:
-  explicit EngineTest(EngineOptions options = {}) : engine_(domain_, fake_, line_world(), options) {}
+  // Event by event, one planner call each: no anytime improvement (tested apart).
+  explicit EngineTest(EngineOptions options = {.anytime = false}) : engine_(domain_, fake_, line_world(), options) {}
 
   std::string current() const { return engine_.current() == nullptr ? "none" : engine_.current()->describe(); }
   std::vector<std::string> notices_of(const std::string& kind) {
@@ -198,13 +200,38 @@ TEST_F(EngineTest, ClearForgetsEverything) {
 
 class MeasuredLatency : public EngineTest {
  protected:
-  MeasuredLatency() : EngineTest(EngineOptions{.latency = std::nullopt}) {}
+  MeasuredLatency() : EngineTest(EngineOptions{.latency = std::nullopt, .anytime = false}) {}
 };
 
 TEST_F(MeasuredLatency, TheResultArrivesAfterTheCallsCpuTime) {
   engine_.new_goal(delivery("m1", "p2", "p3"), at("p1", 0));
   engine_.tick(at("p1", 0.5));  // a tiny problem: far less than half a second of CPU
   EXPECT_EQ(current(), "goto p2");
+}
+
+class Anytime : public EngineTest {
+ protected:
+  Anytime() : EngineTest(EngineOptions{}) {}
+};
+
+TEST_F(Anytime, AFirstPlanThenABetterOneForTheSameGoals) {
+  for (const auto& [id, from, to] : std::vector<std::tuple<std::string, std::string, std::string>>{
+           {"m1", "p3", "p1"}, {"m2", "p1", "p3"}, {"m3", "p2", "p1"}, {"m4", "p3", "p2"}})
+    engine_.new_goal(delivery(id, from, to), at("p2", 0));
+  engine_.take_notices();
+  const int before = fake_.calls;
+  engine_.tick(at("p2", 1));
+  EXPECT_EQ(fake_.calls, before) << "both plans were computed at the request";
+  ASSERT_NE(engine_.current(), nullptr);
+  double makespan = 0;
+  for (const auto& a : engine_.plan()) makespan = std::max(makespan, a.end());
+  // The optimum, by the dynamic programme over task orders.
+  planner::RobotInstance inst{line_world(), at("p2", 0), {}};
+  for (const auto& g : engine_.goals()) inst.goals.deliveries.push_back(std::get<planner::DeliveryGoal>(g.what));
+  const double optimum = planner::optimal_makespan(inst);
+  EXPECT_GE(makespan, optimum - 1e-9);
+  EXPECT_LE(makespan, optimum + 0.02 * static_cast<double>(engine_.plan().size()) + 1e-9);
+  EXPECT_EQ(engine_.calls(), 2) << "the first plan, and its improvement";
 }
 
 }  // namespace

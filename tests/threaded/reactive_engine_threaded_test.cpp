@@ -33,7 +33,7 @@ TEST(ReactiveEngineThreaded, ANewerEventCancelsTheRunningCallAndItsResultIsUsed)
   ASSERT_FALSE(engine.planning());
   ASSERT_NE(engine.current(), nullptr);
   EXPECT_EQ(engine.plan().size(), 7U) << "a plan for both goals";
-  EXPECT_EQ(fake.calls, 2);
+  EXPECT_GE(fake.calls, 2) << "the cancelled call, the new one (and maybe its improvement)";
 }
 
 TEST(ReactiveEngineThreaded, DestroyingTheEngineStopsItsCall) {
