@@ -11,6 +11,7 @@ mba_add_benchmark(decision_cycle mba::core)
 mba_add_benchmark(navigation mba::nav mba::sim)
 mba_add_benchmark(simulator mba::sim)
 mba_add_benchmark(scenario mba::scenario)
+mba_add_benchmark(replanning mba::reactive)
 
 # Planning quality needs seconds per instance and a table, not Google
 # Benchmark's repetitions: a command of its own (see docs/PERFORMANCE.md).

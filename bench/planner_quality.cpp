@@ -7,12 +7,12 @@
 #include <cmath>
 #include <string>
 
-#include "pddl/parser.hpp"
 #include "pddl/ground_task.hpp"
+#include "pddl/parser.hpp"
 #include "planner/builtin_planner.hpp"
+#include "planner/robot_instances.hpp"
 #include "planner/sequential_bound.hpp"
 #include "planner/temporal_relaxation.hpp"
-#include "planner/robot_instances.hpp"
 
 namespace {
 
@@ -50,9 +50,8 @@ int main(int argc, char** argv) {
       // (the planner's own, at the initial state) bounds the gap from above.
       const auto task = mba::pddl::ground(domain, problem);
       mba::planner::TemporalRelaxation relaxation(task);
-      const double lower_bound =
-          std::max(relaxation.estimate(task.initial, 0.0, {}, 0).earliest_goal,
-                   mba::planner::SequentialBound(task).estimate(task.initial, 0.0, {}));
+      const double lower_bound = std::max(relaxation.estimate(task.initial, 0.0, {}, 0).earliest_goal,
+                                          mba::planner::SequentialBound(task).estimate(task.initial, 0.0, {}));
       double first_makespan = NAN;
       mba::planner::SearchOptions options;
       options.on_plan = [&](const mba::pddl::Plan& p, double) {
@@ -66,7 +65,8 @@ int main(int argc, char** argv) {
       fmt::print("{:>4} {:>5} {:>4} {:>4} {:>10.4f} {:>10.4f} {:>10.3f} {:>10.4f} {:>10.1f} {:>8.3f} {:>8} {:>9}\n",
                  row.waypoints, tasks, seed, r.status == mba::planner::PlanStatus::SolvedOptimal ? "yes" : "no",
                  s.first_plan_seconds.value_or(NAN), first_makespan / optimum, s.best_plan_seconds.value_or(NAN),
-                 r.makespan / optimum, optimum, r.makespan / lower_bound, s.expanded, mba::planner::to_string(r.status));
+                 r.makespan / optimum, optimum, r.makespan / lower_bound, s.expanded,
+                 mba::planner::to_string(r.status));
       std::fflush(stdout);
     }
   }

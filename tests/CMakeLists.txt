@@ -26,6 +26,9 @@ mba_add_test(localization nav sim)
 mba_add_test(behaviors behaviors)
 mba_add_test(motivations motivations)
 mba_add_test(scenario scenario)
+# The end-to-end runs call `mba plan` as an external planner.
+target_compile_definitions(test_scenario PRIVATE MBA_CLI="$<TARGET_FILE:mba>")
+add_dependencies(test_scenario mba)
 mba_add_test(viz viz scenario)
 # Threaded code; .ci/run runs this label under ThreadSanitizer too.
 mba_add_test(threaded core reactive)

@@ -46,7 +46,8 @@ Tally tally(const nlohmann::json& s) {
 
 int compare(const CompareOptions& o) {
   const ScenarioSpec spec = load_scenario(o.scenario);
-  const std::filesystem::path out = o.out.empty() ? std::filesystem::path{"runs"} / (spec.name + "-compare") : std::filesystem::path{o.out};
+  const std::filesystem::path out =
+      o.out.empty() ? std::filesystem::path{"runs"} / (spec.name + "-compare") : std::filesystem::path{o.out};
   Tally runs[2];
   for (const bool with : {true, false}) {
     RunOptions options;
@@ -58,7 +59,9 @@ int compare(const CompareOptions& o) {
   }
   fmt::print("{}: {}\n", spec.name, o.scenario);
   fmt::print("{:<22} {:>16} {:>16}\n", "", "with planner", "without planner");
-  const auto row = [&](const char* name, const auto& a, const auto& b) { fmt::print("{:<22} {:>16} {:>16}\n", name, a, b); };
+  const auto row = [&](const char* name, const auto& a, const auto& b) {
+    fmt::print("{:<22} {:>16} {:>16}\n", name, a, b);
+  };
   row("tasks completed", fmt::format("{} of {}", runs[0].completed, runs[0].tasks),
       fmt::format("{} of {}", runs[1].completed, runs[1].tasks));
   row("guards on time", fmt::format("{} of {}", runs[0].on_time, runs[0].timed),

@@ -31,6 +31,7 @@ reactive::EngineOptions engine_options(const PluginConfig& c) {
   o.time_limit = std::chrono::milliseconds(static_cast<long>(1000.0 * c.value("time_limit", 5.0)));
   o.max_expansions = c.value("max_expansions", o.max_expansions);
   o.threaded = c.value("threaded", false);
+  o.anytime = c.value("anytime", true);
   return o;
 }
 
@@ -109,13 +110,13 @@ planner::RobotNow PlanMotivation::robot_now(const MotivationContext& c) const {
 std::string PlanMotivation::goal_name(const Task& t, char prefix) const {
   const auto* request = t.params.get<std::string>("request");
   const auto plain = [](const std::string& s) {
-    return !s.empty() && std::isalpha(static_cast<unsigned char>(s[0])) != 0 &&
-           std::ranges::all_of(s, [](char ch) {
-             return std::islower(static_cast<unsigned char>(ch)) != 0 || std::isdigit(static_cast<unsigned char>(ch)) != 0 ||
-                    ch == '-' || ch == '_';
-           });
+    return !s.empty() && std::isalpha(static_cast<unsigned char>(s[0])) != 0 && std::ranges::all_of(s, [](char ch) {
+      return std::islower(static_cast<unsigned char>(ch)) != 0 || std::isdigit(static_cast<unsigned char>(ch)) != 0 ||
+             ch == '-' || ch == '_';
+    });
   };
-  if (request != nullptr && plain(*request) && *request != "r" && world_.places.find(*request) == nullptr) return *request;
+  if (request != nullptr && plain(*request) && *request != "r" && world_.places.find(*request) == nullptr)
+    return *request;
   return fmt::format("{}{}", prefix, t.id.value);
 }
 
@@ -125,7 +126,8 @@ std::optional<reactive::Goal> PlanMotivation::goal_of(const Task& t) const {
   if (t.type == tasks::kDeliver) {
     g.id = goal_name(t, 'm');
     g.priority = priority != nullptr ? *priority : priorities_.delivery;
-    g.what = planner::DeliveryGoal{g.id, t.params.get<WaypointRef>("from")->name, t.params.get<WaypointRef>("to")->name};
+    g.what =
+        planner::DeliveryGoal{g.id, t.params.get<WaypointRef>("from")->name, t.params.get<WaypointRef>("to")->name};
     return g;
   }
   if (t.type == tasks::kGuard) {

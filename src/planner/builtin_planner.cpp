@@ -26,8 +26,8 @@ PlanResult BuiltinPlanner::plan(const PlanRequest& request, std::stop_token stop
                     : outcome.timed_out ? PlanStatus::NoPlanInTime
                                         : PlanStatus::Unsolvable;
     result.message = outcome.cancelled   ? "cancelled before a plan was found"
-                     : outcome.timed_out ? fmt::format("no plan within {} ms or {} expanded states", request.time_limit.count(),
-                                                       outcome.statistics.expanded)
+                     : outcome.timed_out ? fmt::format("no plan within {} ms or {} expanded states",
+                                                       request.time_limit.count(), outcome.statistics.expanded)
                                          : "the search space is exhausted: no plan exists";
     return result;
   }

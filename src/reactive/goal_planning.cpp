@@ -99,7 +99,8 @@ GoalPlan plan_for_goals(const pddl::Domain& domain, planner::Planner& planner, c
       }
     }
     if (mended || out.planner_failed || out.cancelled) break;
-    drop(order.front(), goals.size() == 1 ? "no plan reaches it" : "it is the least valuable and no plan meets the others with it");
+    drop(order.front(),
+         goals.size() == 1 ? "no plan reaches it" : "it is the least valuable and no plan meets the others with it");
     if (goals.empty()) {
       out.found = true;
       out.summary = "no goal can be met";

@@ -16,8 +16,8 @@ const char* to_string(ActionKind kind);
 // motivation turns into recommendations.
 struct PlannedAction {
   ActionKind kind = ActionKind::Goto;
-  std::string place;  // where it happens (a Goto's destination)
-  std::string goal;   // the goal it serves: its own, or for a Goto the next step's
+  std::string place;      // where it happens (a Goto's destination)
+  std::string goal;       // the goal it serves: its own, or for a Goto the next step's
   double start = 0.0;     // planned, mission seconds
   double duration = 0.0;  // planned
 

@@ -83,8 +83,9 @@ void ReactiveEngine::request(const std::string& reason, const planner::RobotNow&
   auto call = std::make_unique<Call>();
   call->reason = reason;
   call->requested_at = now.time;
-  GoalPlanningRequest job{world_,         now, goals_, std::move(drop_first), std::move(drop_reason),
-                          options_.time_limit, options_.max_expansions, false};
+  GoalPlanningRequest job{
+      world_, now, goals_, std::move(drop_first), std::move(drop_reason), options_.time_limit, options_.max_expansions,
+      false};
   const bool improve = options_.anytime;
   if (options_.threaded) {
     Call* target = call.get();
@@ -258,9 +259,18 @@ bool ReactiveEngine::projection_valid(const planner::RobotNow& now, double eta) 
         step.args = {"r", at, s.place};
         at = s.place;
         break;
-      case ActionKind::GetMessage: step.action = "get-message"; step.args = {"r", s.goal, s.place}; break;
-      case ActionKind::GiveMessage: step.action = "give-message"; step.args = {"r", s.goal, s.place}; break;
-      case ActionKind::Guard: step.action = "guard"; step.args = {"r", s.goal, s.place}; break;
+      case ActionKind::GetMessage:
+        step.action = "get-message";
+        step.args = {"r", s.goal, s.place};
+        break;
+      case ActionKind::GiveMessage:
+        step.action = "give-message";
+        step.args = {"r", s.goal, s.place};
+        break;
+      case ActionKind::Guard:
+        step.action = "guard";
+        step.args = {"r", s.goal, s.place};
+        break;
     }
     t = step.time + s.duration;
     rest.steps.push_back(std::move(step));

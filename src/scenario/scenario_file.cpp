@@ -135,8 +135,29 @@ class ScenarioReader {
   void read_planner(const YAML::Node& node, ScenarioSpec& s) const {
     if (!node) return;
     file_.require_map(node, "planner");
+    file_.reject_unknown_keys(node,
+                              {"enabled", "engine", "command", "speed", "message_seconds", "guard_early",
+                               "leg_overhead", "latency", "time_limit", "max_expansions", "anytime", "timeout_margin",
+                               "timeout_slack", "priorities", "threaded", "period"},
+                              "planner");
     s.planner = to_json(node);
     s.planner_enabled = file_.get_or<bool>(node, "enabled", false, "true or false");
+    const auto engine = file_.get_or<std::string>(node, "engine", "builtin", "builtin, external or a preset");
+    const bool preset = engine == "popf" || engine == "optic" || engine == "lpg-td" || engine == "tfd";
+    if (engine != "builtin" && engine != "external" && !preset)
+      file_.fail(node["engine"], fmt::format("planner engine: expected builtin, external, popf, optic, lpg-td or tfd, "
+                                             "got '{}'",
+                                             engine));
+    if (engine == "external") {
+      const auto command = file_.get_or<std::string>(node, "command", "", "a command with {domain} and {problem}");
+      if (command.find("{domain}") == std::string::npos || command.find("{problem}") == std::string::npos)
+        file_.fail(node["command"] ? node["command"] : node,
+                   "planner command: expected a command with {domain} and {problem}, e.g. \"popf {domain} {problem}\"");
+    }
+    if (node["latency"] &&
+        !(node["latency"].IsScalar() && (node["latency"].Scalar() == "measured" ||
+                                         file_.as<double>(node["latency"], "latency", "seconds or measured") >= 0.0)))
+      file_.fail(node["latency"], "planner latency: expected seconds or measured");
   }
 
   void read_requests(const YAML::Node& list, ScenarioSpec& s) const {

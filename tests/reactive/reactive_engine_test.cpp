@@ -10,15 +10,13 @@
 namespace mba::reactive {
 namespace {
 
-using ::testing::HasSubstr;
 using testing::FakePlanner;
 using testing::has;
+using ::testing::HasSubstr;
 
 // A line of three places, 10 m apart, and a robot at 1 m/s:
 // p1 -10- p2 -10- p3 (p1 to p3: 20 m).
-planner::RobotWorld line_world() {
-  return {{"p1", "p2", "p3"}, {{0, 10, 20}, {10, 0, 10}, {20, 10, 0}}, 1.0, 2.0};
-}
+planner::RobotWorld line_world() { return {{"p1", "p2", "p3"}, {{0, 10, 20}, {10, 0, 10}, {20, 10, 0}}, 1.0, 2.0}; }
 
 Goal delivery(const std::string& id, const std::string& from, const std::string& to, double priority = 1) {
   return Goal{id, priority, planner::DeliveryGoal{id, from, to}};

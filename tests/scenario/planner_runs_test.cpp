@@ -132,10 +132,51 @@ TEST(BatteryMidPlan, ChargingComesFirstThenThePlanResumes) {
   EXPECT_TRUE(std::ranges::any_of(journeys, [&](const auto& j) { return j.first >= recharge_done; }));
   bool resumed = false;
   for (const auto& e : events_named(r, "planner_call"))
-    resumed = resumed || (e["t"].get<double>() >= recharge_done && e["summary"].get<std::string>().starts_with("charged"));
+    resumed =
+        resumed || (e["t"].get<double>() >= recharge_done && e["summary"].get<std::string>().starts_with("charged"));
   EXPECT_TRUE(resumed);
   EXPECT_EQ(task(r, "msg1")["status"], "completed");
   EXPECT_EQ(task(r, "msg2")["status"], "completed");
+}
+
+RunFiles run_with_planner(const std::string& scenario, const std::string& tag, const nlohmann::json& planner) {
+  RunFiles r;
+  r.dir = std::filesystem::temp_directory_path() / ("mba_run_" + tag);
+  std::filesystem::remove_all(r.dir);
+  ScenarioSpec spec = load_scenario(kScenarios / scenario);
+  for (const auto& [key, value] : planner.items()) spec.planner[key] = value;
+  RunOptions options;
+  options.out = r.dir;
+  options.on_row = [&](const std::string& row) { r.trace.push_back(row); };
+  r.summary = run_scenario(spec, options).summary;
+  return r;
+}
+
+// The same interface, an external process: MBA's own `mba plan`, called as
+// any PDDL planner would be.
+TEST(ExternalPlanner, DrivesTrial2AsTheBuiltinOneDoes) {
+  const RunFiles r = run_with_planner(
+      "aaai/trial2.yaml", "trial2_external",
+      {{"engine", "external"}, {"command", std::string(MBA_CLI) + " plan {domain} {problem} --timeout 5"}});
+  EXPECT_EQ(task(r, "guard1")["on_time"], true);
+  const double got = message_got_at(r, "msg1");
+  EXPECT_GT(got, 150.0);
+  EXPECT_LT(got, 4 * 60 + 19.0);
+  EXPECT_EQ(task(r, "msg1")["status"], "completed");
+  EXPECT_EQ(r.summary["planner"]["failures"], 0);
+}
+
+// A planner that cannot run: the robot goes on with Select Task alone.
+TEST(ExternalPlanner, WhenItFailsSelectTaskCarriesOn) {
+  const RunFiles r = run_with_planner("aaai/trial2.yaml", "trial2_broken",
+                                      {{"engine", "external"}, {"command", "/nonexistent/planner {domain} {problem}"}});
+  EXPECT_EQ(task(r, "guard1")["status"], "completed");
+  EXPECT_EQ(task(r, "msg1")["status"], "completed");
+  EXPECT_GT(r.summary["planner"]["failures"].get<int>(), 0);
+  const auto calls = events_named(r, "planner_call");
+  ASSERT_FALSE(calls.empty());
+  EXPECT_THAT(calls[0]["summary"].get<std::string>(), HasSubstr("command not found"));
+  for (const auto& e : events_named(r, "task_added")) EXPECT_NE(e["source"], "Plan") << e.dump();
 }
 
 }  // namespace

@@ -98,6 +98,12 @@ TEST_F(ScenarioFiles, RefusesEachKindOfBadFileWithItsLine) {
       {"doors:\n  - {segment: [1, 2, 3, 4], closed: [[\"5:00\", \"4:00\"]]}\n", "closed: intervals must be in order"},
       {"people:\n  - {speed: 1}\n", "person: expected a route"},
       {"duration: forever\n", ":3:11: duration: expected a time"},
+      {"planner: {enabled: true, engine: sapa}\n", ":3:34: planner engine: expected builtin, external, popf"},
+      {"planner: {enabled: true, engine: external}\n", ":3:10: planner command: expected a command with {domain}"},
+      {"planner: {enabled: true, engine: external, command: \"popf\"}\n", "planner command: expected a command"},
+      {"planner: {latency: soon}\n", "latency: expected seconds or measured, got 'soon'"},
+      {"planner: {colour: red}\n", "planner: unknown key 'colour'"},
+      {"requests:\n  - {at: 10, deliver: {from: p3, to: p8, priority: high}}\n", "priority: expected a number"},
   };
   for (const auto& [body, message] : cases) {
     const std::string error = error_of(body);
