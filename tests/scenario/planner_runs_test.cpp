@@ -20,7 +20,7 @@ std::vector<std::pair<double, std::string>> plan_journeys(const RunFiles& r) {
 }
 
 TEST(Trial2, GetsTheMessageGuardsOnTimeThenDelivers) {
-  const RunFiles r = run("aaai/trial2.yaml");
+  const RunFiles r = run("aaai/trial2.yaml", "_table2");
   constexpr double kGuardStart = 4 * 60 + 19;
   constexpr double kGuardEnd = kGuardStart + 360;
   EXPECT_EQ(task(r, "guard1")["status"], "completed");
@@ -53,14 +53,14 @@ TEST(Trial2, WithoutThePlannerTheMessageWaitsForTheGuard) {
 }
 
 TEST(Trial2, TheSameSeedGivesByteIdenticalFiles) {
-  const RunFiles a = run("aaai/trial2.yaml", "_a");
-  const RunFiles b = run("aaai/trial2.yaml", "_b");
+  const RunFiles a = run("aaai/trial2.yaml", "_same_a");
+  const RunFiles b = run("aaai/trial2.yaml", "_same_b");
   EXPECT_EQ(read(a.dir / "events.jsonl"), read(b.dir / "events.jsonl"));
   EXPECT_EQ(read(a.dir / "trace.txt"), read(b.dir / "trace.txt"));
 }
 
 TEST(Trial3, ThePlannerSwitchedOnTakesTheRobotToTheLastGuard) {
-  const RunFiles r = run("aaai/trial3.yaml");
+  const RunFiles r = run("aaai/trial3.yaml", "_table3");
   for (const char* id : {"guard1", "msg1", "msg2", "guard2"}) EXPECT_EQ(task(r, id)["status"], "completed") << id;
   EXPECT_EQ(task(r, "guard1")["on_time"], true);
   EXPECT_EQ(task(r, "guard2")["on_time"], true);
