@@ -2,6 +2,7 @@
 
 #include <string>
 #include <variant>
+#include <vector>
 
 #include "planner/robot_problem.hpp"
 
@@ -23,5 +24,8 @@ struct Goal {
 
   [[nodiscard]] bool is_guard() const { return std::holds_alternative<planner::GuardGoal>(what); }
 };
+
+// The goals as the robot problem generator takes them.
+planner::RobotGoals to_robot_goals(const std::vector<Goal>& goals);
 
 }  // namespace mba::reactive

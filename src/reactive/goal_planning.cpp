@@ -10,15 +10,6 @@ namespace {
 
 double cpu_now() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
 
-planner::RobotGoals robot_goals(const std::vector<Goal>& goals) {
-  planner::RobotGoals out;
-  for (const auto& g : goals) {
-    if (const auto* d = std::get_if<planner::DeliveryGoal>(&g.what)) out.deliveries.push_back(*d);
-    if (const auto* guard = std::get_if<planner::GuardGoal>(&g.what)) out.guards.push_back(*guard);
-  }
-  return out;
-}
-
 std::string names(const std::vector<Goal>& goals) {
   std::string out;
   for (const auto& g : goals) out += fmt::format("{}{}", out.empty() ? "" : ", ", g.id);
@@ -34,7 +25,8 @@ GoalPlan plan_for_goals(const pddl::Domain& domain, planner::Planner& planner, c
   std::vector<Goal> goals = request.goals;
   // One call; nullopt when the planner itself failed or was cancelled.
   const auto attempt = [&](const std::vector<Goal>& subset) -> std::optional<planner::PlanResult> {
-    const pddl::Problem problem = planner::make_robot_problem(domain, request.world, request.now, robot_goals(subset));
+    const pddl::Problem problem =
+        planner::make_robot_problem(domain, request.world, request.now, to_robot_goals(subset));
     planner::PlanRequest call{&domain, &problem, request.time_limit, request.anytime, request.max_expansions};
     planner::PlanResult r = planner.plan(call, stop);
     ++out.calls;

@@ -229,15 +229,9 @@ bool ReactiveEngine::projection_valid(const planner::RobotNow& now, double eta) 
   // other actions are short or held by a window, and end as planned.
   if (a == nullptr || a->kind != ActionKind::Goto) return true;
   planner::RobotNow projected{a->place, now.time + std::max(0.0, eta), now.carrying};
-  std::vector<Goal> goals = goals_;
-  planner::RobotGoals robot;
-  for (const auto& g : goals) {
-    if (const auto* d = std::get_if<planner::DeliveryGoal>(&g.what)) robot.deliveries.push_back(*d);
-    if (const auto* guard = std::get_if<planner::GuardGoal>(&g.what)) robot.guards.push_back(*guard);
-  }
   pddl::Problem problem;
   try {
-    problem = planner::make_robot_problem(domain_, world_, projected, robot);
+    problem = planner::make_robot_problem(domain_, world_, projected, to_robot_goals(goals_));
   } catch (const std::invalid_argument&) {
     return false;
   }
