@@ -112,6 +112,9 @@ struct BadText {
   const char* says;
 };
 
+// Names the case by what it must say, not by its bytes, so that test names stay the same.
+void PrintTo(const BadText& b, std::ostream* os) { *os << '"' << b.says << '"'; }
+
 class PddlDomainErrors : public ::testing::TestWithParam<BadText> {};
 
 TEST_P(PddlDomainErrors, NameTheLineColumnAndWhatWasExpected) {

@@ -61,6 +61,8 @@ struct BadLine {
   const char* says;
 };
 
+void PrintTo(const BadLine& b, std::ostream* os) { *os << '"' << b.says << '"'; }
+
 class PddlPlanErrors : public ::testing::TestWithParam<BadLine> {};
 
 TEST_P(PddlPlanErrors, NameTheLineAndColumn) {
