@@ -15,7 +15,9 @@ const std::filesystem::path kMaps = MBA_SOURCE_DIR "/maps";
 class WaypointFiles : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir = std::filesystem::temp_directory_path() / "mba_waypoints_test";
+    // One folder per test: ctest runs the tests of this fixture in parallel processes.
+    dir = std::filesystem::temp_directory_path() /
+          ("mba_waypoints_test_" + std::string{::testing::UnitTest::GetInstance()->current_test_info()->name()});
     std::filesystem::create_directories(dir);
     // A 10 m x 5 m map with a wall down the middle.
     OccupancyGrid grid{100, 50, 0.1};

@@ -14,7 +14,10 @@ const std::string kWaypoints = MBA_SOURCE_DIR "/maps/office.waypoints.yaml";
 class ScenarioFiles : public ::testing::Test {
  protected:
   std::filesystem::path write(const std::string& body) const {
-    const auto path = std::filesystem::temp_directory_path() / "mba_scenario_test.yaml";
+    // One file per test: ctest runs the tests of this fixture in parallel processes.
+    const auto path =
+        std::filesystem::temp_directory_path() /
+        ("mba_scenario_test_" + std::string{::testing::UnitTest::GetInstance()->current_test_info()->name()} + ".yaml");
     std::ofstream(path) << "name: test\nwaypoints: " << kWaypoints << "\n" << body;
     return path;
   }
@@ -108,7 +111,8 @@ TEST_F(ScenarioFiles, RefusesEachKindOfBadFileWithItsLine) {
   for (const auto& [body, message] : cases) {
     const std::string error = error_of(body);
     EXPECT_NE(error.find(message), std::string::npos) << body << "\ngot: " << error;
-    EXPECT_NE(error.find("mba_scenario_test.yaml:"), std::string::npos) << "names the file: " << error;
+    EXPECT_NE(error.find("mba_scenario_test_RefusesEachKindOfBadFileWithItsLine.yaml:"), std::string::npos)
+        << "names the file: " << error;
   }
 }
 
