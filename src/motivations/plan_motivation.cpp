@@ -74,11 +74,7 @@ PlanMotivation::~PlanMotivation() = default;
 int PlanMotivation::calls() const { return engine_->calls(); }
 int PlanMotivation::failures() const { return engine_->failures(); }
 
-std::vector<reactive::EngineNotice> PlanMotivation::take_notices() {
-  auto more = engine_->take_notices();
-  notices_.insert(notices_.end(), more.begin(), more.end());
-  return std::exchange(notices_, {});
-}
+std::vector<reactive::EngineNotice> PlanMotivation::take_notices() { return std::exchange(notices_, {}); }
 
 planner::RobotNow PlanMotivation::robot_now(const MotivationContext& c) const {
   planner::RobotNow now;

@@ -68,6 +68,13 @@ bool GroundCondition::holds(const State& state, double duration) const {
   return true;
 }
 
+void GroundCondition::collect_fluents(std::vector<int>& out) const {
+  for (const auto& n : numeric) {
+    n.left.collect_fluents(out);
+    n.right.collect_fluents(out);
+  }
+}
+
 bool GroundEffects::apply(State& state, double duration) const {
   std::vector<double> updated;
   updated.reserve(numeric.size());
@@ -94,17 +101,10 @@ bool GroundEffects::apply(State& state, double duration) const {
   return true;
 }
 
-std::string GroundAction::signature() const {
-  std::string out = "(" + name;
-  for (const auto& a : args) out += " " + a;
-  return out + ")";
-}
+std::string GroundAction::signature() const { return call_text(name, args); }
 
 std::optional<int> GroundTask::find_action(const std::string& name, const std::vector<std::string>& args) const {
-  std::string key = "(" + name;
-  for (const auto& a : args) key += " " + a;
-  key += ")";
-  const auto it = action_index.find(key);
+  const auto it = action_index.find(call_text(name, args));
   if (it == action_index.end()) return std::nullopt;
   return it->second;
 }
@@ -132,12 +132,6 @@ std::string GroundTask::first_unmet(const GroundCondition& condition, const Stat
 
 namespace {
 
-std::string key_of(const std::string& name, const std::vector<std::string>& args) {
-  std::string out = "(" + name;
-  for (const auto& a : args) out += " " + a;
-  return out + ")";
-}
-
 class Grounder {
  public:
   Grounder(const Domain& domain, const Problem& problem) : domain_(domain), problem_(problem) {
@@ -150,8 +144,8 @@ class Grounder {
         }
       }
     for (const auto& t : problem.timed_literals) changing_predicates_.insert(t.atom.name);
-    for (const auto& a : problem.init) initial_keys_.insert(key_of(a.name, a.args));
-    for (const auto& v : problem.init_values) initial_values_[key_of(v.fluent.name, v.fluent.args)] = v.value;
+    for (const auto& a : problem.init) initial_keys_.insert(call_text(a.name, a.args));
+    for (const auto& v : problem.init_values) initial_values_[call_text(v.fluent.name, v.fluent.args)] = v.value;
     for (const auto& c : domain.constants) objects_.push_back(c);
     for (const auto& o : problem.objects) objects_.push_back(o);
   }
@@ -161,7 +155,8 @@ class Grounder {
     const std::vector<std::string> none;
     task_.goal = condition_of(problem_.goal, none, {});
     for (const auto& t : problem_.timed_literals)
-      task_.timed_literals.push_back(GroundTimedLiteral{t.time, atom_id(key_of(t.atom.name, t.atom.args)), t.positive});
+      task_.timed_literals.push_back(
+          GroundTimedLiteral{t.time, atom_id(call_text(t.atom.name, t.atom.args)), t.positive});
     std::ranges::stable_sort(task_.timed_literals, {}, &GroundTimedLiteral::time);
     if (problem_.metric)
       task_.metric = GroundMetric{problem_.metric->minimize, expression_of(problem_.metric->expression, none, {})};
@@ -227,8 +222,8 @@ class Grounder {
           if (!object) return true;
           args.push_back(*object);
         }
-        const bool value =
-            c.kind == ConditionKind::Equality ? args[0] == args[1] : initial_keys_.contains(key_of(c.atom.name, args));
+        const bool value = c.kind == ConditionKind::Equality ? args[0] == args[1]
+                                                             : initial_keys_.contains(call_text(c.atom.name, args));
         return value == positive;
       }
       case ConditionKind::Compare: return true;
@@ -277,11 +272,11 @@ class Grounder {
     for (const auto& e : a.effects) {
       GroundEffects& target = e.when == TimeSpec::AtEnd ? g.end_effects : g.start_effects;
       if (e.kind == EffectKind::Add || e.kind == EffectKind::Delete) {
-        const int id = atom_id(key_of(e.atom.name, args_of(e.atom, names, binding)));
+        const int id = atom_id(call_text(e.atom.name, args_of(e.atom, names, binding)));
         (e.kind == EffectKind::Add ? target.add : target.del).push_back(id);
       } else {
-        target.numeric.push_back(NumericEffect{fluent_id(key_of(e.atom.name, args_of(e.atom, names, binding))), e.kind,
-                                               expression_of(e.value, names, binding)});
+        target.numeric.push_back(NumericEffect{fluent_id(call_text(e.atom.name, args_of(e.atom, names, binding))),
+                                               e.kind, expression_of(e.value, names, binding)});
       }
     }
     task_.action_index[g.signature()] = static_cast<int>(task_.actions.size());
@@ -307,7 +302,7 @@ class Grounder {
         return;
       }
       case ConditionKind::Atom: {
-        const std::string key = key_of(c.atom.name, args_of(c.atom, names, binding));
+        const std::string key = call_text(c.atom.name, args_of(c.atom, names, binding));
         if (!changing_predicates_.contains(c.atom.name)) {
           if (initial_keys_.contains(key) != positive) out.never = true;
           return;
@@ -333,7 +328,7 @@ class Grounder {
     g.kind = e.kind;
     g.value = e.value;
     if (e.kind == ExprKind::Fluent) {
-      const std::string key = key_of(e.fluent.name, args_of(e.fluent, names, binding));
+      const std::string key = call_text(e.fluent.name, args_of(e.fluent, names, binding));
       if (!changing_functions_.contains(e.fluent.name)) {
         const auto it = initial_values_.find(key);
         return GroundExpression{.kind = ExprKind::Number,

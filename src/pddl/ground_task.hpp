@@ -57,7 +57,8 @@ struct GroundCondition {
   bool never = false;
 
   [[nodiscard]] bool holds(const State& state, double duration = kUndefined) const;
-  [[nodiscard]] bool empty() const { return literals.empty() && numeric.empty() && !never; }
+  // Appends the fluents its numeric comparisons read.
+  void collect_fluents(std::vector<int>& out) const;
 };
 
 struct NumericEffect {
@@ -75,7 +76,6 @@ struct GroundEffects {
   // from the state before it, deletions come before additions. Returns false
   // (and changes nothing numeric) when an effect reads an undefined fluent.
   bool apply(State& state, double duration = kUndefined) const;
-  [[nodiscard]] bool empty() const { return add.empty() && del.empty() && numeric.empty(); }
 };
 
 struct GroundAction {

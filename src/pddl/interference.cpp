@@ -12,10 +12,7 @@ void normalise(std::vector<int>& v) {
 
 void read_condition(const GroundCondition& c, Footprint& f) {
   for (const auto& l : c.literals) f.reads.push_back(l.atom);
-  for (const auto& n : c.numeric) {
-    n.left.collect_fluents(f.fluents_read);
-    n.right.collect_fluents(f.fluents_read);
-  }
+  c.collect_fluents(f.fluents_read);
 }
 
 void write_effects(const GroundEffects& e, Footprint& f) {

@@ -9,7 +9,17 @@ const Action* Domain::find_action(const std::string& action_name) const {
   return it == actions.end() ? nullptr : &*it;
 }
 
-bool Domain::is_subtype(const std::string& type, const std::string& ancestor) const {
+std::string call_text(const std::string& name, const std::vector<std::string>& args) {
+  std::string out = "(" + name;
+  for (const auto& a : args) {
+    out += ' ';
+    out += a;
+  }
+  out += ')';
+  return out;
+}
+
+bool is_subtype(const std::vector<TypedName>& types, const std::string& type, const std::string& ancestor) {
   std::string current = type;
   // A type hierarchy is a tree; the bound stops a cycle in a bad domain.
   for (std::size_t step = 0; step <= types.size() + 1; ++step) {

@@ -24,6 +24,10 @@ struct Atom {
   bool operator==(const Atom&) const = default;
 };
 
+// "(name arg1 arg2)": how PDDL writes an atom, a fluent or an action
+// instance, and the key ground facts and actions are known by.
+std::string call_text(const std::string& name, const std::vector<std::string>& args);
+
 enum class ExprKind { Number, Fluent, Duration, TotalTime, Add, Sub, Mul, Div, Neg };
 
 // A numeric expression: a number, a fluent such as (distance ?a ?b),
@@ -82,6 +86,9 @@ struct Action {
   bool operator==(const Action&) const = default;
 };
 
+// The same over a list of types with their parents, as while a domain is read.
+bool is_subtype(const std::vector<TypedName>& types, const std::string& type, const std::string& ancestor);
+
 struct Skeleton {
   std::string name;
   std::vector<TypedName> parameters;
@@ -100,7 +107,9 @@ struct Domain {
 
   [[nodiscard]] const Action* find_action(const std::string& action_name) const;
   // True when `type` is `ancestor` or descends from it.
-  [[nodiscard]] bool is_subtype(const std::string& type, const std::string& ancestor) const;
+  [[nodiscard]] bool is_subtype(const std::string& type, const std::string& ancestor) const {
+    return pddl::is_subtype(types, type, ancestor);
+  }
 };
 
 struct FluentValue {

@@ -459,10 +459,7 @@ class Parser {
   }
 
   bool is_subtype(const std::string& type, const std::string& ancestor) const {
-    if (domain_ != nullptr) return domain_->is_subtype(type, ancestor);
-    Domain partial;
-    partial.types = types_;
-    return partial.is_subtype(type, ancestor);
+    return pddl::is_subtype(domain_ != nullptr ? domain_->types : types_, type, ancestor);
   }
 
   std::string term(const SExpr& e, const Scope& scope) const {

@@ -5,16 +5,13 @@
 #include <algorithm>
 #include <cctype>
 
+#include "pddl/model.hpp"
 #include "pddl/number.hpp"
 #include "pddl/syntax_error.hpp"
 
 namespace mba::pddl {
 
-std::string PlanStep::signature() const {
-  std::string out = "(" + action;
-  for (const auto& a : args) out += " " + a;
-  return out + ")";
-}
+std::string PlanStep::signature() const { return call_text(action, args); }
 
 double Plan::makespan() const {
   double end = 0.0;

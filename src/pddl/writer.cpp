@@ -101,11 +101,7 @@ std::string write_number(double value) {
   return std::string(buffer.data(), result.ptr);
 }
 
-std::string write_atom(const Atom& atom) {
-  std::string out = "(" + atom.name;
-  for (const auto& a : atom.args) out += " " + a;
-  return out + ")";
-}
+std::string write_atom(const Atom& atom) { return call_text(atom.name, atom.args); }
 
 std::string write_expression(const Expression& e) {
   switch (e.kind) {

@@ -68,7 +68,6 @@ ProcessOutcome run_child_process(const std::string& command, const std::filesyst
   }
   kill(-pid, SIGKILL);  // helpers the planner left behind in its group
   if (WIFEXITED(status)) {
-    out.exited = !out.timed_out && !out.cancelled;
     out.exit_code = WEXITSTATUS(status);
   } else if (WIFSIGNALED(status)) {
     out.signal = WTERMSIG(status);

@@ -9,9 +9,8 @@ namespace mba::planner {
 
 struct ProcessOutcome {
   bool started = false;
-  bool exited = false;  // exited by itself, with exit_code
-  int exit_code = -1;
-  int signal = 0;  // the signal that ended it, if any
+  int exit_code = -1;  // when it exited by itself
+  int signal = 0;      // the signal that ended it, if any
   bool timed_out = false;
   bool cancelled = false;
   double seconds = 0.0;

@@ -13,44 +13,55 @@ bool needs_at_start(const pddl::GroundAction& a, int atom) {
   return std::ranges::any_of(a.at_start.literals, [&](const pddl::Literal& l) { return l.atom == atom && l.positive; });
 }
 
-bool touches(const pddl::GroundAction& a, int atom) {
+// The atoms an action's conditions or effects mention, each once.
+std::vector<int> touched(const pddl::GroundAction& a) {
+  std::vector<int> atoms;
   for (const auto* c : {&a.at_start, &a.over_all, &a.at_end})
-    for (const auto& l : c->literals)
-      if (l.atom == atom) return true;
-  for (const auto* e : {&a.start_effects, &a.end_effects})
-    if (has(e->add, atom) || has(e->del, atom)) return true;
-  return false;
+    for (const auto& l : c->literals) atoms.push_back(l.atom);
+  for (const auto* e : {&a.start_effects, &a.end_effects}) {
+    atoms.insert(atoms.end(), e->add.begin(), e->add.end());
+    atoms.insert(atoms.end(), e->del.begin(), e->del.end());
+  }
+  std::ranges::sort(atoms);
+  atoms.erase(std::unique(atoms.begin(), atoms.end()), atoms.end());
+  return atoms;
 }
 
-// The actions touching `atom`, if each holds it exactly for its duration.
-std::vector<char> unit_group(const pddl::GroundTask& task, int atom) {
-  std::vector<char> group(task.actions.size(), 0);
-  for (const auto& t : task.timed_literals)
-    if (t.atom == atom) return {};
-  for (std::size_t i = 0; i < task.actions.size(); ++i) {
-    const auto& a = task.actions[i];
-    if (!touches(a, atom)) continue;
-    const bool holds = a.durative && needs_at_start(a, atom) && has(a.start_effects.del, atom) &&
-                       has(a.end_effects.add, atom) && !has(a.start_effects.add, atom) && !has(a.end_effects.del, atom);
-    if (!holds) return {};
-    group[i] = 1;
+// Whether the action holds `atom` exactly for its duration.
+bool holds_for_its_duration(const pddl::GroundAction& a, int atom) {
+  return a.durative && needs_at_start(a, atom) && has(a.start_effects.del, atom) && has(a.end_effects.add, atom) &&
+         !has(a.start_effects.add, atom) && !has(a.end_effects.del, atom);
+}
+
+// The largest group of actions that all hold one atom, no timed literal
+// touching it, for their duration: they can never overlap.
+std::vector<char> largest_unit_group(const pddl::GroundTask& task) {
+  // One pass over the actions, not one per atom: tasks have thousands of each.
+  std::vector<std::vector<int>> touching(task.atom_names.size());
+  for (std::size_t i = 0; i < task.actions.size(); ++i)
+    for (const int atom : touched(task.actions[i]))
+      touching[static_cast<std::size_t>(atom)].push_back(static_cast<int>(i));
+  for (const auto& t : task.timed_literals) touching[static_cast<std::size_t>(t.atom)].clear();
+  std::size_t best = task.atom_names.size();
+  for (std::size_t atom = 0; atom < touching.size(); ++atom) {
+    const auto& actions = touching[atom];
+    if (actions.empty() || (best < touching.size() && actions.size() <= touching[best].size())) continue;
+    if (std::ranges::all_of(actions, [&](int a) {
+          return holds_for_its_duration(task.actions[static_cast<std::size_t>(a)], static_cast<int>(atom));
+        }))
+      best = atom;
   }
+  std::vector<char> group(task.actions.size(), 0);
+  if (best == touching.size()) return {};
+  for (const int a : touching[best]) group[static_cast<std::size_t>(a)] = 1;
   return group;
 }
 
 }  // namespace
 
 SequentialBound::SequentialBound(const pddl::GroundTask& task) : task_(task) {
-  std::size_t best = 0;
-  for (std::size_t atom = 0; atom < task.atom_names.size(); ++atom) {
-    auto group = unit_group(task, static_cast<int>(atom));
-    const auto size = static_cast<std::size_t>(std::ranges::count(group, 1));
-    if (size > best) {
-      best = size;
-      in_group_ = std::move(group);
-    }
-  }
-  if (best == 0) return;
+  in_group_ = largest_unit_group(task);
+  if (in_group_.empty()) return;
 
   std::vector<std::vector<int>> achievers(task.atom_names.size());
   for (std::size_t i = 0; i < task.actions.size(); ++i)

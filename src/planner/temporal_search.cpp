@@ -13,13 +13,6 @@ using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
-void collect_reads(const pddl::GroundCondition& c, std::vector<int>& out) {
-  for (const auto& n : c.numeric) {
-    n.left.collect_fluents(out);
-    n.right.collect_fluents(out);
-  }
-}
-
 // True when the expression can only grow as time passes and accumulators
 // grow: sums and non-negative multiples of total-time and such fluents.
 bool is_monotone(const pddl::GroundExpression& e, const std::vector<char>& accumulator) {
@@ -50,12 +43,12 @@ TemporalSearch::TemporalSearch(const pddl::GroundTask& task, SearchOptions optio
   // not to the state's identity.
   std::vector<int> read;
   for (const auto& a : task.actions) {
-    for (const auto* c : {&a.at_start, &a.over_all, &a.at_end}) collect_reads(*c, read);
+    for (const auto* c : {&a.at_start, &a.over_all, &a.at_end}) c->collect_fluents(read);
     a.duration.collect_fluents(read);
     for (const auto* effects : {&a.start_effects, &a.end_effects})
       for (const auto& n : effects->numeric) n.value.collect_fluents(read);
   }
-  collect_reads(task.goal, read);
+  task.goal.collect_fluents(read);
   fluent_in_key_.assign(task.fluent_names.size(), 0);
   for (const int f : read) fluent_in_key_[static_cast<std::size_t>(f)] = 1;
   std::vector<char> accumulator(task.fluent_names.size(), 1);

@@ -21,8 +21,6 @@ struct Goal {
   std::string id;
   double priority = 1.0;
   std::variant<planner::DeliveryGoal, planner::GuardGoal> what;
-
-  [[nodiscard]] bool is_guard() const { return std::holds_alternative<planner::GuardGoal>(what); }
 };
 
 // The goals as the robot problem generator takes them.
