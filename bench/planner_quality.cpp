@@ -5,12 +5,16 @@
 
 #include <CLI/CLI.hpp>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "pddl/ground_task.hpp"
 #include "pddl/parser.hpp"
+#include "pddl/writer.hpp"
 #include "planner/builtin_planner.hpp"
 #include "planner/robot_instances.hpp"
+#include "planner/search_phases.hpp"
 #include "planner/sequential_bound.hpp"
 #include "planner/temporal_relaxation.hpp"
 
@@ -32,6 +36,13 @@ int main(int argc, char** argv) {
   app.add_option("--time-limit", limit, "seconds per instance (anytime)")->capture_default_str();
   app.add_option("--seeds", seeds, "instances per size")->capture_default_str();
   app.add_option("--max-tasks", max_tasks, "largest instance, in tasks")->capture_default_str();
+  int min_tasks = 0;
+  app.add_option("--min-tasks", min_tasks, "smallest instance, in tasks")->capture_default_str();
+  std::string search;
+  app.add_option("--search", search, "the built-in planner's phases (see mba plan --help)");
+  std::string problems_dir;
+  app.add_option("--write-problems", problems_dir,
+                 "also write each instance as DIR/wpsW-tasksT-seedS.pddl, to run other planners on them");
   CLI11_PARSE(app, argc, argv);
 
   const auto domain = mba::pddl::load_domain(std::string(MBA_SOURCE_DIR) + "/domains/mba/domain.pddl");
@@ -40,11 +51,16 @@ int main(int argc, char** argv) {
              "first[s]", "first/opt", "best[s]", "best/opt", "optimum", "expanded", "status");
   for (const Row& row : rows) {
     const int tasks = row.deliveries + row.guards;
-    if (tasks > max_tasks) continue;
+    if (tasks > max_tasks || tasks < min_tasks) continue;
     for (int seed = 1; seed <= seeds; ++seed) {
       const auto inst = mba::planner::make_robot_instance(
           {row.waypoints, row.deliveries, row.guards, static_cast<std::uint32_t>(seed)});
       const auto problem = mba::planner::make_robot_problem(domain, inst.world, inst.now, inst.goals);
+      if (!problems_dir.empty()) {
+        std::filesystem::create_directories(problems_dir);
+        std::ofstream(fmt::format("{}/wps{}-tasks{}-seed{}.pddl", problems_dir, row.waypoints, tasks, seed))
+            << mba::pddl::write_problem(problem);
+      }
       const double optimum = tasks <= 16 ? mba::planner::optimal_makespan(inst) : NAN;
       // Beyond the dynamic programme's reach, an admissible lower bound
       // (the planner's own, at the initial state) bounds the gap from above.
@@ -54,6 +70,7 @@ int main(int argc, char** argv) {
                                           mba::planner::SequentialBound(task).estimate(task.initial, 0.0, {}));
       double first_makespan = NAN;
       mba::planner::SearchOptions options;
+      if (!search.empty()) options.phases = mba::planner::parse_search_phases(search);
       options.on_plan = [&](const mba::pddl::Plan& p, double) {
         if (std::isnan(first_makespan)) first_makespan = p.makespan();
       };

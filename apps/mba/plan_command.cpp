@@ -13,6 +13,7 @@
 #include "planner/builtin_planner.hpp"
 #include "planner/external_planner.hpp"
 #include "planner/planner_factory.hpp"
+#include "planner/search_phases.hpp"
 
 namespace mba::cli {
 namespace {
@@ -24,6 +25,7 @@ struct PlanOptions {
   std::string planner = "builtin";
   std::string command;
   bool anytime = false;
+  std::string search;  // the built-in planner's phases; empty: its default
 };
 
 struct ValidateOptions {
@@ -44,6 +46,7 @@ int plan(const PlanOptions& o) {
       // The built-in planner reports each better plan as it finds it: long
       // anytime runs show their progress on stderr.
       planner::SearchOptions search;
+      if (!o.search.empty()) search.phases = planner::parse_search_phases(o.search);
       search.on_plan = [start = std::chrono::steady_clock::now()](const pddl::Plan& p, double objective) {
         fmt::print(stderr, "; {:.3f} s: a plan of {} steps, makespan {:.3f}, objective {:.3f}\n",
                    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), p.steps.size(),
@@ -51,6 +54,7 @@ int plan(const PlanOptions& o) {
       };
       engine = std::make_unique<planner::BuiltinPlanner>(search);
     } else {
+      if (!o.search.empty()) throw std::invalid_argument("--search is for the built-in planner only");
       engine = planner::make_planner(planner::PlannerChoice{o.planner, o.command});
     }
   } catch (const pddl::SyntaxError& e) {
@@ -116,6 +120,10 @@ void add_plan_command(CLI::App& app, int& exit_status) {
       ->capture_default_str();
   cmd->add_option("--command", o->command, "external planner command with {domain}, {problem} and {plan} placeholders");
   cmd->add_flag("--anytime", o->anytime, "keep improving the plan until the timeout");
+  cmd->add_option("--search", o->search,
+                  "the built-in planner's phases, in order: beam:WIDTH, first:WEIGHT (greedy, until a first plan), "
+                  "complete:WEIGHT (to the end of the space); default " +
+                      planner::to_string(planner::SearchOptions{}.phases));
   cmd->footer(
       "Exit status: 0 a plan was found; 1 the problem is unsolvable or no plan was found in time; 2 bad input.\n"
       "Every plan printed has passed the validator.");

@@ -109,6 +109,17 @@ std::optional<int> GroundTask::find_action(const std::string& name, const std::v
   return it->second;
 }
 
+std::vector<char> GroundTask::clock_atoms() const {
+  std::vector<char> only_timed(atom_names.size(), 0);
+  for (const auto& t : timed_literals) only_timed[static_cast<std::size_t>(t.atom)] = 1;
+  for (const auto& a : actions)
+    for (const auto* effects : {&a.start_effects, &a.end_effects}) {
+      for (const int x : effects->add) only_timed[static_cast<std::size_t>(x)] = 0;
+      for (const int x : effects->del) only_timed[static_cast<std::size_t>(x)] = 0;
+    }
+  return only_timed;
+}
+
 std::string GroundTask::first_unmet(const GroundCondition& condition, const State& state, double duration) const {
   if (condition.never) return "a condition on facts that never change";
   for (const auto& l : condition.literals)

@@ -121,6 +121,9 @@ struct GroundTask {
   // The first part of `condition` that is false in `state`, as text; "" if none.
   [[nodiscard]] std::string first_unmet(const GroundCondition& condition, const State& state,
                                         double duration = kUndefined) const;
+  // Per atom, whether only timed literals change it (a Guard's window): such
+  // a fact is a function of the clock, not of what the plan did.
+  [[nodiscard]] std::vector<char> clock_atoms() const;
 
   std::map<std::string, int, std::less<>> action_index;  // signature -> action
 };

@@ -22,13 +22,17 @@ PlanResult BuiltinPlanner::plan(const PlanRequest& request, std::stop_token stop
   const SearchOutcome outcome = search.run(stop);
   result.statistics = outcome.statistics;
   if (!outcome.best) {
+    // Only a search that covered the whole space may call a problem
+    // unsolvable; a schedule of incomplete phases (beams) that ends without
+    // a plan has merely not found one.
     result.status = outcome.cancelled   ? PlanStatus::Cancelled
-                    : outcome.timed_out ? PlanStatus::NoPlanInTime
-                                        : PlanStatus::Unsolvable;
+                    : outcome.exhausted ? PlanStatus::Unsolvable
+                                        : PlanStatus::NoPlanInTime;
     result.message = outcome.cancelled   ? "cancelled before a plan was found"
+                     : outcome.exhausted ? "the search space is exhausted: no plan exists"
                      : outcome.timed_out ? fmt::format("no plan within {} ms or {} expanded states",
                                                        request.time_limit.count(), outcome.statistics.expanded)
-                                         : "the search space is exhausted: no plan exists";
+                                         : "the search phases ended without a plan (none of them complete)";
     return result;
   }
   const pddl::ValidationResult check =

@@ -95,6 +95,7 @@ SequentialBound::SequentialBound(const pddl::GroundTask& task) : task_(task) {
     lm.atom = atom;
     lm.goal = parent < 0;
     lm.cheapest = cheapest;
+    if (by.size() == 1) lm.sole_achiever = by.front();
     if (parent >= 0) lm.parents.push_back(parent);
     lm.counted = std::ranges::none_of(by, [&](int a) { return used[static_cast<std::size_t>(a)] != 0; });
     if (lm.counted)
@@ -140,20 +141,34 @@ bool SequentialBound::needed(std::size_t i, const pddl::State& state, std::span<
   return result;
 }
 
+template <typename Visit>
+void SequentialBound::for_each_needed(const pddl::State& state, std::span<const ScheduledEnd> pending,
+                                      Visit&& visit) const {
+  std::vector<char> arriving(task_.atom_names.size(), 0);
+  for (const auto& p : pending)
+    for (const int add : task_.actions[static_cast<std::size_t>(p.action)].end_effects.add)
+      arriving[static_cast<std::size_t>(add)] = 1;
+  std::vector<signed char> memo(landmarks_.size(), -1);
+  for (std::size_t i = 0; i < landmarks_.size(); ++i)
+    if (landmarks_[i].counted && needed(i, state, arriving, memo)) visit(landmarks_[i]);
+}
+
 double SequentialBound::estimate(const pddl::State& state, double now, std::span<const ScheduledEnd> pending) const {
   if (landmarks_.empty()) return 0.0;
-  std::vector<char> arriving(task_.atom_names.size(), 0);
-  double busy = 0.0;
-  for (const auto& p : pending) {
-    const auto& a = task_.actions[static_cast<std::size_t>(p.action)];
-    for (const int add : a.end_effects.add) arriving[static_cast<std::size_t>(add)] = 1;
-    if (in_group_[static_cast<std::size_t>(p.action)] != 0) busy = std::max(busy, p.time - now);
-  }
-  std::vector<signed char> memo(landmarks_.size(), -1);
-  double total = busy;
-  for (std::size_t i = 0; i < landmarks_.size(); ++i)
-    if (landmarks_[i].counted && needed(i, state, arriving, memo)) total += landmarks_[i].cheapest;
+  double total = 0.0;
+  for (const auto& p : pending)
+    if (in_group_[static_cast<std::size_t>(p.action)] != 0) total = std::max(total, p.time - now);
+  for_each_needed(state, pending, [&](const Landmark& lm) { total += lm.cheapest; });
   return total;
+}
+
+std::vector<int> SequentialBound::required_actions(const pddl::State& state,
+                                                   std::span<const ScheduledEnd> pending) const {
+  std::vector<int> actions;
+  for_each_needed(state, pending, [&](const Landmark& lm) {
+    if (lm.sole_achiever >= 0) actions.push_back(lm.sole_achiever);
+  });
+  return actions;
 }
 
 }  // namespace mba::planner

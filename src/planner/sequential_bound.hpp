@@ -24,6 +24,10 @@ class SequentialBound {
   // Time still needed from `state` at `now`; 0 when the task has no such
   // one-at-a-time group.
   [[nodiscard]] double estimate(const pddl::State& state, double now, std::span<const ScheduledEnd> pending) const;
+  // The one-at-a-time actions every plan from `state` must still run: the
+  // only achievers of facts still needed (a Guard's guard action).
+  [[nodiscard]] std::vector<int> required_actions(const pddl::State& state,
+                                                  std::span<const ScheduledEnd> pending) const;
 
  private:
   struct Landmark {
@@ -31,9 +35,12 @@ class SequentialBound {
     bool goal = false;
     bool counted = false;  // its achievers are disjoint from those of every counted landmark before it
     double cheapest = 0.0;
+    int sole_achiever = -1;    // the one action that achieves it, if only one does
     std::vector<int> parents;  // landmarks whose achievers all need this one
   };
 
+  template <typename Visit>
+  void for_each_needed(const pddl::State& state, std::span<const ScheduledEnd> pending, Visit&& visit) const;
   bool needed(std::size_t landmark, const pddl::State& state, std::span<const char> arriving,
               std::vector<signed char>& memo) const;
 

@@ -24,13 +24,7 @@ TemporalRelaxation::TemporalRelaxation(const pddl::GroundTask& task)
     need(action.over_all, false);
     need(action.at_end, !std::isnan(constant_duration_.back()));
   }
-  window_only_.assign(task.atom_names.size(), 0);
-  for (const auto& t : task.timed_literals) window_only_[static_cast<std::size_t>(t.atom)] = 1;
-  for (const auto& a : task.actions)
-    for (const auto* effects : {&a.start_effects, &a.end_effects}) {
-      for (const int x : effects->add) window_only_[static_cast<std::size_t>(x)] = 0;
-      for (const int x : effects->del) window_only_[static_cast<std::size_t>(x)] = 0;
-    }
+  window_only_ = task.clock_atoms();
   window_needs_.resize(task.actions.size());
   for (std::size_t a = 0; a < task.actions.size(); ++a) {
     const auto& action = task.actions[a];
@@ -81,6 +75,16 @@ double TemporalRelaxation::fit_in_windows(std::size_t action, double start, doub
   return start;
 }
 
+double TemporalRelaxation::latest_end(int action) const {
+  double latest = kUnreachable;
+  for (const auto& [atom, over_all] : window_needs_[static_cast<std::size_t>(action)]) {
+    if (!over_all) continue;
+    const auto& windows = windows_[static_cast<std::size_t>(atom)];
+    latest = std::min(latest, windows.empty() ? -kUnreachable : windows.back().close);
+  }
+  return latest;
+}
+
 void TemporalRelaxation::achieve(int atom, double time, int action) {
   auto& t = fact_time_[static_cast<std::size_t>(atom)];
   if (time >= t) return;
@@ -98,6 +102,7 @@ RelaxedEstimate TemporalRelaxation::estimate(const pddl::State& state, double no
   supporter_.assign(atoms, Supporter{});
   unmet_ = precondition_count_;
   earliest_start_.assign(actions, 0.0);
+  relaxed_start_.assign(actions, kUnreachable);
   duration_.resize(actions);
   heap_.clear();
   for (std::size_t a = 0; a < actions; ++a) {
@@ -122,6 +127,7 @@ RelaxedEstimate TemporalRelaxation::estimate(const pddl::State& state, double no
     const double d = duration_[a];
     if (std::isnan(d) || d < 0.0) return;
     const double start = window_needs_[a].empty() ? earliest_start_[a] : fit_in_windows(a, earliest_start_[a], d);
+    relaxed_start_[a] = start;
     if (start == kUnreachable) return;
     const auto& action = task_.actions[a];
     for (const int add : action.start_effects.add) achieve(add, start, static_cast<int>(a));

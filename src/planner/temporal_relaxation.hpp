@@ -36,6 +36,12 @@ class TemporalRelaxation {
   // Whether the relaxed plan of the last estimate uses `action`: starting it
   // is a helpful action (FF), which the search tries first.
   [[nodiscard]] bool in_relaxed_plan(int action) const { return in_plan_[static_cast<std::size_t>(action)] != 0; }
+  // After an estimate, relative to its `now`: the earliest start of `action`
+  // in the relaxation (infinity when it cannot start), and the latest time
+  // by which it must end for the windows it needs throughout (infinity when
+  // none closes).
+  [[nodiscard]] double relaxed_start(int action) const { return relaxed_start_[static_cast<std::size_t>(action)]; }
+  [[nodiscard]] double latest_end(int action) const;
 
  private:
   struct Precondition {
@@ -72,6 +78,7 @@ class TemporalRelaxation {
   std::vector<Supporter> supporter_;
   std::vector<int> unmet_;
   std::vector<double> earliest_start_;
+  std::vector<double> relaxed_start_;
   std::vector<double> duration_;
   std::vector<char> in_plan_;
   std::vector<std::pair<double, int>> heap_;

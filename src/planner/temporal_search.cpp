@@ -37,6 +37,7 @@ TemporalSearch::TemporalSearch(const pddl::GroundTask& task, SearchOptions optio
     end_footprints_.push_back(pddl::end_footprint(a));
   }
   for (const auto& t : task.timed_literals) til_footprints_.push_back(pddl::timed_literal_footprint(t));
+  clock_atom_ = task.clock_atoms();
 
   // A fluent that no condition, duration or other fluent's effect reads only
   // accumulates (like the distance travelled): it belongs to the objective,
@@ -74,12 +75,20 @@ double TemporalSearch::objective(const Node& node, double total_time) const {
   return task_.metric->minimize ? v : -v;
 }
 
-std::string TemporalSearch::key(const Node& node) const {
+std::string TemporalSearch::key(const Node& node, bool with_clock) const {
   std::string k;
   k.reserve(task_.atom_names.size() / 8 + 16 + 16 * node.pending.size());
+  // With nothing pending, a state differs from the same state later only by
+  // the clock, which waiting catches up: the earlier one dominates, so the
+  // facts the clock decides (and how many timed literals have passed) stay
+  // out of its identity and the cost comparison keeps the earliest. Its own
+  // waiting (a timed literal passing) is the exception: that state is the
+  // same with a later clock, and is told apart by the clock (`with_clock`).
+  const bool at_rest = node.pending.empty() && !with_clock;
   unsigned char byte = 0;
   for (std::size_t i = 0; i < node.state.atoms.size(); ++i) {
-    if (node.state.atoms[i]) byte = static_cast<unsigned char>(byte | (1U << (i % 8)));
+    if (node.state.atoms[i] && !(at_rest && clock_atom_[i] != 0))
+      byte = static_cast<unsigned char>(byte | (1U << (i % 8)));
     if (i % 8 == 7) {
       k.push_back(static_cast<char>(byte));
       byte = 0;
@@ -93,7 +102,7 @@ std::string TemporalSearch::key(const Node& node) const {
   };
   for (std::size_t f = 0; f < node.state.values.size(); ++f)
     if (fluent_in_key_[f] != 0) append(node.state.values[f]);
-  append(node.next_til);
+  if (!at_rest) append(node.next_til);
   for (const auto& p : node.pending) {
     append(p.action);
     append(static_cast<std::int64_t>(std::llround((p.end - node.time) * 1e6)));
@@ -210,18 +219,50 @@ void TemporalSearch::expand(const Node& node, std::vector<Node>& successors) con
   if (auto next = advance(node)) successors.push_back(std::move(*next));
 }
 
+bool TemporalSearch::deadlines_can_be_met(const Node& node, std::span<const ScheduledEnd> pending) const {
+  // The relaxed planning graph fits each one-at-a-time action into its
+  // windows alone; whether all of them fit, one after another, it cannot see.
+  std::vector<DeadlineJob> jobs;
+  for (const int a : sequential_.required_actions(node.state, pending)) {
+    const double deadline = relaxation_.latest_end(a);
+    if (deadline == kUnreachable) continue;
+    const auto& action = task_.actions[static_cast<std::size_t>(a)];
+    const double duration = action.duration.evaluate(node.state.values);
+    jobs.push_back(DeadlineJob{relaxation_.relaxed_start(a), std::isnan(duration) ? 0.0 : duration, deadline});
+  }
+  return jobs.size() < 2 || planner::deadlines_can_be_met(std::move(jobs), 0.0);
+}
+
 bool TemporalSearch::evaluate(Node& node) {
   std::vector<ScheduledEnd> pending;
   pending.reserve(node.pending.size());
   for (const auto& p : node.pending) pending.push_back(ScheduledEnd{p.end, p.action});
   const RelaxedEstimate e = relaxation_.estimate(node.state, node.time, pending, node.next_til);
-  if (e.dead_end()) return false;
+  if (e.dead_end() || !deadlines_can_be_met(node, pending)) return false;
   const double lower = std::max(e.earliest_goal, sequential_.estimate(node.state, node.time, pending));
   node.h = std::max(lower, e.relaxed_plan);
   const double makespan_bound = std::max(node.makespan, node.time + lower);
   node.bound = metric_monotone_ ? objective(node, makespan_bound) : -kUnreachable;
   node.cost = objective(node, node.time);
   return true;
+}
+
+void TemporalSearch::record_plan(std::vector<Node>& nodes, const Node& goal, SearchOutcome& out) const {
+  nodes.push_back(goal);
+  out.best = extract(nodes, static_cast<int>(nodes.size()) - 1);
+  out.best_objective = objective(goal, goal.makespan);
+  ++out.statistics.plans_found;
+  out.statistics.best_plan_seconds = seconds_since(began_);
+  if (!out.statistics.first_plan_seconds) out.statistics.first_plan_seconds = out.statistics.best_plan_seconds;
+  if (options_.on_plan) options_.on_plan(*out.best, out.best_objective);
+}
+
+bool TemporalSearch::must_stop(std::stop_token stop, SearchOutcome& out) const {
+  if (stop.stop_requested())
+    out.cancelled = true;
+  else if (Clock::now() >= options_.deadline)
+    out.timed_out = true;
+  return out.cancelled || out.timed_out;
 }
 
 pddl::Plan TemporalSearch::extract(const std::vector<Node>& nodes, int index) const {
@@ -248,20 +289,17 @@ bool TemporalSearch::run_phase(double weight, bool last_phase, std::stop_token s
   using Queue = std::priority_queue<Entry, std::vector<Entry>, std::greater<>>;
   std::vector<Node> nodes;
   std::unordered_map<std::string, double> best_cost;
+  std::unordered_map<std::string, double> waited_cost;  // states reached by waiting, with their clock
   // Fast Downward's alternation: helpful successors and all successors in
   // two queues, popped in turn.
   Queue preferred;
   Queue all;
   const auto improves = [&](double bound) { return bound < out.best_objective - 1e-9; };
-  const auto record = [&](const Node& goal_node) {
-    nodes.push_back(goal_node);
-    out.best = extract(nodes, static_cast<int>(nodes.size()) - 1);
-    out.best_objective = objective(goal_node, goal_node.makespan);
-    ++out.statistics.plans_found;
-    out.statistics.best_plan_seconds = seconds_since(began_);
-    if (!out.statistics.first_plan_seconds) out.statistics.first_plan_seconds = out.statistics.best_plan_seconds;
-    if (options_.on_plan) options_.on_plan(*out.best, out.best_objective);
+  const auto dominated = [](const std::unordered_map<std::string, double>& seen, const std::string& k, double cost) {
+    const auto it = seen.find(k);
+    return it != seen.end() && it->second < cost - 1e-9;
   };
+  const auto record = [&](const Node& goal_node) { record_plan(nodes, goal_node, out); };
 
   Node root;
   root.state = task_.initial;
@@ -270,7 +308,7 @@ bool TemporalSearch::run_phase(double weight, bool last_phase, std::stop_token s
     return true;
   }
   root.cost = objective(root, 0.0);
-  best_cost[key(root)] = root.cost;
+  best_cost[key(root, false)] = root.cost;
   nodes.push_back(root);
   all.push(Entry{0.0, 0.0, 0});
   std::vector<Node> successors;
@@ -278,16 +316,7 @@ bool TemporalSearch::run_phase(double weight, bool last_phase, std::stop_token s
   double best_h = kUnreachable;
   int boost = 0;
   while (!preferred.empty() || !all.empty()) {
-    if (++pops % 64 == 0) {
-      if (stop.stop_requested()) {
-        out.cancelled = true;
-        return false;
-      }
-      if (Clock::now() >= options_.deadline) {
-        out.timed_out = true;
-        return false;
-      }
-    }
+    if (++pops % 64 == 0 && must_stop(stop, out)) return false;
     // Progress (a state better than any seen) earns the helpful queue a
     // run of pops of its own, as Fast Downward's preferred-operator boost.
     const bool take_preferred = !preferred.empty() && (boost > 0 || pops % 2 == 0 || all.empty());
@@ -298,7 +327,9 @@ bool TemporalSearch::run_phase(double weight, bool last_phase, std::stop_token s
     Node& stored = nodes[static_cast<std::size_t>(entry.index)];
     if (stored.closed) continue;
     stored.closed = true;
-    if (const auto it = best_cost.find(key(stored)); it != best_cost.end() && it->second < stored.cost - 1e-9) continue;
+    if (const auto& seen = stored.waited ? waited_cost : best_cost;
+        dominated(seen, key(stored, stored.waited), stored.cost))
+      continue;
     if (!evaluate(stored) || !improves(stored.bound)) continue;
     if (stored.h < best_h) {
       best_h = stored.h;
@@ -322,8 +353,8 @@ bool TemporalSearch::run_phase(double weight, bool last_phase, std::stop_token s
         if (!options_.anytime || !last_phase) return false;  // done, or restart with the next weight
         continue;
       }
-      std::string k = key(s);
-      const auto [it, inserted] = best_cost.try_emplace(std::move(k), s.cost);
+      s.waited = s.action < 0 && s.pending.empty() && node.pending.empty();
+      const auto [it, inserted] = (s.waited ? waited_cost : best_cost).try_emplace(key(s, s.waited), s.cost);
       if (!inserted) {
         if (it->second <= s.cost + 1e-9) continue;
         it->second = s.cost;
@@ -342,13 +373,16 @@ bool TemporalSearch::run_phase(double weight, bool last_phase, std::stop_token s
 SearchOutcome TemporalSearch::run(std::stop_token stop) {
   began_ = Clock::now();
   SearchOutcome out;
-  for (std::size_t i = 0; i < options_.weights.size(); ++i) {
-    const bool last = i + 1 == options_.weights.size();
-    if (run_phase(options_.weights[i], last, stop, out)) {
-      out.exhausted = true;
-      break;
+  const auto done = [&] { return out.cancelled || out.timed_out || (!options_.anytime && out.best); };
+  for (const SearchPhase& phase : options_.phases) {
+    if (done() || out.exhausted) break;
+    switch (phase.kind) {
+      case SearchPhase::Beam: out.exhausted = run_beam(static_cast<std::size_t>(phase.parameter), stop, out); break;
+      case SearchPhase::FirstPlan:
+        if (!out.best) out.exhausted = run_phase(phase.parameter, false, stop, out);
+        break;
+      case SearchPhase::Complete: out.exhausted = run_phase(phase.parameter, true, stop, out); break;
     }
-    if (out.cancelled || out.timed_out || (!options_.anytime && out.best)) break;
   }
   out.proven_optimal = out.exhausted && out.best.has_value() && metric_monotone_;
   out.statistics.total_seconds = seconds_since(began_);

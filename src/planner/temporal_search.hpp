@@ -3,17 +3,29 @@
 #include <chrono>
 #include <functional>
 #include <optional>
+#include <span>
 #include <stop_token>
 #include <vector>
 
 #include "pddl/ground_task.hpp"
 #include "pddl/interference.hpp"
 #include "pddl/plan.hpp"
+#include "planner/deadline_check.hpp"
 #include "planner/planner.hpp"
 #include "planner/sequential_bound.hpp"
 #include "planner/temporal_relaxation.hpp"
 
 namespace mba::planner {
+
+struct SearchPhase {
+  enum Kind {
+    Beam,       // breadth-first, the `parameter` best states per depth: incomplete, bounded work
+    FirstPlan,  // greedy weighted A* (weight `parameter`) until a first plan; skipped once there is one
+    Complete,   // weighted A* (weight `parameter`) until the space is exhausted: proves optimality
+  };
+  Kind kind = Complete;
+  double parameter = 1.0;
+};
 
 struct SearchOptions {
   // Dependent happenings are this far apart, more than the validator's (and
@@ -21,9 +33,15 @@ struct SearchOptions {
   double epsilon = 0.02;
   double tolerance = 0.01;
   bool anytime = true;
-  // Restarting weighted A*: each weight runs until it improves on the best
-  // plan; the last one runs until the space is exhausted or time is up.
-  std::vector<double> weights = {5.0, 2.0, 1.5, 1.2, 1.0};
+  // The phases, in order, as Fast Downward's iterated search: small beams
+  // for a first plan in milliseconds, greedy best-first search if they find
+  // none, wider beams (each bounded by the best plan so far) to improve it,
+  // and last a complete A* that proves the best plan optimal or runs out of
+  // time. Without `anytime` the first plan ends the search.
+  std::vector<SearchPhase> phases = {
+      {SearchPhase::Beam, 16},   {SearchPhase::Beam, 64},   {SearchPhase::FirstPlan, 5}, {SearchPhase::Beam, 256},
+      {SearchPhase::Beam, 1024}, {SearchPhase::Beam, 4096}, {SearchPhase::Beam, 16384},  {SearchPhase::Complete, 1},
+  };
   std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
   std::size_t max_expansions = 0;  // 0: none; reaching it ends the search as a deadline does
   std::function<void(const pddl::Plan&, double objective)> on_plan;  // each improvement, as it is found
@@ -74,6 +92,7 @@ class TemporalSearch {
     double h = 0.0;
     bool preferred = false;  // made by a helpful action of its parent
     bool closed = false;     // popped once already (it may sit in both queues)
+    bool waited = false;     // made by waiting for a timed literal with nothing pending
   };
 
   bool run_phase(double weight, bool last_phase, std::stop_token stop, SearchOutcome& out);
@@ -85,10 +104,15 @@ class TemporalSearch {
   bool invariants_hold(const Node& node) const;
   bool is_goal(const Node& node) const;
   const pddl::Footprint& footprint(int happening) const;
-  std::string key(const Node& node) const;
+  std::string key(const Node& node, bool with_clock) const;
   double objective(const Node& node, double total_time) const;
   pddl::Plan extract(const std::vector<Node>& nodes, int index) const;
+  void record_plan(std::vector<Node>& nodes, const Node& goal, SearchOutcome& out) const;
+  bool run_beam(std::size_t width, std::stop_token stop, SearchOutcome& out);  // true: nothing was left out
+  double cheap_bound(const Node& node) const;                      // the one-at-a-time bound: no relaxed planning graph
+  bool must_stop(std::stop_token stop, SearchOutcome& out) const;  // cancelled or past the deadline
   bool evaluate(Node& node);
+  bool deadlines_can_be_met(const Node& node, std::span<const ScheduledEnd> pending) const;
 
   const pddl::GroundTask& task_;
   SearchOptions options_;
@@ -97,6 +121,7 @@ class TemporalSearch {
   std::vector<pddl::Footprint> start_footprints_;
   std::vector<pddl::Footprint> end_footprints_;
   std::vector<pddl::Footprint> til_footprints_;
+  std::vector<char> clock_atom_;     // facts only timed literals change
   std::vector<char> fluent_in_key_;  // fluents some condition reads; accumulators such as (travelled) are not
   bool metric_monotone_ = true;      // the bound may prune by the metric
   std::chrono::steady_clock::time_point began_;

@@ -7,6 +7,7 @@
 #include "planner/builtin_planner.hpp"
 #include "planner/robot_instances.hpp"
 #include "planner/robot_problem.hpp"
+#include "planner/search_phases.hpp"
 
 namespace mba::planner {
 namespace {
@@ -16,8 +17,10 @@ using namespace std::chrono_literals;
 pddl::Domain robot_domain() { return pddl::load_domain(std::string(MBA_SOURCE_DIR) + "/domains/mba/domain.pddl"); }
 
 PlanResult solve(const pddl::Domain& d, const pddl::Problem& p, bool anytime = true,
-                 std::chrono::milliseconds limit = 5000ms) {
-  BuiltinPlanner planner;
+                 std::chrono::milliseconds limit = 5000ms, const std::string& phases = "") {
+  SearchOptions options;
+  if (!phases.empty()) options.phases = parse_search_phases(phases);
+  BuiltinPlanner planner(options);
   return planner.plan(PlanRequest{&d, &p, limit, anytime}, std::stop_token{});
 }
 
@@ -74,6 +77,45 @@ TEST(BuiltinPlanner, ReportsAMissedWindowAsUnsolvable) {
   const auto r = solve(domain, problem);
   EXPECT_EQ(r.status, PlanStatus::Unsolvable);
   EXPECT_FALSE(r.has_plan());
+}
+
+// Two one-minute Guards at two places, both to be done within the next 100
+// s: each fits alone, which is all the relaxed planning graph checks, but
+// not one after the other. The deadline check sees it at the first state.
+TEST(BuiltinPlanner, SeesThatOneAtATimeGuardsCannotAllFitTheirWindows) {
+  const auto domain = robot_domain();
+  RobotWorld world{{"p1", "p2", "p3"}, {{0, 5, 5}, {5, 0, 5}, {5, 5, 0}}, 1.0, 2.0};
+  const auto problem = make_robot_problem(domain, world, RobotNow{"p1", 0.0},
+                                          {{}, {GuardGoal{"g1", "p2", 0, 60, 100}, GuardGoal{"g2", "p3", 0, 60, 100}}});
+  const auto r = solve(domain, problem);
+  EXPECT_EQ(r.status, PlanStatus::Unsolvable);
+  EXPECT_EQ(r.statistics.expanded, 0U);
+}
+
+// A beam that never has to leave a state out searches the whole space: on a
+// small problem it proves the same optimum as the dynamic programme.
+TEST(BuiltinPlanner, AWideEnoughBeamProvesTheOptimum) {
+  const auto domain = robot_domain();
+  const auto inst = make_robot_instance({6, 3, 1, 2});
+  const auto problem = make_robot_problem(domain, inst.world, inst.now, inst.goals);
+  const auto r = solve(domain, problem, true, 5000ms, "beam:100000");
+  ASSERT_TRUE(r.has_plan()) << r.message;
+  EXPECT_EQ(r.status, PlanStatus::SolvedOptimal);
+  EXPECT_LE(r.makespan, optimal_makespan(inst) + 0.02 * static_cast<double>(r.plan->steps.size()) + 1e-6);
+}
+
+// A narrow beam on 16 tasks with early Guards loses every state that could
+// still meet them; that is not a proof that no plan exists.
+TEST(BuiltinPlanner, ABeamThatFindsNothingDoesNotCallTheProblemUnsolvable) {
+  const auto domain = robot_domain();
+  const auto inst = make_robot_instance({16, 12, 4, 1});
+  const auto problem = make_robot_problem(domain, inst.world, inst.now, inst.goals);
+  const auto narrow = solve(domain, problem, true, 5000ms, "beam:16");
+  ASSERT_FALSE(narrow.has_plan());
+  EXPECT_EQ(narrow.status, PlanStatus::NoPlanInTime);
+  EXPECT_THAT(narrow.message, ::testing::HasSubstr("none of them complete"));
+  // The default schedule goes on to greedy search and finds one.
+  EXPECT_TRUE(solve(domain, problem, false).has_plan());
 }
 
 const char* kMatchDomain = R"(
