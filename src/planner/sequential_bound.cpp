@@ -62,6 +62,7 @@ std::vector<char> largest_unit_group(const pddl::GroundTask& task) {
 SequentialBound::SequentialBound(const pddl::GroundTask& task) : task_(task) {
   in_group_ = largest_unit_group(task);
   if (in_group_.empty()) return;
+  locations_ = LocationGraph::find(task, in_group_);
 
   std::vector<std::vector<int>> achievers(task.atom_names.size());
   for (std::size_t i = 0; i < task.actions.size(); ++i)
@@ -144,13 +145,13 @@ bool SequentialBound::needed(std::size_t i, const pddl::State& state, std::span<
 template <typename Visit>
 void SequentialBound::for_each_needed(const pddl::State& state, std::span<const ScheduledEnd> pending,
                                       Visit&& visit) const {
-  std::vector<char> arriving(task_.atom_names.size(), 0);
+  arriving_.assign(task_.atom_names.size(), 0);
   for (const auto& p : pending)
     for (const int add : task_.actions[static_cast<std::size_t>(p.action)].end_effects.add)
-      arriving[static_cast<std::size_t>(add)] = 1;
-  std::vector<signed char> memo(landmarks_.size(), -1);
+      arriving_[static_cast<std::size_t>(add)] = 1;
+  memo_.assign(landmarks_.size(), -1);
   for (std::size_t i = 0; i < landmarks_.size(); ++i)
-    if (landmarks_[i].counted && needed(i, state, arriving, memo)) visit(landmarks_[i]);
+    if (landmarks_[i].counted && needed(i, state, arriving_, memo_)) visit(landmarks_[i]);
 }
 
 double SequentialBound::estimate(const pddl::State& state, double now, std::span<const ScheduledEnd> pending) const {

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "pddl/ground_task.hpp"
+#include "planner/location_graph.hpp"
 #include "planner/temporal_relaxation.hpp"
 
 namespace mba::planner {
@@ -24,6 +25,10 @@ class SequentialBound {
   // Time still needed from `state` at `now`; 0 when the task has no such
   // one-at-a-time group.
   [[nodiscard]] double estimate(const pddl::State& state, double now, std::span<const ScheduledEnd> pending) const;
+  // Where the agent is, when the task says so (see LocationGraph).
+  [[nodiscard]] const std::optional<LocationGraph>& locations() const { return locations_; }
+  // Per action, whether it is in the one-at-a-time group (empty: no group).
+  [[nodiscard]] std::span<const char> one_at_a_time() const { return in_group_; }
   // The one-at-a-time actions every plan from `state` must still run: the
   // only achievers of facts still needed (a Guard's guard action).
   [[nodiscard]] std::vector<int> required_actions(const pddl::State& state,
@@ -47,6 +52,10 @@ class SequentialBound {
   const pddl::GroundTask& task_;
   std::vector<char> in_group_;
   std::vector<Landmark> landmarks_;
+  std::optional<LocationGraph> locations_;
+  // Scratch for estimates, reused: the search calls them for every state.
+  mutable std::vector<char> arriving_;
+  mutable std::vector<signed char> memo_;
 };
 
 }  // namespace mba::planner

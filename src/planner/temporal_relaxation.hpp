@@ -42,6 +42,10 @@ class TemporalRelaxation {
   // none closes).
   [[nodiscard]] double relaxed_start(int action) const { return relaxed_start_[static_cast<std::size_t>(action)]; }
   [[nodiscard]] double latest_end(int action) const;
+  // After an estimate, relative to its `now`: the earliest start at or after
+  // `start` at which every window-only fact the action needs holds long
+  // enough; infinity when no window fits.
+  [[nodiscard]] double fit_in_windows(std::size_t action, double start, double duration) const;
 
  private:
   struct Precondition {
@@ -54,9 +58,6 @@ class TemporalRelaxation {
 
   void achieve(int atom, double time, int action);
   void open_windows(const pddl::State& state, double now, std::size_t next_timed_literal);
-  // The earliest start at or after `start` at which every window-only fact
-  // the action needs holds long enough; infinity when no window fits.
-  double fit_in_windows(std::size_t action, double start, double duration) const;
 
   struct Window {
     double open;

@@ -1,5 +1,7 @@
 #include "planner/temporal_search.hpp"
 
+#include "planner/window_tour.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -219,18 +221,42 @@ void TemporalSearch::expand(const Node& node, std::vector<Node>& successors) con
   if (auto next = advance(node)) successors.push_back(std::move(*next));
 }
 
-bool TemporalSearch::deadlines_can_be_met(const Node& node, std::span<const ScheduledEnd> pending) const {
+double TemporalSearch::window_work_ahead(const Node& node, std::span<const ScheduledEnd> pending) const {
   // The relaxed planning graph fits each one-at-a-time action into its
   // windows alone; whether all of them fit, one after another, it cannot see.
-  std::vector<DeadlineJob> jobs;
+  const auto& locations = sequential_.locations();
+  std::vector<DeadlineJob> deadlines;
+  std::vector<TourJob> tour;
   for (const int a : sequential_.required_actions(node.state, pending)) {
     const double deadline = relaxation_.latest_end(a);
     if (deadline == kUnreachable) continue;
     const auto& action = task_.actions[static_cast<std::size_t>(a)];
-    const double duration = action.duration.evaluate(node.state.values);
-    jobs.push_back(DeadlineJob{relaxation_.relaxed_start(a), std::isnan(duration) ? 0.0 : duration, deadline});
+    const double duration = std::max(0.0, action.duration.evaluate(node.state.values));
+    deadlines.push_back(DeadlineJob{relaxation_.relaxed_start(a), std::isnan(duration) ? 0.0 : duration, deadline});
+    if (locations)
+      for (const auto& l : action.at_start.literals)
+        if (l.positive && locations->place_of_atom(l.atom) >= 0)
+          tour.push_back(TourJob{locations->place_of_atom(l.atom), deadlines.back().duration, a});
   }
-  return jobs.size() < 2 || planner::deadlines_can_be_met(std::move(jobs), 0.0);
+  if (deadlines.size() < 2) return 0.0;
+  const int place = locations ? locations->where(node.state, pending) : -1;
+  if (place >= 0 && tour.size() == deadlines.size()) {
+    // Travel between the places counts too: the agent goes from one to the
+    // next. The most urgent few are enough for a bound that stays cheap.
+    constexpr std::size_t kMostUrgent = 6;
+    if (tour.size() > kMostUrgent) {
+      std::ranges::sort(tour, {}, [&](const TourJob& j) { return relaxation_.latest_end(j.action); });
+      tour.resize(kMostUrgent);
+    }
+    double free = 0.0;
+    for (const auto& p : pending)
+      if (sequential_.one_at_a_time()[static_cast<std::size_t>(p.action)] != 0)
+        free = std::max(free, p.time - node.time);
+    return earliest_tour_end(*locations, place, free, tour, [&](int action, double arrival, double duration) {
+      return relaxation_.fit_in_windows(static_cast<std::size_t>(action), arrival, duration);
+    });
+  }
+  return deadlines_can_be_met(std::move(deadlines), 0.0) ? 0.0 : kUnreachable;
 }
 
 bool TemporalSearch::evaluate(Node& node) {
@@ -238,8 +264,10 @@ bool TemporalSearch::evaluate(Node& node) {
   pending.reserve(node.pending.size());
   for (const auto& p : node.pending) pending.push_back(ScheduledEnd{p.end, p.action});
   const RelaxedEstimate e = relaxation_.estimate(node.state, node.time, pending, node.next_til);
-  if (e.dead_end() || !deadlines_can_be_met(node, pending)) return false;
-  const double lower = std::max(e.earliest_goal, sequential_.estimate(node.state, node.time, pending));
+  if (e.dead_end()) return false;
+  const double windows = window_work_ahead(node, pending);
+  if (windows == kUnreachable) return false;
+  const double lower = std::max({e.earliest_goal, windows, sequential_.estimate(node.state, node.time, pending)});
   node.h = std::max(lower, e.relaxed_plan);
   const double makespan_bound = std::max(node.makespan, node.time + lower);
   node.bound = metric_monotone_ ? objective(node, makespan_bound) : -kUnreachable;

@@ -11,6 +11,7 @@
 #include "pddl/interference.hpp"
 #include "pddl/plan.hpp"
 #include "planner/deadline_check.hpp"
+#include "planner/location_graph.hpp"
 #include "planner/planner.hpp"
 #include "planner/sequential_bound.hpp"
 #include "planner/temporal_relaxation.hpp"
@@ -112,7 +113,7 @@ class TemporalSearch {
   double cheap_bound(const Node& node) const;                      // the one-at-a-time bound: no relaxed planning graph
   bool must_stop(std::stop_token stop, SearchOutcome& out) const;  // cancelled or past the deadline
   bool evaluate(Node& node);
-  bool deadlines_can_be_met(const Node& node, std::span<const ScheduledEnd> pending) const;
+  double window_work_ahead(const Node& node, std::span<const ScheduledEnd> pending) const;
 
   const pddl::GroundTask& task_;
   SearchOptions options_;

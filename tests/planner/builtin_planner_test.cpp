@@ -92,6 +92,26 @@ TEST(BuiltinPlanner, SeesThatOneAtATimeGuardsCannotAllFitTheirWindows) {
   EXPECT_EQ(r.statistics.expanded, 0U);
 }
 
+// Two 10-s Guards at p2 and p3, both due within 40 s: the work (20 s)
+// fits, and each place is 10 s away, but going from one to the other takes
+// 20 s more (by p1), so no order makes it. Only the tour of the places,
+// with the travel between them, sees that at the first state.
+TEST(BuiltinPlanner, CountsTheTravelBetweenGuardsThatAreDueSoon) {
+  const auto domain = robot_domain();
+  RobotWorld world{{"p1", "p2", "p3"}, {{0, 10, 10}, {10, 0, 90}, {10, 90, 0}}, 1.0, 2.0};
+  const auto problem = make_robot_problem(domain, world, RobotNow{"p1", 0.0},
+                                          {{}, {GuardGoal{"g2", "p2", 0, 10, 40}, GuardGoal{"g3", "p3", 0, 10, 40}}});
+  const auto r = solve(domain, problem);
+  EXPECT_EQ(r.status, PlanStatus::Unsolvable);
+  EXPECT_EQ(r.statistics.expanded, 0U);
+  // With 15 s more for the second one it is solved, by p1, in the 50 s the tour counts.
+  const auto later = make_robot_problem(domain, world, RobotNow{"p1", 0.0},
+                                        {{}, {GuardGoal{"g2", "p2", 0, 10, 40}, GuardGoal{"g3", "p3", 0, 10, 55}}});
+  const auto solved = solve(domain, later);
+  ASSERT_TRUE(solved.has_plan()) << solved.message;
+  EXPECT_NEAR(solved.makespan, 50.0, 0.2);
+}
+
 // A beam that never has to leave a state out searches the whole space: on a
 // small problem it proves the same optimum as the dynamic programme.
 TEST(BuiltinPlanner, AWideEnoughBeamProvesTheOptimum) {
