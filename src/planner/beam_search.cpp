@@ -21,6 +21,28 @@ double TemporalSearch::cheap_bound(const Node& node) const {
   return objective(node, std::max(node.makespan, node.time + still));
 }
 
+bool TemporalSearch::settles_where_seen(const Node& node,
+                                        const std::unordered_map<std::string, double>& best_cost) const {
+  // A state whose only way on is to let its actions end (nothing can start
+  // meanwhile) is as good as the state it comes to rest in. If that one is
+  // already kept more cheaply (a Goto back to where the robot just was),
+  // the beam has no use for it: without this look-ahead such moves, cheap
+  // by every bound, can fill a narrow beam until nothing new is left.
+  if (node.pending.empty()) return false;  // at rest already: the duplicate check has seen it
+  std::vector<Node> starts;
+  Node at = node;
+  while (!at.pending.empty()) {
+    starts.clear();
+    start_successors(at, starts);
+    if (!starts.empty()) return false;
+    auto next = advance(at);
+    if (!next) return false;
+    at = std::move(*next);
+  }
+  const auto it = best_cost.find(key(at, false));
+  return it != best_cost.end() && it->second <= objective(at, at.time) + 1e-9;
+}
+
 bool TemporalSearch::run_beam(std::size_t width, std::stop_token stop, SearchOutcome& out) {
   struct Candidate {
     double rank;
@@ -82,6 +104,7 @@ bool TemporalSearch::run_beam(std::size_t width, std::stop_token stop, SearchOut
         s.cost = objective(s, s.time);
         if (is_goal(s)) {
           if (improves(objective(s, s.makespan))) record_plan(nodes, s, out);
+          if (!options_.anytime && out.best) return false;
           continue;
         }
         s.waited = s.action < 0 && s.pending.empty() && node.pending.empty();
@@ -110,7 +133,7 @@ bool TemporalSearch::run_beam(std::size_t width, std::stop_token stop, SearchOut
       std::ranges::pop_heap(order, std::greater<>{});
       Candidate& c = candidates[order.back().second];
       order.pop_back();
-      if (!evaluate(c.node) || !improves(c.node.bound)) continue;
+      if (settles_where_seen(c.node, best_cost) || !evaluate(c.node) || !improves(c.node.bound)) continue;
       // Only what the beam keeps dominates later states: one it drops must
       // not shut out the same state reached later by another path.
       const auto [it, inserted] = seen(c.node).try_emplace(c.key, c.node.cost);

@@ -5,6 +5,8 @@
 #include <optional>
 #include <span>
 #include <stop_token>
+#include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "pddl/ground_task.hpp"
@@ -110,7 +112,9 @@ class TemporalSearch {
   pddl::Plan extract(const std::vector<Node>& nodes, int index) const;
   void record_plan(std::vector<Node>& nodes, const Node& goal, SearchOutcome& out) const;
   bool run_beam(std::size_t width, std::stop_token stop, SearchOutcome& out);  // true: nothing was left out
-  double cheap_bound(const Node& node) const;                      // the one-at-a-time bound: no relaxed planning graph
+  double cheap_bound(const Node& node) const;
+  bool settles_where_seen(const Node& node, const std::unordered_map<std::string, double>& best_cost)
+      const;                                                       // the one-at-a-time bound: no relaxed planning graph
   bool must_stop(std::stop_token stop, SearchOutcome& out) const;  // cancelled or past the deadline
   bool evaluate(Node& node);
   double window_work_ahead(const Node& node, std::span<const ScheduledEnd> pending) const;
