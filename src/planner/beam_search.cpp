@@ -103,8 +103,9 @@ bool TemporalSearch::run_beam(std::size_t width, std::stop_token stop, SearchOut
         s.parent = kept.index;
         s.cost = objective(s, s.time);
         if (is_goal(s)) {
+          // Even for a first plan the beam goes on to its end, which its
+          // width bounds: the shallowest goal is not the quickest plan.
           if (improves(objective(s, s.makespan))) record_plan(nodes, s, out);
-          if (!options_.anytime && out.best) return false;
           continue;
         }
         s.waited = s.action < 0 && s.pending.empty() && node.pending.empty();

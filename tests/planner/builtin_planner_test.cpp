@@ -175,15 +175,20 @@ TEST(BuiltinPlanner, ProvesUnsolvableWhenNothingReachesTheGoal) {
   EXPECT_EQ(solve(domain, problem).status, PlanStatus::Unsolvable);
 }
 
-TEST(BuiltinPlanner, StopsAtTheFirstPlanUnlessAnytime) {
+// Without anytime the search ends with the phase that finds a first plan
+// (a beam runs to its end, so that plan is the best it saw).
+TEST(BuiltinPlanner, StopsAfterThePhaseThatFindsAPlanUnlessAnytime) {
   const auto domain = robot_domain();
   const auto inst = make_robot_instance({8, 5, 1, 3});
   const auto problem = make_robot_problem(domain, inst.world, inst.now, inst.goals);
   const auto first = solve(domain, problem, false);
   ASSERT_TRUE(first.has_plan());
-  EXPECT_EQ(first.statistics.plans_found, 1U);
+  EXPECT_GE(first.statistics.plans_found, 1U);
+  EXPECT_EQ(first.status, PlanStatus::Solved);
   const auto best = solve(domain, problem, true);
   ASSERT_TRUE(best.has_plan());
+  EXPECT_EQ(best.status, PlanStatus::SolvedOptimal);
+  EXPECT_LT(first.statistics.expanded, best.statistics.expanded);
   EXPECT_LE(best.makespan, first.makespan + 1e-9);
   ASSERT_TRUE(best.statistics.best_plan_seconds.has_value());
   EXPECT_GE(*best.statistics.best_plan_seconds, *best.statistics.first_plan_seconds);
