@@ -46,7 +46,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   const auto domain = mba::pddl::load_domain(std::string(MBA_SOURCE_DIR) + "/domains/mba/domain.pddl");
-  const Row rows[] = {{8, 1, 1}, {8, 3, 1}, {8, 6, 2}, {12, 9, 3}, {16, 12, 4}, {30, 12, 4}, {30, 18, 6}};
+  const Row rows[] = {{8, 1, 1}, {8, 3, 1}, {8, 6, 2}, {12, 9, 3}, {8, 12, 4}, {16, 12, 4}, {30, 12, 4}, {30, 18, 6}};
   fmt::print("{:>4} {:>5} {:>4} {:>4} {:>10} {:>10} {:>10} {:>10} {:>10} {:>8} {:>9}\n", "wps", "tasks", "seed", "opt?",
              "first[s]", "first/opt", "best[s]", "best/opt", "optimum", "expanded", "status");
   for (const Row& row : rows) {

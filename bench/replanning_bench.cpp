@@ -29,7 +29,8 @@ void wait_for_plan(reactive::ReactiveEngine& engine, const planner::RobotNow& no
 void BM_NewGoalToRecommendation(benchmark::State& state) {
   const int goals = static_cast<int>(state.range(0));
   const int guards = goals / 4;
-  const auto inst = planner::make_robot_instance({8, goals - guards, guards, 1});
+  const auto seed = static_cast<std::uint32_t>(state.range(1));
+  const auto inst = planner::make_robot_instance({8, goals - guards, guards, seed});
   const auto domain = pddl::parse_domain(planner::robot_domain_text(), "domain.pddl");
   planner::BuiltinPlanner builtin;
   std::vector<reactive::Goal> all;
@@ -56,6 +57,16 @@ void BM_NewGoalToRecommendation(benchmark::State& state) {
     }
   }
 }
-BENCHMARK(BM_NewGoalToRecommendation)->Arg(2)->Arg(8)->Arg(16)->Arg(24)->Unit(benchmark::kMillisecond)->UseRealTime();
+// Arguments: goals, instance seed (three instances at the target's 16 goals).
+BENCHMARK(BM_NewGoalToRecommendation)
+    ->ArgNames({"goals", "seed"})
+    ->Args({2, 1})
+    ->Args({8, 1})
+    ->Args({16, 1})
+    ->Args({16, 2})
+    ->Args({16, 3})
+    ->Args({24, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace

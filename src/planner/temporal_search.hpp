@@ -42,8 +42,9 @@ struct SearchOptions {
   // and last a complete A* that proves the best plan optimal or runs out of
   // time. Without `anytime` the first plan ends the search.
   std::vector<SearchPhase> phases = {
-      {SearchPhase::Beam, 16},   {SearchPhase::Beam, 64},   {SearchPhase::FirstPlan, 5}, {SearchPhase::Beam, 256},
-      {SearchPhase::Beam, 1024}, {SearchPhase::Beam, 4096}, {SearchPhase::Beam, 16384},  {SearchPhase::Complete, 1},
+      {SearchPhase::Beam, 8},      {SearchPhase::Beam, 16},    {SearchPhase::Beam, 64},
+      {SearchPhase::FirstPlan, 5}, {SearchPhase::Beam, 256},   {SearchPhase::Beam, 1024},
+      {SearchPhase::Beam, 4096},   {SearchPhase::Beam, 16384}, {SearchPhase::Complete, 1},
   };
   std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
   std::size_t max_expansions = 0;  // 0: none; reaching it ends the search as a deadline does
