@@ -31,10 +31,18 @@ bool TemporalSearch::settles_where_seen(const Node& node,
   if (node.pending.empty()) return false;  // at rest already: the duplicate check has seen it
   std::vector<Node> starts;
   Node at = node;
+  const auto group = sequential_.one_at_a_time();
   while (!at.pending.empty()) {
-    starts.clear();
-    start_successors(at, starts);
-    if (!starts.empty()) return false;
+    // Where every action is the agent's and it is busy, nothing can start:
+    // no need to try them all.
+    const bool busy = everything_one_at_a_time_ && std::ranges::any_of(at.pending, [&](const Pending& p) {
+                        return group[static_cast<std::size_t>(p.action)] != 0;
+                      });
+    if (!busy) {
+      starts.clear();
+      start_successors(at, starts);
+      if (!starts.empty()) return false;
+    }
     auto next = advance(at);
     if (!next) return false;
     at = std::move(*next);

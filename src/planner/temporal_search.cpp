@@ -40,6 +40,8 @@ TemporalSearch::TemporalSearch(const pddl::GroundTask& task, SearchOptions optio
   }
   for (const auto& t : task.timed_literals) til_footprints_.push_back(pddl::timed_literal_footprint(t));
   clock_atom_ = task.clock_atoms();
+  const auto group = sequential_.one_at_a_time();
+  everything_one_at_a_time_ = !group.empty() && std::ranges::all_of(group, [](char in) { return in != 0; });
 
   // A fluent that no condition, duration or other fluent's effect reads only
   // accumulates (like the distance travelled): it belongs to the objective,
@@ -218,6 +220,31 @@ std::optional<TemporalSearch::Node> TemporalSearch::advance(const Node& node) co
 
 void TemporalSearch::expand(const Node& node, std::vector<Node>& successors) const {
   start_successors(node, successors);
+  if (everything_one_at_a_time_) {
+    // Every action is the agent's and it does one at a time: once one has
+    // started, nothing can happen but timed literals and its end. Going
+    // straight there halves the states, and makes a successor that only
+    // comes back to a state already seen a duplicate at once.
+    std::size_t kept = 0;
+    for (auto& s : successors) {
+      Node at = std::move(s);
+      const int action = at.action;
+      const double start = at.start;
+      const double duration = at.duration;
+      bool valid = true;
+      while (valid && !at.pending.empty()) {
+        auto next = advance(at);
+        valid = next.has_value();
+        if (valid) at = std::move(*next);
+      }
+      if (!valid) continue;
+      at.action = action;
+      at.start = start;
+      at.duration = duration;
+      successors[kept++] = std::move(at);
+    }
+    successors.resize(kept);
+  }
   if (auto next = advance(node)) successors.push_back(std::move(*next));
 }
 

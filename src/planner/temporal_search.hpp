@@ -127,9 +127,10 @@ class TemporalSearch {
   std::vector<pddl::Footprint> start_footprints_;
   std::vector<pddl::Footprint> end_footprints_;
   std::vector<pddl::Footprint> til_footprints_;
-  std::vector<char> clock_atom_;     // facts only timed literals change
-  std::vector<char> fluent_in_key_;  // fluents some condition reads; accumulators such as (travelled) are not
-  bool metric_monotone_ = true;      // the bound may prune by the metric
+  std::vector<char> clock_atom_;           // facts only timed literals change
+  std::vector<char> fluent_in_key_;        // fluents some condition reads; accumulators such as (travelled) are not
+  bool everything_one_at_a_time_ = false;  // every action is in the agent's one-at-a-time group
+  bool metric_monotone_ = true;            // the bound may prune by the metric
   std::chrono::steady_clock::time_point began_;
 };
 

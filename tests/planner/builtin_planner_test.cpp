@@ -124,11 +124,11 @@ TEST(BuiltinPlanner, AWideEnoughBeamProvesTheOptimum) {
   EXPECT_LE(r.makespan, optimal_makespan(inst) + 0.02 * static_cast<double>(r.plan->steps.size()) + 1e-6);
 }
 
-// A beam of two on 16 tasks with early Guards loses every state that could
-// still meet them; that is not a proof that no plan exists.
+// A beam of two on 16 tasks in a small office loses every state that could
+// still meet the Guards; that is not a proof that no plan exists.
 TEST(BuiltinPlanner, ABeamThatFindsNothingDoesNotCallTheProblemUnsolvable) {
   const auto domain = robot_domain();
-  const auto inst = make_robot_instance({16, 12, 4, 1});
+  const auto inst = make_robot_instance({8, 12, 4, 1});
   const auto problem = make_robot_problem(domain, inst.world, inst.now, inst.goals);
   const auto narrow = solve(domain, problem, true, 5000ms, "beam:2");
   ASSERT_FALSE(narrow.has_plan());
