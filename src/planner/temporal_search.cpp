@@ -40,6 +40,24 @@ TemporalSearch::TemporalSearch(const pddl::GroundTask& task, SearchOptions optio
   }
   for (const auto& t : task.timed_literals) til_footprints_.push_back(pddl::timed_literal_footprint(t));
   clock_atom_ = task.clock_atoms();
+  index_by_trigger();
+  // An atom tells states apart only if it can be true (initially, or made
+  // so) and can be false (initially, or made so).
+  std::vector<char> can_be_true(task.atom_names.size(), 0);
+  std::vector<char> can_be_false(task.atom_names.size(), 0);
+  for (std::size_t i = 0; i < can_be_true.size(); ++i) (task.initial.atoms[i] ? can_be_true : can_be_false)[i] = 1;
+  for (const auto& a : task.actions)
+    for (const auto* effects : {&a.start_effects, &a.end_effects}) {
+      for (const int x : effects->add) can_be_true[static_cast<std::size_t>(x)] = 1;
+      for (const int x : effects->del) can_be_false[static_cast<std::size_t>(x)] = 1;
+    }
+  for (const auto& t : task.timed_literals)
+    (t.positive ? can_be_true : can_be_false)[static_cast<std::size_t>(t.atom)] = 1;
+  for (std::size_t i = 0; i < can_be_true.size(); ++i) {
+    if (can_be_true[i] == 0 || can_be_false[i] == 0) continue;
+    key_atoms_.push_back(static_cast<int>(i));
+    if (clock_atom_[i] == 0) key_atoms_at_rest_.push_back(static_cast<int>(i));
+  }
   const auto group = sequential_.one_at_a_time();
   everything_one_at_a_time_ = !group.empty() && std::ranges::all_of(group, [](char in) { return in != 0; });
 
@@ -67,6 +85,35 @@ TemporalSearch::TemporalSearch(const pddl::GroundTask& task, SearchOptions optio
   metric_monotone_ = !task.metric || (task.metric->minimize && is_monotone(task.metric->expression, accumulator));
 }
 
+void TemporalSearch::index_by_trigger() {
+  // Each action is filed under the fact of its start condition that the
+  // fewest actions need (a robot's Goto under where it leaves from, not
+  // under `idle`), so that a state looks at the few actions that may apply.
+  std::vector<int> needers(task_.atom_names.size(), 0);
+  for (const auto& a : task_.actions)
+    for (const auto& l : a.at_start.literals)
+      if (l.positive) ++needers[static_cast<std::size_t>(l.atom)];
+  std::vector<int> slot(task_.atom_names.size(), -1);
+  for (std::size_t a = 0; a < task_.actions.size(); ++a) {
+    int trigger = -1;
+    for (const auto& l : task_.actions[a].at_start.literals)
+      if (l.positive &&
+          (trigger < 0 || needers[static_cast<std::size_t>(l.atom)] < needers[static_cast<std::size_t>(trigger)]))
+        trigger = l.atom;
+    if (trigger < 0) {
+      untriggered_.push_back(static_cast<int>(a));
+      continue;
+    }
+    auto& s = slot[static_cast<std::size_t>(trigger)];
+    if (s < 0) {
+      s = static_cast<int>(trigger_atoms_.size());
+      trigger_atoms_.push_back(trigger);
+      triggered_.emplace_back();
+    }
+    triggered_[static_cast<std::size_t>(s)].push_back(static_cast<int>(a));
+  }
+}
+
 const pddl::Footprint& TemporalSearch::footprint(int happening) const {
   if (happening < 0) return til_footprints_[static_cast<std::size_t>(-happening - 1)];
   const auto a = static_cast<std::size_t>(happening / 2);
@@ -81,7 +128,7 @@ double TemporalSearch::objective(const Node& node, double total_time) const {
 
 std::string TemporalSearch::key(const Node& node, bool with_clock) const {
   std::string k;
-  k.reserve(task_.atom_names.size() / 8 + 16 + 16 * node.pending.size());
+  k.reserve(key_atoms_.size() / 8 + 16 + 16 * node.pending.size());
   // With nothing pending, a state differs from the same state later only by
   // the clock, which waiting catches up: the earlier one dominates, so the
   // facts the clock decides (and how many timed literals have passed) stay
@@ -89,10 +136,10 @@ std::string TemporalSearch::key(const Node& node, bool with_clock) const {
   // waiting (a timed literal passing) is the exception: that state is the
   // same with a later clock, and is told apart by the clock (`with_clock`).
   const bool at_rest = node.pending.empty() && !with_clock;
+  const auto& atoms = at_rest ? key_atoms_at_rest_ : key_atoms_;
   unsigned char byte = 0;
-  for (std::size_t i = 0; i < node.state.atoms.size(); ++i) {
-    if (node.state.atoms[i] && !(at_rest && clock_atom_[i] != 0))
-      byte = static_cast<unsigned char>(byte | (1U << (i % 8)));
+  for (std::size_t i = 0; i < atoms.size(); ++i) {
+    if (node.state.atoms[static_cast<std::size_t>(atoms[i])]) byte = static_cast<unsigned char>(byte | (1U << (i % 8)));
     if (i % 8 == 7) {
       k.push_back(static_cast<char>(byte));
       byte = 0;
@@ -154,7 +201,15 @@ void TemporalSearch::start_successors(const Node& node, std::vector<Node>& succe
   if (!node.pending.empty()) next_event = node.pending.front().end;
   if (node.next_til < task_.timed_literals.size())
     next_event = std::min(next_event, task_.timed_literals[node.next_til].time);
-  for (std::size_t a = 0; a < task_.actions.size(); ++a) {
+  // Only actions whose trigger fact holds can apply; in the order of the
+  // task, so that the search does not depend on the index.
+  std::vector<int> tried = untriggered_;
+  for (std::size_t t = 0; t < trigger_atoms_.size(); ++t)
+    if (node.state.atoms[static_cast<std::size_t>(trigger_atoms_[t])])
+      tried.insert(tried.end(), triggered_[t].begin(), triggered_[t].end());
+  std::ranges::sort(tried);
+  for (const int index : tried) {
+    const auto a = static_cast<std::size_t>(index);
     const auto& action = task_.actions[a];
     if (!action.at_start.holds(node.state)) continue;
     const double d = action.durative ? action.duration.evaluate(node.state.values) : 0.0;

@@ -100,6 +100,7 @@ class TemporalSearch {
   };
 
   bool run_phase(double weight, bool last_phase, std::stop_token stop, SearchOutcome& out);
+  void index_by_trigger();
   void expand(const Node& node, std::vector<Node>& successors) const;
   void start_successors(const Node& node, std::vector<Node>& successors) const;
   std::optional<Node> advance(const Node& node) const;
@@ -127,10 +128,15 @@ class TemporalSearch {
   std::vector<pddl::Footprint> start_footprints_;
   std::vector<pddl::Footprint> end_footprints_;
   std::vector<pddl::Footprint> til_footprints_;
-  std::vector<char> clock_atom_;           // facts only timed literals change
-  std::vector<char> fluent_in_key_;        // fluents some condition reads; accumulators such as (travelled) are not
-  bool everything_one_at_a_time_ = false;  // every action is in the agent's one-at-a-time group
-  bool metric_monotone_ = true;            // the bound may prune by the metric
+  std::vector<char> clock_atom_;             // facts only timed literals change
+  std::vector<int> key_atoms_;               // atoms that anything changes: the others tell no states apart
+  std::vector<int> key_atoms_at_rest_;       // the same without the clock's
+  std::vector<int> untriggered_;             // actions that need no fact at start
+  std::vector<int> trigger_atoms_;           // the facts actions are filed under
+  std::vector<std::vector<int>> triggered_;  // per trigger fact, its actions
+  std::vector<char> fluent_in_key_;          // fluents some condition reads; accumulators such as (travelled) are not
+  bool everything_one_at_a_time_ = false;    // every action is in the agent's one-at-a-time group
+  bool metric_monotone_ = true;              // the bound may prune by the metric
   std::chrono::steady_clock::time_point began_;
 };
 
