@@ -480,14 +480,42 @@ bool TemporalSearch::run_phase(double weight, bool last_phase, std::stop_token s
   return true;
 }
 
+std::size_t TemporalSearch::width_that_fits(std::size_t wanted, const BeamCost& last, const SearchOutcome& out) const {
+  // A beam's work grows with its width, and one cut off by the deadline (or
+  // the expansion budget) gives nothing: the widest that should still fit,
+  // by the rate of the last one, runs instead; none when that is no wider.
+  if (last.width == 0 || last.expanded == 0) return wanted;
+  constexpr double kMargin = 0.85;
+  double fits = static_cast<double>(wanted);
+  // With a budget of expansions (deterministic runs), the clock plays no part.
+  if (options_.max_expansions > 0) {
+    const double left = static_cast<double>(options_.max_expansions) - static_cast<double>(out.statistics.expanded);
+    fits = std::min(fits, kMargin * left / static_cast<double>(last.expanded) * static_cast<double>(last.width));
+  } else if (options_.deadline != Clock::time_point::max() && last.seconds > 0.0) {
+    const double left = std::chrono::duration<double>(options_.deadline - Clock::now()).count();
+    fits = std::min(fits, kMargin * left / last.seconds * static_cast<double>(last.width));
+  }
+  const auto width = static_cast<std::size_t>(std::max(0.0, fits));
+  return width > last.width ? width : 0;
+}
+
 SearchOutcome TemporalSearch::run(std::stop_token stop) {
   began_ = Clock::now();
   SearchOutcome out;
   const auto done = [&] { return out.cancelled || out.timed_out || (!options_.anytime && out.best); };
+  BeamCost last;
   for (const SearchPhase& phase : options_.phases) {
     if (done() || out.exhausted) break;
     switch (phase.kind) {
-      case SearchPhase::Beam: out.exhausted = run_beam(static_cast<std::size_t>(phase.parameter), stop, out); break;
+      case SearchPhase::Beam: {
+        const std::size_t width = width_that_fits(static_cast<std::size_t>(phase.parameter), last, out);
+        if (width == 0) break;
+        const auto began = Clock::now();
+        const std::size_t expanded = out.statistics.expanded;
+        out.exhausted = run_beam(width, stop, out);
+        last = BeamCost{width, seconds_since(began), out.statistics.expanded - expanded};
+        break;
+      }
       case SearchPhase::FirstPlan:
         if (!out.best) out.exhausted = run_phase(phase.parameter, false, stop, out);
         break;

@@ -113,6 +113,12 @@ class TemporalSearch {
   double objective(const Node& node, double total_time) const;
   pddl::Plan extract(const std::vector<Node>& nodes, int index) const;
   void record_plan(std::vector<Node>& nodes, const Node& goal, SearchOutcome& out) const;
+  struct BeamCost {
+    std::size_t width = 0;
+    double seconds = 0.0;
+    std::size_t expanded = 0;
+  };
+  std::size_t width_that_fits(std::size_t wanted, const BeamCost& last, const SearchOutcome& out) const;
   bool run_beam(std::size_t width, std::stop_token stop, SearchOutcome& out);  // true: nothing was left out
   double cheap_bound(const Node& node) const;
   bool settles_where_seen(const Node& node, const std::unordered_map<std::string, double>& best_cost)
