@@ -97,5 +97,13 @@ add_test(NAME cli.validate_wrong COMMAND ${_mba} validate ${_domain} ${_examples
 set_tests_properties(cli.validate_wrong PROPERTIES WILL_FAIL TRUE)
 add_test(NAME cli.validate_wrong_says_line COMMAND ${_mba} validate ${_domain} ${_examples}/small.pddl ${_examples}/small-wrong.plan)
 set_tests_properties(cli.validate_wrong_says_line PROPERTIES PASS_REGULAR_EXPRESSION "invalid: plan line 3: \\(give-message r m1 p3\\) at 30.020000: its condition \\(carrying r m1\\) is false")
+# A search schedule of one greedy phase finds the small example's plan; a bad
+# schedule is bad input (exit 2) with what was expected.
+add_test(NAME cli.plan_search COMMAND ${_mba} plan ${_domain} ${_examples}/small.pddl --search first:5)
+set_tests_properties(cli.plan_search PROPERTIES PASS_REGULAR_EXPRESSION "; makespan 150.020000")
+add_test(NAME cli.plan_bad_search COMMAND ${CMAKE_COMMAND} -DCOMMAND=${_mba} -DEXPECT=2
+                                       -DARGS=plan\;${_domain}\;${_examples}/small.pddl\;--search\;beam:0
+                                       -P ${CMAKE_CURRENT_SOURCE_DIR}/exit_status.cmake)
+set_tests_properties(cli.plan_bad_search PROPERTIES PASS_REGULAR_EXPRESSION "a beam width is a whole number from 1")
 set_tests_properties(cli.plan_small cli.plan_bad_input cli.plan_bad_input_says_where cli.validate_good cli.validate_wrong
-                     cli.validate_wrong_says_line PROPERTIES LABELS cli)
+                     cli.validate_wrong_says_line cli.plan_search cli.plan_bad_search PROPERTIES LABELS cli)
