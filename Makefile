@@ -19,7 +19,7 @@ configure: deps
 build: configure
 	@cmake --build $(BUILD) -j $(JOBS)
 
-# The main job: the paper's trial 1 in the simulator.
+# The main job: the paper's trial 2 in the simulator, with the built-in planner.
 run: build
 	$(BUILD)/bin/mba run scenarios/aaai/trial2.yaml
 
