@@ -103,20 +103,14 @@ bool TemporalSearch::run_beam(std::size_t width, std::stop_token stop, SearchOut
       if (const auto it = seen(node).find(kept.key); it != seen(node).end() && it->second < node.cost - 1e-9)
         continue;                           // a cheaper way to the same state was kept since
       if (!improves(node.bound)) continue;  // evaluated when the beam took it; the best plan may be better now
-      ++out.statistics.expanded;
-      successors.clear();
-      expand(node, successors);
+      expand_from(node, kept.index, successors, out);
       for (auto& s : successors) {
-        ++out.statistics.generated;
-        s.parent = kept.index;
-        s.cost = objective(s, s.time);
         if (is_goal(s)) {
           // Even for a first plan the beam goes on to its end, which its
           // width bounds: the shallowest goal is not the quickest plan.
           if (improves(objective(s, s.makespan))) record_plan(nodes, s, out);
           continue;
         }
-        s.waited = s.action < 0 && s.pending.empty() && node.pending.empty();
         std::string k = key(s, s.waited);
         if (const auto it = seen(s).find(k); it != seen(s).end() && it->second <= s.cost + 1e-9) continue;
         const double rank = cheap_bound(s);

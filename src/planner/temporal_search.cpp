@@ -303,6 +303,18 @@ void TemporalSearch::expand(const Node& node, std::vector<Node>& successors) con
   if (auto next = advance(node)) successors.push_back(std::move(*next));
 }
 
+void TemporalSearch::expand_from(const Node& node, int index, std::vector<Node>& successors, SearchOutcome& out) const {
+  ++out.statistics.expanded;
+  successors.clear();
+  expand(node, successors);
+  for (auto& s : successors) {
+    ++out.statistics.generated;
+    s.parent = index;
+    s.cost = objective(s, s.time);
+    s.waited = s.action < 0 && s.pending.empty() && node.pending.empty();
+  }
+}
+
 double TemporalSearch::window_work_ahead(const Node& node, std::span<const ScheduledEnd> pending) const {
   // The relaxed planning graph fits each one-at-a-time action into its
   // windows alone; whether all of them fit, one after another, it cannot see.
@@ -450,20 +462,14 @@ bool TemporalSearch::run_phase(double weight, bool last_phase, std::stop_token s
       out.timed_out = true;
       return false;
     }
-    ++out.statistics.expanded;
-    successors.clear();
-    expand(node, successors);
+    expand_from(node, entry.index, successors, out);
     for (auto& s : successors) {
-      ++out.statistics.generated;
-      s.parent = entry.index;
-      s.cost = objective(s, s.time);
       if (is_goal(s)) {
         if (!improves(objective(s, s.makespan))) continue;
         record(s);
         if (!options_.anytime || !last_phase) return false;  // done, or restart with the next weight
         continue;
       }
-      s.waited = s.action < 0 && s.pending.empty() && node.pending.empty();
       const auto [it, inserted] = (s.waited ? waited_cost : best_cost).try_emplace(key(s, s.waited), s.cost);
       if (!inserted) {
         if (it->second <= s.cost + 1e-9) continue;

@@ -102,6 +102,9 @@ class TemporalSearch {
   bool run_phase(double weight, bool last_phase, std::stop_token stop, SearchOutcome& out);
   void index_by_trigger();
   void expand(const Node& node, std::vector<Node>& successors) const;
+  // Expands the node stored at `index`: successors with parent, cost and
+  // how they were made, and the statistics counted.
+  void expand_from(const Node& node, int index, std::vector<Node>& successors, SearchOutcome& out) const;
   void start_successors(const Node& node, std::vector<Node>& successors) const;
   std::optional<Node> advance(const Node& node) const;
   bool conflicts_with_last(const Node& node, double time, int happening) const;
