@@ -109,6 +109,43 @@ std::optional<int> GroundTask::find_action(const std::string& name, const std::v
   return it->second;
 }
 
+void GroundTask::remove_unreachable_actions() {
+  std::vector<char> reached(atom_names.size(), 0);
+  for (std::size_t i = 0; i < reached.size(); ++i) reached[i] = initial.atoms[i] ? 1 : 0;
+  for (const auto& t : timed_literals)
+    if (t.positive) reached[static_cast<std::size_t>(t.atom)] = 1;
+  const auto needs = [](const GroundAction& a, auto&& holds) {
+    for (const auto* c : {&a.at_start, &a.over_all, &a.at_end})
+      for (const auto& l : c->literals)
+        if (l.positive && !holds(l.atom)) return false;
+    return true;
+  };
+  std::vector<char> usable(actions.size(), 0);
+  for (bool grew = true; grew;) {
+    grew = false;
+    for (std::size_t a = 0; a < actions.size(); ++a) {
+      if (usable[a] != 0 || actions[a].at_start.never || actions[a].over_all.never || actions[a].at_end.never ||
+          !needs(actions[a], [&](int atom) { return reached[static_cast<std::size_t>(atom)] != 0; }))
+        continue;
+      usable[a] = 1;
+      for (const auto* e : {&actions[a].start_effects, &actions[a].end_effects})
+        for (const int x : e->add)
+          if (reached[static_cast<std::size_t>(x)] == 0) {
+            reached[static_cast<std::size_t>(x)] = 1;
+            grew = true;
+          }
+    }
+  }
+  std::vector<GroundAction> kept;
+  action_index.clear();
+  for (std::size_t a = 0; a < actions.size(); ++a) {
+    if (usable[a] == 0) continue;
+    action_index[actions[a].signature()] = static_cast<int>(kept.size());
+    kept.push_back(std::move(actions[a]));
+  }
+  actions = std::move(kept);
+}
+
 std::vector<char> GroundTask::clock_atoms() const {
   std::vector<char> only_timed(atom_names.size(), 0);
   for (const auto& t : timed_literals) only_timed[static_cast<std::size_t>(t.atom)] = 1;

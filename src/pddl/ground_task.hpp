@@ -121,6 +121,11 @@ struct GroundTask {
   // The first part of `condition` that is false in `state`, as text; "" if none.
   [[nodiscard]] std::string first_unmet(const GroundCondition& condition, const State& state,
                                         double duration = kUndefined) const;
+  // Removes the actions that can never apply: a condition they need at
+  // their start is a fact that nothing (initially, an action, a timed
+  // literal) can make true, even ignoring deletions. Planners want the
+  // smaller task; a validator keeps them, to say which condition fails.
+  void remove_unreachable_actions();
   // Per atom, whether only timed literals change it (a Guard's window): such
   // a fact is a function of the clock, not of what the plan did.
   [[nodiscard]] std::vector<char> clock_atoms() const;

@@ -13,7 +13,8 @@ PlanResult BuiltinPlanner::plan(const PlanRequest& request, std::stop_token stop
     result.message = "no domain or problem given";
     return result;
   }
-  const pddl::GroundTask task = pddl::ground(*request.domain, *request.problem);
+  pddl::GroundTask task = pddl::ground(*request.domain, *request.problem);
+  task.remove_unreachable_actions();
   SearchOptions options = options_;
   options.anytime = request.anytime;
   options.deadline = std::chrono::steady_clock::now() + request.time_limit;
