@@ -14,41 +14,29 @@
 namespace mba::planner {
 
 double TemporalSearch::cheap_bound(const Node& node) const {
-  std::vector<ScheduledEnd> pending;
-  pending.reserve(node.pending.size());
-  for (const auto& p : node.pending) pending.push_back(ScheduledEnd{p.end, p.action});
-  const double still = sequential_.estimate(node.state, node.time, pending);
+  const double still = sequential_.estimate(node.state, node.time, scheduled_ends(node));
   return objective(node, std::max(node.makespan, node.time + still));
 }
 
-bool TemporalSearch::settles_where_seen(const Node& node,
-                                        const std::unordered_map<std::string, double>& best_cost) const {
+bool TemporalSearch::settles_where_seen(const Node& node, const SeenCosts& seen) const {
   // A state whose only way on is to let its actions end (nothing can start
   // meanwhile) is as good as the state it comes to rest in. If that one is
   // already kept more cheaply (a Goto back to where the robot just was),
   // the beam has no use for it: without this look-ahead such moves, cheap
-  // by every bound, can fill a narrow beam until nothing new is left.
+  // by every bound, can fill a narrow beam until nothing new is left. (Where
+  // every action is the agent's, expand() has settled its successors.)
   if (node.pending.empty()) return false;  // at rest already: the duplicate check has seen it
   std::vector<Node> starts;
   Node at = node;
-  const auto group = sequential_.one_at_a_time();
   while (!at.pending.empty()) {
-    // Where every action is the agent's and it is busy, nothing can start:
-    // no need to try them all.
-    const bool busy = everything_one_at_a_time_ && std::ranges::any_of(at.pending, [&](const Pending& p) {
-                        return group[static_cast<std::size_t>(p.action)] != 0;
-                      });
-    if (!busy) {
-      starts.clear();
-      start_successors(at, starts);
-      if (!starts.empty()) return false;
-    }
+    starts.clear();
+    start_successors(at, starts);
+    if (!starts.empty()) return false;
     auto next = advance(at);
     if (!next) return false;
     at = std::move(*next);
   }
-  const auto it = best_cost.find(key(at, false));
-  return it != best_cost.end() && it->second <= objective(at, at.time) + 1e-9;
+  return !seen.improved_by(false, key(at, false), objective(at, at.time));
 }
 
 bool TemporalSearch::run_beam(std::size_t width, std::stop_token stop, SearchOutcome& out) {
@@ -62,10 +50,8 @@ bool TemporalSearch::run_beam(std::size_t width, std::stop_token stop, SearchOut
     std::string key;
   };
   std::vector<Node> nodes;  // the states kept, for the plans' steps
-  std::unordered_map<std::string, double> best_cost;
-  std::unordered_map<std::string, double> waited_cost;
+  SeenCosts seen;
   const auto improves = [&](double bound) { return bound < out.best_objective - 1e-9; };
-  const auto seen = [&](const Node& n) -> auto& { return n.waited ? waited_cost : best_cost; };
 
   Node root;
   root.state = task_.initial;
@@ -86,11 +72,7 @@ bool TemporalSearch::run_beam(std::size_t width, std::stop_token stop, SearchOut
     candidates.clear();
     in_layer.clear();
     for (const Kept& kept : layer) {
-      if (must_stop(stop, out)) return false;
-      if (options_.max_expansions > 0 && out.statistics.expanded >= options_.max_expansions) {
-        out.timed_out = true;
-        return false;
-      }
+      if (must_stop(stop, out) || out_of_budget(out)) return false;
       // Taken out: expanding adds to `nodes`, and once expanded a kept state
       // is only a step of the plans through it (which keeps memory at
       // width × depth steps, not states).
@@ -100,8 +82,7 @@ bool TemporalSearch::run_beam(std::size_t width, std::stop_token stop, SearchOut
       stored.action = node.action;
       stored.start = node.start;
       stored.duration = node.duration;
-      if (const auto it = seen(node).find(kept.key); it != seen(node).end() && it->second < node.cost - 1e-9)
-        continue;                           // a cheaper way to the same state was kept since
+      if (seen.beaten(node.waited, kept.key, node.cost)) continue;  // a cheaper way to it was kept since
       if (!improves(node.bound)) continue;  // evaluated when the beam took it; the best plan may be better now
       expand_from(node, kept.index, successors, out);
       for (auto& s : successors) {
@@ -112,7 +93,7 @@ bool TemporalSearch::run_beam(std::size_t width, std::stop_token stop, SearchOut
           continue;
         }
         std::string k = key(s, s.waited);
-        if (const auto it = seen(s).find(k); it != seen(s).end() && it->second <= s.cost + 1e-9) continue;
+        if (!seen.improved_by(s.waited, k, s.cost)) continue;
         const double rank = cheap_bound(s);
         if (!improves(rank)) continue;
         // A state reached twice in this layer: the cheaper one stays.
@@ -136,11 +117,10 @@ bool TemporalSearch::run_beam(std::size_t width, std::stop_token stop, SearchOut
       std::ranges::pop_heap(order, std::greater<>{});
       Candidate& c = candidates[order.back().second];
       order.pop_back();
-      if (settles_where_seen(c.node, best_cost) || !evaluate(c.node) || !improves(c.node.bound)) continue;
+      if (settles_where_seen(c.node, seen) || !evaluate(c.node) || !improves(c.node.bound)) continue;
       // Only what the beam keeps dominates later states: one it drops must
       // not shut out the same state reached later by another path.
-      const auto [it, inserted] = seen(c.node).try_emplace(c.key, c.node.cost);
-      if (!inserted) it->second = std::min(it->second, c.node.cost);
+      seen.keep_cheapest(c.node.waited, c.key, c.node.cost);
       layer.push_back(Kept{static_cast<int>(nodes.size()), std::move(c.key)});
       nodes.push_back(std::move(c.node));
     }

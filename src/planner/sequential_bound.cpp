@@ -154,22 +154,23 @@ void SequentialBound::for_each_needed(const pddl::State& state, std::span<const 
     if (landmarks_[i].counted && needed(i, state, arriving_, memo_)) visit(landmarks_[i]);
 }
 
-double SequentialBound::estimate(const pddl::State& state, double now, std::span<const ScheduledEnd> pending) const {
-  if (landmarks_.empty()) return 0.0;
-  double total = 0.0;
+double SequentialBound::busy_for(double now, std::span<const ScheduledEnd> pending) const {
+  double busy = 0.0;
   for (const auto& p : pending)
-    if (in_group_[static_cast<std::size_t>(p.action)] != 0) total = std::max(total, p.time - now);
-  for_each_needed(state, pending, [&](const Landmark& lm) { total += lm.cheapest; });
-  return total;
+    if (!in_group_.empty() && in_group_[static_cast<std::size_t>(p.action)] != 0) busy = std::max(busy, p.time - now);
+  return busy;
 }
 
-std::vector<int> SequentialBound::required_actions(const pddl::State& state,
-                                                   std::span<const ScheduledEnd> pending) const {
-  std::vector<int> actions;
+double SequentialBound::estimate(const pddl::State& state, double now, std::span<const ScheduledEnd> pending,
+                                 std::vector<int>* required) const {
+  if (required != nullptr) required->clear();
+  if (landmarks_.empty()) return 0.0;
+  double total = busy_for(now, pending);
   for_each_needed(state, pending, [&](const Landmark& lm) {
-    if (lm.sole_achiever >= 0) actions.push_back(lm.sole_achiever);
+    total += lm.cheapest;
+    if (required != nullptr && lm.sole_achiever >= 0) required->push_back(lm.sole_achiever);
   });
-  return actions;
+  return total;
 }
 
 }  // namespace mba::planner

@@ -23,16 +23,17 @@ class SequentialBound {
   explicit SequentialBound(const pddl::GroundTask& task);
 
   // Time still needed from `state` at `now`; 0 when the task has no such
-  // one-at-a-time group.
-  [[nodiscard]] double estimate(const pddl::State& state, double now, std::span<const ScheduledEnd> pending) const;
+  // one-at-a-time group. With `required`, also the one-at-a-time actions
+  // every plan from `state` must still run: the only achievers of facts
+  // still needed (a Guard's guard action), found in the same pass.
+  [[nodiscard]] double estimate(const pddl::State& state, double now, std::span<const ScheduledEnd> pending,
+                                std::vector<int>* required = nullptr) const;
+  // How long after `now` the group's action under way ends (0: none is).
+  [[nodiscard]] double busy_for(double now, std::span<const ScheduledEnd> pending) const;
   // Where the agent is, when the task says so (see LocationGraph).
   [[nodiscard]] const std::optional<LocationGraph>& locations() const { return locations_; }
   // Per action, whether it is in the one-at-a-time group (empty: no group).
   [[nodiscard]] std::span<const char> one_at_a_time() const { return in_group_; }
-  // The one-at-a-time actions every plan from `state` must still run: the
-  // only achievers of facts still needed (a Guard's guard action).
-  [[nodiscard]] std::vector<int> required_actions(const pddl::State& state,
-                                                  std::span<const ScheduledEnd> pending) const;
 
  private:
   struct Landmark {

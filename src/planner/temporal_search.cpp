@@ -30,19 +30,9 @@ bool is_monotone(const pddl::GroundExpression& e, const std::vector<char>& accum
   }
 }
 
-}  // namespace
-
-TemporalSearch::TemporalSearch(const pddl::GroundTask& task, SearchOptions options)
-    : task_(task), options_(std::move(options)), relaxation_(task), sequential_(task) {
-  for (const auto& a : task.actions) {
-    start_footprints_.push_back(pddl::start_footprint(a));
-    end_footprints_.push_back(pddl::end_footprint(a));
-  }
-  for (const auto& t : task.timed_literals) til_footprints_.push_back(pddl::timed_literal_footprint(t));
-  clock_atom_ = task.clock_atoms();
-  index_by_trigger();
-  // An atom tells states apart only if it can be true (initially, or made
-  // so) and can be false (initially, or made so).
+// The atoms that can be true (initially, or made so) and can be false
+// (initially, or made so): only they tell states apart.
+std::vector<int> atoms_that_change(const pddl::GroundTask& task) {
   std::vector<char> can_be_true(task.atom_names.size(), 0);
   std::vector<char> can_be_false(task.atom_names.size(), 0);
   for (std::size_t i = 0; i < can_be_true.size(); ++i) (task.initial.atoms[i] ? can_be_true : can_be_false)[i] = 1;
@@ -53,10 +43,26 @@ TemporalSearch::TemporalSearch(const pddl::GroundTask& task, SearchOptions optio
     }
   for (const auto& t : task.timed_literals)
     (t.positive ? can_be_true : can_be_false)[static_cast<std::size_t>(t.atom)] = 1;
-  for (std::size_t i = 0; i < can_be_true.size(); ++i) {
-    if (can_be_true[i] == 0 || can_be_false[i] == 0) continue;
-    key_atoms_.push_back(static_cast<int>(i));
-    if (clock_atom_[i] == 0) key_atoms_at_rest_.push_back(static_cast<int>(i));
+  std::vector<int> atoms;
+  for (std::size_t i = 0; i < can_be_true.size(); ++i)
+    if (can_be_true[i] != 0 && can_be_false[i] != 0) atoms.push_back(static_cast<int>(i));
+  return atoms;
+}
+
+}  // namespace
+
+TemporalSearch::TemporalSearch(const pddl::GroundTask& task, SearchOptions options)
+    : task_(task), options_(std::move(options)), relaxation_(task), sequential_(task) {
+  for (const auto& a : task.actions) {
+    start_footprints_.push_back(pddl::start_footprint(a));
+    end_footprints_.push_back(pddl::end_footprint(a));
+  }
+  for (const auto& t : task.timed_literals) til_footprints_.push_back(pddl::timed_literal_footprint(t));
+  index_by_trigger();
+  const std::vector<char> clock = task.clock_atoms();
+  for (const int atom : atoms_that_change(task)) {
+    key_atoms_.push_back(atom);
+    if (clock[static_cast<std::size_t>(atom)] == 0) key_atoms_at_rest_.push_back(atom);
   }
   const auto group = sequential_.one_at_a_time();
   everything_one_at_a_time_ = !group.empty() && std::ranges::all_of(group, [](char in) { return in != 0; });
@@ -315,18 +321,20 @@ void TemporalSearch::expand_from(const Node& node, int index, std::vector<Node>&
   }
 }
 
-double TemporalSearch::window_work_ahead(const Node& node, std::span<const ScheduledEnd> pending) const {
+double TemporalSearch::window_work_ahead(const Node& node, std::span<const ScheduledEnd> pending,
+                                         std::span<const int> required) const {
   // The relaxed planning graph fits each one-at-a-time action into its
   // windows alone; whether all of them fit, one after another, it cannot see.
   const auto& locations = sequential_.locations();
   std::vector<DeadlineJob> deadlines;
   std::vector<TourJob> tour;
-  for (const int a : sequential_.required_actions(node.state, pending)) {
+  for (const int a : required) {
     const double deadline = relaxation_.latest_end(a);
     if (deadline == kUnreachable) continue;
     const auto& action = task_.actions[static_cast<std::size_t>(a)];
+    // An undefined duration (NaN) counts as none, which keeps the check a relaxation.
     const double duration = std::max(0.0, action.duration.evaluate(node.state.values));
-    deadlines.push_back(DeadlineJob{relaxation_.relaxed_start(a), std::isnan(duration) ? 0.0 : duration, deadline});
+    deadlines.push_back(DeadlineJob{relaxation_.relaxed_start(a), duration, deadline});
     if (locations)
       for (const auto& l : action.at_start.literals)
         if (l.positive && locations->place_of_atom(l.atom) >= 0)
@@ -342,26 +350,30 @@ double TemporalSearch::window_work_ahead(const Node& node, std::span<const Sched
       std::ranges::sort(tour, {}, [&](const TourJob& j) { return relaxation_.latest_end(j.action); });
       tour.resize(kMostUrgent);
     }
-    double free = 0.0;
-    for (const auto& p : pending)
-      if (sequential_.one_at_a_time()[static_cast<std::size_t>(p.action)] != 0)
-        free = std::max(free, p.time - node.time);
-    return earliest_tour_end(*locations, place, free, tour, [&](int action, double arrival, double duration) {
-      return relaxation_.fit_in_windows(static_cast<std::size_t>(action), arrival, duration);
-    });
+    return earliest_tour_end(*locations, place, sequential_.busy_for(node.time, pending), tour,
+                             [&](int action, double arrival, double duration) {
+                               return relaxation_.fit_in_windows(static_cast<std::size_t>(action), arrival, duration);
+                             });
   }
   return deadlines_can_be_met(std::move(deadlines), 0.0) ? 0.0 : kUnreachable;
 }
 
+std::vector<ScheduledEnd> TemporalSearch::scheduled_ends(const Node& node) const {
+  std::vector<ScheduledEnd> ends;
+  ends.reserve(node.pending.size());
+  for (const auto& p : node.pending) ends.push_back(ScheduledEnd{p.end, p.action});
+  return ends;
+}
+
 bool TemporalSearch::evaluate(Node& node) {
-  std::vector<ScheduledEnd> pending;
-  pending.reserve(node.pending.size());
-  for (const auto& p : node.pending) pending.push_back(ScheduledEnd{p.end, p.action});
+  const std::vector<ScheduledEnd> pending = scheduled_ends(node);
   const RelaxedEstimate e = relaxation_.estimate(node.state, node.time, pending, node.next_til);
   if (e.dead_end()) return false;
-  const double windows = window_work_ahead(node, pending);
+  std::vector<int> required;
+  const double one_at_a_time = sequential_.estimate(node.state, node.time, pending, &required);
+  const double windows = window_work_ahead(node, pending, required);
   if (windows == kUnreachable) return false;
-  const double lower = std::max({e.earliest_goal, windows, sequential_.estimate(node.state, node.time, pending)});
+  const double lower = std::max({e.earliest_goal, windows, one_at_a_time});
   node.h = std::max(lower, e.relaxed_plan);
   const double makespan_bound = std::max(node.makespan, node.time + lower);
   node.bound = metric_monotone_ ? objective(node, makespan_bound) : -kUnreachable;
@@ -377,6 +389,12 @@ void TemporalSearch::record_plan(std::vector<Node>& nodes, const Node& goal, Sea
   out.statistics.best_plan_seconds = seconds_since(began_);
   if (!out.statistics.first_plan_seconds) out.statistics.first_plan_seconds = out.statistics.best_plan_seconds;
   if (options_.on_plan) options_.on_plan(*out.best, out.best_objective);
+}
+
+bool TemporalSearch::out_of_budget(SearchOutcome& out) const {
+  const bool spent = options_.max_expansions > 0 && out.statistics.expanded >= options_.max_expansions;
+  if (spent) out.timed_out = true;
+  return spent;
 }
 
 bool TemporalSearch::must_stop(std::stop_token stop, SearchOutcome& out) const {
@@ -410,17 +428,12 @@ bool TemporalSearch::run_phase(double weight, bool last_phase, std::stop_token s
   };
   using Queue = std::priority_queue<Entry, std::vector<Entry>, std::greater<>>;
   std::vector<Node> nodes;
-  std::unordered_map<std::string, double> best_cost;
-  std::unordered_map<std::string, double> waited_cost;  // states reached by waiting, with their clock
+  SeenCosts seen;
   // Fast Downward's alternation: helpful successors and all successors in
   // two queues, popped in turn.
   Queue preferred;
   Queue all;
   const auto improves = [&](double bound) { return bound < out.best_objective - 1e-9; };
-  const auto dominated = [](const std::unordered_map<std::string, double>& seen, const std::string& k, double cost) {
-    const auto it = seen.find(k);
-    return it != seen.end() && it->second < cost - 1e-9;
-  };
   const auto record = [&](const Node& goal_node) { record_plan(nodes, goal_node, out); };
 
   Node root;
@@ -430,7 +443,7 @@ bool TemporalSearch::run_phase(double weight, bool last_phase, std::stop_token s
     return true;
   }
   root.cost = objective(root, 0.0);
-  best_cost[key(root, false)] = root.cost;
+  seen.keep_cheapest(false, key(root, false), root.cost);
   nodes.push_back(root);
   all.push(Entry{0.0, 0.0, 0});
   std::vector<Node> successors;
@@ -449,19 +462,14 @@ bool TemporalSearch::run_phase(double weight, bool last_phase, std::stop_token s
     Node& stored = nodes[static_cast<std::size_t>(entry.index)];
     if (stored.closed) continue;
     stored.closed = true;
-    if (const auto& seen = stored.waited ? waited_cost : best_cost;
-        dominated(seen, key(stored, stored.waited), stored.cost))
-      continue;
+    if (seen.beaten(stored.waited, key(stored, stored.waited), stored.cost)) continue;
     if (!evaluate(stored) || !improves(stored.bound)) continue;
     if (stored.h < best_h) {
       best_h = stored.h;
       boost = 1000;
     }
     const Node node = stored;
-    if (options_.max_expansions > 0 && out.statistics.expanded >= options_.max_expansions) {
-      out.timed_out = true;
-      return false;
-    }
+    if (out_of_budget(out)) return false;
     expand_from(node, entry.index, successors, out);
     for (auto& s : successors) {
       if (is_goal(s)) {
@@ -470,11 +478,9 @@ bool TemporalSearch::run_phase(double weight, bool last_phase, std::stop_token s
         if (!options_.anytime || !last_phase) return false;  // done, or restart with the next weight
         continue;
       }
-      const auto [it, inserted] = (s.waited ? waited_cost : best_cost).try_emplace(key(s, s.waited), s.cost);
-      if (!inserted) {
-        if (it->second <= s.cost + 1e-9) continue;
-        it->second = s.cost;
-      }
+      std::string k = key(s, s.waited);
+      if (!seen.improved_by(s.waited, k, s.cost)) continue;
+      seen.of(s.waited)[std::move(k)] = s.cost;
       s.preferred = s.action < 0 || relaxation_.in_relaxed_plan(s.action);
       nodes.push_back(std::move(s));
       const Node& added = nodes.back();

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <algorithm>
 #include <chrono>
 #include <functional>
 #include <optional>
@@ -99,6 +100,30 @@ class TemporalSearch {
     bool waited = false;     // made by waiting for a timed literal with nothing pending
   };
 
+  // The cheapest cost each state was reached at, by key. States made by
+  // waiting have a table of their own, keyed with the clock: the state they
+  // wait in would dominate them otherwise.
+  struct SeenCosts {
+    std::unordered_map<std::string, double> states;
+    std::unordered_map<std::string, double> waits;
+    std::unordered_map<std::string, double>& of(bool waited) { return waited ? waits : states; }
+    const std::unordered_map<std::string, double>& of(bool waited) const { return waited ? waits : states; }
+    // Whether the state was reached for less than `cost` already.
+    [[nodiscard]] bool beaten(bool waited, const std::string& key, double cost) const {
+      const auto it = of(waited).find(key);
+      return it != of(waited).end() && it->second < cost - 1e-9;
+    }
+    // Whether `cost` is less than any seen for the state.
+    [[nodiscard]] bool improved_by(bool waited, const std::string& key, double cost) const {
+      const auto it = of(waited).find(key);
+      return it == of(waited).end() || it->second > cost + 1e-9;
+    }
+    void keep_cheapest(bool waited, const std::string& key, double cost) {
+      const auto [it, inserted] = of(waited).try_emplace(key, cost);
+      if (!inserted) it->second = std::min(it->second, cost);
+    }
+  };
+
   bool run_phase(double weight, bool last_phase, std::stop_token stop, SearchOutcome& out);
   void index_by_trigger();
   void expand(const Node& node, std::vector<Node>& successors) const;
@@ -123,12 +148,16 @@ class TemporalSearch {
   };
   std::size_t width_that_fits(std::size_t wanted, const BeamCost& last, const SearchOutcome& out) const;
   bool run_beam(std::size_t width, std::stop_token stop, SearchOutcome& out);  // true: nothing was left out
-  double cheap_bound(const Node& node) const;
-  bool settles_where_seen(const Node& node, const std::unordered_map<std::string, double>& best_cost)
-      const;                                                       // the one-at-a-time bound: no relaxed planning graph
+  double cheap_bound(const Node& node) const;  // the one-at-a-time bound: no relaxed planning graph
+  bool settles_where_seen(const Node& node, const SeenCosts& seen) const;
   bool must_stop(std::stop_token stop, SearchOutcome& out) const;  // cancelled or past the deadline
+  bool out_of_budget(SearchOutcome& out) const;                    // the expansion budget is spent
+  std::vector<ScheduledEnd> scheduled_ends(const Node& node) const;
   bool evaluate(Node& node);
-  double window_work_ahead(const Node& node, std::span<const ScheduledEnd> pending) const;
+  // Dead end (infinity) when the windowed actions in `required` cannot all
+  // be done in time; else a lower bound on the time they still take.
+  double window_work_ahead(const Node& node, std::span<const ScheduledEnd> pending,
+                           std::span<const int> required) const;
 
   const pddl::GroundTask& task_;
   SearchOptions options_;
@@ -137,9 +166,8 @@ class TemporalSearch {
   std::vector<pddl::Footprint> start_footprints_;
   std::vector<pddl::Footprint> end_footprints_;
   std::vector<pddl::Footprint> til_footprints_;
-  std::vector<char> clock_atom_;             // facts only timed literals change
-  std::vector<int> key_atoms_;               // atoms that anything changes: the others tell no states apart
-  std::vector<int> key_atoms_at_rest_;       // the same without the clock's
+  std::vector<int> key_atoms_;               // atoms that can be true and false: the others tell no states apart
+  std::vector<int> key_atoms_at_rest_;       // the same without those only timed literals change
   std::vector<int> untriggered_;             // actions that need no fact at start
   std::vector<int> trigger_atoms_;           // the facts actions are filed under
   std::vector<std::vector<int>> triggered_;  // per trigger fact, its actions
