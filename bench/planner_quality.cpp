@@ -14,6 +14,7 @@
 #include "pddl/writer.hpp"
 #include "planner/builtin_planner.hpp"
 #include "planner/robot_instances.hpp"
+#include "planner/robot_optimum.hpp"
 #include "planner/search_phases.hpp"
 #include "planner/sequential_bound.hpp"
 #include "planner/temporal_relaxation.hpp"
@@ -38,6 +39,11 @@ int main(int argc, char** argv) {
   app.add_option("--max-tasks", max_tasks, "largest instance, in tasks")->capture_default_str();
   int min_tasks = 0;
   app.add_option("--min-tasks", min_tasks, "smallest instance, in tasks")->capture_default_str();
+  int optimum_up_to = 16;
+  app.add_option("--optimum-up-to", optimum_up_to,
+                 "compute the optimum for instances of up to this many tasks (24 takes minutes and about 7 GB each)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 26));
   std::string search;
   app.add_option("--search", search, "the built-in planner's phases (see mba plan --help)");
   std::string problems_dir;
@@ -61,7 +67,9 @@ int main(int argc, char** argv) {
         std::ofstream(fmt::format("{}/wps{}-tasks{}-seed{}.pddl", problems_dir, row.waypoints, tasks, seed))
             << mba::pddl::write_problem(problem);
       }
-      const double optimum = tasks <= 16 ? mba::planner::optimal_makespan(inst) : NAN;
+      if (tasks > 16 && tasks <= optimum_up_to)
+        fmt::print(stderr, "computing the optimum of {} tasks on {} waypoints, seed {}...\n", tasks, row.waypoints, seed);
+      const double optimum = tasks <= optimum_up_to ? mba::planner::optimal_makespan(inst) : NAN;
       // Beyond the dynamic programme's reach, an admissible lower bound
       // (the planner's own, at the initial state) bounds the gap from above.
       const auto task = mba::pddl::ground(domain, problem);

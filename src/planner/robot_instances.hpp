@@ -24,11 +24,4 @@ struct RobotInstanceShape {
 
 RobotInstance make_robot_instance(const RobotInstanceShape& shape);
 
-// The optimal makespan, independently of any planner: a dynamic programme
-// over (tasks done, message carried, place) keeping the earliest time, which
-// is exact because the robot may always wait. Ignores the planner's epsilon
-// separations. Returns infinity when no order meets every window. Exponential
-// in the number of tasks: meant for up to about 16.
-double optimal_makespan(const RobotInstance& instance);
-
 }  // namespace mba::planner

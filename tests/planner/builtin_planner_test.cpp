@@ -6,6 +6,7 @@
 #include "pddl/validator.hpp"
 #include "planner/builtin_planner.hpp"
 #include "planner/robot_instances.hpp"
+#include "planner/robot_optimum.hpp"
 #include "planner/robot_problem.hpp"
 #include "planner/search_phases.hpp"
 

@@ -5,6 +5,7 @@
 #include "pddl/parser.hpp"
 #include "planner/robot_domain.hpp"
 #include "planner/robot_instances.hpp"
+#include "planner/robot_optimum.hpp"
 #include "reactive/reactive_engine.hpp"
 
 namespace mba::reactive {
