@@ -68,7 +68,8 @@ int main(int argc, char** argv) {
             << mba::pddl::write_problem(problem);
       }
       if (tasks > 16 && tasks <= optimum_up_to)
-        fmt::print(stderr, "computing the optimum of {} tasks on {} waypoints, seed {}...\n", tasks, row.waypoints, seed);
+        fmt::print(stderr, "computing the optimum of {} tasks on {} waypoints, seed {}...\n", tasks, row.waypoints,
+                   seed);
       const double optimum = tasks <= optimum_up_to ? mba::planner::optimal_makespan(inst) : NAN;
       // Beyond the dynamic programme's reach, an admissible lower bound
       // (the planner's own, at the initial state) bounds the gap from above.

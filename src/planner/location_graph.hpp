@@ -24,6 +24,7 @@ class LocationGraph {
   [[nodiscard]] std::size_t size() const { return atoms_.size(); }
   // The place an atom stands for, or -1 when it is not a place.
   [[nodiscard]] int place_of_atom(int atom) const { return place_of_atom_[static_cast<std::size_t>(atom)]; }
+  [[nodiscard]] int atom_of_place(int place) const { return atoms_[static_cast<std::size_t>(place)]; }
   [[nodiscard]] bool is_move(int action) const { return move_to_[static_cast<std::size_t>(action)] >= 0; }
   [[nodiscard]] int move_destination(int action) const { return move_to_[static_cast<std::size_t>(action)]; }
   // Shortest travel time between two places (infinity when unreachable).

@@ -105,9 +105,10 @@ double optimal_makespan(const RobotInstance& inst) {
         for (int d = 0; d < slots.deliveries; ++d) {
           if ((mask >> static_cast<unsigned>(d) & 1U) != 0) continue;
           const int at = slots.carrying(d);
-          row[at] = std::min(row[at], row[s] + travel(slots.place[static_cast<std::size_t>(s)],
-                                                      slots.place[static_cast<std::size_t>(at)]) +
-                                          w.message_time);
+          row[at] = std::min(
+              row[at], row[s] +
+                           travel(slots.place[static_cast<std::size_t>(s)], slots.place[static_cast<std::size_t>(at)]) +
+                           w.message_time);
         }
       }
       for (int task = 0; task < tasks; ++task) {
@@ -115,8 +116,8 @@ double optimal_makespan(const RobotInstance& inst) {
         double* to = &next[ranks.rank(mask | 1U << static_cast<unsigned>(task)) * row_size];
         const auto relax = [&](int into, double t) { to[into] = std::min(to[into], t); };
         const auto distance_from = [&](int from, int into) {
-          return row[from] + travel(slots.place[static_cast<std::size_t>(from)],
-                                    slots.place[static_cast<std::size_t>(into)]);
+          return row[from] +
+                 travel(slots.place[static_cast<std::size_t>(from)], slots.place[static_cast<std::size_t>(into)]);
         };
         if (task < slots.deliveries) {
           const int d = task;

@@ -33,9 +33,9 @@ bool holds_for_its_duration(const pddl::GroundAction& a, int atom) {
          !has(a.start_effects.add, atom) && !has(a.end_effects.del, atom);
 }
 
-// The largest group of actions that all hold one atom, no timed literal
-// touching it, for their duration: they can never overlap.
-std::vector<char> largest_unit_group(const pddl::GroundTask& task) {
+// The atom that the largest group of actions all hold for their duration, no
+// timed literal touching it (-1: none): those actions can never overlap.
+int largest_unit_group_atom(const pddl::GroundTask& task) {
   // One pass over the actions, not one per atom: tasks have thousands of each.
   std::vector<std::vector<int>> touching(task.atom_names.size());
   for (std::size_t i = 0; i < task.actions.size(); ++i)
@@ -51,17 +51,17 @@ std::vector<char> largest_unit_group(const pddl::GroundTask& task) {
         }))
       best = atom;
   }
-  std::vector<char> group(task.actions.size(), 0);
-  if (best == touching.size()) return {};
-  for (const int a : touching[best]) group[static_cast<std::size_t>(a)] = 1;
-  return group;
+  return best == touching.size() ? -1 : static_cast<int>(best);
 }
 
 }  // namespace
 
 SequentialBound::SequentialBound(const pddl::GroundTask& task) : task_(task) {
-  in_group_ = largest_unit_group(task);
-  if (in_group_.empty()) return;
+  group_atom_ = largest_unit_group_atom(task);
+  if (group_atom_ < 0) return;
+  in_group_.assign(task.actions.size(), 0);
+  for (std::size_t a = 0; a < task.actions.size(); ++a)
+    if (holds_for_its_duration(task.actions[a], group_atom_)) in_group_[a] = 1;
   locations_ = LocationGraph::find(task, in_group_);
 
   std::vector<std::vector<int>> achievers(task.atom_names.size());

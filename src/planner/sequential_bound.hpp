@@ -34,6 +34,8 @@ class SequentialBound {
   [[nodiscard]] const std::optional<LocationGraph>& locations() const { return locations_; }
   // Per action, whether it is in the one-at-a-time group (empty: no group).
   [[nodiscard]] std::span<const char> one_at_a_time() const { return in_group_; }
+  // The fact the group's actions hold while they run (the robot's `idle`); -1: no group.
+  [[nodiscard]] int group_atom() const { return group_atom_; }
 
  private:
   struct Landmark {
@@ -51,6 +53,7 @@ class SequentialBound {
               std::vector<signed char>& memo) const;
 
   const pddl::GroundTask& task_;
+  int group_atom_ = -1;
   std::vector<char> in_group_;
   std::vector<Landmark> landmarks_;
   std::optional<LocationGraph> locations_;

@@ -89,6 +89,11 @@ TemporalSearch::TemporalSearch(const pddl::GroundTask& task, SearchOptions optio
         if (!grows) accumulator[static_cast<std::size_t>(n.fluent)] = 0;
       }
   metric_monotone_ = !task.metric || (task.metric->minimize && is_monotone(task.metric->expression, accumulator));
+  // Skipping a detour ends no later and adds no more to the accumulators:
+  // with a metric that only grows with those, it can never cost a best plan.
+  if (everything_one_at_a_time_ && metric_monotone_ && sequential_.locations())
+    if (auto relevance = MoveRelevance::find(task, *sequential_.locations(), sequential_.group_atom(), fluent_in_key_))
+      move_relevance_.emplace(std::move(*relevance));
 }
 
 void TemporalSearch::index_by_trigger() {
@@ -214,10 +219,20 @@ void TemporalSearch::start_successors(const Node& node, std::vector<Node>& succe
     if (node.state.atoms[static_cast<std::size_t>(trigger_atoms_[t])])
       tried.insert(tried.end(), triggered_[t].begin(), triggered_[t].end());
   std::ranges::sort(tried);
+  std::vector<char> needed_places;  // found at the first move that applies
   for (const int index : tried) {
     const auto a = static_cast<std::size_t>(index);
     const auto& action = task_.actions[a];
     if (!action.at_start.holds(node.state)) continue;
+    if (move_relevance_ && sequential_.locations()->is_move(index)) {
+      if (needed_places.empty()) {
+        std::vector<int> pending;
+        for (const auto& p : node.pending) pending.push_back(p.action);
+        move_relevance_->needed_places(node.state, node.next_til, pending, needed_places);
+      }
+      const int to = sequential_.locations()->move_destination(index);
+      if (needed_places[static_cast<std::size_t>(to)] == 0) continue;
+    }
     const double d = action.durative ? action.duration.evaluate(node.state.values) : 0.0;
     if (std::isnan(d) || (action.durative && d <= 0.0)) continue;
     const int start = static_cast<int>(2 * a);

@@ -15,6 +15,7 @@
 #include "pddl/plan.hpp"
 #include "planner/deadline_check.hpp"
 #include "planner/location_graph.hpp"
+#include "planner/move_relevance.hpp"
 #include "planner/planner.hpp"
 #include "planner/sequential_bound.hpp"
 #include "planner/temporal_relaxation.hpp"
@@ -173,7 +174,8 @@ class TemporalSearch {
   std::vector<std::vector<int>> triggered_;  // per trigger fact, its actions
   std::vector<char> fluent_in_key_;          // fluents some condition reads; accumulators such as (travelled) are not
   bool everything_one_at_a_time_ = false;    // every action is in the agent's one-at-a-time group
-  bool metric_monotone_ = true;              // the bound may prune by the metric
+  std::optional<MoveRelevance> move_relevance_;  // when detours can never pay: moves only to places still needed
+  bool metric_monotone_ = true;                  // the bound may prune by the metric
   std::chrono::steady_clock::time_point began_;
 };
 

@@ -100,7 +100,8 @@ TEST(RobotOptimum, AgreesWithBruteForceOnRandomInstances) {
 
 TEST(RobotOptimum, RefusesMoreTasksThanItCanHold) {
   auto inst = line();
-  for (int d = 0; d < 27; ++d) inst.goals.deliveries.push_back({std::string("m").append(std::to_string(d)), "p2", "p3"});
+  for (int d = 0; d < 27; ++d)
+    inst.goals.deliveries.push_back({std::string("m").append(std::to_string(d)), "p2", "p3"});
   EXPECT_THROW((void)optimal_makespan(inst), std::invalid_argument);
 }
 

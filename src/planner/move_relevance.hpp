@@ -1,0 +1,60 @@
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "pddl/ground_task.hpp"
+#include "planner/location_graph.hpp"
+
+namespace mba::planner {
+
+// Which moves are worth making from a state: only to a place where some
+// action that can still happen needs the agent, or that the goal names. A
+// robot with twenty places and three tasks left has three moves to try,
+// not twenty.
+//
+// It prunes no best plan where a detour can never pay: when the agent does
+// one thing at a time, every move goes straight to any place in the
+// shortest time there is, a move needs nothing but where it leaves from and
+// the agent being free and changes nothing but the place and accumulators
+// that grow with its duration, and every other action needs the agent at a
+// place. Then the moves between two other actions can always be replaced by
+// one straight move to the second one's place, no later and no dearer. Where
+// the task does not show all this, `find` gives nothing and no move is
+// pruned.
+class MoveRelevance {
+ public:
+  // `read_fluents`: per fluent, whether a condition, a duration or an effect
+  // reads it (the others only accumulate).
+  static std::optional<MoveRelevance> find(const pddl::GroundTask& task, const LocationGraph& places, int group_atom,
+                                           std::span<const char> read_fluents);
+
+  // Per place, whether it is worth going to from `state`, before timed
+  // literal `next_til`, with the ends of `pending_actions` still to come.
+  void needed_places(const pddl::State& state, std::uint32_t next_til, std::span<const int> pending_actions,
+                     std::vector<char>& needed) const;
+
+ private:
+  // An action other than a move, as the liveness test reads it.
+  struct Other {
+    std::vector<int> needs;        // atoms its start needs true
+    std::vector<int> needs_false;  // atoms its start needs false
+    std::vector<int> gives;        // atoms it adds, at start or end
+    std::vector<int> places;       // the places its conditions name
+  };
+
+  explicit MoveRelevance(const pddl::GroundTask& task) : task_(task) {}
+
+  const pddl::GroundTask& task_;
+  std::vector<int> place_atoms_;  // place -> atom
+  std::vector<Other> others_;
+  std::vector<char> can_become_false_;  // some action or timed literal deletes it
+  std::vector<int> goal_places_;
+  // Scratch for needed_places, reused: the search asks for every state.
+  mutable std::vector<char> achievable_;
+  mutable std::vector<char> alive_;
+};
+
+}  // namespace mba::planner
