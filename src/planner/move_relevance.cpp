@@ -48,6 +48,7 @@ std::optional<MoveRelevance> MoveRelevance::find(const pddl::GroundTask& task, c
   const std::size_t n = places.size();
   MoveRelevance r(task);
   for (std::size_t p = 0; p < n; ++p) r.place_atoms_.push_back(places.atom_of_place(static_cast<int>(p)));
+  r.moves_into_.resize(n);
   std::vector<double> straight(n * n, kUnreachable);
   std::optional<std::map<int, double>> growth;
   for (std::size_t a = 0; a < task.actions.size(); ++a) {
@@ -76,8 +77,9 @@ std::optional<MoveRelevance> MoveRelevance::find(const pddl::GroundTask& task, c
                                 return it != growth->end() && same_ratio(it->second, fluent_rate.second);
                               });
     if (!proportional) return std::nullopt;
-    auto& s = straight[static_cast<std::size_t>(from) * n +
-                       static_cast<std::size_t>(places.move_destination(static_cast<int>(a)))];
+    const auto to = static_cast<std::size_t>(places.move_destination(static_cast<int>(a)));
+    r.moves_into_[to].push_back(static_cast<int>(a));
+    auto& s = straight[static_cast<std::size_t>(from) * n + to];
     s = std::min(s, action.duration.value);
   }
   // No detour may be shorter than the straight move: that is what makes detours worthless.
@@ -137,6 +139,15 @@ void MoveRelevance::needed_places(const pddl::State& state, std::uint32_t next_t
   for (std::size_t i = 0; i < others_.size(); ++i)
     if (alive_[i] != 0)
       for (const int p : others_[i].places) needed[static_cast<std::size_t>(p)] = 1;
+}
+
+void MoveRelevance::usable_actions(const pddl::State& state, std::uint32_t next_til,
+                                   std::span<const int> pending_actions, std::vector<char>& usable) const {
+  needed_places(state, next_til, pending_actions, needed_);
+  usable.assign(task_.actions.size(), 1);
+  for (std::size_t p = 0; p < needed_.size(); ++p)
+    if (needed_[p] == 0)
+      for (const int a : moves_into_[p]) usable[static_cast<std::size_t>(a)] = 0;
 }
 
 }  // namespace mba::planner

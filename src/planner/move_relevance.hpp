@@ -35,6 +35,10 @@ class MoveRelevance {
   // literal `next_til`, with the ends of `pending_actions` still to come.
   void needed_places(const pddl::State& state, std::uint32_t next_til, std::span<const int> pending_actions,
                      std::vector<char>& needed) const;
+  // Per action, whether some best plan from `state` may use it: every action
+  // but the moves to places not needed.
+  void usable_actions(const pddl::State& state, std::uint32_t next_til, std::span<const int> pending_actions,
+                      std::vector<char>& usable) const;
 
  private:
   // An action other than a move, as the liveness test reads it.
@@ -48,13 +52,15 @@ class MoveRelevance {
   explicit MoveRelevance(const pddl::GroundTask& task) : task_(task) {}
 
   const pddl::GroundTask& task_;
-  std::vector<int> place_atoms_;  // place -> atom
+  std::vector<int> place_atoms_;              // place -> atom
+  std::vector<std::vector<int>> moves_into_;  // place -> the moves that go there
   std::vector<Other> others_;
   std::vector<char> can_become_false_;  // some action or timed literal deletes it
   std::vector<int> goal_places_;
   // Scratch for needed_places, reused: the search asks for every state.
   mutable std::vector<char> achievable_;
   mutable std::vector<char> alive_;
+  mutable std::vector<char> needed_;
 };
 
 }  // namespace mba::planner

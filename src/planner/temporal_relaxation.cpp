@@ -95,7 +95,8 @@ void TemporalRelaxation::achieve(int atom, double time, int action) {
 }
 
 RelaxedEstimate TemporalRelaxation::estimate(const pddl::State& state, double now,
-                                             std::span<const ScheduledEnd> pending, std::size_t next_timed_literal) {
+                                             std::span<const ScheduledEnd> pending, std::size_t next_timed_literal,
+                                             std::span<const char> usable) {
   const std::size_t atoms = task_.atom_names.size();
   const std::size_t actions = task_.actions.size();
   fact_time_.assign(atoms, kUnreachable);
@@ -124,6 +125,7 @@ RelaxedEstimate TemporalRelaxation::estimate(const pddl::State& state, double no
   }
   open_windows(state, now, next_timed_literal);
   const auto fire = [&](std::size_t a) {
+    if (!usable.empty() && usable[a] == 0) return;
     const double d = duration_[a];
     if (std::isnan(d) || d < 0.0) return;
     const double start = window_needs_[a].empty() ? earliest_start_[a] : fit_in_windows(a, earliest_start_[a], d);

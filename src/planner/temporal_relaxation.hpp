@@ -31,8 +31,11 @@ class TemporalRelaxation {
  public:
   explicit TemporalRelaxation(const pddl::GroundTask& task);
 
+  // With `usable` (per action; empty: all), only those actions: leaving out
+  // actions that no best plan from `state` needs (see MoveRelevance) keeps
+  // the bound admissible and makes it tighter and cheaper.
   RelaxedEstimate estimate(const pddl::State& state, double now, std::span<const ScheduledEnd> pending,
-                           std::size_t next_timed_literal);
+                           std::size_t next_timed_literal, std::span<const char> usable = {});
   // Whether the relaxed plan of the last estimate uses `action`: starting it
   // is a helpful action (FF), which the search tries first.
   [[nodiscard]] bool in_relaxed_plan(int action) const { return in_plan_[static_cast<std::size_t>(action)] != 0; }

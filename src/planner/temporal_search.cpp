@@ -219,19 +219,14 @@ void TemporalSearch::start_successors(const Node& node, std::vector<Node>& succe
     if (node.state.atoms[static_cast<std::size_t>(trigger_atoms_[t])])
       tried.insert(tried.end(), triggered_[t].begin(), triggered_[t].end());
   std::ranges::sort(tried);
-  std::vector<char> needed_places;  // found at the first move that applies
+  std::vector<char> usable;  // found at the first move that applies
   for (const int index : tried) {
     const auto a = static_cast<std::size_t>(index);
     const auto& action = task_.actions[a];
     if (!action.at_start.holds(node.state)) continue;
     if (move_relevance_ && sequential_.locations()->is_move(index)) {
-      if (needed_places.empty()) {
-        std::vector<int> pending;
-        for (const auto& p : node.pending) pending.push_back(p.action);
-        move_relevance_->needed_places(node.state, node.next_til, pending, needed_places);
-      }
-      const int to = sequential_.locations()->move_destination(index);
-      if (needed_places[static_cast<std::size_t>(to)] == 0) continue;
+      if (usable.empty()) usable_actions(node, usable);
+      if (usable[a] == 0) continue;
     }
     const double d = action.durative ? action.duration.evaluate(node.state.values) : 0.0;
     if (std::isnan(d) || (action.durative && d <= 0.0)) continue;
@@ -380,9 +375,17 @@ std::vector<ScheduledEnd> TemporalSearch::scheduled_ends(const Node& node) const
   return ends;
 }
 
+void TemporalSearch::usable_actions(const Node& node, std::vector<char>& usable) const {
+  std::vector<int> pending;
+  pending.reserve(node.pending.size());
+  for (const auto& p : node.pending) pending.push_back(p.action);
+  move_relevance_->usable_actions(node.state, node.next_til, pending, usable);
+}
+
 bool TemporalSearch::evaluate(Node& node) {
   const std::vector<ScheduledEnd> pending = scheduled_ends(node);
-  const RelaxedEstimate e = relaxation_.estimate(node.state, node.time, pending, node.next_til);
+  if (move_relevance_) usable_actions(node, usable_);
+  const RelaxedEstimate e = relaxation_.estimate(node.state, node.time, pending, node.next_til, usable_);
   if (e.dead_end()) return false;
   std::vector<int> required;
   const double one_at_a_time = sequential_.estimate(node.state, node.time, pending, &required);

@@ -155,6 +155,8 @@ class TemporalSearch {
   bool out_of_budget(SearchOutcome& out) const;                    // the expansion budget is spent
   std::vector<ScheduledEnd> scheduled_ends(const Node& node) const;
   bool evaluate(Node& node);
+  // Per action, whether a best plan from the node may use it (move_relevance_ only).
+  void usable_actions(const Node& node, std::vector<char>& usable) const;
   // Dead end (infinity) when the windowed actions in `required` cannot all
   // be done in time; else a lower bound on the time they still take.
   double window_work_ahead(const Node& node, std::span<const ScheduledEnd> pending,
@@ -175,6 +177,7 @@ class TemporalSearch {
   std::vector<char> fluent_in_key_;          // fluents some condition reads; accumulators such as (travelled) are not
   bool everything_one_at_a_time_ = false;    // every action is in the agent's one-at-a-time group
   std::optional<MoveRelevance> move_relevance_;  // when detours can never pay: moves only to places still needed
+  std::vector<char> usable_;                     // scratch for evaluate: the actions the relaxation may use
   bool metric_monotone_ = true;                  // the bound may prune by the metric
   std::chrono::steady_clock::time_point began_;
 };

@@ -61,6 +61,17 @@ TEST(MoveRelevance, OnlyPlacesWhereSomethingIsLeftToDo) {
   pddl::State state = task.initial;
   EXPECT_EQ(needed_names(task, bound, *relevance, state),
             (std::vector<std::string>{"(at r p2)", "(at r p4)", "(at r p5)"}));
+  // For the relaxation and the successors: the moves to p1 and p3 are left out, nothing else.
+  std::vector<char> usable;
+  relevance->usable_actions(state, 0, {}, usable);
+  const auto usable_action = [&](const char* name, std::vector<std::string> args) {
+    return usable[static_cast<std::size_t>(*task.find_action(name, args))] != 0;
+  };
+  EXPECT_TRUE(usable_action("goto", {"r", "p1", "p2"}));
+  EXPECT_TRUE(usable_action("goto", {"r", "p3", "p5"}));
+  EXPECT_FALSE(usable_action("goto", {"r", "p2", "p3"}));
+  EXPECT_FALSE(usable_action("goto", {"r", "p2", "p1"}));
+  EXPECT_TRUE(usable_action("get-message", {"r", "m1", "p2"}));
   // The message picked up: its pick-up place is done with.
   set(task, state, "(message-at m1 p2)", false);
   set(task, state, "(free r)", false);
