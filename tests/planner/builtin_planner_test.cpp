@@ -9,13 +9,14 @@
 #include "planner/robot_optimum.hpp"
 #include "planner/robot_problem.hpp"
 #include "planner/search_phases.hpp"
+#include "robot_test_worlds.hpp"
 
 namespace mba::planner {
 namespace {
 
 using namespace std::chrono_literals;
 
-pddl::Domain robot_domain() { return pddl::load_domain(std::string(MBA_SOURCE_DIR) + "/domains/mba/domain.pddl"); }
+using testing::robot_domain;
 
 PlanResult solve(const pddl::Domain& d, const pddl::Problem& p, bool anytime = true,
                  std::chrono::milliseconds limit = 5000ms, const std::string& phases = "") {

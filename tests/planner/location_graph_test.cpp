@@ -5,16 +5,15 @@
 #include "planner/robot_problem.hpp"
 #include "planner/sequential_bound.hpp"
 #include "planner/window_tour.hpp"
+#include "robot_test_worlds.hpp"
 
 namespace mba::planner {
 namespace {
 
-pddl::Domain robot_domain() { return pddl::load_domain(std::string(MBA_SOURCE_DIR) + "/domains/mba/domain.pddl"); }
+using testing::robot_domain;
 
-// Three places on a line, p1 - p2 - p3, 10 m apart, with no direct way
-// from p1 to p3 (its distance is made long): the shortest travel goes
-// through p2.
-RobotWorld line_world() { return RobotWorld{{"p1", "p2", "p3"}, {{0, 10, 50}, {10, 0, 10}, {50, 10, 0}}, 1.0, 2.0}; }
+// The shortest travel from p1 to p3 goes through p2.
+RobotWorld line_world() { return testing::line_with_long_direct_way(); }
 
 TEST(LocationGraph, FindsTheRobotsPlacesAndTheShortestTravel) {
   const auto domain = robot_domain();
