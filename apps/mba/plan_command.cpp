@@ -26,6 +26,7 @@ struct PlanOptions {
   std::string command;
   bool anytime = false;
   std::string search;  // the built-in planner's phases; empty: its default
+  bool no_polish = false;
 };
 
 struct ValidateOptions {
@@ -47,6 +48,7 @@ int plan(const PlanOptions& o) {
       // anytime runs show their progress on stderr.
       planner::SearchOptions search;
       if (!o.search.empty()) search.phases = planner::parse_search_phases(o.search);
+      search.polish = !o.no_polish;
       search.on_plan = [start = std::chrono::steady_clock::now()](const pddl::Plan& p, double objective) {
         fmt::print(stderr, "; {:.3f} s: a plan of {} steps, makespan {:.3f}, objective {:.3f}\n",
                    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), p.steps.size(),
@@ -54,7 +56,8 @@ int plan(const PlanOptions& o) {
       };
       engine = std::make_unique<planner::BuiltinPlanner>(search);
     } else {
-      if (!o.search.empty()) throw std::invalid_argument("--search is for the built-in planner only");
+      if (!o.search.empty() || o.no_polish)
+        throw std::invalid_argument("--search and --no-polish are for the built-in planner only");
       engine = planner::make_planner(planner::PlannerChoice{o.planner, o.command});
     }
   } catch (const pddl::SyntaxError& e) {
@@ -124,6 +127,8 @@ void add_plan_command(CLI::App& app, int& exit_status) {
                   "the built-in planner's phases, in order: beam:WIDTH, first:WEIGHT (greedy, until a first plan), "
                   "complete:WEIGHT (to the end of the space); default " +
                       planner::to_string(planner::SearchOptions{}.phases));
+  cmd->add_flag("--no-polish", o->no_polish,
+                "with --anytime, do not reorder the best plan's tasks between the built-in planner's phases");
   cmd->footer(
       "Exit status: 0 a plan was found; 1 the problem is unsolvable or no plan was found in time; 2 bad input.\n"
       "Every plan printed has passed the validator.");

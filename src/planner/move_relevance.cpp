@@ -34,7 +34,7 @@ bool needs_only_place_and_agent(const pddl::GroundAction& move, const LocationGr
   });
 }
 
-int start_place(const pddl::GroundAction& a, const LocationGraph& places) {
+int place_needed_at_start(const pddl::GroundAction& a, const LocationGraph& places) {
   for (const auto& l : a.at_start.literals)
     if (l.positive && places.place_of_atom(l.atom) >= 0) return places.place_of_atom(l.atom);
   return -1;
@@ -50,10 +50,12 @@ std::optional<MoveRelevance> MoveRelevance::find(const pddl::GroundTask& task, c
   for (std::size_t p = 0; p < n; ++p) r.place_atoms_.push_back(places.atom_of_place(static_cast<int>(p)));
   r.moves_into_.resize(n);
   std::vector<double> straight(n * n, kUnreachable);
+  r.straight_move_.assign(n * n, -1);
   std::optional<std::map<int, double>> growth;
   for (std::size_t a = 0; a < task.actions.size(); ++a) {
     const auto& action = task.actions[a];
-    const int from = start_place(action, places);
+    const int from = place_needed_at_start(action, places);
+    r.start_place_.push_back(from);
     if (!places.is_move(static_cast<int>(a))) {
       // Every other action needs the agent somewhere: the place the moves before it go to.
       if (from < 0) return std::nullopt;
@@ -79,8 +81,11 @@ std::optional<MoveRelevance> MoveRelevance::find(const pddl::GroundTask& task, c
     if (!proportional) return std::nullopt;
     const auto to = static_cast<std::size_t>(places.move_destination(static_cast<int>(a)));
     r.moves_into_[to].push_back(static_cast<int>(a));
-    auto& s = straight[static_cast<std::size_t>(from) * n + to];
-    s = std::min(s, action.duration.value);
+    const std::size_t link = static_cast<std::size_t>(from) * n + to;
+    if (action.duration.value < straight[link]) {
+      straight[link] = action.duration.value;
+      r.straight_move_[link] = static_cast<int>(a);
+    }
   }
   // No detour may be shorter than the straight move: that is what makes detours worthless.
   for (std::size_t i = 0; i < n; ++i)

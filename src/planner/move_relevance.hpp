@@ -40,6 +40,13 @@ class MoveRelevance {
   void usable_actions(const pddl::State& state, std::uint32_t next_til, std::span<const int> pending_actions,
                       std::vector<char>& usable) const;
 
+  // The place an action needs the agent at when it starts (every action has one).
+  [[nodiscard]] int start_place(int action) const { return start_place_[static_cast<std::size_t>(action)]; }
+  // The fastest move from one place to another; -1 when there is none.
+  [[nodiscard]] int straight_move(int from, int to) const {
+    return straight_move_[static_cast<std::size_t>(from) * place_atoms_.size() + static_cast<std::size_t>(to)];
+  }
+
  private:
   // An action other than a move, as the liveness test reads it.
   struct Other {
@@ -54,6 +61,8 @@ class MoveRelevance {
   const pddl::GroundTask& task_;
   std::vector<int> place_atoms_;              // place -> atom
   std::vector<std::vector<int>> moves_into_;  // place -> the moves that go there
+  std::vector<int> start_place_;              // action -> place
+  std::vector<int> straight_move_;            // from * places + to -> action
   std::vector<Other> others_;
   std::vector<char> can_become_false_;  // some action or timed literal deletes it
   std::vector<int> goal_places_;

@@ -207,11 +207,46 @@ bool TemporalSearch::is_goal(const Node& node) const {
   return node.next_til == 0 || task_.timed_literals[node.next_til - 1].time <= node.makespan;
 }
 
+double TemporalSearch::next_event(const Node& node) const {
+  double next = kUnreachable;
+  if (!node.pending.empty()) next = node.pending.front().end;
+  if (node.next_til < task_.timed_literals.size()) next = std::min(next, task_.timed_literals[node.next_til].time);
+  return next;
+}
+
+std::optional<TemporalSearch::Node> TemporalSearch::start(const Node& node, std::size_t a, double next_event) const {
+  const auto& action = task_.actions[a];
+  if (!action.at_start.holds(node.state)) return std::nullopt;
+  const double d = action.durative ? action.duration.evaluate(node.state.values) : 0.0;
+  if (std::isnan(d) || (action.durative && d <= 0.0)) return std::nullopt;
+  const int start = static_cast<int>(2 * a);
+  const double s = node.time + (conflicts_with_last(node, node.time, start) ? options_.epsilon : 0.0);
+  if (s > next_event) return std::nullopt;  // that event must happen first: advance to it
+  if (conflicts_with_pending(node, s, start)) return std::nullopt;
+  if (action.durative && conflicts_with_pending(node, s + d, start + 1)) return std::nullopt;
+  Node next;
+  next.state = node.state;
+  if (!action.start_effects.apply(next.state, d)) return std::nullopt;
+  if (action.durative && !action.over_all.holds(next.state, d)) return std::nullopt;
+  next.pending = node.pending;
+  if (!invariants_hold(next)) return std::nullopt;
+  next.time = s;
+  next.last = s == node.time ? node.last : std::vector<int>{};
+  next.last.push_back(start);
+  next.next_til = node.next_til;
+  next.makespan = std::max(node.makespan, s + d);
+  next.action = static_cast<int>(a);
+  next.start = s;
+  next.duration = d;
+  if (action.durative) {
+    const Pending p{s + d, static_cast<int>(a), d};
+    next.pending.insert(std::ranges::upper_bound(next.pending, p.end, {}, &Pending::end), p);
+  }
+  return next;
+}
+
 void TemporalSearch::start_successors(const Node& node, std::vector<Node>& successors) const {
-  double next_event = kUnreachable;
-  if (!node.pending.empty()) next_event = node.pending.front().end;
-  if (node.next_til < task_.timed_literals.size())
-    next_event = std::min(next_event, task_.timed_literals[node.next_til].time);
+  const double next = next_event(node);
   // Only actions whose trigger fact holds can apply; in the order of the
   // task, so that the search does not depend on the index.
   std::vector<int> tried = untriggered_;
@@ -222,38 +257,12 @@ void TemporalSearch::start_successors(const Node& node, std::vector<Node>& succe
   std::vector<char> usable;  // found at the first move that applies
   for (const int index : tried) {
     const auto a = static_cast<std::size_t>(index);
-    const auto& action = task_.actions[a];
-    if (!action.at_start.holds(node.state)) continue;
     if (move_relevance_ && sequential_.locations()->is_move(index)) {
+      if (!task_.actions[a].at_start.holds(node.state)) continue;
       if (usable.empty()) usable_actions(node, usable);
       if (usable[a] == 0) continue;
     }
-    const double d = action.durative ? action.duration.evaluate(node.state.values) : 0.0;
-    if (std::isnan(d) || (action.durative && d <= 0.0)) continue;
-    const int start = static_cast<int>(2 * a);
-    const double s = node.time + (conflicts_with_last(node, node.time, start) ? options_.epsilon : 0.0);
-    if (s > next_event) continue;  // that event must happen first: advance to it
-    if (conflicts_with_pending(node, s, start)) continue;
-    if (action.durative && conflicts_with_pending(node, s + d, start + 1)) continue;
-    Node next;
-    next.state = node.state;
-    if (!action.start_effects.apply(next.state, d)) continue;
-    if (action.durative && !action.over_all.holds(next.state, d)) continue;
-    next.pending = node.pending;
-    if (!invariants_hold(next)) continue;
-    next.time = s;
-    next.last = s == node.time ? node.last : std::vector<int>{};
-    next.last.push_back(start);
-    next.next_til = node.next_til;
-    next.makespan = std::max(node.makespan, s + d);
-    next.action = static_cast<int>(a);
-    next.start = s;
-    next.duration = d;
-    if (action.durative) {
-      const Pending p{s + d, static_cast<int>(a), d};
-      next.pending.insert(std::ranges::upper_bound(next.pending, p.end, {}, &Pending::end), p);
-    }
-    successors.push_back(std::move(next));
+    if (auto successor = start(node, a, next)) successors.push_back(std::move(*successor));
   }
 }
 
@@ -401,8 +410,12 @@ bool TemporalSearch::evaluate(Node& node) {
 
 void TemporalSearch::record_plan(std::vector<Node>& nodes, const Node& goal, SearchOutcome& out) const {
   nodes.push_back(goal);
-  out.best = extract(nodes, static_cast<int>(nodes.size()) - 1);
-  out.best_objective = objective(goal, goal.makespan);
+  publish(extract(nodes, static_cast<int>(nodes.size()) - 1), objective(goal, goal.makespan), out);
+}
+
+void TemporalSearch::publish(pddl::Plan plan, double objective, SearchOutcome& out) const {
+  out.best = std::move(plan);
+  out.best_objective = objective;
   ++out.statistics.plans_found;
   out.statistics.best_plan_seconds = seconds_since(began_);
   if (!out.statistics.first_plan_seconds) out.statistics.first_plan_seconds = out.statistics.best_plan_seconds;
@@ -423,16 +436,18 @@ bool TemporalSearch::must_stop(std::stop_token stop, SearchOutcome& out) const {
   return out.cancelled || out.timed_out;
 }
 
+pddl::PlanStep TemporalSearch::step_of(const Node& started) const {
+  const auto& a = task_.actions[static_cast<std::size_t>(started.action)];
+  pddl::PlanStep step{started.start, a.name, a.args, std::nullopt};
+  if (a.durative) step.duration = started.duration;
+  return step;
+}
+
 pddl::Plan TemporalSearch::extract(const std::vector<Node>& nodes, int index) const {
   pddl::Plan plan;
-  for (int i = index; i >= 0; i = nodes[static_cast<std::size_t>(i)].parent) {
-    const Node& n = nodes[static_cast<std::size_t>(i)];
-    if (n.action < 0) continue;
-    const auto& a = task_.actions[static_cast<std::size_t>(n.action)];
-    pddl::PlanStep step{n.start, a.name, a.args, std::nullopt};
-    if (a.durative) step.duration = n.duration;
-    plan.steps.push_back(std::move(step));
-  }
+  for (int i = index; i >= 0; i = nodes[static_cast<std::size_t>(i)].parent)
+    if (nodes[static_cast<std::size_t>(i)].action >= 0)
+      plan.steps.push_back(step_of(nodes[static_cast<std::size_t>(i)]));
   std::ranges::reverse(plan.steps);
   return plan;
 }
@@ -536,6 +551,7 @@ SearchOutcome TemporalSearch::run(std::stop_token stop) {
   BeamCost last;
   for (const SearchPhase& phase : options_.phases) {
     if (done() || out.exhausted) break;
+    const std::size_t plans_before = out.statistics.plans_found;
     switch (phase.kind) {
       case SearchPhase::Beam: {
         const std::size_t width = width_that_fits(static_cast<std::size_t>(phase.parameter), last, out);
@@ -551,6 +567,10 @@ SearchOutcome TemporalSearch::run(std::stop_token stop) {
         break;
       case SearchPhase::Complete: out.exhausted = run_phase(phase.parameter, true, stop, out); break;
     }
+    // A new plan is worth polishing before the next phase: a better one
+    // bounds that phase more tightly.
+    if (options_.anytime && options_.polish && !out.exhausted && out.statistics.plans_found > plans_before)
+      polish(stop, out);
   }
   out.proven_optimal = out.exhausted && out.best.has_value() && metric_monotone_;
   out.statistics.total_seconds = seconds_since(began_);

@@ -48,6 +48,9 @@ struct SearchOptions {
       {SearchPhase::FirstPlan, 5}, {SearchPhase::Beam, 256},   {SearchPhase::Beam, 1024},
       {SearchPhase::Beam, 4096},   {SearchPhase::Beam, 16384}, {SearchPhase::Complete, 1},
   };
+  // In anytime runs, after a phase that found a plan: local search over the
+  // order of its actions other than moves (where MoveRelevance holds).
+  bool polish = true;
   std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
   std::size_t max_expansions = 0;  // 0: none; reaching it ends the search as a deadline does
   std::function<void(const pddl::Plan&, double objective)> on_plan;  // each improvement, as it is found
@@ -132,6 +135,9 @@ class TemporalSearch {
   // how they were made, and the statistics counted.
   void expand_from(const Node& node, int index, std::vector<Node>& successors, SearchOutcome& out) const;
   void start_successors(const Node& node, std::vector<Node>& successors) const;
+  // The node that starts action `a` now, if it can (before `next_event`).
+  std::optional<Node> start(const Node& node, std::size_t a, double next_event) const;
+  double next_event(const Node& node) const;  // the next pending end or timed literal
   std::optional<Node> advance(const Node& node) const;
   bool conflicts_with_last(const Node& node, double time, int happening) const;
   bool conflicts_with_pending(const Node& node, double time, int happening) const;
@@ -142,6 +148,15 @@ class TemporalSearch {
   double objective(const Node& node, double total_time) const;
   pddl::Plan extract(const std::vector<Node>& nodes, int index) const;
   void record_plan(std::vector<Node>& nodes, const Node& goal, SearchOutcome& out) const;
+  void publish(pddl::Plan plan, double objective, SearchOutcome& out) const;  // the new best plan
+  pddl::PlanStep step_of(const Node& started) const;                          // the step that made the node
+  // Polishing (plan_polish.cpp): the best plan's actions other than moves,
+  // reordered a few at a time, each order timed by going straight to each
+  // action's place and starting it as early as it can; kept when better.
+  void polish(std::stop_token stop, SearchOutcome& out);
+  std::optional<Node> run_in_order(Node at, std::span<const int> order, double bound, std::vector<Node>* trail,
+                                   pddl::Plan* plan, SearchOutcome& out) const;
+  std::optional<Node> start_when_possible(Node at, int action, pddl::Plan* plan, SearchOutcome& out) const;
   struct BeamCost {
     std::size_t width = 0;
     double seconds = 0.0;

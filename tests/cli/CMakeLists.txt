@@ -105,5 +105,13 @@ add_test(NAME cli.plan_bad_search COMMAND ${CMAKE_COMMAND} -DCOMMAND=${_mba} -DE
                                        -DARGS=plan\;${_domain}\;${_examples}/small.pddl\;--search\;beam:0
                                        -P ${CMAKE_CURRENT_SOURCE_DIR}/exit_status.cmake)
 set_tests_properties(cli.plan_bad_search PROPERTIES PASS_REGULAR_EXPRESSION "a beam width is a whole number from 1")
+# --no-polish belongs to the built-in planner: with another, it is bad input.
+add_test(NAME cli.plan_no_polish COMMAND ${_mba} plan ${_domain} ${_examples}/small.pddl --anytime --no-polish --timeout 2)
+set_tests_properties(cli.plan_no_polish PROPERTIES PASS_REGULAR_EXPRESSION "; makespan 150.020000")
+add_test(NAME cli.plan_no_polish_external COMMAND ${CMAKE_COMMAND} -DCOMMAND=${_mba} -DEXPECT=2
+                                       -DARGS=plan\;${_domain}\;${_examples}/small.pddl\;--planner\;popf\;--no-polish
+                                       -P ${CMAKE_CURRENT_SOURCE_DIR}/exit_status.cmake)
+set_tests_properties(cli.plan_no_polish_external PROPERTIES PASS_REGULAR_EXPRESSION "for the built-in planner only")
 set_tests_properties(cli.plan_small cli.plan_bad_input cli.plan_bad_input_says_where cli.validate_good cli.validate_wrong
-                     cli.validate_wrong_says_line cli.plan_search cli.plan_bad_search PROPERTIES LABELS cli)
+                     cli.validate_wrong_says_line cli.plan_search cli.plan_bad_search cli.plan_no_polish
+                     cli.plan_no_polish_external PROPERTIES LABELS cli)

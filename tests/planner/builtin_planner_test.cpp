@@ -196,6 +196,33 @@ TEST(BuiltinPlanner, StopsAfterThePhaseThatFindsAPlanUnlessAnytime) {
   EXPECT_GE(*best.statistics.best_plan_seconds, *best.statistics.first_plan_seconds);
 }
 
+// A narrow beam (of eight) leaves the task order far from the best;
+// polishing reorders it into a plan much nearer the optimum, valid, and
+// never below it.
+TEST(BuiltinPlanner, PolishingTheOrderOfTasksImprovesAPlan) {
+  const auto domain = robot_domain();
+  for (std::uint32_t seed = 1; seed <= 3; ++seed) {
+    const auto inst = make_robot_instance({16, 9, 3, seed});
+    const auto problem = make_robot_problem(domain, inst.world, inst.now, inst.goals);
+    const auto with = [&](bool polish) {
+      SearchOptions options;
+      options.phases = parse_search_phases("beam:8");
+      options.polish = polish;
+      BuiltinPlanner planner(options);
+      return planner.plan(PlanRequest{&domain, &problem, std::chrono::seconds(20), true}, std::stop_token{});
+    };
+    const auto greedy = with(false);
+    const auto polished = with(true);
+    ASSERT_TRUE(greedy.has_plan() && polished.has_plan()) << "seed " << seed;
+    const double optimum = optimal_makespan(inst);
+    EXPECT_LT(polished.makespan, greedy.makespan - 1.0) << "seed " << seed;
+    EXPECT_GE(polished.makespan, optimum - 1e-6) << "seed " << seed;
+    EXPECT_GT(polished.statistics.plans_found, greedy.statistics.plans_found) << "seed " << seed;
+    const auto check = pddl::validate(pddl::ground(domain, problem), *polished.plan);
+    EXPECT_TRUE(check.valid) << check.describe();
+  }
+}
+
 TEST(BuiltinPlanner, ACancelledCallReturnsCancelled) {
   const auto domain = robot_domain();
   const auto inst = make_robot_instance({30, 12, 4, 1});
