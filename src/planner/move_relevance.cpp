@@ -109,14 +109,14 @@ std::optional<MoveRelevance> MoveRelevance::find(const pddl::GroundTask& task, c
 }
 
 void MoveRelevance::needed_places(const pddl::State& state, std::uint32_t next_til,
-                                  std::span<const int> pending_actions, std::vector<char>& needed) const {
+                                  std::span<const ScheduledEnd> pending, std::vector<char>& needed) const {
   // What can still become true, over-approximated: what is, what pending
   // ends and later timed literals add, every place, and what the actions
   // that might still apply add, until nothing more comes.
   achievable_.assign(state.atoms.begin(), state.atoms.end());
   for (const int atom : place_atoms_) achievable_[static_cast<std::size_t>(atom)] = 1;
-  for (const int a : pending_actions)
-    for (const int x : task_.actions[static_cast<std::size_t>(a)].end_effects.add)
+  for (const auto& end : pending)
+    for (const int x : task_.actions[static_cast<std::size_t>(end.action)].end_effects.add)
       achievable_[static_cast<std::size_t>(x)] = 1;
   for (std::size_t k = next_til; k < task_.timed_literals.size(); ++k)
     if (task_.timed_literals[k].positive) achievable_[static_cast<std::size_t>(task_.timed_literals[k].atom)] = 1;
@@ -147,8 +147,8 @@ void MoveRelevance::needed_places(const pddl::State& state, std::uint32_t next_t
 }
 
 void MoveRelevance::usable_actions(const pddl::State& state, std::uint32_t next_til,
-                                   std::span<const int> pending_actions, std::vector<char>& usable) const {
-  needed_places(state, next_til, pending_actions, needed_);
+                                   std::span<const ScheduledEnd> pending, std::vector<char>& usable) const {
+  needed_places(state, next_til, pending, needed_);
   usable.assign(task_.actions.size(), 1);
   for (std::size_t p = 0; p < needed_.size(); ++p)
     if (needed_[p] == 0)

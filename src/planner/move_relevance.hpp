@@ -32,12 +32,12 @@ class MoveRelevance {
                                            std::span<const char> read_fluents);
 
   // Per place, whether it is worth going to from `state`, before timed
-  // literal `next_til`, with the ends of `pending_actions` still to come.
-  void needed_places(const pddl::State& state, std::uint32_t next_til, std::span<const int> pending_actions,
+  // literal `next_til`, with the ends of `pending` still to come.
+  void needed_places(const pddl::State& state, std::uint32_t next_til, std::span<const ScheduledEnd> pending,
                      std::vector<char>& needed) const;
   // Per action, whether some best plan from `state` may use it: every action
   // but the moves to places not needed.
-  void usable_actions(const pddl::State& state, std::uint32_t next_til, std::span<const int> pending_actions,
+  void usable_actions(const pddl::State& state, std::uint32_t next_til, std::span<const ScheduledEnd> pending,
                       std::vector<char>& usable) const;
 
   // The place an action needs the agent at when it starts (every action has one).

@@ -31,13 +31,7 @@ std::optional<TemporalSearch::Node> TemporalSearch::start_when_possible(Node at,
     ++out.statistics.expanded;
     if (auto started = start(at, static_cast<std::size_t>(action), next_event(at))) {
       if (plan != nullptr) plan->steps.push_back(step_of(*started));
-      Node n = std::move(*started);
-      while (!n.pending.empty()) {
-        auto next = advance(n);
-        if (!next) return std::nullopt;
-        n = std::move(*next);
-      }
-      return n;
+      return settle(std::move(*started));
     }
     // Not yet: wait for the next timed literal, if one is still to come.
     auto waited = advance(at);
@@ -99,10 +93,11 @@ void TemporalSearch::polish(std::stop_token stop, SearchOutcome& out) {
           if (++tried % 32 == 0 && (must_stop(stop, out) || out_of_budget(out))) return;
           // The run [from, from + length) taken out and put back at `to`.
           candidate = order;
-          const auto run = candidate.begin() + static_cast<std::ptrdiff_t>(from);
-          std::vector<int> moved(run, run + static_cast<std::ptrdiff_t>(length));
-          candidate.erase(run, run + static_cast<std::ptrdiff_t>(length));
-          candidate.insert(candidate.begin() + static_cast<std::ptrdiff_t>(to), moved.begin(), moved.end());
+          const auto at = [&](std::size_t i) { return candidate.begin() + static_cast<std::ptrdiff_t>(i); };
+          if (from < to)
+            std::rotate(at(from), at(from + length), at(to + length));
+          else
+            std::rotate(at(to), at(from), at(from + length));
           const std::size_t same = std::min(from, to);
           if (!run_in_order(trail[same], std::span(candidate).subspan(same), out.best_objective, nullptr, nullptr, out))
             continue;

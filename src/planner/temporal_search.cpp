@@ -259,7 +259,7 @@ void TemporalSearch::start_successors(const Node& node, std::vector<Node>& succe
     const auto a = static_cast<std::size_t>(index);
     if (move_relevance_ && sequential_.locations()->is_move(index)) {
       if (!task_.actions[a].at_start.holds(node.state)) continue;
-      if (usable.empty()) usable_actions(node, usable);
+      if (usable.empty()) move_relevance_->usable_actions(node.state, node.next_til, scheduled_ends(node), usable);
       if (usable[a] == 0) continue;
     }
     if (auto successor = start(node, a, next)) successors.push_back(std::move(*successor));
@@ -298,6 +298,22 @@ std::optional<TemporalSearch::Node> TemporalSearch::advance(const Node& node) co
   return next;
 }
 
+std::optional<TemporalSearch::Node> TemporalSearch::settle(Node started) const {
+  const int action = started.action;
+  const double start = started.start;
+  const double duration = started.duration;
+  while (!started.pending.empty()) {
+    auto next = advance(started);
+    if (!next) return std::nullopt;
+    started = std::move(*next);
+  }
+  // Still the node that started the action: its step is what plans show.
+  started.action = action;
+  started.start = start;
+  started.duration = duration;
+  return started;
+}
+
 void TemporalSearch::expand(const Node& node, std::vector<Node>& successors) const {
   start_successors(node, successors);
   if (everything_one_at_a_time_) {
@@ -306,23 +322,8 @@ void TemporalSearch::expand(const Node& node, std::vector<Node>& successors) con
     // straight there halves the states, and makes a successor that only
     // comes back to a state already seen a duplicate at once.
     std::size_t kept = 0;
-    for (auto& s : successors) {
-      Node at = std::move(s);
-      const int action = at.action;
-      const double start = at.start;
-      const double duration = at.duration;
-      bool valid = true;
-      while (valid && !at.pending.empty()) {
-        auto next = advance(at);
-        valid = next.has_value();
-        if (valid) at = std::move(*next);
-      }
-      if (!valid) continue;
-      at.action = action;
-      at.start = start;
-      at.duration = duration;
-      successors[kept++] = std::move(at);
-    }
+    for (auto& s : successors)
+      if (auto at = settle(std::move(s))) successors[kept++] = std::move(*at);
     successors.resize(kept);
   }
   if (auto next = advance(node)) successors.push_back(std::move(*next));
@@ -384,16 +385,9 @@ std::vector<ScheduledEnd> TemporalSearch::scheduled_ends(const Node& node) const
   return ends;
 }
 
-void TemporalSearch::usable_actions(const Node& node, std::vector<char>& usable) const {
-  std::vector<int> pending;
-  pending.reserve(node.pending.size());
-  for (const auto& p : node.pending) pending.push_back(p.action);
-  move_relevance_->usable_actions(node.state, node.next_til, pending, usable);
-}
-
 bool TemporalSearch::evaluate(Node& node) {
   const std::vector<ScheduledEnd> pending = scheduled_ends(node);
-  if (move_relevance_) usable_actions(node, usable_);
+  if (move_relevance_) move_relevance_->usable_actions(node.state, node.next_til, pending, usable_);
   const RelaxedEstimate e = relaxation_.estimate(node.state, node.time, pending, node.next_til, usable_);
   if (e.dead_end()) return false;
   std::vector<int> required;

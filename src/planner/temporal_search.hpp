@@ -139,6 +139,8 @@ class TemporalSearch {
   std::optional<Node> start(const Node& node, std::size_t a, double next_event) const;
   double next_event(const Node& node) const;  // the next pending end or timed literal
   std::optional<Node> advance(const Node& node) const;
+  // A node that has just started an action, advanced until nothing is pending.
+  std::optional<Node> settle(Node started) const;
   bool conflicts_with_last(const Node& node, double time, int happening) const;
   bool conflicts_with_pending(const Node& node, double time, int happening) const;
   bool invariants_hold(const Node& node) const;
@@ -170,8 +172,6 @@ class TemporalSearch {
   bool out_of_budget(SearchOutcome& out) const;                    // the expansion budget is spent
   std::vector<ScheduledEnd> scheduled_ends(const Node& node) const;
   bool evaluate(Node& node);
-  // Per action, whether a best plan from the node may use it (move_relevance_ only).
-  void usable_actions(const Node& node, std::vector<char>& usable) const;
   // Dead end (infinity) when the windowed actions in `required` cannot all
   // be done in time; else a lower bound on the time they still take.
   double window_work_ahead(const Node& node, std::span<const ScheduledEnd> pending,
