@@ -4,6 +4,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <stdexcept>
 
 #include "io/file_error.hpp"
 
@@ -20,6 +21,17 @@ void toggle(std::vector<Interval>& intervals, bool on, double t) {
 
 void close_all(std::vector<Interval>& intervals, double t) {
   if (!intervals.empty() && intervals.back().to < 0.0) intervals.back().to = t;
+}
+
+struct BadEvent : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Task ids are whole numbers from 0. A fraction, a negative or a huge
+// number is not one, and converting it would be undefined, so it is refused.
+std::uint64_t task_id(const nlohmann::json& id) {
+  if (!id.is_number_unsigned()) throw BadEvent(fmt::format("a task id is a whole number from 0, not {}", id.dump()));
+  return id.get<std::uint64_t>();
 }
 
 class Reader {
@@ -72,7 +84,7 @@ class Reader {
   }
 
  private:
-  TaskLane& lane(const nlohmann::json& id) { return lanes_[id.get<std::uint64_t>()]; }
+  TaskLane& lane(const nlohmann::json& id) { return lanes_[task_id(id)]; }
 
   void run(const nlohmann::json& e) {
     record.scenario = e.value("scenario", std::string{});
@@ -82,11 +94,11 @@ class Reader {
 
   void added(const nlohmann::json& e, double t) {
     TaskLane& l = lane(e.at("task"));
-    l.id = e.at("task");
+    l.id = task_id(e.at("task"));
     l.type = e.at("type");
     l.source = e.at("source");
     l.label = e.value("label", l.type);
-    l.parent = e.value("parent", std::uint64_t{0});
+    l.parent = e.contains("parent") ? task_id(e.at("parent")) : 0;
     l.in_trace = e.value("in_trace", true);
     l.present = {t, -1.0};
     for (const auto& [name, value] : e.at("params").items()) {
@@ -115,7 +127,7 @@ class Reader {
 
   void activation(const nlohmann::json& e, double t) {
     const std::string behavior = e.at("behavior");
-    const std::uint64_t task = e.at("task");
+    const std::uint64_t task = task_id(e.at("task"));
     const bool on = e.at("active");
     if (on) {
       carrying_[behavior] = task;
@@ -175,6 +187,8 @@ RunRecord read_run(const std::filesystem::path& file) {
     try {
       reader.read(nlohmann::json::parse(line));
     } catch (const nlohmann::json::exception& e) {
+      throw FileError(file, number, 0, fmt::format("not an MBA event: {}", e.what()));
+    } catch (const BadEvent& e) {
       throw FileError(file, number, 0, fmt::format("not an MBA event: {}", e.what()));
     }
   }

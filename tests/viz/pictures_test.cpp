@@ -175,5 +175,21 @@ TEST(RunRecord, RefusesWhatIsNotARunsLog) {
   EXPECT_THROW((void)read_run(file), FileError);
 }
 
+// A task id that is not a whole number (here one too large for any integer,
+// which the fuzzer found) is refused with its line, not converted.
+TEST(RunRecord, RefusesATaskIdThatIsNotAWholeNumber) {
+  const auto file = std::filesystem::temp_directory_path() / "mba_viz_bad_id.jsonl";
+  for (const char* id : {"1e111", "-3", "2.5", "\"7\""}) {
+    std::ofstream(file) << "{\"t\":0,\"event\":\"run\",\"map\":\"m.yaml\",\"waypoints\":{}}\n"
+                        << "{\"t\":1,\"event\":\"task_removed\",\"task\":" << id << "}\n";
+    try {
+      (void)read_run(file);
+      ADD_FAILURE() << id << " was accepted";
+    } catch (const FileError& e) {
+      EXPECT_NE(std::string{e.what()}.find(":2: not an MBA event"), std::string::npos) << e.what();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace mba::viz
