@@ -17,6 +17,11 @@
 namespace mba {
 namespace {
 
+constexpr double kUnreachable = 1e6;  // metres: beyond any window
+// How far from a place the robot may be jostled (by Avoid, by people) and
+// still count as there for what it is doing.
+constexpr double kJostle = 0.3;
+
 reactive::EngineOptions engine_options(const PluginConfig& c) {
   reactive::EngineOptions o;
   o.timeout_margin = c.value("timeout_margin", o.timeout_margin);
@@ -32,6 +37,7 @@ reactive::EngineOptions engine_options(const PluginConfig& c) {
   o.max_expansions = c.value("max_expansions", o.max_expansions);
   o.threaded = c.value("threaded", false);
   o.anytime = c.value("anytime", true);
+  o.top_speed = c.value("top_speed", 0.5);
   return o;
 }
 
@@ -39,6 +45,8 @@ reactive::EngineOptions engine_options(const PluginConfig& c) {
 
 PlanMotivation::PlanMotivation(const WorldModel& world, const PluginConfig& c)
     : world_(world),
+      distances_(world.costs, world.places.waypoints),
+      leg_overhead_(c.value("leg_overhead", 1.0)),
       period_(seconds(c.value("period", 1.0))),
       enabled_(c.value("enabled", false)),
       speed_(c.value("speed", 0.4)),
@@ -58,15 +66,15 @@ PlanMotivation::PlanMotivation(const WorldModel& world, const PluginConfig& c)
   // Each leg costs a little more than its length (the robot slows down at
   // a waypoint), so that a plan goes straight rather than through a
   // waypoint on the way.
-  const double leg_overhead = c.value("leg_overhead", 1.0);
   for (std::size_t i = 0; i < table.size(); ++i)
     for (std::size_t j = 0; j < table.size(); ++j) {
       const auto d = table.between(i, j);
-      model.distances[i][j] = i == j ? 0.0 : d ? *d + leg_overhead : 1e6;  // unreachable: beyond any window
+      model.distances[i][j] = i == j ? 0.0 : d ? *d + leg_overhead_ : kUnreachable;  // unreachable: beyond any window
     }
   model.speed = speed_;
   model.message_time = c.value("message_seconds", 5.0);
   engine_ = std::make_unique<reactive::ReactiveEngine>(domain_, *planner_, std::move(model), engine_options(c));
+  stand_still_limit_ = c.value("stand_still", stand_still_limit_);
 }
 
 PlanMotivation::~PlanMotivation() = default;
@@ -80,15 +88,23 @@ planner::RobotNow PlanMotivation::robot_now(const MotivationContext& c) const {
   planner::RobotNow now;
   now.time = to_seconds(c.now());
   const Vec2 robot = c.percepts().pose().position;
-  double best = std::numeric_limits<double>::infinity();
   for (const auto& w : world_.places.waypoints) {
-    const double d = distance(w.position, robot);
-    if (d < best) {
-      best = d;
-      now.at = w.name;
-    }
+    if (distance(w.position, robot) <= w.radius) now.at = w.name;
+  }
+  if (now.at.empty()) {
+    // At no waypoint: the pose is a place of its own, as far from each
+    // waypoint as the path planner says, so that the plan begins with the
+    // move from here and a move under way keeps its progress.
+    planner::PoseAsPlace pose;
+    for (const auto& d : distances_.from(robot)) pose.distances.push_back(d ? *d + leg_overhead_ : kUnreachable);
+    while (world_.places.find(pose.name) != nullptr) pose.name += "_";
+    now.at = pose.name;
+    now.pose = std::move(pose);
   }
   const TaskWorkspace& dtw = c.workspace();
+  // What is under way, from the DTW: the message on board (the first, if
+  // the robot has picked up several without the planner), and the Guard
+  // the robot holds (its stay begun, its period come).
   for (const Task& t : open_tasks(dtw, tasks::kDeliver)) {
     const auto* stage = t.params.get<std::string>("stage");
     if (stage != nullptr && *stage == tasks::kStageGive && !now.carrying) now.carrying = goal_name(t, 'm');
@@ -96,9 +112,43 @@ planner::RobotNow PlanMotivation::robot_now(const MotivationContext& c) const {
   for (const Task& t : open_tasks(dtw, tasks::kGuard)) {
     const double start = to_seconds(*t.params.get<TimePoint>("start"));
     const std::string& area = t.params.get<WaypointRef>("area")->name;
-    if (now.time >= start - guard_early_ && world_.is_at(area, robot)) now.guarding = goal_name(t, 'g');
+    const auto centre = world_.position_of(area);
+    const bool there = centre && distance(*centre, robot) <= world_.radius_of(area) + kJostle;
+    if (t.status == TaskStatus::Active && now.time >= start - guard_early_ && there && !now.guarding)
+      now.guarding = goal_name(t, 'g');
   }
   return now;
+}
+
+bool PlanMotivation::at_a_task(const MotivationContext& c) const {
+  const Vec2 robot = c.percepts().pose().position;
+  const auto near = [&](const std::string& place) {
+    const auto p = world_.position_of(place);
+    return p && distance(*p, robot) <= world_.radius_of(place) + kJostle;
+  };
+  const reactive::PlannedAction* a = engine_->current();
+  if (a != nullptr && near(a->place)) return true;
+  for (std::string_view type : {tasks::kGuard, tasks::kDeliver, tasks::kRecharge}) {
+    for (const Task& t : open_tasks(c.workspace(), type)) {
+      const auto place = next_location(t);
+      if (place && near(*place)) return true;
+    }
+  }
+  return false;
+}
+
+void PlanMotivation::watch_stand_still(const MotivationContext& c, const planner::RobotNow& now) {
+  const Vec2 robot = c.percepts().pose().position;
+  constexpr double kStill = 0.25;  // metres: less than this is standing still
+  if (engine_->current() == nullptr || distance(robot, still_at_) > kStill || at_a_task(c)) {
+    still_at_ = robot;
+    still_since_ = c.now();
+    return;
+  }
+  const double still = to_seconds(c.now() - still_since_);
+  if (still < stand_still_limit_) return;
+  engine_->stall(fmt::format("the robot stood still for {:.0f} s away from every task", still), now.time);
+  still_since_ = c.now();
 }
 
 // A goal's name in PDDL: the request's id when it is a plain name that no
@@ -164,6 +214,22 @@ void PlanMotivation::follow_progress(MotivationContext& c, const planner::RobotN
   if (a->kind == reactive::ActionKind::GetMessage) {
     const auto* stage = task->params.get<std::string>("stage");
     if (!task->is_open() || (stage != nullptr && *stage == tasks::kStageGive)) engine_->action_completed(now);
+  } else if (a->kind == reactive::ActionKind::Guard) {
+    // A Guard standing for several at one place ends when they all have.
+    bool all_closed = true;
+    bool any_kept = false;
+    for (const std::string& g : a->guards) {
+      const auto member = task_of_goal_.find(g);
+      const auto t = member == task_of_goal_.end() ? std::nullopt : dtw.find(member->second);
+      if (t && t->is_open()) all_closed = false;
+      if (t && t->status == TaskStatus::Succeeded) any_kept = true;
+    }
+    if (!all_closed) return;
+    if (any_kept || task->status == TaskStatus::Succeeded) {
+      engine_->action_completed(now);
+    } else {
+      engine_->action_failed(now);
+    }
   } else if (!task->is_open()) {
     if (task->status == TaskStatus::Succeeded) {
       engine_->action_completed(now);
@@ -237,7 +303,26 @@ void PlanMotivation::express(MotivationContext& c) {
     withdraw(c);
     return;
   }
+  // A Guard begun holds the robot though Avoid jostle it off the spot.
+  const auto holding_guard = [&] {
+    const auto p = world_.position_of(a->place);
+    return a->kind == reactive::ActionKind::Guard && still_open(rest_) && p &&
+           distance(*p, c.percepts().pose().position) <= world_.radius_of(a->place) + kJostle;
+  };
   if (a->kind == reactive::ActionKind::Goto) {
+    if (still_open(rest_)) finish(dtw, rest_, TaskStatus::Cancelled);
+    rest_ = {};
+    if (still_open(proceed_) && dtw.find(proceed_)->params.get<WaypointRef>("destination")->name != a->place) {
+      finish(dtw, proceed_, TaskStatus::Cancelled);
+      proceed_ = {};
+    }
+    if (!proceed_) {
+      proceed_ = c.submit(std::string{tasks::kProceedTo}, {{"destination", WaypointRef{a->place}}}, parent_of(a->goal));
+      c.recommend(proceed_, Recommendation::Recommend);
+    }
+  } else if (!world_.is_at(a->place, c.percepts().pose().position) && !holding_guard()) {
+    // An action at a place the robot is not at (pushed aside, or the plan
+    // was made a moment ago from elsewhere): go there first, never wait.
     if (still_open(rest_)) finish(dtw, rest_, TaskStatus::Cancelled);
     rest_ = {};
     if (still_open(proceed_) && dtw.find(proceed_)->params.get<WaypointRef>("destination")->name != a->place) {
@@ -251,8 +336,7 @@ void PlanMotivation::express(MotivationContext& c) {
   } else {
     if (still_open(proceed_)) finish(dtw, proceed_, TaskStatus::Cancelled);
     proceed_ = {};
-    if (a->kind == reactive::ActionKind::Guard && !still_open(rest_) &&
-        world_.is_at(a->place, c.percepts().pose().position)) {
+    if (a->kind == reactive::ActionKind::Guard && !still_open(rest_)) {
       rest_ = c.submit(std::string{tasks::kRest}, {{"area", WaypointRef{a->place}}}, parent_of(a->goal));
       c.recommend(rest_, Recommendation::Recommend);
     }
@@ -262,7 +346,7 @@ void PlanMotivation::express(MotivationContext& c) {
   const SourceId self = c.self();
   for (const Task& t : dtw.query({.type = std::string{tasks::kProceedTo}})) {
     if (!t.is_open() || t.source == self || discouraged_.contains(t.id)) continue;
-    if (a->kind == reactive::ActionKind::Goto && t.params.get<WaypointRef>("destination")->name == a->place) continue;
+    if (t.params.get<WaypointRef>("destination")->name == a->place) continue;  // where the plan goes too
     c.recommend(t.id, Recommendation::Discourage);
     discouraged_.insert(t.id);
   }
@@ -299,6 +383,9 @@ void PlanMotivation::tick(MotivationContext& c) {
   }
   follow_progress(c, now);
   sync_goals(c, now);
+  if (engine_->stalled() && now.carrying != carrying_) engine_->replan("a message changed hands", now);
+  carrying_ = now.carrying;
+  watch_stand_still(c, now);
   const reactive::PlannedAction* a = engine_->current();
   if (a != nullptr && a->kind == reactive::ActionKind::Goto) {
     const auto to = world_.position_of(a->place);

@@ -8,6 +8,7 @@
 
 #include "core/motivation.hpp"
 #include "motivations/world_model.hpp"
+#include "nav/distances_to_places.hpp"
 #include "pddl/model.hpp"
 #include "planner/planner.hpp"
 #include "reactive/reactive_engine.hpp"
@@ -25,10 +26,13 @@ namespace mba {
 class PlanMotivation final : public Motivation {
  public:
   // Settings (all optional): enabled, engine (builtin | external | a preset),
-  // command, speed (m/s the plan assumes), message_seconds, guard_early
+  // command, speed (m/s the plan assumes), top_speed (m/s: a Guard is given
+  // up only when not even this reaches it), message_seconds, guard_early
   // (seconds before a Guard's start the robot may take up position),
   // latency (seconds, or "measured"), time_limit, max_expansions,
-  // timeout_margin, timeout_slack, priorities {guard, delivery}, period.
+  // timeout_margin, timeout_slack, priorities {guard, delivery},
+  // stand_still (seconds the robot may stand still away from every task
+  // before Plan stands back), period.
   PlanMotivation(const WorldModel& world, const PluginConfig& config);
   ~PlanMotivation() override;
 
@@ -45,6 +49,10 @@ class PlanMotivation final : public Motivation {
 
  private:
   planner::RobotNow robot_now(const MotivationContext& c) const;
+  // The robot standing still away from every task while following the plan:
+  // the plan makes no progress, and Plan stands back.
+  void watch_stand_still(const MotivationContext& c, const planner::RobotNow& now);
+  [[nodiscard]] bool at_a_task(const MotivationContext& c) const;
   void follow_progress(MotivationContext& c, const planner::RobotNow& now);
   void sync_goals(MotivationContext& c, const planner::RobotNow& now);
   void apply_cancellations(MotivationContext& c);
@@ -54,6 +62,8 @@ class PlanMotivation final : public Motivation {
   std::string goal_name(const Task& task, char prefix) const;
 
   const WorldModel& world_;
+  nav::DistancesToPlaces distances_;
+  double leg_overhead_ = 1.0;
   Duration period_;
   bool enabled_ = false;
   double speed_ = 0.4;
@@ -68,6 +78,10 @@ class PlanMotivation final : public Motivation {
   TaskId rest_{};
   std::set<TaskId> discouraged_;
   bool suspended_ = false;
+  double stand_still_limit_ = 30.0;
+  Vec2 still_at_{};
+  TimePoint still_since_{};
+  std::optional<std::string> carrying_;  // as last seen: a message got is an event
 };
 
 }  // namespace mba

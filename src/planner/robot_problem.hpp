@@ -18,15 +18,25 @@ struct RobotWorld {
   double distance_weight = 0.001;              // the metric's secondary term, per metre
 };
 
-// The robot now: where it is (its nearest waypoint) and the time, in seconds
-// of the mission clock.
+// The robot away from every waypoint (on its way, pushed aside, wandering):
+// its pose as a place of its own, with the length of the path from it to
+// each waypoint, so that a plan made now starts with the move from where the
+// robot really is, and a move under way keeps its progress.
+struct PoseAsPlace {
+  std::string name = "here";
+  std::vector<double> distances;  // metres to each waypoint, in the world's order
+};
+
+// The robot now: where it is (a waypoint it is at, or its pose as a place)
+// and the time, in seconds of the mission clock.
 struct RobotNow {
-  std::string at;
+  std::string at;  // a waypoint, or `pose->name`
   double time = 0.0;
   std::optional<std::string> carrying;  // the delivery whose message it has
   // The Guard under way, the robot at its place: it holds the robot until
   // the Guard's latest end, whatever its start said.
   std::optional<std::string> guarding;
+  std::optional<PoseAsPlace> pose;  // when the robot is at no waypoint
 };
 
 struct DeliveryGoal {
@@ -54,7 +64,20 @@ struct RobotGoals {
 // `now`: planning at 10:00 for a window that opens at 26:29 gives a timed
 // literal at 989 s. A window already open is open in the initial state; one
 // already closed never opens, and the problem is unsolvable, as it should be.
-// Throws std::invalid_argument on a waypoint that is not in the world.
+// Guards at one place whose periods overlap become one guard object (the
+// first one's name) over the union of their periods: the robot standing
+// there keeps them all, which one-at-a-time guarding could not express. A
+// message carried that no delivery goal names is left aside: the robot is
+// free for the others. Throws std::invalid_argument on a waypoint that is
+// not in the world, or a pose place whose name a waypoint has.
+// The Guards as the problem holds them: overlapping ones at one place as
+// one, named after the first, which `members` lists with the others.
+struct MergedGuard {
+  GuardGoal guard;
+  std::vector<std::string> members;
+};
+[[nodiscard]] std::vector<MergedGuard> merge_overlapping_guards(const std::vector<GuardGoal>& guards);
+
 pddl::Problem make_robot_problem(const pddl::Domain& domain, const RobotWorld& world, const RobotNow& now,
                                  const RobotGoals& goals);
 

@@ -24,6 +24,10 @@ struct GoalPlan {
   bool found = false;
   bool planner_failed = false;  // it could not run or answer: nothing is dropped then
   bool cancelled = false;
+  // No plan even for the deliveries alone, which have no deadline: the state
+  // or the planner is at fault, not the goals, and nothing is dropped.
+  bool stuck = false;
+  bool at_top_speed = false;  // the plan holds only if the robot goes at its top speed
   pddl::Plan plan;
   double makespan = 0.0;
   std::vector<Goal> kept;
@@ -35,7 +39,10 @@ struct GoalPlan {
 };
 
 struct GoalPlanningRequest {
-  planner::RobotWorld world;
+  planner::RobotWorld world;  // at the robot's average speed: what plans are made with
+  // The robot's top speed: a Guard is given up only when not even that
+  // reaches it (empty: the world's speed).
+  std::optional<double> top_speed;
   planner::RobotNow now;
   std::vector<Goal> goals;
   // Algorithm 1: when the plan cannot be mended after an action failed or
@@ -47,9 +54,14 @@ struct GoalPlanningRequest {
   bool anytime = true;
 };
 
-// Plans for all the goals; if that fails, drops `drop_first`, then the goal
-// whose removal (lowest priority first) gives a plan, then the lowest
-// priority one, until a plan exists or no goal is left.
+// Plans for all the goals at the average speed, then at the top speed. If
+// neither gives a plan, some Guards cannot be met: `drop_first` (the goal of
+// an action that failed) goes first if it is a Guard, then the most valuable
+// set of the others that a plan meets is kept (the highest sum of
+// priorities, then the most Guards, then the earliest requested), and the
+// rest are dropped, each with its reason. A delivery has no deadline: it is
+// never dropped, only planned after the rest; when not even the deliveries
+// alone can be planned, nothing is dropped and the result is `stuck`.
 GoalPlan plan_for_goals(const pddl::Domain& domain, planner::Planner& planner, const GoalPlanningRequest& request,
                         std::stop_token stop);
 

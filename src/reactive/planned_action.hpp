@@ -16,8 +16,11 @@ const char* to_string(ActionKind kind);
 // motivation turns into recommendations.
 struct PlannedAction {
   ActionKind kind = ActionKind::Goto;
-  std::string place;      // where it happens (a Goto's destination)
-  std::string goal;       // the goal it serves: its own, or for a Goto the next step's
+  std::string place;  // where it happens (a Goto's destination)
+  std::string goal;   // the goal it serves: its own, or for a Goto the next step's
+  // A Guard standing for several at one place whose periods overlap: all
+  // of them, `goal` first (make_robot_problem merges them).
+  std::vector<std::string> guards;
   double start = 0.0;     // planned, mission seconds
   double duration = 0.0;  // planned
 

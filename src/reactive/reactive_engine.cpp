@@ -41,7 +41,19 @@ GoalPlanningRequest improvement_of(GoalPlanningRequest job, const GoalPlan& quic
   job.goals = quick.kept;
   job.drop_first.reset();
   job.anytime = true;
+  // A first plan that holds only at the top speed is improved at it.
+  if (quick.at_top_speed && job.top_speed) job.world.speed = *job.top_speed;
   return job;
+}
+
+// Each Guard action's goals: the Guards it stands for, merged in the problem.
+void name_merged_guards(std::vector<PlannedAction>& plan, const std::vector<Goal>& goals) {
+  const auto merged = planner::merge_overlapping_guards(to_robot_goals(goals).guards);
+  for (PlannedAction& a : plan) {
+    if (a.kind != ActionKind::Guard) continue;
+    const auto it = std::ranges::find_if(merged, [&](const auto& m) { return m.guard.name == a.goal; });
+    a.guards = it != merged.end() ? it->members : std::vector<std::string>{a.goal};
+  }
 }
 
 }  // namespace
@@ -70,11 +82,33 @@ void ReactiveEngine::clear() {
   goals_.clear();
   plan_.clear();
   index_ = 0;
+  progress();
+  stalled_ = false;
+}
+
+void ReactiveEngine::replan(const std::string& reason, const planner::RobotNow& now) {
+  progress();
+  request(reason, now);
+}
+
+void ReactiveEngine::stall(const std::string& why, double now) {
+  cancel_call();
+  plan_.clear();
+  index_ = 0;
+  stalled_ = true;
+  notices_.push_back({now, "plan_stalled", "", fmt::format("the plan makes no progress ({}): Plan stands back", why)});
+}
+
+bool ReactiveEngine::missed(const PlannedAction& a, double now, const std::string& how) {
+  if (++misses_[a.describe()] < options_.misses_to_stall) return false;
+  stall(fmt::format("{} {} {} times in a row", a.describe(), how, misses_[a.describe()]), now);
+  return true;
 }
 
 void ReactiveEngine::request(const std::string& reason, const planner::RobotNow& now,
                              std::optional<std::string> drop_first, std::string drop_reason) {
   cancel_call();  // a newer event: the call still running is superseded
+  stalled_ = false;
   if (goals_.empty()) {
     plan_.clear();
     index_ = 0;
@@ -83,9 +117,15 @@ void ReactiveEngine::request(const std::string& reason, const planner::RobotNow&
   auto call = std::make_unique<Call>();
   call->reason = reason;
   call->requested_at = now.time;
-  GoalPlanningRequest job{
-      world_, now, goals_, std::move(drop_first), std::move(drop_reason), options_.time_limit, options_.max_expansions,
-      false};
+  GoalPlanningRequest job{world_,
+                          options_.top_speed,
+                          now,
+                          goals_,
+                          std::move(drop_first),
+                          std::move(drop_reason),
+                          options_.time_limit,
+                          options_.max_expansions,
+                          false};
   const bool improve = options_.anytime;
   if (options_.threaded) {
     Call* target = call.get();
@@ -127,6 +167,13 @@ void ReactiveEngine::adopt(const GoalPlan& r, const std::string& reason, double 
     index_ = 0;
     return;
   }
+  if (r.stuck) {
+    // A bug to report, never a reason to cancel: the goals stay, Select
+    // Task drives, and the next event plans again.
+    notices_.push_back({now, "planner_stuck", "", r.summary});
+    stall("no plan for goals that have no deadline", now);
+    return;
+  }
   for (const auto& d : r.dropped) {
     std::erase_if(goals_, [&](const Goal& g) { return g.id == d.goal.id; });
     notices_.push_back({now, "goal_cancelled", d.goal.id, fmt::format("goal {} cancelled: {}", d.goal.id, d.reason)});
@@ -139,6 +186,7 @@ void ReactiveEngine::adopt(const GoalPlan& r, const std::string& reason, double 
   // The plan's times are those of the state it was made from; the robot is
   // behind it by the latency, which the projection and timeouts allow for.
   plan_ = to_actions(r.plan, origin);
+  name_merged_guards(plan_, goals_);
   index_ = 0;
   current_since_ = now;
 }
@@ -147,11 +195,13 @@ void ReactiveEngine::new_goal(Goal goal, const planner::RobotNow& now) {
   const std::string id = goal.id;
   std::erase_if(goals_, [&](const Goal& g) { return g.id == id; });
   goals_.push_back(std::move(goal));
+  progress();
   request(fmt::format("new goal {}", id), now);
 }
 
 void ReactiveEngine::cancelled_goal(const std::string& id, const planner::RobotNow& now, const std::string& why) {
   if (std::erase_if(goals_, [&](const Goal& g) { return g.id == id; }) == 0) return;
+  progress();
   request(fmt::format("goal {} {}", id, why), now);
 }
 
@@ -159,11 +209,12 @@ void ReactiveEngine::action_completed(const planner::RobotNow& now) {
   if (index_ >= plan_.size()) return;
   ++index_;
   current_since_ = now.time;
+  progress();
 }
 
 void ReactiveEngine::action_failed(const planner::RobotNow& now) {
   const PlannedAction* a = current();
-  if (a == nullptr) return;
+  if (a == nullptr || missed(*a, now.time, "failed")) return;
   request(fmt::format("action {} failed", a->describe()), now, a->goal);
 }
 
@@ -217,7 +268,7 @@ void ReactiveEngine::tick(const planner::RobotNow& now) {
   if (a == nullptr) return;
   const double allowed = a->duration * (1.0 + options_.timeout_margin) + options_.timeout_slack;
   const double deadline = std::max(current_since_ + allowed, a->end() + options_.timeout_slack);
-  if (now.time > deadline)
+  if (now.time > deadline && !missed(*a, now.time, "timed out"))
     request(fmt::format("action {} timed out ({:.0f} s, {:.0f} s planned)", a->describe(), now.time - current_since_,
                         a->duration),
             now, a->goal, "its action timed out and no plan reaches it any more");

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -31,12 +32,18 @@ struct EngineOptions {
   std::chrono::milliseconds time_limit{5000};
   std::size_t max_expansions = 100'000;  // built-in planner: determinism over speed
   bool anytime = true;
+  // The robot's top speed (m/s): a Guard is given up only when not even
+  // that reaches it. Empty: the world model's speed.
+  std::optional<double> top_speed;
+  // The same action failing or timing out this many times in a row, with no
+  // goal added, removed or reached in between, stalls the plan.
+  int misses_to_stall = 2;
 };
 
 // What the engine did, for the event log.
 struct EngineNotice {
   double time = 0.0;
-  std::string kind;  // "planner_call", "goal_cancelled", "plan_invalid"
+  std::string kind;  // "planner_call", "goal_cancelled", "plan_invalid", "plan_stalled", "planner_stuck"
   std::string goal;  // for goal_cancelled
   std::string text;
 };
@@ -69,7 +76,11 @@ class ReactiveEngine {
   void tick(const planner::RobotNow& now);
   // Operating conditions changed (the robot was away charging): plan again
   // from `now` for the same goals.
-  void replan(const std::string& reason, const planner::RobotNow& now) { request(reason, now); }
+  void replan(const std::string& reason, const planner::RobotNow& now);
+  // The plan makes no progress (`why`): it is dropped, and the engine plans
+  // again only at the next event that gives it reason to (a goal added,
+  // removed or reached, replan()). Its goals stay.
+  void stall(const std::string& why, double now);
   // Forgets goals, plan and any call (the planner is switched off).
   void clear();
 
@@ -77,6 +88,7 @@ class ReactiveEngine {
   [[nodiscard]] const std::vector<PlannedAction>& plan() const { return plan_; }
   [[nodiscard]] const std::vector<Goal>& goals() const { return goals_; }
   [[nodiscard]] bool planning() const { return call_ != nullptr; }
+  [[nodiscard]] bool stalled() const { return stalled_; }
   [[nodiscard]] int calls() const { return calls_; }
   [[nodiscard]] int failures() const { return failures_; }
   std::vector<EngineNotice> take_notices();
@@ -89,6 +101,9 @@ class ReactiveEngine {
   void cancel_call();
   void adopt(const GoalPlan& result, const std::string& reason, double origin, double now);
   bool projection_valid(const planner::RobotNow& now, double eta) const;
+  // An action failed or timed out: true when that stalls the plan.
+  bool missed(const PlannedAction& a, double now, const std::string& how);
+  void progress() { misses_.clear(); }
 
   const pddl::Domain& domain_;
   planner::Planner& planner_;
@@ -102,6 +117,8 @@ class ReactiveEngine {
   std::vector<EngineNotice> notices_;
   int calls_ = 0;
   int failures_ = 0;
+  std::map<std::string, int> misses_;  // by action, since the last progress
+  bool stalled_ = false;
 };
 
 }  // namespace mba::reactive

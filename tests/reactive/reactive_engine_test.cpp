@@ -100,21 +100,102 @@ TEST_F(EngineTest, CancelledGoalReplansForTheRest) {
   EXPECT_EQ(current(), "goto p2");
 }
 
-TEST_F(EngineTest, ActionFailedReplansAndDropsItsGoalWhenNoPlanExists) {
-  engine_.new_goal(delivery("m1", "p2", "p3"), at("p1", 0));
+TEST_F(EngineTest, ActionFailedReplansAndDropsItsGuardWhenNoPlanExists) {
+  engine_.new_goal(guard("g1", "p2", 15, 20), at("p1", 0));
   engine_.new_goal(delivery("m2", "p3", "p1"), at("p1", 0));
   engine_.tick(at("p1", 1));
   ASSERT_EQ(current(), "goto p2");
-  // From now on, m1 cannot be planned for.
-  fake_.refuse = [](const std::vector<std::string>& objects) { return has(objects, "m1"); };
+  ASSERT_EQ(engine_.current()->goal, "g1");
+  // From now on, g1 cannot be planned for.
+  fake_.refuse = [](const std::vector<std::string>& objects) { return has(objects, "g1"); };
   engine_.take_notices();
   engine_.action_failed(at("p1", 5));
   engine_.tick(at("p1", 6));
   EXPECT_THAT(notices_of("goal_cancelled"),
-              ::testing::ElementsAre("goal m1 cancelled: its action failed and no plan reaches it any more"));
+              ::testing::ElementsAre("goal g1 cancelled: its action failed and no plan reaches it any more"));
   ASSERT_EQ(engine_.goals().size(), 1U);
   EXPECT_EQ(engine_.goals()[0].id, "m2");
   EXPECT_EQ(current(), "goto p3");
+}
+
+TEST_F(EngineTest, ADeliveryIsNeverDroppedAndNoPlanForOneIsReportedNotCancelled) {
+  engine_.new_goal(delivery("m1", "p2", "p3"), at("p1", 0));
+  engine_.new_goal(guard("g1", "p3", 100, 20), at("p1", 0));
+  engine_.tick(at("p1", 1));
+  ASSERT_EQ(current(), "goto p2");
+  // Whatever the reason, no plan delivers m1 any more.
+  fake_.refuse = [](const std::vector<std::string>& objects) { return has(objects, "m1"); };
+  engine_.take_notices();
+  engine_.action_failed(at("p1", 5));
+  engine_.tick(at("p1", 6));
+  const auto notices = engine_.take_notices();
+  for (const auto& n : notices) EXPECT_NE(n.kind, "goal_cancelled") << n.text;
+  const auto stuck = std::ranges::find(notices, std::string{"planner_stuck"}, &EngineNotice::kind);
+  ASSERT_NE(stuck, notices.end());
+  EXPECT_THAT(stuck->text, HasSubstr("no plan for m1, which have no deadline"));
+  EXPECT_EQ(engine_.goals().size(), 2U) << "nothing is cancelled";
+  EXPECT_EQ(current(), "none") << "the plan is dropped: Select Task drives";
+  EXPECT_TRUE(engine_.stalled());
+  // The next event plans again.
+  fake_.refuse = nullptr;
+  engine_.new_goal(delivery("m2", "p3", "p1"), at("p1", 10));
+  engine_.tick(at("p1", 11));
+  EXPECT_FALSE(engine_.stalled());
+  EXPECT_NE(current(), "none");
+}
+
+TEST_F(EngineTest, AGuardIsGivenUpOnlyWhenNotEvenTheTopSpeedReachesIt) {
+  // 20 m to p3 at 1 m/s is 20 s: a Guard at 15 s is out of reach at the
+  // average speed, within it at 2 m/s (10 s); one at 8 s is not.
+  ReactiveEngine engine(domain_, fake_, line_world(), {.anytime = false, .top_speed = 2.0});
+  engine.new_goal(guard("g1", "p3", 15, 20), at("p1", 0));  // must begin by 15 s
+  engine.new_goal(guard("g2", "p3", 200, 20), at("p1", 0));
+  engine.tick(at("p1", 1));
+  ASSERT_NE(engine.current(), nullptr);
+  EXPECT_EQ(engine.goals().size(), 2U);
+  ReactiveEngine late(domain_, fake_, line_world(), {.anytime = false, .top_speed = 2.0});
+  late.new_goal(guard("g3", "p3", 8, 20), at("p1", 0));  // must begin by 8 s: 10 s away at best
+  late.tick(at("p1", 1));
+  std::vector<std::string> cancelled;
+  for (const auto& n : late.take_notices())
+    if (n.kind == "goal_cancelled") cancelled.push_back(n.text);
+  EXPECT_THAT(cancelled, ::testing::ElementsAre("goal g3 cancelled: no plan reaches it even at the robot's top speed"));
+}
+
+TEST_F(EngineTest, TheSameActionMissedTwiceStallsThePlanUntilTheNextEvent) {
+  engine_.new_goal(delivery("m1", "p2", "p3"), at("p1", 0));
+  engine_.tick(at("p1", 1));
+  ASSERT_EQ(current(), "goto p2");
+  engine_.action_failed(at("p1", 5));
+  engine_.tick(at("p1", 6));
+  EXPECT_EQ(current(), "goto p2") << "the first failure replans: the same plan";
+  EXPECT_FALSE(engine_.stalled());
+  engine_.take_notices();
+  engine_.action_failed(at("p1", 9));
+  EXPECT_TRUE(engine_.stalled());
+  EXPECT_EQ(current(), "none");
+  EXPECT_THAT(notices_of("plan_stalled"), ::testing::ElementsAre(HasSubstr("goto p2 failed 2 times in a row")));
+  const int calls = fake_.calls;
+  engine_.tick(at("p1", 200));
+  EXPECT_EQ(fake_.calls, calls) << "stalled, it does not plan by itself";
+  engine_.replan("a message changed hands", at("p1", 201));
+  engine_.tick(at("p1", 202));
+  EXPECT_EQ(current(), "goto p2");
+}
+
+TEST_F(EngineTest, GuardsOverlappingAtOnePlaceAreKeptTogether) {
+  // Two Guards at p2, the second beginning before the first ends: the
+  // robot does one thing at a time, yet standing there keeps both.
+  engine_.new_goal(guard("g1", "p2", 30, 60), at("p1", 0));
+  engine_.new_goal(guard("g2", "p2", 60, 60), at("p1", 0));
+  engine_.tick(at("p1", 1));
+  EXPECT_TRUE(engine_.take_notices().size() == 1U) << "one planner call, nothing cancelled";
+  ASSERT_EQ(engine_.goals().size(), 2U);
+  ASSERT_EQ(engine_.plan().size(), 2U);
+  const PlannedAction& g = engine_.plan()[1];
+  EXPECT_EQ(g.describe(), "guard g1 at p2");
+  EXPECT_THAT(g.guards, ::testing::ElementsAre("g1", "g2"));
+  EXPECT_GE(g.end(), 120.0 - 5.0 - 1e-6) << "it lasts to the second one's end, less the early start";
 }
 
 TEST_F(EngineTest, ActionFailedReplansAndKeepsItsGoalWhenAPlanExists) {

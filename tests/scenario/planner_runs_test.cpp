@@ -88,7 +88,9 @@ TEST(BlockedCorridor, AnActionTimesOutAndThePlanChanges) {
   const auto cancelled = events_named(r, "goal_cancelled");
   ASSERT_EQ(cancelled.size(), 1U);
   EXPECT_EQ(cancelled[0]["goal"], "guard1");
-  EXPECT_THAT(cancelled[0]["summary"].get<std::string>(), HasSubstr("its action timed out"));
+  // Given up when a plan from where the robot is no longer reaches it in
+  // time, at the timeout or when the sensed state shows it late.
+  EXPECT_THAT(cancelled[0]["summary"].get<std::string>(), HasSubstr("no plan reaches it"));
   EXPECT_EQ(task(r, "guard1")["status"], "cancelled");
   EXPECT_EQ(task(r, "msg1")["status"], "completed");
   // Before: east to p7; after the timeout: west, for the delivery.
@@ -106,7 +108,8 @@ TEST(TooManyTasks, TheLowerPriorityGuardIsCancelledAndTheRestDoneOnTime) {
   const auto cancelled = events_named(r, "goal_cancelled");
   ASSERT_EQ(cancelled.size(), 1U);
   EXPECT_EQ(cancelled[0]["goal"], "guard2");
-  EXPECT_EQ(cancelled[0]["summary"], "goal guard2 cancelled: it cannot be met together with guard1, msg1");
+  EXPECT_EQ(cancelled[0]["summary"],
+            "goal guard2 cancelled: it cannot be met together with guard1, msg1 even at the robot's top speed");
   EXPECT_EQ(task(r, "guard2")["status"], "cancelled");
   EXPECT_EQ(task(r, "guard1")["status"], "completed");
   EXPECT_EQ(task(r, "guard1")["on_time"], true);
@@ -137,6 +140,50 @@ TEST(BatteryMidPlan, ChargingComesFirstThenThePlanResumes) {
   EXPECT_TRUE(resumed);
   EXPECT_EQ(task(r, "msg1")["status"], "completed");
   EXPECT_EQ(task(r, "msg2")["status"], "completed");
+}
+
+// What the decision-quality issue found, each as a scenario: the planner's
+// state is where the robot is, a plan that makes no progress stands back,
+// goals are dropped only when they cannot be met.
+TEST(RequestOnTheWay, PlansBeginWhereTheRobotIsAndEverythingIsDone) {
+  const RunFiles r = run("planner/request_on_the_way.yaml");
+  for (const char* id : {"msg1", "guard1", "msg2"}) EXPECT_EQ(task(r, id)["status"], "completed") << id;
+  EXPECT_EQ(task(r, "guard1")["on_time"], true);
+  EXPECT_LT(r.summary["longest_standstill_s"].get<double>(), 60.0);
+  EXPECT_TRUE(events_named(r, "goal_cancelled").empty());
+}
+
+TEST(OverlappingGuards, BothAreKeptAtTheirPlaceAndNothingIsCancelled) {
+  const RunFiles r = run("planner/overlapping_guards.yaml");
+  EXPECT_EQ(task(r, "guard1")["on_time"], true);
+  EXPECT_EQ(task(r, "guard2")["on_time"], true);
+  EXPECT_EQ(task(r, "msg1")["status"], "completed");
+  EXPECT_TRUE(events_named(r, "goal_cancelled").empty());
+  for (const auto& e : events_named(r, "planner_call"))
+    EXPECT_THAT(e["summary"].get<std::string>(), ::testing::Not(HasSubstr("no plan"))) << e.dump();
+}
+
+TEST(CancelledWhileCarrying, TheOtherTasksAreStillPlannedAndDone) {
+  const RunFiles r = run("planner/cancelled_while_carrying.yaml");
+  EXPECT_EQ(task(r, "msg1")["status"], "cancelled");
+  EXPECT_EQ(task(r, "msg2")["status"], "completed");
+  EXPECT_EQ(task(r, "guard1")["on_time"], true);
+  EXPECT_TRUE(events_named(r, "goal_cancelled").empty()) << "the planner itself cancels nothing";
+}
+
+TEST(StalledPlan, PlanStandsBackSelectTaskDrivesAndEveryTaskIsDone) {
+  const RunFiles r = run("planner/stalled_plan.yaml");
+  const auto stalled = events_named(r, "plan_stalled");
+  ASSERT_FALSE(stalled.empty());
+  EXPECT_THAT(stalled[0]["summary"].get<std::string>(), HasSubstr("goto p3"));
+  const double when = stalled[0]["t"].get<double>();
+  // Standing back, Plan recommends nothing until the message at p3 is got.
+  const double got = message_got_at(r, "msg1");
+  EXPECT_GT(got, 8 * 60.0) << "behind the door until 8:00";
+  for (const auto& [t, where] : plan_journeys(r)) EXPECT_TRUE(t < when || t >= got) << where << " at " << t;
+  EXPECT_EQ(task(r, "msg1")["status"], "completed");
+  EXPECT_EQ(task(r, "msg2")["status"], "completed");
+  EXPECT_TRUE(events_named(r, "goal_cancelled").empty());
 }
 
 RunFiles run_with_planner(const std::string& scenario, const std::string& tag, const nlohmann::json& planner) {
