@@ -138,7 +138,7 @@ class ScenarioReader {
     file_.reject_unknown_keys(node,
                               {"enabled", "engine", "command", "speed", "message_seconds", "guard_early",
                                "leg_overhead", "latency", "time_limit", "max_expansions", "anytime", "timeout_margin",
-                               "timeout_slack", "priorities", "threaded", "period"},
+                               "top_speed", "stand_still", "timeout_slack", "priorities", "threaded", "period"},
                               "planner");
     s.planner = to_json(node);
     s.planner_enabled = file_.get_or<bool>(node, "enabled", false, "true or false");
