@@ -288,9 +288,18 @@ void PlanMotivation::withdraw(MotivationContext& c) {
 void PlanMotivation::express(MotivationContext& c) {
   TaskWorkspace& dtw = c.workspace();
   const reactive::PlannedAction* a = engine_->current();
+  // The task the action's primitive task goes under: its goal's, or for a
+  // Guard standing for several the first still open (a closed task takes
+  // no children).
   const auto parent_of = [&](const std::string& goal) {
-    const auto it = task_of_goal_.find(goal);
-    return it == task_of_goal_.end() ? TaskId{} : it->second;
+    std::vector<std::string> candidates{goal};
+    if (a != nullptr && a->goal == goal) candidates.insert(candidates.end(), a->guards.begin(), a->guards.end());
+    for (const std::string& g : candidates) {
+      const auto it = task_of_goal_.find(g);
+      if (it == task_of_goal_.end()) continue;
+      if (const auto t = dtw.find(it->second); t && t->is_open()) return it->second;
+    }
+    return TaskId{};
   };
   const auto still_open = [&](TaskId& t) {
     if (!t) return false;

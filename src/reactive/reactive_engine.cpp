@@ -186,6 +186,7 @@ void ReactiveEngine::adopt(const GoalPlan& r, const std::string& reason, double 
   // The plan's times are those of the state it was made from; the robot is
   // behind it by the latency, which the projection and timeouts allow for.
   plan_ = to_actions(r.plan, origin);
+  plan_at_top_speed_ = r.at_top_speed;
   name_merged_guards(plan_, goals_);
   index_ = 0;
   current_since_ = now;
@@ -219,7 +220,10 @@ void ReactiveEngine::action_failed(const planner::RobotNow& now) {
 }
 
 void ReactiveEngine::sensed(const planner::RobotNow& now, double eta) {
-  if (call_ || current() == nullptr) return;
+  // A plan that holds only at the top speed is tight by design: projecting
+  // it at the average speed would call it late at every step. Its actions'
+  // timeouts watch it instead.
+  if (call_ || current() == nullptr || plan_at_top_speed_) return;
   if (projection_valid(now, eta)) return;
   notices_.push_back({now.time, "plan_invalid", "", "the rest of the plan, projected from the sensed state, fails"});
   request("sensed data", now);

@@ -119,6 +119,7 @@ class ReactiveEngine {
   int failures_ = 0;
   std::map<std::string, int> misses_;  // by action, since the last progress
   bool stalled_ = false;
+  bool plan_at_top_speed_ = false;
 };
 
 }  // namespace mba::reactive
