@@ -32,6 +32,17 @@ add_dependencies(test_scenario mba)
 mba_add_test(viz viz scenario)
 # Threaded code; .ci/run runs this label under ThreadSanitizer too.
 mba_add_test(threaded core reactive)
+# The evaluation module, the lab map and the stand-still watch.
+mba_add_test(evaluation evaluation)
+# The decision-quality suite on its fixed 20 scenarios: minutes of runs, in a
+# test of its own labelled `decision` too, so that sanitizer runs can leave
+# it out (-LE decision).
+add_executable(test_decision ${CMAKE_CURRENT_SOURCE_DIR}/evaluation/decision/decision_quality_test.cpp)
+target_link_libraries(test_decision PRIVATE mba::evaluation GTest::gtest GTest::gtest_main)
+target_compile_definitions(test_decision PRIVATE MBA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME DecisionQuality.FixedTwentyScenarios COMMAND test_decision
+         --gtest_filter=DecisionQuality.FixedTwentyScenarios)
+set_tests_properties(DecisionQuality.FixedTwentyScenarios PROPERTIES LABELS "evaluation;decision" TIMEOUT 1500)
 
 # Whole-project checks.
 add_test(NAME check.format COMMAND ${PROJECT_SOURCE_DIR}/tools/check-format.sh)

@@ -21,7 +21,9 @@ declare -A allowed=(
   [behaviors]="core nav geometry"
   [motivations]="core nav reactive planner pddl geometry"
   [scenario]="*"
+  [evaluation]="scenario motivations nav io geometry core"
   [viz]="geometry nav io"
+  [net]="core geometry"
 )
 
 status=0

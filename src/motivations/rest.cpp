@@ -69,7 +69,10 @@ void RestMotivation::tick(MotivationContext& c) {
       const auto place = next_location(task);
       const auto stay = stays_.find(task.id);
       if (stay == stays_.end()) {
-        if (!place || !world_.is_at(*place, robot) || !stays_.empty()) continue;
+        // Stays at the place the robot is at run side by side: two Guards
+        // whose periods overlap, or a message given while a Guard waits
+        // to begin, are each kept by the robot standing there.
+        if (!place || !world_.is_at(*place, robot)) continue;
         const TaskId rest = c.submit(std::string{tasks::kRest}, {{"area", WaypointRef{*place}}}, task.id);
         c.recommend(rest, Recommendation::Recommend);
         stays_[task.id] = {rest, c.now()};

@@ -11,7 +11,8 @@ namespace mba {
 // Guard's area it rests until the guard period is over (and fails the Guard
 // once its period has passed without it); at a Deliver-Message's `from` and
 // `to` it stops briefly to get and to give the message; at the dock, during
-// a Recharge, until the battery is full. It completes those tasks.
+// a Recharge, until the battery is full. It completes those tasks. Stays for
+// several tasks at one place run side by side.
 //
 // Settings: message_seconds (5), full_battery (0.95), period (0.2 s).
 class RestMotivation final : public Motivation {

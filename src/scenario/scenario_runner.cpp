@@ -13,6 +13,7 @@
 #include "motivations/paper_tasks.hpp"
 #include "motivations/plan_motivation.hpp"
 #include "motivations/standard_motivations.hpp"
+#include "scenario/standstill_watch.hpp"
 #include "scenario/task_ledger.hpp"
 #include "sim/simulator.hpp"
 #include "trace/event_log.hpp"
@@ -118,6 +119,8 @@ RunResult run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
     if (name == "Plan") {
       for (const auto& [key, value] : spec.planner.items()) config[key] = value;
       config["enabled"] = options.planner.value_or(spec.planner_enabled);
+      // A Guard is given up only when the robot's own top speed cannot reach it.
+      if (!config.contains("top_speed")) config["top_speed"] = spec.max_speed;
     }
     auto motivation = motivation_registry.create(name, config);
     if (name == "Plan") plan = dynamic_cast<PlanMotivation*>(motivation.get());
@@ -147,6 +150,7 @@ RunResult run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
   layer.add_observer(log);
   TaskLedger ledger{workspace};
   GuardWatch guards{workspace, world};
+  StandstillWatch standstill{workspace, world};
   TraceRecorder trace{workspace, [&](const std::string& row) {
                         trace_file << row << '\n';
                         trace_file.flush();
@@ -204,6 +208,7 @@ RunResult run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
                      log.write(now, "planner", {{"enabled", on}});
                    }
                    guards.check(now, simulator.true_pose().position);
+                   standstill.check(now, simulator.true_pose().position);
                    const Pose2& pose = simulator.true_pose();
                    log.write(now, "pose", {{"x", pose.position.x}, {"y", pose.position.y}, {"theta", pose.theta}});
                    if (!spec.people.empty()) {
@@ -254,6 +259,9 @@ RunResult run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
         {"calls", plan != nullptr ? plan->calls() : 0},
         {"failures", plan != nullptr ? plan->failures() : 0}}},
       {"tasks", ledger.to_json()},
+      {"longest_standstill_s", to_seconds(standstill.longest())},
+      {"longest_standstill_at_s",
+       standstill.longest_began() ? nlohmann::json(to_seconds(*standstill.longest_began())) : nlohmann::json(nullptr)},
   };
   std::ofstream(options.out / "summary.json") << result.summary.dump(2) << '\n';
   event_file.flush();

@@ -115,3 +115,27 @@ set_tests_properties(cli.plan_no_polish_external PROPERTIES PASS_REGULAR_EXPRESS
 set_tests_properties(cli.plan_small cli.plan_bad_input cli.plan_bad_input_says_where cli.validate_good cli.validate_wrong
                      cli.validate_wrong_says_line cli.plan_search cli.plan_bad_search cli.plan_no_polish
                      cli.plan_no_polish_external PROPERTIES LABELS cli)
+
+# The second floor's map (maps/lab.*) and mba eval.
+add_test(NAME cli.map_check_lab COMMAND ${_mba} map check ${PROJECT_SOURCE_DIR}/maps/lab.waypoints.yaml)
+set_tests_properties(cli.map_check_lab PROPERTIES PASS_REGULAR_EXPRESSION
+                     "720 x 560 cells of 0.05 m.*waypoint p10.*ok: every waypoint reachable")
+add_test(NAME cli.eval_help COMMAND ${_mba} eval --help)
+set_tests_properties(cli.eval_help PROPERTIES PASS_REGULAR_EXPRESSION
+                     "--count.*--seed.*--maps.*--jobs.*--out.*--check.*--scenario.*--seeds")
+add_test(NAME cli.eval_bad_count COMMAND ${CMAKE_COMMAND} -DCOMMAND=${_mba} -DEXPECT=2 -DARGS=eval\;--count\;0
+                                      -P ${CMAKE_CURRENT_SOURCE_DIR}/exit_status.cmake)
+set_tests_properties(cli.eval_bad_count PROPERTIES PASS_REGULAR_EXPRESSION "--count: expected a whole number from 1")
+add_test(NAME cli.eval_unknown_map COMMAND ${CMAKE_COMMAND} -DCOMMAND=${_mba} -DEXPECT=2 -DARGS=eval\;--maps\;mars
+                                        -P ${CMAKE_CURRENT_SOURCE_DIR}/exit_status.cmake)
+set_tests_properties(cli.eval_unknown_map PROPERTIES PASS_REGULAR_EXPRESSION "--maps: no waypoints file")
+add_test(NAME cli.eval_unknown_option COMMAND ${CMAKE_COMMAND} -DCOMMAND=${_mba} -DEXPECT=2 -DARGS=eval\;--frobnicate
+                                           -P ${CMAKE_CURRENT_SOURCE_DIR}/exit_status.cmake)
+set_tests_properties(cli.eval_unknown_option PROPERTIES PASS_REGULAR_EXPRESSION "unexpected argument '--frobnicate'")
+# A given scenario file, run on and off: the table, the targets and eval.json.
+add_test(NAME cli.eval_scenario COMMAND ${_mba} eval --scenario ${CMAKE_CURRENT_SOURCE_DIR}/short_run.yaml --seeds 2
+                                        --jobs 2 --out ${_out}/eval_short)
+set_tests_properties(cli.eval_scenario PROPERTIES PASS_REGULAR_EXPRESSION
+                     "short-run-s1 .*short-run-s2 .*totals over 2 scenarios.*targets.*wrote .*eval.json")
+set_tests_properties(cli.map_check_lab cli.eval_help cli.eval_bad_count cli.eval_unknown_map cli.eval_unknown_option
+                     cli.eval_scenario PROPERTIES LABELS cli)

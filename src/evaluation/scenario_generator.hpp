@@ -1,0 +1,65 @@
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "evaluation/place_distances.hpp"
+#include "motivations/requests.hpp"
+
+namespace mba::evaluation {
+
+struct GeneratorOptions {
+  std::uint64_t seed = 1;
+  std::string name;        // default eval-NNNN, the seed in four digits
+  double max_speed = 0.5;  // the robot's top speed, m/s
+};
+
+// How a generated Guard was made to relate to an earlier one: what the
+// scenario tests, written into the file as a comment.
+enum class GuardRelation { First, Keepable, ClashByOverlap, ClashByTravel, SameAreaOverlap, Independent };
+[[nodiscard]] const char* to_string(GuardRelation relation);
+
+struct GeneratedGuard {
+  std::string id;
+  GuardRelation relation = GuardRelation::First;
+  std::string after;  // the earlier Guard it relates to; empty for the first and independent ones
+  bool late = false;  // requested with just enough time to cross the map
+};
+
+// A random scenario for the decision-quality evaluation (docs/EVALUATION.md):
+// the robot starts at a random waypoint; 1 to 4 Guards of 60 to 300 s, some
+// that can all be kept, some that clash (overlapping at different areas, or
+// too close in time for the travel between them), sometimes two at the same
+// area whose periods overlap; 2 to 8 deliveries requested before and between
+// the Guards; every request in the first ten minutes. Every Guard is
+// requested at least long enough before its start to cross the map at 0.8
+// times the top speed, and a margin, so the first Guard of any chain can be
+// reached from anywhere; some only just so (late requests). The duration
+// leaves time for every task: the Guards, then all deliveries one after the
+// other at 0.3 m/s, and a minute, at most 60 minutes.
+struct GeneratedScenario {
+  std::string name;
+  std::uint64_t seed = 1;
+  std::string start;  // a waypoint
+  double max_speed = 0.5;
+  TimePoint duration;
+  std::vector<UserRequest> requests;  // in time order
+  std::vector<GeneratedGuard> guards;
+  int keepable_guards = 0;  // the oracle's bound (guard_oracle.hpp)
+};
+
+// The same seed and map give the same scenario on every machine.
+[[nodiscard]] GeneratedScenario generate_scenario(const PlaceDistances& map, const GeneratorOptions& options);
+
+// The scenario file's text (the format of docs/SCENARIOS.md), naming the
+// waypoints file as `waypoints_ref`.
+[[nodiscard]] std::string scenario_yaml(const GeneratedScenario& scenario, const std::string& waypoints_ref);
+
+// Writes `folder/<name>.yaml`, naming the map's waypoints file relative to
+// it, and returns the file's path.
+std::filesystem::path write_scenario(const GeneratedScenario& scenario, const PlaceDistances& map,
+                                     const std::filesystem::path& folder);
+
+}  // namespace mba::evaluation

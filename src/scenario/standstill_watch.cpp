@@ -1,0 +1,46 @@
+#include "scenario/standstill_watch.hpp"
+
+#include "motivations/paper_tasks.hpp"
+
+namespace mba {
+
+namespace {
+
+// Slack around a place, as the GuardWatch allows a robot jostled by Avoid.
+constexpr double kPlaceSlack = 0.3;
+
+}  // namespace
+
+StandstillWatch::StandstillWatch(const TaskWorkspace& workspace, const WorldModel& world, double radius)
+    : workspace_(workspace), world_(world), radius_(radius) {}
+
+bool StandstillWatch::idle_with_work(Vec2 robot) const {
+  bool work = false;
+  for (const Task& task : workspace_.query({.open_only = true})) {
+    if (!tasks::is_high_level(task.type)) continue;
+    work = true;
+    const auto place = next_location(task);
+    if (!place) continue;
+    const auto centre = world_.position_of(*place);
+    if (centre && distance(*centre, robot) < world_.radius_of(*place) + kPlaceSlack) return false;
+  }
+  return work;
+}
+
+void StandstillWatch::check(TimePoint now, Vec2 robot) {
+  if (!idle_with_work(robot)) {
+    since_.reset();
+    return;
+  }
+  if (!since_ || distance(anchor_, robot) > radius_) {
+    since_ = now;  // moved off (or a new stand): it begins here
+    anchor_ = robot;
+    return;
+  }
+  if (now - *since_ > longest_) {
+    longest_ = now - *since_;
+    longest_began_ = since_;
+  }
+}
+
+}  // namespace mba

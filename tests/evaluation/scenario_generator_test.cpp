@@ -1,0 +1,146 @@
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <set>
+
+#include "evaluation/guard_oracle.hpp"
+#include "evaluation/scenario_generator.hpp"
+#include "evaluation/seeded_random.hpp"
+#include "scenario/scenario_file.hpp"
+
+namespace mba::evaluation {
+namespace {
+
+const std::filesystem::path kMaps = MBA_SOURCE_DIR "/maps";
+
+// The two maps' places and distances, built once for each test.
+class ScenarioGenerator : public ::testing::Test {
+ protected:
+  const PlaceDistances& office() const { return office_; }
+  const PlaceDistances& lab() const { return lab_; }
+
+ private:
+  PlaceDistances office_{kMaps / "office.waypoints.yaml"};
+  PlaceDistances lab_{kMaps / "lab.waypoints.yaml"};
+};
+
+std::string bytes(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+TEST(SeededRandom, DrawsDependOnlyOnTheSeed) {
+  // mt19937_64's sequence is fixed by the standard, and the rules that turn
+  // it into numbers are ours: these are the same on every machine.
+  SeededRandom r{42};
+  std::vector<std::int64_t> dice;
+  for (int i = 0; i < 8; ++i) dice.push_back(r.integer(1, 6));
+  SeededRandom again{42};
+  for (int i = 0; i < 8; ++i) EXPECT_EQ(again.integer(1, 6), dice[static_cast<std::size_t>(i)]);
+  SeededRandom other{43};
+  std::vector<std::int64_t> other_dice;
+  for (int i = 0; i < 8; ++i) other_dice.push_back(other.integer(1, 6));
+  EXPECT_NE(dice, other_dice);
+}
+
+TEST(SeededRandom, StaysInItsBoundsAndReachesThem) {
+  SeededRandom r{7};
+  std::set<std::int64_t> seen;
+  for (int i = 0; i < 2000; ++i) {
+    const auto v = r.integer(-2, 3);
+    ASSERT_GE(v, -2);
+    ASSERT_LE(v, 3);
+    seen.insert(v);
+    const double x = r.real(1.5, 2.5);
+    ASSERT_GE(x, 1.5);
+    ASSERT_LT(x, 2.5);
+    ASSERT_LT(r.index(3), 3U);
+  }
+  EXPECT_EQ(seen.size(), 6U);
+  EXPECT_EQ(r.integer(5, 5), 5);
+}
+
+TEST_F(ScenarioGenerator, TheSameSeedGivesTheSameBytes) {
+  const auto dir = std::filesystem::temp_directory_path() / "mba_generator_same";
+  std::filesystem::remove_all(dir);
+  for (const PlaceDistances* map : {&office(), &lab()}) {
+    const auto first = bytes(write_scenario(generate_scenario(*map, {.seed = 17}), *map, dir));
+    const auto second = bytes(write_scenario(generate_scenario(*map, {.seed = 17}), *map, dir));
+    EXPECT_FALSE(first.empty());
+    EXPECT_EQ(first, second);
+    EXPECT_NE(scenario_yaml(generate_scenario(*map, {.seed = 17}), "w.yaml"),
+              scenario_yaml(generate_scenario(*map, {.seed = 18}), "w.yaml"));
+  }
+}
+
+TEST_F(ScenarioGenerator, NamesTheMapRelativeToTheFileInTheSameTree) {
+  const auto dir = std::filesystem::temp_directory_path() / "mba_generator_ref";
+  const auto file = write_scenario(generate_scenario(lab(), {.seed = 3}), lab(), dir);
+  const ScenarioSpec spec = load_scenario(file);
+  EXPECT_EQ(std::filesystem::weakly_canonical(spec.waypoints),
+            std::filesystem::weakly_canonical(kMaps / "lab.waypoints.yaml"));
+  EXPECT_EQ(spec.name, "eval-0003");
+}
+
+// Every generated scenario is a valid scenario file and keeps the rules of
+// docs/EVALUATION.md; over 40 seeds each kind of Guard shows up.
+TEST_F(ScenarioGenerator, ScenariosAreValidOnBothMaps) {
+  const auto dir = std::filesystem::temp_directory_path() / "mba_generator_valid";
+  std::filesystem::remove_all(dir);
+  std::map<GuardRelation, int> relations;
+  int late = 0;
+  int clashing = 0;
+  int all_keepable = 0;
+  for (const PlaceDistances* map : {&office(), &lab()}) {
+    // The lead a Guard's request must give: crossing the map at 0.8 x 0.5 m/s, and 30 s.
+    const double lead = map->diameter() / (0.8 * 0.5) + 30.0;
+    for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+      SCOPED_TRACE(::testing::Message() << map->file() << " seed " << seed);
+      const GeneratedScenario g = generate_scenario(*map, {.seed = seed});
+      const ScenarioSpec spec = load_scenario(write_scenario(g, *map, dir));
+      ASSERT_EQ(spec.requests.size(), g.requests.size());
+      EXPECT_EQ(spec.seed, seed);
+      EXPECT_NE(map->places().find(spec.start), nullptr);
+      EXPECT_DOUBLE_EQ(spec.max_speed, 0.5);
+      const OracleTasks tasks = oracle_tasks(spec.requests);
+      EXPECT_GE(tasks.guards.size(), 1U);
+      EXPECT_LE(tasks.guards.size(), 4U);
+      EXPECT_GE(tasks.deliveries.size(), 2U);
+      EXPECT_LE(tasks.deliveries.size(), 8U);
+      double last_end = 0.0;
+      for (const auto& r : spec.requests) {
+        EXPECT_GE(to_seconds(r.at), 0.0);
+        EXPECT_LE(to_seconds(r.at), 600.0) << r.id;
+      }
+      for (const auto& guard : tasks.guards) {
+        EXPECT_GE(guard.start_s - guard.requested_s, lead) << guard.id;
+        EXPECT_GE(guard.duration_s, 60.0);
+        EXPECT_LE(guard.duration_s, 300.0);
+        last_end = std::max(last_end, guard.end_s());
+      }
+      for (const auto& d : tasks.deliveries) EXPECT_NE(d.from, d.to);
+      const TravelMetres metres = [map](const std::string& a, const std::string& b) { return map->metres(a, b); };
+      const int keepable = guards_upper_bound(tasks.guards, metres, 0.5).keepable;
+      EXPECT_EQ(keepable, g.keepable_guards);
+      EXPECT_GE(keepable, 1);  // every Guard can be reached: one at least can be kept
+      EXPECT_GT(to_seconds(spec.duration), last_end);
+      EXPECT_GT(to_seconds(spec.duration), deliveries_lower_bound_s(tasks.deliveries, metres, 0.5));
+      EXPECT_LE(to_seconds(spec.duration), 3600.0);
+      for (const auto& about : g.guards) {
+        ++relations[about.relation];
+        late += about.late ? 1 : 0;
+      }
+      clashing += keepable < static_cast<int>(tasks.guards.size()) ? 1 : 0;
+      all_keepable += tasks.guards.size() >= 2 && keepable == static_cast<int>(tasks.guards.size()) ? 1 : 0;
+    }
+  }
+  for (const auto r : {GuardRelation::First, GuardRelation::Keepable, GuardRelation::ClashByOverlap,
+                       GuardRelation::ClashByTravel, GuardRelation::SameAreaOverlap})
+    EXPECT_GT(relations[r], 0) << to_string(r);
+  EXPECT_GT(late, 0);
+  EXPECT_GT(clashing, 0);
+  EXPECT_GT(all_keepable, 0);
+}
+
+}  // namespace
+}  // namespace mba::evaluation
