@@ -24,8 +24,11 @@ bool has_deadline(const Goal& g) { return std::holds_alternative<planner::GuardG
 constexpr std::size_t kExhaustiveGuards = 6;
 
 // The sets of Guards to try keeping, best first: the highest sum of
-// priorities, then the most Guards, then those requested earliest. Each is a
-// bit mask over `guards`; the full set and the empty one are left out.
+// priorities, then the most Guards, then the set that frees the robot
+// soonest (its last Guard's end earliest: as in interval scheduling, it
+// leaves the most room for what is requested next), then those requested
+// earliest. Each is a bit mask over `guards`; the full set and the empty one
+// are left out.
 std::vector<unsigned> keep_orders(const std::vector<Goal>& guards) {
   const unsigned full = (1U << guards.size()) - 1U;
   std::vector<unsigned> masks;
@@ -35,6 +38,12 @@ std::vector<unsigned> keep_orders(const std::vector<Goal>& guards) {
     for (std::size_t i = 0; i < guards.size(); ++i)
       if ((m >> i & 1U) != 0U) v += guards[i].priority;
     return v;
+  };
+  const auto frees_at = [&](unsigned m) {
+    double end = 0.0;
+    for (std::size_t i = 0; i < guards.size(); ++i)
+      if ((m >> i & 1U) != 0U) end = std::max(end, std::get<planner::GuardGoal>(guards[i].what).latest_end);
+    return end;
   };
   // Earliest requested first: the mask whose lowest differing bit is set.
   const auto earlier = [](unsigned a, unsigned b) {
@@ -46,6 +55,7 @@ std::vector<unsigned> keep_orders(const std::vector<Goal>& guards) {
     const double vb = value(b);
     if (va != vb) return va > vb;
     if (std::popcount(a) != std::popcount(b)) return std::popcount(a) > std::popcount(b);
+    if (frees_at(a) != frees_at(b)) return frees_at(a) < frees_at(b);
     return earlier(a, b);
   });
   return masks;

@@ -58,7 +58,8 @@ struct GoalPlanningRequest {
 // neither gives a plan, some Guards cannot be met: `drop_first` (the goal of
 // an action that failed) goes first if it is a Guard, then the most valuable
 // set of the others that a plan meets is kept (the highest sum of
-// priorities, then the most Guards, then the earliest requested), and the
+// priorities, then the most Guards, then the set whose last Guard ends
+// first, then the earliest requested), and the
 // rest are dropped, each with its reason. A delivery has no deadline: it is
 // never dropped, only planned after the rest; when not even the deliveries
 // alone can be planned, nothing is dropped and the result is `stuck`.

@@ -260,6 +260,17 @@ TEST_F(EngineTest, KeepsTheMostValuableGoalsThatCanBeMet) {
   EXPECT_NE(current(), "none");
 }
 
+TEST_F(EngineTest, AmongEqualChoicesTheGuardsThatFreeTheRobotSoonestAreKept) {
+  // Two Guards of equal value whose periods clash: the one requested first
+  // ends later. Keeping the one that ends first leaves room for what comes.
+  fake_.refuse = [](const std::vector<std::string>& objects) { return has(objects, "g1") && has(objects, "g2"); };
+  engine_.new_goal(guard("g1", "p1", 100, 200), at("p2", 0));
+  engine_.new_goal(guard("g2", "p3", 120, 60), at("p2", 0));
+  engine_.tick(at("p2", 1));
+  EXPECT_THAT(notices_of("goal_cancelled"),
+              ::testing::ElementsAre("goal g1 cancelled: it cannot be met together with g2"));
+}
+
 TEST_F(EngineTest, APlannerThatFailsLeavesNoPlanAndDropsNothing) {
   fake_.broken = true;
   engine_.new_goal(delivery("m1", "p2", "p3"), at("p1", 0));
