@@ -13,9 +13,9 @@
 #include "motivations/paper_tasks.hpp"
 #include "motivations/plan_motivation.hpp"
 #include "motivations/standard_motivations.hpp"
+#include "scenario/scenario_simulator.hpp"
 #include "scenario/standstill_watch.hpp"
 #include "scenario/task_ledger.hpp"
-#include "sim/simulator.hpp"
 #include "trace/event_log.hpp"
 #include "trace/trace_recorder.hpp"
 #include "viz/render.hpp"
@@ -24,10 +24,7 @@ namespace mba {
 
 namespace {
 
-constexpr Duration kSimStep = std::chrono::milliseconds(20);
-constexpr Duration kSensePeriod = std::chrono::milliseconds(100);
 constexpr Duration kCyclePeriod = std::chrono::milliseconds(100);
-constexpr double kRobotRadius = 0.25;
 constexpr double kPlanningRadius = 0.32;  // the robot's radius and a margin
 
 // The order the paper lists them in; it is also the order they tick in when
@@ -37,10 +34,6 @@ const std::vector<std::string> kMotivations{"Survive", "Obey", "Explore", "Rest"
 nlohmann::json settings_for(const nlohmann::json& all, const std::string& name) {
   const auto it = all.find(name);
   return it != all.end() && it->is_object() ? *it : nlohmann::json::object();
-}
-
-LaserScan to_scan(const sim::LaserReading& r) {
-  return {r.stamp, r.angle_min, r.angle_increment, r.range_max, r.ranges};
 }
 
 // Watches the robot at each Guard's area during its period: a Guard is on
@@ -87,20 +80,7 @@ RunResult run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
   const nav::WaypointMap places = nav::load_waypoints(spec.waypoints);
   const nav::CostMap costs{places.map.grid, {.robot_radius = kPlanningRadius}};
   const WorldModel world{places, costs};
-  const Vec2 start = *world.position_of(spec.start);
-  sim::SimulatorConfig sim_config;
-  sim_config.step = kSimStep;
-  sim_config.seed = seed;
-  sim_config.robot.radius = kRobotRadius;
-  sim_config.robot.max_linear = spec.max_speed;
-  sim_config.laser.range_sigma = spec.laser_noise;
-  sim_config.laser.dropout = spec.laser_dropout;
-  sim_config.odometry = {spec.odometry_noise, spec.odometry_noise, 0.0};
-  sim_config.battery.initial = spec.battery;
-  sim_config.battery.capacity_wh = spec.battery_wh;
-  sim_config.dock = places.dock;
-  sim_config.battery.dock_radius = world.radius_of(std::string{tasks::kDock});
-  sim::Simulator simulator{sim::World{places.map.grid, spec.people, spec.doors}, sim_config, {start, spec.start_yaw}};
+  sim::Simulator simulator = make_simulator(spec, places, seed);
 
   // The architecture.
   TaskTypeRegistry types;
@@ -183,14 +163,7 @@ RunResult run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
                    }
                  }});
   scheduler.add({"sensors", kSensePeriod, [&](TimePoint now) {
-                   Percepts p;
-                   p.stamp = now;
-                   p.odometry = simulator.odometry();
-                   p.velocity = {simulator.robot().linear(), simulator.robot().angular()};
-                   p.laser = to_scan(simulator.scan());
-                   p.battery = simulator.battery();
-                   p.bumper = simulator.bumper();
-                   p.docked = simulator.charging();
+                   Percepts p = sense(simulator, now);
                    p.localization = estimate;
                    percepts.publish(std::move(p));
                  }});
