@@ -32,6 +32,12 @@ add_dependencies(test_scenario mba)
 mba_add_test(viz viz scenario)
 # Threaded code; .ci/run runs this label under ThreadSanitizer too.
 mba_add_test(threaded core reactive)
+# The net module on Cyclone DDS: wire types, QoS, loopback publish/subscribe
+# (each test on a DDS domain of its own, 120-160: tests/net/test_domains.hpp),
+# and `mba echo` as a user runs it.
+mba_add_test(net net)
+target_compile_definitions(test_net PRIVATE MBA_CLI="$<TARGET_FILE:mba>")
+add_dependencies(test_net mba)
 # The evaluation module, the lab map and the stand-still watch.
 mba_add_test(evaluation evaluation)
 # The decision-quality suite on its fixed 20 scenarios: minutes of runs, in a

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   mba::cli::add_render_command(app, exit_status);
   mba::cli::add_plan_command(app, exit_status);
   mba::cli::add_compare_command(app, exit_status);
+  mba::cli::add_echo_command(app, exit_status);
   mba::cli::add_eval_command(app, exit_status);
   try {
     app.parse(argc, argv);
