@@ -4,6 +4,7 @@
 #include <fstream>
 #include <map>
 #include <memory>
+#include <thread>
 
 #include "behaviors/standard_behaviors.hpp"
 #include "core/behavior_layer.hpp"
@@ -13,6 +14,7 @@
 #include "motivations/paper_tasks.hpp"
 #include "motivations/plan_motivation.hpp"
 #include "motivations/standard_motivations.hpp"
+#include "scenario/network_robot.hpp"
 #include "scenario/scenario_simulator.hpp"
 #include "scenario/standstill_watch.hpp"
 #include "scenario/task_ledger.hpp"
@@ -80,7 +82,10 @@ RunResult run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
   const nav::WaypointMap places = nav::load_waypoints(spec.waypoints);
   const nav::CostMap costs{places.map.grid, {.robot_radius = kPlanningRadius}};
   const WorldModel world{places, costs};
-  sim::Simulator simulator = make_simulator(spec, places, seed);
+  // The robot: simulated here, or on the network.
+  NetworkRobot* const network = options.network_robot;
+  std::optional<sim::Simulator> simulator;
+  if (network == nullptr) simulator.emplace(make_simulator(spec, places, seed));
 
   // The architecture.
   TaskTypeRegistry types;
@@ -153,25 +158,31 @@ RunResult run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
   std::optional<PoseEstimate> estimate;
   std::size_t next_switch = 0;
   int collisions = 0;
-  scheduler.add({"simulator", kSimStep, [&](TimePoint now) {
-                   simulator.command(command.linear, command.angular);
-                   simulator.step();
-                   if (simulator.robot().collisions() > collisions) {
-                     collisions = simulator.robot().collisions();
-                     const Pose2& at = simulator.true_pose();
-                     log.write(now, "collision", {{"x", at.position.x}, {"y", at.position.y}, {"theta", at.theta}});
-                   }
-                 }});
+  bool robot_silent = false;
+  if (simulator) {
+    scheduler.add({"simulator", kSimStep, [&](TimePoint now) {
+                     simulator->command(command.linear, command.angular);
+                     simulator->step();
+                     if (simulator->robot().collisions() > collisions) {
+                       collisions = simulator->robot().collisions();
+                       const Pose2& at = simulator->true_pose();
+                       log.write(now, "collision", {{"x", at.position.x}, {"y", at.position.y}, {"theta", at.theta}});
+                     }
+                   }});
+  }
   scheduler.add({"sensors", kSensePeriod, [&](TimePoint now) {
-                   Percepts p = sense(simulator, now);
-                   p.localization = estimate;
-                   percepts.publish(std::move(p));
+                   std::optional<Percepts> p = simulator ? sense(*simulator, now) : network->percepts(now);
+                   if (!p) return;  // nothing heard from the robot yet
+                   p->localization = estimate;
+                   percepts.publish(std::move(*p));
                  }});
   for (auto& host : hosts) scheduler.add(host->module());
   scheduler.add({"behaviors", kCyclePeriod, [&](TimePoint now) {
                    const CycleOutput out = layer.cycle(percepts.latest(), now);
                    command = out.command;
                    estimate = out.pose_estimate;
+                   // A robot that is not there gets no motion, whatever the behaviors say.
+                   if (network != nullptr) network->command(robot_silent ? MotorCommand{} : command);
                  }});
   scheduler.add({"supervisor", seconds(1.0), [&](TimePoint now) {
                    for (; next_switch < spec.planner_switches.size() && spec.planner_switches[next_switch].at <= now;
@@ -180,9 +191,10 @@ RunResult run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
                      if (plan) plan->set_enabled(on);
                      log.write(now, "planner", {{"enabled", on}});
                    }
-                   guards.check(now, simulator.true_pose().position);
-                   standstill.check(now, simulator.true_pose().position);
-                   const Pose2& pose = simulator.true_pose();
+                   // The truth in simulation; on a robot, what it knows of itself.
+                   const Pose2 pose = simulator ? simulator->true_pose() : percepts.latest().pose();
+                   guards.check(now, pose.position);
+                   standstill.check(now, pose.position);
                    log.write(now, "pose", {{"x", pose.position.x}, {"y", pose.position.y}, {"theta", pose.theta}});
                    if (!spec.people.empty()) {
                      auto positions = nlohmann::json::array();
@@ -208,25 +220,47 @@ RunResult run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
     trace.flush(now);
     if (options.realtime) wall.sleep_until(now);
   });
-  scheduler.run_until(spec.duration);
+  if (network == nullptr) {
+    scheduler.run_until(spec.duration);
+  } else {
+    // The decision layer follows the robot's /clock (use_sim_time), or
+    // the wall clock, and says when the robot goes silent and comes back.
+    while (!scheduler.stop_requested() && clock.now() < spec.duration && !options.stop.stop_requested()) {
+      network->poll();
+      if (network->silent() != robot_silent) {
+        robot_silent = !robot_silent;
+        const std::string what = robot_silent ? "robot silent: no scan or odometry for 1 s; the motors are stopped"
+                                              : "robot back: scan and odometry again";
+        log.write(clock.now(), robot_silent ? "robot_silent" : "robot_back", {{"summary", what}});
+        trace_file << format_mm_ss(clock.now()) << "  (" << what << ")\n";
+        if (robot_silent) network->command({});
+      }
+      const auto target = options.use_sim_time ? network->clock() : std::optional{wall.now()};
+      if (target && *target > clock.now() && !robot_silent) {
+        scheduler.run_until(std::min(*target, spec.duration));
+      } else {
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      }
+    }
+    network->command({});
+  }
 
   for (const auto& e : ledger.entries()) {
     if (e.type == tasks::kGuard)
       ledger.set_on_time(e.task, e.status == TaskStatus::Succeeded && guards.on_time(e.task));
   }
+  const Pose2 final_pose = simulator ? simulator->true_pose() : percepts.latest().pose();
   RunResult result;
   result.summary = {
       {"scenario", spec.name},
       {"seed", seed},
       {"sim_time_s", to_seconds(clock.now())},
       {"wall_time_s", to_seconds(wall.now())},
-      {"distance_m", simulator.robot().distance_travelled()},
-      {"collisions", simulator.robot().collisions()},
-      {"battery", simulator.battery()},
-      {"final_pose",
-       {{"x", simulator.true_pose().position.x},
-        {"y", simulator.true_pose().position.y},
-        {"theta", simulator.true_pose().theta}}},
+      {"robot", simulator ? "simulated" : "network"},
+      {"distance_m", simulator ? simulator->robot().distance_travelled() : network->distance()},
+      {"collisions", simulator ? simulator->robot().collisions() : 0},  // a network robot's are its own
+      {"battery", simulator ? simulator->battery() : percepts.latest().battery},
+      {"final_pose", {{"x", final_pose.position.x}, {"y", final_pose.position.y}, {"theta", final_pose.theta}}},
       {"planner",
        {{"enabled", plan != nullptr && plan->enabled()},
         {"calls", plan != nullptr ? plan->calls() : 0},

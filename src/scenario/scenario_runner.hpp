@@ -4,11 +4,14 @@
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <stop_token>
 #include <string>
 
 #include "scenario/scenario_spec.hpp"
 
 namespace mba {
+
+class NetworkRobot;
 
 struct RunOptions {
   std::filesystem::path out;                           // where trace.txt, events.jsonl and summary.json go
@@ -17,6 +20,12 @@ struct RunOptions {
   bool realtime = false;                               // pace simulated time to the wall clock
   bool png = false;                                    // map.png and timeline.png besides map.svg and timeline.svg
   std::function<void(const std::string& row)> on_row;  // each trace row as it is written
+  // A robot on the network to drive instead of the simulator (`mba run
+  // --robot dds`); the run follows its /clock when use_sim_time, else the
+  // wall clock, until the scenario's end, its work done, or `stop`.
+  NetworkRobot* network_robot = nullptr;
+  bool use_sim_time = true;
+  std::stop_token stop;
 };
 
 struct RunResult {
