@@ -30,6 +30,11 @@ mba_add_test(scenario scenario)
 target_compile_definitions(test_scenario PRIVATE MBA_CLI="$<TARGET_FILE:mba>")
 add_dependencies(test_scenario mba)
 mba_add_test(viz viz scenario)
+# MBA's modules as processes on the network: the simulator, the decision
+# layer (and the planner) started, watched and killed by the tests.
+mba_add_test(network scenario net)
+target_compile_definitions(test_network PRIVATE MBA_CLI="$<TARGET_FILE:mba>")
+add_dependencies(test_network mba)
 # Threaded code; .ci/run runs this label under ThreadSanitizer too.
 mba_add_test(threaded core reactive)
 # The net module on Cyclone DDS: wire types, QoS, loopback publish/subscribe

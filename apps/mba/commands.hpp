@@ -13,6 +13,7 @@ void add_render_command(CLI::App& app, int& exit_status);
 void add_plan_command(CLI::App& app, int& exit_status);  // plan and validate
 void add_compare_command(CLI::App& app, int& exit_status);
 void add_echo_command(CLI::App& app, int& exit_status);
+void add_sim_command(CLI::App& app, int& exit_status);
 void add_eval_command(CLI::App& app, int& exit_status);
 
 }  // namespace mba::cli

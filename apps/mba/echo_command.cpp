@@ -14,23 +14,21 @@
 
 #include "commands.hpp"
 #include "net/dds_error.hpp"
-#include "net/loopback_config.hpp"
 #include "net/message_yaml.hpp"
 #include "net/participant.hpp"
 #include "net/reader.hpp"
 #include "net/topic_names.hpp"
 #include "net/topics.hpp"
+#include "network_options.hpp"
 
 namespace mba::cli {
 namespace {
 
 struct EchoOptions {
   std::string topic;
-  std::optional<int> domain;
+  NetworkOptions network;
   std::optional<int> count;
   std::optional<double> timeout;
-  std::vector<std::string> remaps;
-  bool loopback = false;
   bool best_effort = false;
 };
 
@@ -110,17 +108,6 @@ std::string topic_list(const std::vector<KnownTopic>& topics) {
   return out;
 }
 
-// ROS 2's own variable for the domain, as `ros2 topic echo` reads it.
-int default_domain() {
-  const char* env = std::getenv("ROS_DOMAIN_ID");
-  if (env == nullptr || *env == '\0') return 0;
-  char* end = nullptr;
-  const long id = std::strtol(env, &end, 10);
-  if (*end != '\0' || id < 0 || id > 232)
-    throw std::invalid_argument(fmt::format("ROS_DOMAIN_ID '{}' is not a domain id (0 to 232)", env));
-  return static_cast<int>(id);
-}
-
 int run_echo(const EchoOptions& o) {
   const auto topics = known_topics();
   std::string_view wanted = o.topic;
@@ -135,11 +122,8 @@ int run_echo(const EchoOptions& o) {
     return 2;
   }
   try {
-    net::TopicNames names;
-    for (const auto& rule : o.remaps) names.remap(rule);
-    const auto domain = static_cast<std::uint32_t>(o.domain ? *o.domain : default_domain());
-    const auto participant = o.loopback ? std::make_unique<net::Participant>(domain, net::loopback_config())
-                                        : std::make_unique<net::Participant>(domain);
+    const net::TopicNames names = topic_names(o.network);
+    const auto participant = make_participant(o.network);
     return topic->echo(Listening{*participant, names, o});
   } catch (const std::invalid_argument& e) {
     fmt::print(stderr, "mba echo: {}\n", e.what());
@@ -156,15 +140,12 @@ void add_echo_command(CLI::App& app, int& exit_status) {
   auto o = std::make_shared<EchoOptions>();
   CLI::App* cmd = app.add_subcommand("echo", "Print what is published on a topic, as `ros2 topic echo` does");
   cmd->add_option("TOPIC", o->topic, "One of the topics below (cmd_vel, scan, mba/decision ...)")->required();
-  cmd->add_option("--domain", o->domain, "DDS domain id (default: ROS_DOMAIN_ID, else 0)")->check(CLI::Range(0, 232));
   cmd->add_option("--count", o->count, "Exit after this many messages")->check(CLI::PositiveNumber);
   cmd->add_option("--timeout", o->timeout, "Give up after this many seconds (exit 1 if the messages did not come)")
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--remap", o->remaps, "FROM:=TO, as ROS 2's --remap (e.g. scan:=/robot1/scan); repeatable");
   cmd->add_flag("--best-effort", o->best_effort,
                 "Listen best effort and volatile, to hear publishers with any QoS (the first messages may be missed)");
-  cmd->add_flag("--loopback", o->loopback,
-                "Stay on this machine (tools/cyclonedds-loopback.xml) instead of CYCLONEDDS_URI's configuration");
+  add_network_options(*cmd, o->network);
   cmd->footer(topic_list(known_topics()) +
               "\nPrints each message's fields followed by ---. Exit 0 when done, 1 when --timeout passed first, "
               "2 on bad input.");

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   mba::cli::add_plan_command(app, exit_status);
   mba::cli::add_compare_command(app, exit_status);
   mba::cli::add_echo_command(app, exit_status);
+  mba::cli::add_sim_command(app, exit_status);
   mba::cli::add_eval_command(app, exit_status);
   try {
     app.parse(argc, argv);

@@ -1,13 +1,18 @@
-// `mba run SCENARIO`: a scenario in the simulator, with the paper's trace
-// printed as it goes; and `mba tasks`: the task registry.
+// `mba run SCENARIO`: a scenario in the simulator, or driving a robot on the
+// network (--robot dds), with the paper's trace printed as it goes; and
+// `mba tasks`: the task registry.
 #include <fmt/format.h>
 #include <memory>
 
 #include "commands.hpp"
 #include "io/file_error.hpp"
 #include "motivations/paper_tasks.hpp"
+#include "net/dds_error.hpp"
+#include "network_options.hpp"
+#include "scenario/network_robot.hpp"
 #include "scenario/scenario_file.hpp"
 #include "scenario/scenario_runner.hpp"
+#include "stop_signals.hpp"
 
 namespace mba::cli {
 
@@ -21,11 +26,29 @@ struct RunCommandOptions {
   bool realtime = false;
   bool quiet = false;
   bool png = false;
+  std::string robot = "sim";
+  bool wall_clock = false;
+  NetworkOptions network;
 };
 
 int run(const RunCommandOptions& o) {
+  // A robot on the network: stop signals first (before DDS starts its
+  // threads), then the participant the run's robot and planner share.
+  std::optional<StopSignals> stop;
+  std::unique_ptr<net::Participant> participant;
+  std::optional<NetworkRobot> network_robot;
+  if (o.robot == "dds") stop.emplace();
   const ScenarioSpec spec = load_scenario(o.scenario);
   RunOptions options;
+  if (o.robot == "dds") {
+    participant = make_participant(o.network);
+    network_robot.emplace(*participant, topic_names(o.network));
+    options.network_robot = &*network_robot;
+    options.use_sim_time = !o.wall_clock;
+    options.stop = stop->token();
+    fmt::print(stderr, "mba run: driving the robot on DDS domain {}, on its {}\n", participant->domain(),
+               o.wall_clock ? "wall clock" : "/clock");
+  }
   options.out = o.out.empty() ? std::filesystem::path{"runs"} / spec.name : std::filesystem::path{o.out};
   options.seed = o.seed;
   if (!o.planner.empty()) options.planner = o.planner == "on";
@@ -85,12 +108,23 @@ void add_run_command(CLI::App& app, int& exit_status) {
   cmd->add_flag("--realtime", o->realtime, "Pace simulated time to the wall clock");
   cmd->add_flag("--quiet", o->quiet, "Print only the summary, not the trace as it goes");
   cmd->add_flag("--png", o->png, "Write map.png and timeline.png besides the SVG pictures");
+  cmd->add_option("--robot", o->robot, "sim (the simulator, in this process) or dds (a robot on the network)")
+      ->check(CLI::IsMember({"sim", "dds"}));
+  cmd->add_flag("--wall-clock", o->wall_clock,
+                "With --robot dds: follow the wall clock instead of the robot's /clock (use_sim_time false)");
+  add_network_options(*cmd, o->network);
   cmd->callback([o, &exit_status] {
     try {
       exit_status = run(*o);
     } catch (const FileError& e) {
       fmt::print(stderr, "mba run: {}\n", e.what());
       exit_status = 2;
+    } catch (const std::invalid_argument& e) {
+      fmt::print(stderr, "mba run: {}\n", e.what());
+      exit_status = 2;
+    } catch (const net::DdsError& e) {
+      fmt::print(stderr, "mba run: {}\n", e.what());
+      exit_status = 1;
     }
   });
 

@@ -106,6 +106,9 @@ RunResult run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
       config["enabled"] = options.planner.value_or(spec.planner_enabled);
       // A Guard is given up only when the robot's own top speed cannot reach it.
       if (!config.contains("top_speed")) config["top_speed"] = spec.max_speed;
+      // Driving a robot on the network, the decision cycle must not wait
+      // for the planner: its calls run on a thread of their own.
+      if (options.network_robot != nullptr && !config.contains("threaded")) config["threaded"] = true;
     }
     auto motivation = motivation_registry.create(name, config);
     if (name == "Plan") plan = dynamic_cast<PlanMotivation*>(motivation.get());
@@ -158,7 +161,7 @@ RunResult run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
   std::optional<PoseEstimate> estimate;
   std::size_t next_switch = 0;
   int collisions = 0;
-  bool robot_silent = false;
+  bool robot_silent = network != nullptr;  // until it is first heard
   if (simulator) {
     scheduler.add({"simulator", kSimStep, [&](TimePoint now) {
                      simulator->command(command.linear, command.angular);
@@ -230,9 +233,11 @@ RunResult run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
       if (network->silent() != robot_silent) {
         robot_silent = !robot_silent;
         const std::string what = robot_silent ? "robot silent: no scan or odometry for 1 s; the motors are stopped"
-                                              : "robot back: scan and odometry again";
-        log.write(clock.now(), robot_silent ? "robot_silent" : "robot_back", {{"summary", what}});
-        trace_file << format_mm_ss(clock.now()) << "  (" << what << ")\n";
+                                              : "robot heard: scan and odometry";
+        log.write(clock.now(), robot_silent ? "robot_silent" : "robot_heard", {{"summary", what}});
+        const std::string row = fmt::format("{}  ({})", format_mm_ss(clock.now()), what);
+        trace_file << row << '\n';
+        if (options.on_row) options.on_row(row);
         if (robot_silent) network->command({});
       }
       const auto target = options.use_sim_time ? network->clock() : std::optional{wall.now()};

@@ -1,0 +1,204 @@
+// MBA's modules as processes on the network, as the paper ran them: the
+// simulator alone as a robot (`mba sim --dds`), the decision layer driving
+// it (`mba run --robot dds`), each started, watched and stopped by the test
+// by its pid. Loopback only, each test on a DDS domain of its own.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "mba_process.hpp"
+#include "net/loopback_config.hpp"
+#include "net/percept_conversions.hpp"
+#include "net/reader.hpp"
+#include "scenario/scenario_file.hpp"
+#include "scenario/scenario_runner.hpp"
+
+namespace mba {
+namespace {
+
+using namespace std::chrono_literals;
+using testing::MbaProcess;
+
+// DDS domains of these tests (the net tests have 120-189).
+constexpr int kTrial2Domain = 190;
+constexpr int kDecisionKilledDomain = 191;
+constexpr int kSimulatorKilledDomain = 192;
+
+const std::string kTrial2 = MBA_SOURCE_DIR "/scenarios/aaai/trial2.yaml";
+
+std::filesystem::path folder(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("mba_network_" + name);
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+std::vector<std::string> net_args(int domain) { return {"--loopback", "--domain", std::to_string(domain)}; }
+
+std::unique_ptr<MbaProcess> start_sim(const std::filesystem::path& dir, int domain, double rate,
+                                      const std::string& log = "sim.log") {
+  std::vector<std::string> args{"sim", kTrial2, "--dds", "--rate", std::to_string(rate)};
+  for (auto& a : net_args(domain)) args.push_back(a);
+  return std::make_unique<MbaProcess>(args, dir / log);
+}
+
+MbaProcess start_decision_layer(const std::filesystem::path& dir, int domain) {
+  std::vector<std::string> args{"run", kTrial2, "--robot", "dds", "--out", (dir / "run").string()};
+  for (auto& a : net_args(domain)) args.push_back(a);
+  return MbaProcess{args, dir / "run.log"};
+}
+
+nlohmann::json task(const nlohmann::json& summary, const std::string& id) {
+  for (const auto& t : summary["tasks"])
+    if (t["id"] == id) return t;
+  return {};
+}
+
+bool wait_for(const std::function<bool()>& condition, std::chrono::seconds timeout) {
+  const auto until = std::chrono::steady_clock::now() + timeout;
+  while (!condition()) {
+    if (std::chrono::steady_clock::now() > until) return false;
+    std::this_thread::sleep_for(50ms);
+  }
+  return true;
+}
+
+TEST(NetworkRun, Trial2WithTheSimulatorInAProcessOfItsOwnEndsAsInOne) {
+  const auto dir = folder("trial2");
+  const auto sim = start_sim(dir, kTrial2Domain, 20.0);
+  MbaProcess run = start_decision_layer(dir, kTrial2Domain);
+  ASSERT_TRUE(run.wait(240s)) << run.output();
+  EXPECT_EQ(run.exit_code(), 0) << run.output();
+  sim->stop();
+  const auto summary = nlohmann::json::parse(std::ifstream(dir / "run" / "summary.json"));
+  EXPECT_EQ(summary["robot"], "network");
+  // As in one process: the Guard on time, the delivery after it.
+  RunOptions options;
+  options.out = dir / "one-process";
+  const auto alone = run_scenario(load_scenario(kTrial2), options).summary;
+  for (const char* id : {"guard1", "msg1"}) {
+    EXPECT_EQ(task(summary, id)["status"], task(alone, id)["status"]) << id;
+    EXPECT_EQ(task(summary, id)["on_time"], task(alone, id)["on_time"]) << id;
+  }
+  EXPECT_EQ(task(summary, "guard1")["on_time"], true) << run.output();
+  EXPECT_GT(task(summary, "msg1")["completed_at_s"].get<double>(),
+            task(summary, "guard1")["completed_at_s"].get<double>());
+}
+
+// The robot's own view, as a ROS 2 tool would read it: odometry and /clock.
+class RobotWatch {
+ public:
+  explicit RobotWatch(int domain)
+      : participant_(static_cast<std::uint32_t>(domain), net::loopback_config()),
+        odom_(participant_, net::TopicNames{}, net::topics::odom),
+        clock_(participant_, net::TopicNames{}, net::topics::clock) {}
+
+  // Takes what came: the robot's speed and time as last heard.
+  void poll() {
+    for (const auto& o : odom_.take()) {
+      const auto r = net::from_ros_odometry(*o);
+      odometry_.emplace_back(to_seconds(r.stamp), std::abs(r.velocity.linear) + std::abs(r.velocity.angular));
+    }
+    for (const auto& c : clock_.take()) now_ = to_seconds(net::from_ros_clock(*c));
+  }
+  [[nodiscard]] double now() const { return now_; }
+  [[nodiscard]] double speed() const { return odometry_.empty() ? 0.0 : odometry_.back().second; }
+  // When the robot came to rest for good after `since`: the first reading
+  // from which every later one is still.
+  [[nodiscard]] std::optional<double> still_from(double since) const {
+    std::optional<double> from;
+    for (const auto& [t, speed] : odometry_) {
+      if (t < since) continue;
+      if (speed > 0.02) {
+        from.reset();
+      } else if (!from) {
+        from = t;
+      }
+    }
+    return from;
+  }
+
+ private:
+  net::Participant participant_;
+  net::Reader<net::ros::Odometry> odom_;
+  net::Reader<net::ros::Clock> clock_;
+  std::vector<std::pair<double, double>> odometry_;
+  double now_ = 0.0;
+};
+
+TEST(NetworkRun, TheRobotStopsWithinHalfASecondWhenTheDecisionLayerDies) {
+  const auto dir = folder("decision_killed");
+  RobotWatch robot(kDecisionKilledDomain);
+  const auto sim = start_sim(dir, kDecisionKilledDomain, 5.0);
+  MbaProcess run = start_decision_layer(dir, kDecisionKilledDomain);
+  // Killed while driving to the Guard (requested at 0:26).
+  ASSERT_TRUE(wait_for(
+      [&] {
+        robot.poll();
+        return robot.now() > 40.0 && robot.speed() > 0.2;
+      },
+      120s))
+      << run.output();
+  robot.poll();
+  const double killed_at = robot.now();
+  const double speed_at_kill = robot.speed();
+  run.stop(SIGKILL);
+  // 10 s of the robot's time, read as it comes (the reader keeps only the
+  // last few readings).
+  const auto until = std::chrono::steady_clock::now() + 2s;
+  while (std::chrono::steady_clock::now() < until) {
+    robot.poll();
+    std::this_thread::sleep_for(10ms);
+  }
+  const auto still = robot.still_from(killed_at);
+  ASSERT_TRUE(still.has_value()) << "the robot still moves";
+  // The motors stopped half a second after the last command (sent at most a
+  // decision cycle, 0.1 s, before the kill), then the base brakes at its
+  // 0.8 m/s^2; give or take the odometry's period and the clock heard a
+  // moment before the kill.
+  const double braking = speed_at_kill / 0.8;
+  EXPECT_LE(*still - killed_at, 0.5 + braking + 0.1 + 0.1 + 0.1) << "braking from " << speed_at_kill << " m/s";
+  EXPECT_GE(*still - killed_at, 0.3) << "it stops for want of commands, not at once";
+  EXPECT_NE(sim->output().find("no cmd_vel for 0.5 s: the robot stops"), std::string::npos) << sim->output();
+}
+
+TEST(NetworkRun, TheDecisionLayerStopsTheRobotWhileTheSimulatorIsGoneAndGoesOnWhenItIsBack) {
+  const auto dir = folder("simulator_killed");
+  auto sim = start_sim(dir, kSimulatorKilledDomain, 5.0);
+  MbaProcess run = start_decision_layer(dir, kSimulatorKilledDomain);
+  const auto said = [&](const std::string& what) { return run.output().find(what) != std::string::npos; };
+  ASSERT_TRUE(wait_for([&] { return said("G(O/p6)"); }, 120s)) << run.output();  // the Guard, at 0:26
+  sim->stop(SIGKILL);
+  ASSERT_TRUE(wait_for([&] { return said("robot silent"); }, 10s)) << run.output();
+  EXPECT_TRUE(run.running()) << "the decision layer lives on";
+  sim = start_sim(dir, kSimulatorKilledDomain, 5.0, "sim2.log");
+  const auto heard_again = [&] {
+    const std::string out = run.output();
+    const auto first = out.find("robot heard");
+    return first != std::string::npos && out.find("robot heard", first + 1) != std::string::npos;
+  };
+  ASSERT_TRUE(wait_for(heard_again, 60s)) << run.output();
+  std::this_thread::sleep_for(2s);  // the run goes on
+  EXPECT_EQ(run.stop(SIGTERM), 0) << "a clean stop on SIGTERM";
+  sim->stop();
+  const auto summary = nlohmann::json::parse(std::ifstream(dir / "run" / "summary.json"));
+  EXPECT_GT(summary["sim_time_s"].get<double>(), 30.0);
+  bool silent = false;
+  bool back = false;
+  std::ifstream events(dir / "run" / "events.jsonl");
+  for (std::string line; std::getline(events, line);) {
+    const auto e = nlohmann::json::parse(line);
+    silent = silent || e["event"] == "robot_silent";
+    back = back || (silent && e["event"] == "robot_heard");
+  }
+  EXPECT_TRUE(silent);
+  EXPECT_TRUE(back);
+}
+
+}  // namespace
+}  // namespace mba
