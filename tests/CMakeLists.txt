@@ -35,6 +35,11 @@ mba_add_test(viz viz scenario)
 mba_add_test(network scenario net)
 target_compile_definitions(test_network PRIVATE MBA_CLI="$<TARGET_FILE:mba>")
 add_dependencies(test_network mba)
+# Under the sanitizers the decision layer is several times slower: the
+# simulator it drives runs slower too, so that it keeps up.
+if(MBA_SANITIZE)
+  target_compile_definitions(test_network PRIVATE MBA_SIM_RATE=4.0)
+endif()
 # Threaded code; .ci/run runs this label under ThreadSanitizer too.
 mba_add_test(threaded core reactive)
 # The net module on Cyclone DDS: wire types, QoS, loopback publish/subscribe

@@ -4,6 +4,7 @@
 // by its pid. Loopback only, each test on a DDS domain of its own.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <functional>
@@ -30,6 +31,13 @@ constexpr int kDecisionKilledDomain = 191;
 constexpr int kSimulatorKilledDomain = 192;
 
 const std::string kTrial2 = MBA_SOURCE_DIR "/scenarios/aaai/trial2.yaml";
+
+// How fast the simulator runs: the decision layer must keep up with it.
+#ifdef MBA_SIM_RATE
+constexpr double kFast = MBA_SIM_RATE;
+#else
+constexpr double kFast = 20.0;
+#endif
 
 std::filesystem::path folder(const std::string& name) {
   const auto dir = std::filesystem::temp_directory_path() / ("mba_network_" + name);
@@ -70,9 +78,9 @@ bool wait_for(const std::function<bool()>& condition, std::chrono::seconds timeo
 
 TEST(NetworkRun, Trial2WithTheSimulatorInAProcessOfItsOwnEndsAsInOne) {
   const auto dir = folder("trial2");
-  const auto sim = start_sim(dir, kTrial2Domain, 20.0);
+  const auto sim = start_sim(dir, kTrial2Domain, kFast);
   MbaProcess run = start_decision_layer(dir, kTrial2Domain);
-  ASSERT_TRUE(run.wait(240s)) << run.output();
+  ASSERT_TRUE(run.wait(std::chrono::seconds(static_cast<int>(60 + 900 / kFast)))) << run.output();
   EXPECT_EQ(run.exit_code(), 0) << run.output();
   sim->stop();
   const auto summary = nlohmann::json::parse(std::ifstream(dir / "run" / "summary.json"));
@@ -134,7 +142,7 @@ class RobotWatch {
 TEST(NetworkRun, TheRobotStopsWithinHalfASecondWhenTheDecisionLayerDies) {
   const auto dir = folder("decision_killed");
   RobotWatch robot(kDecisionKilledDomain);
-  const auto sim = start_sim(dir, kDecisionKilledDomain, 5.0);
+  const auto sim = start_sim(dir, kDecisionKilledDomain, std::min(5.0, kFast));
   MbaProcess run = start_decision_layer(dir, kDecisionKilledDomain);
   // Killed while driving to the Guard (requested at 0:26).
   ASSERT_TRUE(wait_for(
@@ -169,14 +177,14 @@ TEST(NetworkRun, TheRobotStopsWithinHalfASecondWhenTheDecisionLayerDies) {
 
 TEST(NetworkRun, TheDecisionLayerStopsTheRobotWhileTheSimulatorIsGoneAndGoesOnWhenItIsBack) {
   const auto dir = folder("simulator_killed");
-  auto sim = start_sim(dir, kSimulatorKilledDomain, 5.0);
+  auto sim = start_sim(dir, kSimulatorKilledDomain, std::min(5.0, kFast));
   MbaProcess run = start_decision_layer(dir, kSimulatorKilledDomain);
   const auto said = [&](const std::string& what) { return run.output().find(what) != std::string::npos; };
   ASSERT_TRUE(wait_for([&] { return said("G(O/p6)"); }, 120s)) << run.output();  // the Guard, at 0:26
   sim->stop(SIGKILL);
   ASSERT_TRUE(wait_for([&] { return said("robot silent"); }, 10s)) << run.output();
   EXPECT_TRUE(run.running()) << "the decision layer lives on";
-  sim = start_sim(dir, kSimulatorKilledDomain, 5.0, "sim2.log");
+  sim = start_sim(dir, kSimulatorKilledDomain, std::min(5.0, kFast), "sim2.log");
   const auto heard_again = [&] {
     const std::string out = run.output();
     const auto first = out.find("robot heard");
