@@ -23,7 +23,7 @@ declare -A allowed=(
   [scenario]="*"
   [evaluation]="scenario motivations nav io geometry core"
   [viz]="geometry nav io"
-  [net]="core geometry"
+  [net]="core geometry planner pddl"
 )
 
 status=0

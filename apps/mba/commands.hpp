@@ -15,5 +15,7 @@ void add_compare_command(CLI::App& app, int& exit_status);
 void add_echo_command(CLI::App& app, int& exit_status);
 void add_sim_command(CLI::App& app, int& exit_status);
 void add_eval_command(CLI::App& app, int& exit_status);
+void add_planner_command(CLI::App& app, int& exit_status);  // planner serve
+void add_request_command(CLI::App& app, int& exit_status);
 
 }  // namespace mba::cli

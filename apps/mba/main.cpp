@@ -20,6 +20,8 @@ int main(int argc, char** argv) {
   mba::cli::add_echo_command(app, exit_status);
   mba::cli::add_sim_command(app, exit_status);
   mba::cli::add_eval_command(app, exit_status);
+  mba::cli::add_planner_command(app, exit_status);
+  mba::cli::add_request_command(app, exit_status);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

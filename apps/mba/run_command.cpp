@@ -10,6 +10,7 @@
 #include "net/dds_error.hpp"
 #include "network_options.hpp"
 #include "scenario/network_robot.hpp"
+#include "scenario/request_bridge.hpp"
 #include "scenario/scenario_file.hpp"
 #include "scenario/scenario_runner.hpp"
 #include "stop_signals.hpp"
@@ -37,13 +38,20 @@ int run(const RunCommandOptions& o) {
   std::optional<StopSignals> stop;
   std::unique_ptr<net::Participant> participant;
   std::optional<NetworkRobot> network_robot;
+  std::optional<RequestBridge> request_bridge;
   if (o.robot == "dds") stop.emplace();
   const ScenarioSpec spec = load_scenario(o.scenario);
   RunOptions options;
-  if (o.robot == "dds") {
+  // A planner in a process of its own needs the network too.
+  if (o.robot == "dds" || spec.planner.value("engine", std::string{}) == "remote") {
     participant = make_participant(o.network);
+    options.participant = participant.get();
+  }
+  if (o.robot == "dds") {
     network_robot.emplace(*participant, topic_names(o.network));
     options.network_robot = &*network_robot;
+    request_bridge.emplace(*participant, topic_names(o.network));
+    options.requests = &*request_bridge;
     options.use_sim_time = !o.wall_clock;
     options.stop = stop->token();
     fmt::print(stderr, "mba run: driving the robot on DDS domain {}, on its {}\n", participant->domain(),

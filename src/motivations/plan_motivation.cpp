@@ -43,7 +43,7 @@ reactive::EngineOptions engine_options(const PluginConfig& c) {
 
 }  // namespace
 
-PlanMotivation::PlanMotivation(const WorldModel& world, const PluginConfig& c)
+PlanMotivation::PlanMotivation(const WorldModel& world, const PluginConfig& c, const planner::PlannerMaker& others)
     : world_(world),
       distances_(world.costs, world.places.waypoints),
       leg_overhead_(c.value("leg_overhead", 1.0)),
@@ -52,7 +52,8 @@ PlanMotivation::PlanMotivation(const WorldModel& world, const PluginConfig& c)
       speed_(c.value("speed", 0.4)),
       guard_early_(c.value("guard_early", 10.0)),
       domain_(pddl::parse_domain(planner::robot_domain_text(), "domains/mba/domain.pddl")),
-      planner_(planner::make_planner({c.value("engine", std::string{"builtin"}), c.value("command", std::string{})})) {
+      planner_(planner::make_planner({c.value("engine", std::string{"builtin"}), c.value("command", std::string{})},
+                                     others)) {
   if (c.contains("priorities")) {
     priorities_.guard = c.at("priorities").value("guard", priorities_.guard);
     priorities_.delivery = c.at("priorities").value("delivery", priorities_.delivery);

@@ -11,6 +11,7 @@
 #include "nav/distances_to_places.hpp"
 #include "pddl/model.hpp"
 #include "planner/planner.hpp"
+#include "planner/planner_factory.hpp"
 #include "reactive/reactive_engine.hpp"
 
 namespace mba {
@@ -32,8 +33,9 @@ class PlanMotivation final : public Motivation {
   // latency (seconds, or "measured"), time_limit, max_expansions,
   // timeout_margin, timeout_slack, priorities {guard, delivery},
   // stand_still (seconds the robot may stand still away from every task
-  // before Plan stands back), period.
-  PlanMotivation(const WorldModel& world, const PluginConfig& config);
+  // before Plan stands back), period. `others` makes the engines the
+  // planner module does not know ("remote": a planner process).
+  PlanMotivation(const WorldModel& world, const PluginConfig& config, const planner::PlannerMaker& others = {});
   ~PlanMotivation() override;
 
   SourceKind kind() const override { return SourceKind::Rational; }

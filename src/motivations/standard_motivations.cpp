@@ -11,12 +11,16 @@
 namespace mba {
 
 void register_standard_motivations(MotivationRegistry& registry, const WorldModel& world,
-                                   std::vector<UserRequest> requests) {
+                                   std::vector<UserRequest> requests, planner::PlannerMaker planners,
+                                   RequestInbox* inbox) {
   registry.add<Survive>("Survive", {"S"}, "recommends Avoid; recharges when the battery runs low");
   registry.add(
       "Obey",
-      [requests](const PluginConfig&) -> std::unique_ptr<Motivation> { return std::make_unique<Obey>(requests); },
-      {"O"}, "turns the user's requests into tasks");
+      [requests, &world, inbox](const PluginConfig&) -> std::unique_ptr<Motivation> {
+        if (inbox == nullptr) return std::make_unique<Obey>(requests);
+        return std::make_unique<Obey>(requests, world, *inbox);
+      },
+      {"O"}, "turns the user's requests into tasks: the scenario's, and with an inbox those that arrive");
   registry.add<Explore>("Explore", {"E"}, "Explore, Localize, and Wander when idle");
   registry.add(
       "Rest",
@@ -34,8 +38,8 @@ void register_standard_motivations(MotivationRegistry& registry, const WorldMode
       {"N"}, "plans paths for ProceedTo tasks and submits their Goto legs");
   registry.add(
       "Plan",
-      [&world](const PluginConfig& c) -> std::unique_ptr<Motivation> {
-        return std::make_unique<PlanMotivation>(world, c);
+      [&world, planners = std::move(planners)](const PluginConfig& c) -> std::unique_ptr<Motivation> {
+        return std::make_unique<PlanMotivation>(world, c, planners);
       },
       {"P"}, "the reactive planner (Algorithm 1) over a PDDL planner: ProceedTo and Rest as the plan says");
 }

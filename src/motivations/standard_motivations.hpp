@@ -3,8 +3,10 @@
 #include <vector>
 
 #include "core/motivation.hpp"
+#include "motivations/request_inbox.hpp"
 #include "motivations/requests.hpp"
 #include "motivations/world_model.hpp"
+#include "planner/planner_factory.hpp"
 
 namespace mba {
 
@@ -12,7 +14,12 @@ namespace mba {
 // abbreviations: Survive (S), Obey (O), Explore (E), Rest (R), Select Task
 // (ST), Navigate (N), Plan (P). Obey takes the run's requests; Rest, Select
 // Task and Navigate the world model. `world` must outlive the motivations.
+// `planners` makes Plan's engines that the planner module does not know
+// (`engine: remote`); without it only those it knows can be chosen.
+// With an `inbox`, Obey also takes the requests that arrive while it runs
+// (docs/ROS2.md); it must outlive the motivations too.
 void register_standard_motivations(MotivationRegistry& registry, const WorldModel& world,
-                                   std::vector<UserRequest> requests);
+                                   std::vector<UserRequest> requests, planner::PlannerMaker planners = {},
+                                   RequestInbox* inbox = nullptr);
 
 }  // namespace mba

@@ -20,4 +20,4 @@ target_link_libraries(mba_net_types PRIVATE mba_net_idl)
 target_include_directories(mba_net_types PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(mba_net_types PUBLIC CycloneDDS::ddsc)
 
-mba_add_module(NAME net DEPENDS core geometry LIBS mba_net_types CycloneDDS::ddsc fmt::fmt)
+mba_add_module(NAME net DEPENDS core geometry planner pddl LIBS mba_net_types CycloneDDS::ddsc fmt::fmt)

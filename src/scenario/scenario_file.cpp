@@ -144,9 +144,9 @@ class ScenarioReader {
     s.planner_enabled = file_.get_or<bool>(node, "enabled", false, "true or false");
     const auto engine = file_.get_or<std::string>(node, "engine", "builtin", "builtin, external or a preset");
     const bool preset = engine == "popf" || engine == "optic" || engine == "lpg-td" || engine == "tfd";
-    if (engine != "builtin" && engine != "external" && !preset)
-      file_.fail(node["engine"], fmt::format("planner engine: expected builtin, external, popf, optic, lpg-td or tfd, "
-                                             "got '{}'",
+    if (engine != "builtin" && engine != "external" && engine != "remote" && !preset)
+      file_.fail(node["engine"], fmt::format("planner engine: expected builtin, external, popf, optic, lpg-td, tfd or "
+                                             "remote, got '{}'",
                                              engine));
     if (engine == "external") {
       const auto command = file_.get_or<std::string>(node, "command", "", "a command with {domain} and {problem}");

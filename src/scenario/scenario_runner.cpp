@@ -14,7 +14,9 @@
 #include "motivations/paper_tasks.hpp"
 #include "motivations/plan_motivation.hpp"
 #include "motivations/standard_motivations.hpp"
+#include "net/remote_planner.hpp"
 #include "scenario/network_robot.hpp"
+#include "scenario/request_bridge.hpp"
 #include "scenario/scenario_simulator.hpp"
 #include "scenario/standstill_watch.hpp"
 #include "scenario/task_ledger.hpp"
@@ -96,7 +98,17 @@ RunResult run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
   PerceptBuffer percepts;
 
   MotivationRegistry motivation_registry;
-  register_standard_motivations(motivation_registry, world, spec.requests);
+  RequestInbox inbox;  // requests as they arrive, for Obey; made before the hosts, so that it outlives them
+  // The planners the planner module cannot make: one in another process.
+  const planner::PlannerMaker planners =
+      [&](const planner::PlannerChoice& choice) -> std::unique_ptr<planner::Planner> {
+    if (choice.engine != "remote") return nullptr;
+    if (options.participant == nullptr)
+      throw std::invalid_argument(
+          "planner engine remote: the run was given no DDS participant (RunOptions::participant)");
+    return std::make_unique<net::RemotePlanner>(*options.participant);
+  };
+  register_standard_motivations(motivation_registry, world, spec.requests, planners, &inbox);
   std::vector<std::unique_ptr<MotivationHost>> hosts;
   PlanMotivation* plan = nullptr;
   for (const std::string& name : kMotivations) {
@@ -179,6 +191,16 @@ RunResult run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
                    p->localization = estimate;
                    percepts.publish(std::move(*p));
                  }});
+  if (options.requests != nullptr) {
+    // Before the motivations: Obey, due at the same instant, takes what came.
+    scheduler.add({"requests", kCyclePeriod, [&](TimePoint now) {
+                     options.requests->poll(inbox);
+                     if (const auto on = inbox.take_planner_switch()) {
+                       if (plan) plan->set_enabled(*on);
+                       log.write(now, "planner", {{"enabled", *on}});
+                     }
+                   }});
+  }
   for (auto& host : hosts) scheduler.add(host->module());
   scheduler.add({"behaviors", kCyclePeriod, [&](TimePoint now) {
                    const CycleOutput out = layer.cycle(percepts.latest(), now);

@@ -12,6 +12,10 @@
 namespace mba {
 
 class NetworkRobot;
+class RequestBridge;
+namespace net {
+class Participant;
+}
 
 struct RunOptions {
   std::filesystem::path out;                           // where trace.txt, events.jsonl and summary.json go
@@ -24,6 +28,12 @@ struct RunOptions {
   // --robot dds`); the run follows its /clock when use_sim_time, else the
   // wall clock, until the scenario's end, its work done, or `stop`.
   NetworkRobot* network_robot = nullptr;
+  // Requests from the network (`mba request`), polled every decision
+  // cycle; Obey checks and answers them.
+  RequestBridge* requests = nullptr;
+  // The process's DDS participant, for a planner in a process of its own
+  // (`planner: {engine: remote}`, served by `mba planner serve`).
+  const net::Participant* participant = nullptr;
   bool use_sim_time = true;
   std::stop_token stop;
 };

@@ -139,3 +139,46 @@ set_tests_properties(cli.eval_scenario PROPERTIES PASS_REGULAR_EXPRESSION
                      "short-run-s1 .*short-run-s2 .*totals over 2 scenarios.*targets.*wrote .*eval.json")
 set_tests_properties(cli.map_check_lab cli.eval_help cli.eval_bad_count cli.eval_unknown_map cli.eval_unknown_option
                      cli.eval_scenario PROPERTIES LABELS cli)
+
+# mba request: its help, bad arguments (exit 2, saying which), and no MBA to
+# answer (exit 1), on DDS domain 189 of the request tests (tests/scenario/request_bridge_test.cpp).
+add_test(NAME cli.request_help COMMAND ${_mba} request --help)
+set_tests_properties(cli.request_help PROPERTIES PASS_REGULAR_EXPRESSION
+                     "--domain.*--loopback.*--timeout.*guard.*deliver.*cancel.*planner.*accepted: task 12 \\(guard1\\)")
+add_test(NAME cli.request_guard_help COMMAND ${_mba} request guard --help)
+set_tests_properties(cli.request_guard_help PROPERTIES PASS_REGULAR_EXPRESSION "--area.*--start.*--duration.*--priority.*--id")
+add_test(NAME cli.request_no_kind COMMAND ${CMAKE_COMMAND} -DCOMMAND=${_mba} -DEXPECT=2 -DARGS=request
+                                       -P ${CMAKE_CURRENT_SOURCE_DIR}/exit_status.cmake)
+set_tests_properties(cli.request_no_kind PROPERTIES PASS_REGULAR_EXPRESSION "A subcommand is required")
+add_test(NAME cli.request_unknown_kind COMMAND ${CMAKE_COMMAND} -DCOMMAND=${_mba} -DEXPECT=2 -DARGS=request\;patrol
+                                            -P ${CMAKE_CURRENT_SOURCE_DIR}/exit_status.cmake)
+set_tests_properties(cli.request_unknown_kind PROPERTIES PASS_REGULAR_EXPRESSION
+                     "unknown kind 'patrol' \\(expected guard, deliver, cancel or planner\\)")
+add_test(NAME cli.request_missing_field COMMAND ${CMAKE_COMMAND} -DCOMMAND=${_mba} -DEXPECT=2
+                                             -DARGS=request\;guard\;--area\;p6\;--duration\;360
+                                             -P ${CMAKE_CURRENT_SOURCE_DIR}/exit_status.cmake)
+set_tests_properties(cli.request_missing_field PROPERTIES PASS_REGULAR_EXPRESSION "--start is required")
+add_test(NAME cli.request_bad_time COMMAND ${CMAKE_COMMAND} -DCOMMAND=${_mba} -DEXPECT=2
+                                        -DARGS=request\;guard\;--area\;p6\;--start\;4:99\;--duration\;360
+                                        -P ${CMAKE_CURRENT_SOURCE_DIR}/exit_status.cmake)
+set_tests_properties(cli.request_bad_time PROPERTIES PASS_REGULAR_EXPRESSION
+                     "--start: expected mm:ss or seconds of mission time, got '4:99'")
+add_test(NAME cli.request_bad_duration COMMAND ${CMAKE_COMMAND} -DCOMMAND=${_mba} -DEXPECT=2
+                                            -DARGS=request\;guard\;--area\;p6\;--start\;4:19\;--duration\;-1
+                                            -P ${CMAKE_CURRENT_SOURCE_DIR}/exit_status.cmake)
+set_tests_properties(cli.request_bad_duration PROPERTIES PASS_REGULAR_EXPRESSION
+                     "--duration: expected a positive number of seconds, got -1")
+add_test(NAME cli.request_bad_switch COMMAND ${CMAKE_COMMAND} -DCOMMAND=${_mba} -DEXPECT=2 -DARGS=request\;planner\;maybe
+                                          -P ${CMAKE_CURRENT_SOURCE_DIR}/exit_status.cmake)
+set_tests_properties(cli.request_bad_switch PROPERTIES PASS_REGULAR_EXPRESSION "maybe")
+add_test(NAME cli.request_bad_domain COMMAND ${CMAKE_COMMAND} -DCOMMAND=${_mba} -DEXPECT=2
+                                          -DARGS=request\;planner\;on\;--domain\;999
+                                          -P ${CMAKE_CURRENT_SOURCE_DIR}/exit_status.cmake)
+set_tests_properties(cli.request_bad_domain PROPERTIES PASS_REGULAR_EXPRESSION "--domain")
+add_test(NAME cli.request_no_mba COMMAND ${CMAKE_COMMAND} -DCOMMAND=${_mba} -DEXPECT=1
+                                      -DARGS=request\;planner\;on\;--loopback\;--domain\;189\;--timeout\;1
+                                      -P ${CMAKE_CURRENT_SOURCE_DIR}/exit_status.cmake)
+set_tests_properties(cli.request_no_mba PROPERTIES PASS_REGULAR_EXPRESSION "no MBA answered within 1 s on DDS domain 189")
+set_tests_properties(cli.request_help cli.request_guard_help cli.request_no_kind cli.request_unknown_kind
+                     cli.request_missing_field cli.request_bad_time cli.request_bad_duration cli.request_bad_switch
+                     cli.request_bad_domain cli.request_no_mba PROPERTIES LABELS cli)

@@ -21,6 +21,11 @@ namespace mba::testing {
 
 class MbaProcess {
  public:
+  struct Result {
+    int exit_code;
+    std::string output;
+  };
+
   // Its stdout and stderr go to `log`.
   MbaProcess(const std::vector<std::string>& args, const std::filesystem::path& log) : log_(log) {
     std::vector<std::string> argv{MBA_CLI};

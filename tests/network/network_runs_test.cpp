@@ -29,6 +29,7 @@ using testing::MbaProcess;
 constexpr int kTrial2Domain = 190;
 constexpr int kDecisionKilledDomain = 191;
 constexpr int kSimulatorKilledDomain = 192;
+constexpr int kRequestsDomain = 193;
 
 const std::string kTrial2 = MBA_SOURCE_DIR "/scenarios/aaai/trial2.yaml";
 
@@ -206,6 +207,42 @@ TEST(NetworkRun, TheDecisionLayerStopsTheRobotWhileTheSimulatorIsGoneAndGoesOnWh
   }
   EXPECT_TRUE(silent);
   EXPECT_TRUE(back);
+}
+
+// `mba request`, as a user sends one to a robot at work.
+MbaProcess::Result request(const std::filesystem::path& dir, int domain, std::vector<std::string> args,
+                           const std::string& log) {
+  std::vector<std::string> all{"request", "--timeout", "20"};
+  for (auto& a : net_args(domain)) all.push_back(a);
+  all.insert(all.end(), args.begin(), args.end());
+  MbaProcess p{all, dir / log};
+  p.wait(60s);
+  return {p.exit_code(), p.output()};
+}
+
+TEST(NetworkRun, RequestsSentWhileItRunsAreCheckedAndDone) {
+  const auto dir = folder("requests");
+  const auto sim = start_sim(dir, kRequestsDomain, kFast);
+  MbaProcess run = start_decision_layer(dir, kRequestsDomain);
+  ASSERT_TRUE(wait_for([&] { return run.output().find("A(S)") != std::string::npos; }, 60s)) << run.output();
+  const auto guard =
+      request(dir, kRequestsDomain,
+              {"guard", "--area", "p7", "--start", "13:00", "--duration", "60", "--id", "netguard"}, "guard.log");
+  EXPECT_EQ(guard.exit_code, 0) << guard.output;
+  EXPECT_NE(guard.output.find("accepted: task"), std::string::npos) << guard.output;
+  const auto deliver =
+      request(dir, kRequestsDomain, {"deliver", "--from", "p2", "--to", "p5", "--id", "netmsg"}, "deliver.log");
+  EXPECT_EQ(deliver.exit_code, 0) << deliver.output;
+  const auto wrong = request(dir, kRequestsDomain, {"deliver", "--from", "p2", "--to", "p42"}, "wrong.log");
+  EXPECT_EQ(wrong.exit_code, 1) << wrong.output;
+  EXPECT_NE(wrong.output.find("unknown waypoint 'p42'"), std::string::npos) << wrong.output;
+  ASSERT_TRUE(run.wait(std::chrono::seconds(static_cast<int>(60 + 1800 / kFast)))) << run.output();
+  const auto summary = nlohmann::json::parse(std::ifstream(dir / "run" / "summary.json"));
+  EXPECT_EQ(task(summary, "netguard")["status"], "completed") << summary.dump(2);
+  EXPECT_EQ(task(summary, "netguard")["on_time"], true);
+  EXPECT_EQ(task(summary, "netmsg")["status"], "completed");
+  EXPECT_EQ(task(summary, "guard1")["on_time"], true) << "the scripted requests still apply";
+  EXPECT_EQ(summary["tasks"].size(), 4U) << "the refused request changed nothing";
 }
 
 }  // namespace

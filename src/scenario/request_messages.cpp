@@ -1,0 +1,118 @@
+#include "scenario/request_messages.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <limits>
+#include <string_view>
+
+#include "net/fields.hpp"
+
+namespace mba {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+ReadRequest refused(std::string why) { return {std::nullopt, std::move(why)}; }
+
+// A ROS 2 message has no optional doubles: NaN says "not given".
+std::optional<double> given(double value) { return std::isnan(value) ? std::nullopt : std::optional{value}; }
+
+// Why a guard's time field cannot be read, or nothing: a start may be 0 (the
+// mission's start), a duration may not.
+std::optional<std::string> bad_seconds(double value, std::string_view field, bool positive) {
+  const std::string_view what = positive ? "a positive number of seconds" : "seconds of mission time";
+  if (std::isnan(value)) return fmt::format("guard: missing field '{}' ({})", field, what);
+  if ((positive ? value > 0.0 : value >= 0.0) && value <= kMaxRequestSeconds) return std::nullopt;
+  return fmt::format("guard {}: expected {} {} {:g}, got {}", field, what, positive ? "up to" : "from 0 to",
+                     kMaxRequestSeconds, value);
+}
+
+// An empty name is a missing field: a ROS 2 message always carries its strings.
+std::optional<std::string> missing(const char* field, std::string_view name, std::string_view kind,
+                                   std::string_view what) {
+  if (!net::text(field).empty()) return std::nullopt;
+  return fmt::format("{}: missing field '{}' ({})", kind, name, what);
+}
+
+}  // namespace
+
+ReadRequest read_request(const net::msgs::UserRequest& m) {
+  const std::pair<const char*, std::string_view> texts[] = {
+      {m.request_id, "request_id"}, {m.kind, "kind"},         {m.area, "area"},
+      {m.from_place, "from_place"}, {m.to_place, "to_place"}, {m.target_id, "target_id"}};
+  for (const auto& [field, name] : texts) {
+    if (net::text(field).size() > kMaxRequestText)
+      return refused(fmt::format("{}: longer than {} characters", name, kMaxRequestText));
+  }
+  const std::string_view kind = net::text(m.kind);
+  if (kind.empty()) return refused("missing field 'kind' (guard, deliver, cancel or planner)");
+  if (!std::isnan(m.priority) && !std::isfinite(m.priority))
+    return refused(fmt::format("priority: expected a number, or NaN for the default, got {}", m.priority));
+  const std::optional<double> priority = given(m.priority);
+
+  IncomingRequest r;
+  r.id = std::string{net::text(m.request_id)};
+  if (kind == "guard") {
+    if (auto why = missing(m.area, "area", kind, "a waypoint")) return refused(std::move(*why));
+    if (auto why = bad_seconds(m.start, "start", false)) return refused(std::move(*why));
+    if (auto why = bad_seconds(m.duration, "duration", true)) return refused(std::move(*why));
+    r.what = GuardRequest{std::string{net::text(m.area)}, at_seconds(m.start), seconds(m.duration), priority};
+  } else if (kind == "deliver") {
+    if (auto why = missing(m.from_place, "from_place", kind, "a waypoint")) return refused(std::move(*why));
+    if (auto why = missing(m.to_place, "to_place", kind, "a waypoint")) return refused(std::move(*why));
+    r.what = DeliverRequest{std::string{net::text(m.from_place)}, std::string{net::text(m.to_place)}, priority};
+  } else if (kind == "cancel") {
+    if (auto why = missing(m.target_id, "target_id", kind, "the request_id to cancel")) return refused(std::move(*why));
+    r.what = CancelRequest{std::string{net::text(m.target_id)}};
+  } else if (kind == "planner") {
+    r.what = PlannerRequest{m.planner_on};
+  } else {
+    return refused(fmt::format("unknown kind '{}' (expected guard, deliver, cancel or planner)", kind));
+  }
+  return {std::move(r), {}};
+}
+
+net::Sample<net::msgs::UserRequest> request_message(const IncomingRequest& r) {
+  net::Sample<net::msgs::UserRequest> m;
+  net::assign(m->request_id, r.id);
+  m->priority = m->start = m->duration = kNaN;
+  if (const auto* g = std::get_if<GuardRequest>(&r.what)) {
+    net::assign(m->kind, "guard");
+    net::assign(m->area, g->area);
+    m->start = to_seconds(g->start);
+    m->duration = to_seconds(g->duration);
+    m->priority = g->priority.value_or(kNaN);
+  } else if (const auto* d = std::get_if<DeliverRequest>(&r.what)) {
+    net::assign(m->kind, "deliver");
+    net::assign(m->from_place, d->from);
+    net::assign(m->to_place, d->to);
+    m->priority = d->priority.value_or(kNaN);
+  } else if (const auto* c = std::get_if<CancelRequest>(&r.what)) {
+    net::assign(m->kind, "cancel");
+    net::assign(m->target_id, c->id);
+  } else if (const auto* p = std::get_if<PlannerRequest>(&r.what)) {
+    net::assign(m->kind, "planner");
+    m->planner_on = p->on;
+  }
+  // Every string filled, as a ROS 2 sender's are: empty, never null.
+  for (char** field : {&m->request_id, &m->area, &m->from_place, &m->to_place, &m->target_id})
+    if (*field == nullptr) net::assign(*field, "");
+  return m;
+}
+
+net::Sample<net::msgs::RequestAnswer> answer_message(const RequestAnswer& a) {
+  net::Sample<net::msgs::RequestAnswer> m;
+  net::assign(m->request_id, a.request_id);
+  m->accepted = a.accepted;
+  m->task_id = a.task.value;
+  net::assign(m->reason, a.reason);
+  return m;
+}
+
+RequestAnswer read_answer(const net::msgs::RequestAnswer& m) {
+  return {std::string{net::text(m.request_id)}, m.accepted, TaskId{m.task_id}, std::string{net::text(m.reason)}};
+}
+
+}  // namespace mba

@@ -1,0 +1,184 @@
+// Obey with an inbox: requests that arrive while it runs, checked against the
+// world and the time now, answered, and made into tasks only when accepted.
+#include <fmt/format.h>
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "motivations/obey.hpp"
+#include "motivations/paper_tasks.hpp"
+#include "motivations/task_queries.hpp"
+
+namespace mba {
+namespace {
+
+using ::testing::HasSubstr;
+
+class ObeyRequests : public ::testing::Test {
+ protected:
+  ObeyRequests() {
+    tasks::register_paper_tasks(types);
+    clock.set(at_seconds(60));
+  }
+  // One tick at `now`; the answers it gave.
+  std::vector<RequestAnswer> tick(Obey& obey, TimePoint now) {
+    clock.set(now);
+    MotivationContext c{dtw, self, percepts, now};
+    obey.tick(c);
+    return inbox.take_answers(1000);
+  }
+  std::vector<RequestAnswer> tick(Obey& obey) { return tick(obey, clock.now()); }
+  RequestAnswer only_answer(Obey& obey) {
+    auto answers = tick(obey);
+    EXPECT_EQ(answers.size(), 1U);
+    return answers.empty() ? RequestAnswer{} : answers.front();
+  }
+
+  nav::WaypointMap places = nav::load_waypoints(MBA_SOURCE_DIR "/maps/office.waypoints.yaml");
+  nav::CostMap costs{places.map.grid, {.robot_radius = 0.32}};
+  WorldModel world{places, costs};
+  TaskTypeRegistry types;
+  SourceRegistry sources;
+  SourceId self = sources.add({"Obey", "O", SourceKind::Instinctual});
+  ManualClock clock;
+  TaskWorkspace dtw{types, sources, clock};
+  Percepts percepts;
+  RequestInbox inbox;
+};
+
+IncomingRequest guard(std::string id, std::string area, double start, double duration) {
+  return {std::move(id), GuardRequest{std::move(area), at_seconds(start), seconds(duration), std::nullopt}};
+}
+
+TEST_F(ObeyRequests, AGuardAndADeliveryBecomeRecommendedTasksWithTheirIds) {
+  Obey obey{{}, world, inbox};
+  inbox.push(guard("g1", "p6", 259, 360));
+  inbox.push({"m1", DeliverRequest{"p3", "p8", 20.0}});
+  const auto answers = tick(obey);
+  ASSERT_EQ(answers.size(), 2U);
+  EXPECT_TRUE(answers[0].accepted);
+  EXPECT_EQ(answers[0].request_id, "g1");
+  EXPECT_EQ(answers[0].task, obey.tasks_by_request().at("g1"));
+  EXPECT_TRUE(answers[1].accepted);
+  EXPECT_TRUE(answers[1].reason.empty());
+  const Task g = *dtw.find(answers[0].task);
+  EXPECT_EQ(g.type, tasks::kGuard);
+  EXPECT_EQ(g.params.get<WaypointRef>("area")->name, "p6");
+  EXPECT_EQ(*g.params.get<TimePoint>("start"), at_seconds(259));
+  EXPECT_EQ(*g.params.get<Duration>("duration"), seconds(360));
+  EXPECT_EQ(*g.params.get<std::string>("request"), "g1");
+  EXPECT_TRUE(is_desired(dtw, g.id));
+  const Task d = *dtw.find(answers[1].task);
+  EXPECT_EQ(d.type, tasks::kDeliver);
+  EXPECT_EQ(*d.params.get<double>("priority"), 20.0);
+  EXPECT_TRUE(is_desired(dtw, d.id));
+}
+
+TEST_F(ObeyRequests, AnUnknownWaypointIsRefusedWithTheKnownOnesAndChangesNothing) {
+  Obey obey{{}, world, inbox};
+  inbox.push(guard("g1", "p42", 259, 360));
+  inbox.push({"m1", DeliverRequest{"p3", "p99", std::nullopt}});
+  const auto answers = tick(obey);
+  ASSERT_EQ(answers.size(), 2U);
+  EXPECT_FALSE(answers[0].accepted);
+  EXPECT_FALSE(answers[0].task);
+  EXPECT_EQ(answers[0].reason, "unknown waypoint 'p42' (known: p1, p2, p3, p4, p5, p6, p7, p8, dock)");
+  EXPECT_THAT(answers[1].reason, HasSubstr("unknown waypoint 'p99'"));
+  EXPECT_TRUE(dtw.query().empty());
+  EXPECT_TRUE(obey.tasks_by_request().empty());
+}
+
+TEST_F(ObeyRequests, AGuardMustStartNoEarlierThanNowAndLast) {
+  Obey obey{{}, world, inbox};
+  inbox.push(guard("early", "p6", 59.5, 360));
+  inbox.push(guard("zero", "p6", 100, 0));
+  inbox.push(guard("now", "p6", 60, 10));
+  const auto answers = tick(obey);
+  ASSERT_EQ(answers.size(), 3U);
+  EXPECT_EQ(answers[0].reason, "guard start 00:59 is before now (01:00)");
+  EXPECT_EQ(answers[1].reason, "guard duration: expected a positive number of seconds");
+  EXPECT_TRUE(answers[2].accepted);
+  EXPECT_EQ(dtw.query().size(), 1U);
+}
+
+TEST_F(ObeyRequests, AnIdIsUsedOnceIncludingThoseOfScriptedRequestsStillToCome) {
+  Obey obey{{{at_seconds(500), "later", DeliverRequest{"p1", "p2", std::nullopt}}}, world, inbox};
+  inbox.push(guard("g1", "p6", 100, 10));
+  inbox.push(guard("g1", "p7", 100, 10));
+  inbox.push(guard("later", "p6", 100, 10));
+  const auto answers = tick(obey);
+  ASSERT_EQ(answers.size(), 3U);
+  EXPECT_TRUE(answers[0].accepted);
+  EXPECT_EQ(answers[1].reason, "request id 'g1' is used already");
+  EXPECT_EQ(answers[2].reason, "request id 'later' is used already");
+  EXPECT_EQ(dtw.query().size(), 1U);
+}
+
+TEST_F(ObeyRequests, ARefusedRequestLeavesItsIdFree) {
+  Obey obey{{}, world, inbox};
+  inbox.push(guard("g1", "p42", 100, 10));
+  EXPECT_FALSE(only_answer(obey).accepted);
+  inbox.push(guard("g1", "p6", 100, 10));
+  EXPECT_TRUE(only_answer(obey).accepted);
+}
+
+TEST_F(ObeyRequests, RequestsWithoutAnIdAreNamedNetOneTwoAndSoOn) {
+  Obey obey{{}, world, inbox};
+  inbox.push(guard("", "p6", 100, 10));
+  inbox.push(guard("net-2", "p6", 100, 10));  // a sender's own, taken first
+  inbox.push(guard("", "p6", 100, 10));
+  const auto answers = tick(obey);
+  ASSERT_EQ(answers.size(), 3U);
+  EXPECT_EQ(answers[0].request_id, "net-1");
+  EXPECT_EQ(answers[1].request_id, "net-2");
+  EXPECT_EQ(answers[2].request_id, "net-3");
+  EXPECT_TRUE(answers[2].accepted);
+  EXPECT_EQ(obey.tasks_by_request().size(), 3U);
+}
+
+TEST_F(ObeyRequests, ACancellationNamesAKnownRequestThatIsStillOpen) {
+  Obey obey{{{at_seconds(10), "scripted", DeliverRequest{"p1", "p2", std::nullopt}}}, world, inbox};
+  inbox.push({"m1", DeliverRequest{"p3", "p8", std::nullopt}});
+  ASSERT_TRUE(only_answer(obey).accepted);
+  inbox.push({"c1", CancelRequest{"nobody"}});
+  EXPECT_EQ(only_answer(obey).reason, "cancel: no request has the id 'nobody'");
+  inbox.push({"c2", CancelRequest{"m1"}});
+  const RequestAnswer cancelled = only_answer(obey);
+  EXPECT_TRUE(cancelled.accepted);
+  EXPECT_FALSE(cancelled.task);  // a cancellation makes no task
+  EXPECT_EQ(dtw.find(obey.tasks_by_request().at("m1"))->status, TaskStatus::Cancelled);
+  inbox.push({"c3", CancelRequest{"m1"}});
+  EXPECT_EQ(only_answer(obey).reason, "cancel: request 'm1' is done with (cancelled)");
+  // A scripted request can be cancelled from the network too.
+  inbox.push({"c4", CancelRequest{"scripted"}});
+  EXPECT_TRUE(only_answer(obey).accepted);
+  EXPECT_EQ(dtw.find(obey.tasks_by_request().at("scripted"))->status, TaskStatus::Cancelled);
+}
+
+TEST_F(ObeyRequests, APlannerSwitchIsAcceptedAndLeftForTheCompositionRoot) {
+  Obey obey{{}, world, inbox};
+  inbox.push({"p", PlannerRequest{true}});
+  const RequestAnswer a = only_answer(obey);
+  EXPECT_TRUE(a.accepted);
+  EXPECT_FALSE(a.task);
+  EXPECT_EQ(inbox.take_planner_switch(), std::optional{true});
+  EXPECT_TRUE(dtw.query().empty());
+}
+
+TEST_F(ObeyRequests, ABurstIsTakenAFewRequestsATick) {
+  Obey obey{{}, world, inbox};
+  for (int i = 0; i < 40; ++i) inbox.push({fmt::format("m{}", i), DeliverRequest{"p3", "p8", std::nullopt}});
+  EXPECT_EQ(tick(obey).size(), Obey::kTakenPerTick);
+  EXPECT_EQ(inbox.size(), 40U - Obey::kTakenPerTick);
+  EXPECT_EQ(dtw.query().size(), Obey::kTakenPerTick);
+}
+
+TEST_F(ObeyRequests, ScriptedRequestsStillComeAtTheirTimes) {
+  Obey obey{{{at_seconds(100), "g", GuardRequest{"p6", at_seconds(200), seconds(50), std::nullopt}}}, world, inbox};
+  EXPECT_TRUE(tick(obey).empty());
+  EXPECT_TRUE(dtw.query().empty());
+  EXPECT_TRUE(tick(obey, at_seconds(100)).empty());  // no answer: nobody asked on the network
+  EXPECT_EQ(dtw.query().size(), 1U);
+}
+
+}  // namespace
+}  // namespace mba

@@ -1,0 +1,79 @@
+#pragma once
+
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace mba::net::test {
+
+// A program started by the test (posix_spawn: nothing runs between fork and
+// exec in this multi-threaded process), its stdout and stderr into a file.
+// Whatever the test does, the process is gone when this is: killed by its
+// pid and waited for.
+class SpawnedProcess {
+ public:
+  SpawnedProcess(const std::vector<std::string>& args, const std::filesystem::path& output) : output_(output) {
+    std::vector<char*> argv;
+    argv.reserve(args.size() + 1);
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, output.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
+    if (posix_spawn(&pid_, argv[0], &actions, nullptr, argv.data(), environ) != 0) pid_ = -1;
+    posix_spawn_file_actions_destroy(&actions);
+  }
+  SpawnedProcess(const SpawnedProcess&) = delete;
+  SpawnedProcess& operator=(const SpawnedProcess&) = delete;
+  ~SpawnedProcess() {
+    if (running()) {
+      ::kill(pid_, SIGKILL);
+      (void)wait_exit(std::chrono::seconds{10});
+    }
+  }
+
+  [[nodiscard]] bool started() const { return pid_ > 0; }
+  [[nodiscard]] bool running() const { return pid_ > 0 && !status_; }
+  void signal(int sig) const {
+    if (running()) ::kill(pid_, sig);
+  }
+  // Its exit status (128 + the signal that ended it), once it has ended;
+  // nothing if it is still running after `timeout`.
+  std::optional<int> wait_exit(std::chrono::milliseconds timeout) {
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    while (running()) {
+      int status = 0;
+      const pid_t r = waitpid(pid_, &status, WNOHANG);
+      if (r == pid_ || r < 0) {
+        status_ = r < 0 ? -1 : WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+        break;
+      }
+      if (std::chrono::steady_clock::now() >= deadline) return std::nullopt;
+      std::this_thread::sleep_for(std::chrono::milliseconds{10});
+    }
+    return status_;
+  }
+  [[nodiscard]] std::string output() const {
+    std::ifstream in(output_);
+    return {std::istreambuf_iterator<char>(in), {}};
+  }
+
+ private:
+  std::filesystem::path output_;
+  pid_t pid_ = -1;
+  std::optional<int> status_;
+};
+
+}  // namespace mba::net::test

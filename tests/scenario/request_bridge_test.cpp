@@ -1,0 +1,303 @@
+// Requests over the network into a run: the bridge reads mba/request,
+// refuses what cannot be read, feeds the inbox, publishes the answers; and
+// `mba request` as a user runs it. Each test on a DDS domain of its own, on
+// the loopback configuration: 180-189 are these tests' (cli.request_no_mba
+// in tests/cli uses 189), so that they never hear other tests nor anything
+// else on the machine.
+#include <fmt/format.h>
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <future>
+#include <limits>
+#include <map>
+#include <string>
+#include <thread>
+#include <utility>
+
+#include "motivations/obey.hpp"
+#include "motivations/paper_tasks.hpp"
+#include "net/fields.hpp"
+#include "net/loopback_config.hpp"
+#include "scenario/request_bridge.hpp"
+#include "scenario/request_messages.hpp"
+
+namespace mba {
+namespace {
+
+using namespace std::chrono_literals;
+using ::testing::HasSubstr;
+using ::testing::StartsWith;
+
+namespace domain {
+inline constexpr std::uint32_t conversion = 180;
+inline constexpr std::uint32_t refusals = 181;
+inline constexpr std::uint32_t burst = 182;
+inline constexpr std::uint32_t command_accepted = 183;
+inline constexpr std::uint32_t command_refused = 184;
+}  // namespace domain
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// A request message with every string empty and every double NaN, as a
+// sender that fills only what it means would send it.
+net::Sample<net::msgs::UserRequest> blank(const std::string& id, const std::string& kind) {
+  net::Sample<net::msgs::UserRequest> m;
+  for (char** field : {&m->request_id, &m->kind, &m->area, &m->from_place, &m->to_place, &m->target_id})
+    net::assign(*field, "");
+  net::assign(m->request_id, id);
+  net::assign(m->kind, kind);
+  m->priority = m->start = m->duration = kNaN;
+  return m;
+}
+
+// Polls until `count` requests are in the inbox or answers have come, or 5 s pass.
+template <class Done>
+void poll_until(RequestBridge& bridge, RequestInbox& inbox, Done done) {
+  const auto deadline = std::chrono::steady_clock::now() + 5s;
+  while (!done() && std::chrono::steady_clock::now() < deadline) {
+    bridge.poll(inbox);
+    std::this_thread::sleep_for(2ms);
+  }
+}
+
+TEST(RequestBridge, ConvertsEachKindIntoTheInbox) {
+  const net::Participant p{domain::conversion, net::loopback_config()};
+  const net::TopicNames names;
+  RequestBridge bridge{p, names};
+  RequestInbox inbox;
+  net::Writer writer{p, names, net::topics::request};
+  ASSERT_TRUE(writer.wait_for_readers(1, 5s));
+  EXPECT_TRUE(
+      writer.write(request_message({"g1", GuardRequest{"p6", at_seconds(259), seconds(360), std::optional{20.0}}})));
+  EXPECT_TRUE(writer.write(request_message({"", DeliverRequest{"p3", "p8", std::nullopt}})));
+  EXPECT_TRUE(writer.write(request_message({"c1", CancelRequest{"g1"}})));
+  EXPECT_TRUE(writer.write(request_message({"s1", PlannerRequest{true}})));
+  std::vector<IncomingRequest> got;
+  poll_until(bridge, inbox, [&] {
+    for (auto& r : inbox.take(10)) got.push_back(std::move(r));
+    return got.size() >= 4;
+  });
+  ASSERT_EQ(got.size(), 4U);
+  EXPECT_EQ(got[0].id, "g1");
+  const auto& g = std::get<GuardRequest>(got[0].what);
+  EXPECT_EQ(g.area, "p6");
+  EXPECT_EQ(g.start, at_seconds(259));
+  EXPECT_EQ(g.duration, seconds(360));
+  EXPECT_EQ(g.priority, std::optional{20.0});
+  EXPECT_EQ(got[1].id, "");  // Obey names it
+  const auto& d = std::get<DeliverRequest>(got[1].what);
+  EXPECT_EQ(d.from, "p3");
+  EXPECT_EQ(d.to, "p8");
+  EXPECT_FALSE(d.priority);  // NaN: the default
+  EXPECT_EQ(std::get<CancelRequest>(got[2].what).id, "g1");
+  EXPECT_TRUE(std::get<PlannerRequest>(got[3].what).on);
+  EXPECT_EQ(bridge.counts().received, 4U);
+  EXPECT_EQ(bridge.counts().unreadable, 0U);
+}
+
+TEST(RequestBridge, RefusesMissingFieldsAndBadValuesWithTheReasonAndForwardsNothing) {
+  const net::Participant p{domain::refusals, net::loopback_config()};
+  const net::TopicNames names;
+  RequestBridge bridge{p, names};
+  RequestInbox inbox;
+  net::Writer writer{p, names, net::topics::request};
+  net::Reader answers{p, names, net::topics::request_answer};
+  ASSERT_TRUE(writer.wait_for_readers(1, 5s));
+  ASSERT_TRUE(answers.wait_for_writers(1, 5s));
+
+  std::vector<std::pair<net::Sample<net::msgs::UserRequest>, std::string>> cases;
+  const auto add = [&](net::Sample<net::msgs::UserRequest> m, std::string reason) {
+    cases.emplace_back(std::move(m), std::move(reason));
+  };
+  add(blank("r0", ""), "missing field 'kind' (guard, deliver, cancel or planner)");
+  add(blank("r1", "patrol"), "unknown kind 'patrol' (expected guard, deliver, cancel or planner)");
+  auto guard = [&](const std::string& id, const char* area, double start, double duration) {
+    auto m = blank(id, "guard");
+    net::assign(m->area, area);
+    m->start = start;
+    m->duration = duration;
+    return m;
+  };
+  add(guard("r2", "", 259, 360), "guard: missing field 'area' (a waypoint)");
+  add(guard("r3", "p6", kNaN, 360), "guard: missing field 'start' (seconds of mission time)");
+  add(guard("r4", "p6", -5, 360), "guard start: expected seconds of mission time from 0 to 1e+09, got -5");
+  add(guard("r5", "p6", std::numeric_limits<double>::infinity(), 360),
+      "guard start: expected seconds of mission time from 0 to 1e+09, got inf");
+  add(guard("r6", "p6", 259, kNaN), "guard: missing field 'duration' (a positive number of seconds)");
+  add(guard("r7", "p6", 259, 0), "guard duration: expected a positive number of seconds up to 1e+09, got 0");
+  auto priced = guard("r8", "p6", 259, 360);
+  priced->priority = -std::numeric_limits<double>::infinity();
+  add(std::move(priced), "priority: expected a number, or NaN for the default, got -inf");
+  auto deliver = blank("r9", "deliver");
+  net::assign(deliver->from_place, "p3");
+  add(std::move(deliver), "deliver: missing field 'to_place' (a waypoint)");
+  add(blank("r10", "cancel"), "cancel: missing field 'target_id' (the request_id to cancel)");
+  add(blank(std::string(300, 'x'), "planner"), "request_id: longer than 256 characters");
+
+  for (const auto& [m, reason] : cases) EXPECT_TRUE(writer.write(m));
+  std::map<std::string, net::Sample<net::msgs::RequestAnswer>> got;
+  poll_until(bridge, inbox, [&] {
+    for (auto& a : answers.take()) got.emplace(std::string{net::text(a->request_id)}, std::move(a));
+    return got.size() >= cases.size();
+  });
+  ASSERT_EQ(got.size(), cases.size());
+  for (const auto& [m, reason] : cases) {
+    const auto& a = got.at(std::string{net::text(m->request_id)});
+    EXPECT_FALSE(a->accepted);
+    EXPECT_EQ(a->task_id, 0U);
+    EXPECT_EQ(net::text(a->reason), reason);
+  }
+  EXPECT_EQ(inbox.size(), 0U);
+  EXPECT_EQ(bridge.counts().unreadable, cases.size());
+}
+
+TEST(RequestBridge, ABurstOfTenThousandKeepsTheInboxBoundedCountsDropsAndNeverStallsAPoll) {
+  const net::Participant p{domain::burst, net::loopback_config()};
+  const net::TopicNames names;
+  RequestBridge bridge{p, names};
+  RequestInbox inbox{64};
+  net::Writer writer{p, names, net::topics::request};
+  net::Reader answers{p, names, net::topics::request_answer};
+  ASSERT_TRUE(writer.wait_for_readers(1, 5s));
+  ASSERT_TRUE(answers.wait_for_writers(1, 5s));
+
+  std::atomic<bool> sent{false};
+  std::thread sender{[&] {
+    for (int i = 0; i < 10'000; ++i)
+      (void)writer.write(request_message({fmt::format("b{}", i), DeliverRequest{"p3", "p8", std::nullopt}}));
+    sent = true;
+  }};
+  // Polls as a decision loop would, while the burst comes and a little after;
+  // nobody drains the inbox, as if Obey had stopped.
+  auto slowest = std::chrono::steady_clock::duration::zero();
+  int polls_after = 0;
+  while (!sent || polls_after++ < 20) {
+    const auto t0 = std::chrono::steady_clock::now();
+    bridge.poll(inbox);
+    slowest = std::max(slowest, std::chrono::steady_clock::now() - t0);
+    EXPECT_LE(inbox.size(), inbox.capacity());
+    (void)answers.take();
+    std::this_thread::sleep_for(1ms);
+  }
+  sender.join();
+
+  const auto& counts = bridge.counts();
+  EXPECT_EQ(inbox.size(), inbox.capacity());
+  EXPECT_GT(counts.busy, 0U);
+  EXPECT_EQ(inbox.dropped(), counts.busy);
+  EXPECT_EQ(counts.received, inbox.capacity() + counts.busy);
+  EXPECT_LE(counts.received, 10'000U);  // beyond the reader's history DDS kept the newest
+  EXPECT_EQ(counts.answered + counts.unpublished + inbox.answers_dropped() + inbox.take_answers(100'000).size(),
+            counts.busy);
+  // A decision cycle is 100 ms; a poll must be a small part of it.
+  EXPECT_LT(slowest, 50ms) << std::chrono::duration<double, std::milli>(slowest).count() << " ms";
+
+  // Still listening: once the inbox is drained, the next request gets in.
+  (void)inbox.take(inbox.capacity());
+  EXPECT_TRUE(writer.write(request_message({"after", DeliverRequest{"p3", "p8", std::nullopt}})));
+  std::vector<IncomingRequest> after;
+  poll_until(bridge, inbox, [&] {
+    for (auto& r : inbox.take(10)) after.push_back(std::move(r));
+    return !after.empty() && after.back().id == "after";
+  });
+  ASSERT_FALSE(after.empty());
+  EXPECT_EQ(after.back().id, "after");
+}
+
+// A run's side of `mba request`: the bridge and Obey on a workspace, the
+// time now fixed.
+class RequestBridgeCli : public ::testing::Test {
+ protected:
+  RequestBridgeCli() {
+    tasks::register_paper_tasks(types);
+    clock.set(at_seconds(120));
+  }
+
+  // Runs `mba ARGS` while polling the bridge and ticking Obey as a run
+  // would; its exit status and what it printed.
+  std::pair<int, std::string> mba_request(const net::Participant& p, const std::string& args) {
+    const std::string command =
+        fmt::format("{} request {} --loopback --domain {} --timeout 30 2>&1", MBA_CLI, args, p.domain());
+    auto process = std::async(std::launch::async, [command] {
+      FILE* pipe = popen(command.c_str(), "r");
+      std::string out;
+      char buf[4096];
+      for (std::size_t n = 0; (n = std::fread(buf, 1, sizeof buf, pipe)) > 0;) out.append(buf, n);
+      const int status = pclose(pipe);
+      return std::pair{WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+    });
+    while (process.wait_for(5ms) != std::future_status::ready) {
+      bridge->poll(inbox);
+      MotivationContext c{dtw, self, percepts, clock.now()};
+      obey.tick(c);
+    }
+    return process.get();
+  }
+  void listen(const net::Participant& p) { bridge.emplace(p, net::TopicNames{}); }
+
+  nav::WaypointMap places = nav::load_waypoints(MBA_SOURCE_DIR "/maps/office.waypoints.yaml");
+  nav::CostMap costs{places.map.grid, {.robot_radius = 0.32}};
+  WorldModel world{places, costs};
+  TaskTypeRegistry types;
+  SourceRegistry sources;
+  SourceId self = sources.add({"Obey", "O", SourceKind::Instinctual});
+  ManualClock clock;
+  TaskWorkspace dtw{types, sources, clock};
+  Percepts percepts;
+  RequestInbox inbox;
+  Obey obey{{}, world, inbox};
+  std::optional<RequestBridge> bridge;
+};
+
+TEST_F(RequestBridgeCli, AGuardAndADeliveryAreAcceptedWithTheirTasks) {
+  const net::Participant p{domain::command_accepted, net::loopback_config()};
+  listen(p);
+  const auto [status, out] = mba_request(p, "guard --area p6 --start 4:19 --duration 360 --id guard1");
+  EXPECT_EQ(status, 0) << out;
+  const TaskId guard = obey.tasks_by_request().at("guard1");
+  EXPECT_EQ(out, fmt::format("accepted: task {} (guard1)\n", guard.value));
+  EXPECT_EQ(*dtw.find(guard)->params.get<TimePoint>("start"), at_seconds(259));
+
+  const auto [status2, out2] = mba_request(p, "deliver --from p3 --to p8 --priority 5");
+  EXPECT_EQ(status2, 0) << out2;
+  EXPECT_THAT(out2, StartsWith("accepted: task "));
+  EXPECT_THAT(out2, HasSubstr("(deliver-"));  // the id it made
+  ASSERT_EQ(obey.tasks_by_request().size(), 2U);
+  EXPECT_EQ(dtw.query({.type = std::string{tasks::kDeliver}}).size(), 1U);
+
+  const auto [status3, out3] = mba_request(p, "cancel --id guard1");
+  EXPECT_EQ(status3, 0) << out3;
+  EXPECT_THAT(out3, StartsWith("accepted: guard1 cancelled (cancel-"));
+  EXPECT_EQ(dtw.find(guard)->status, TaskStatus::Cancelled);
+
+  const auto [status4, out4] = mba_request(p, "planner on");
+  EXPECT_EQ(status4, 0) << out4;
+  EXPECT_THAT(out4, StartsWith("accepted: planner on (planner-"));
+  EXPECT_EQ(inbox.take_planner_switch(), std::optional{true});
+}
+
+TEST_F(RequestBridgeCli, AnUnknownWaypointOrABadTimeIsRefusedWithItsReasonAndChangesNothing) {
+  const net::Participant p{domain::command_refused, net::loopback_config()};
+  listen(p);
+  const auto [status, out] = mba_request(p, "guard --area p42 --start 4:19 --duration 360");
+  EXPECT_EQ(status, 1) << out;
+  EXPECT_EQ(out, "refused: unknown waypoint 'p42' (known: p1, p2, p3, p4, p5, p6, p7, p8, dock)\n");
+  // Now is 02:00: a Guard from 01:30 is in the past.
+  const auto [status2, out2] = mba_request(p, "guard --area p6 --start 1:30 --duration 360");
+  EXPECT_EQ(status2, 1) << out2;
+  EXPECT_EQ(out2, "refused: guard start 01:30 is before now (02:00)\n");
+  const auto [status3, out3] = mba_request(p, "cancel --id nobody");
+  EXPECT_EQ(status3, 1) << out3;
+  EXPECT_EQ(out3, "refused: cancel: no request has the id 'nobody'\n");
+  EXPECT_TRUE(dtw.query().empty());
+  EXPECT_TRUE(obey.tasks_by_request().empty());
+}
+
+}  // namespace
+}  // namespace mba
