@@ -10,6 +10,7 @@
 #include <functional>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <thread>
 
 #include "mba_process.hpp"
@@ -30,6 +31,8 @@ constexpr int kTrial2Domain = 190;
 constexpr int kDecisionKilledDomain = 191;
 constexpr int kSimulatorKilledDomain = 192;
 constexpr int kRequestsDomain = 193;
+constexpr int kPlannerKilledDomain = 194;
+constexpr int kThreeProcessesDomain = 195;
 
 const std::string kTrial2 = MBA_SOURCE_DIR "/scenarios/aaai/trial2.yaml";
 
@@ -243,6 +246,92 @@ TEST(NetworkRun, RequestsSentWhileItRunsAreCheckedAndDone) {
   EXPECT_EQ(task(summary, "netmsg")["status"], "completed");
   EXPECT_EQ(task(summary, "guard1")["on_time"], true) << "the scripted requests still apply";
   EXPECT_EQ(summary["tasks"].size(), 4U) << "the refused request changed nothing";
+}
+
+// Trial 2 with its planner in a process of its own: the scenario as it is,
+// but `engine: remote`.
+std::filesystem::path remote_trial2(const std::filesystem::path& dir) {
+  std::ifstream in(kTrial2);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string yaml = text.str();
+  const auto replace = [&](const std::string& from, const std::string& to) {
+    const auto at = yaml.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    yaml.replace(at, from.size(), to);
+  };
+  replace("../../maps/", MBA_SOURCE_DIR "/maps/");
+  replace("planner: {enabled: true}", "planner: {enabled: true, engine: remote}");
+  const auto file = dir / "trial2-remote.yaml";
+  std::ofstream(file) << yaml;
+  return file;
+}
+
+std::unique_ptr<MbaProcess> start_planner(const std::filesystem::path& dir, int domain, const std::string& log) {
+  std::vector<std::string> args{"planner", "serve"};
+  for (auto& a : net_args(domain)) args.push_back(a);
+  return std::make_unique<MbaProcess>(args, dir / log);
+}
+
+TEST(NetworkRun, Trial2AsThreeProcessesEndsAsInOne) {
+  const auto dir = folder("three_processes");
+  const auto scenario = remote_trial2(dir);
+  const auto planner = start_planner(dir, kThreeProcessesDomain, "planner.log");
+  std::vector<std::string> sim_args{"sim", scenario.string(), "--dds", "--rate", std::to_string(kFast)};
+  std::vector<std::string> run_args{"run", scenario.string(), "--robot", "dds", "--out", (dir / "run").string()};
+  for (auto& a : net_args(kThreeProcessesDomain)) {
+    sim_args.push_back(a);
+    run_args.push_back(a);
+  }
+  MbaProcess sim{sim_args, dir / "sim.log"};
+  MbaProcess run{run_args, dir / "run.log"};
+  ASSERT_TRUE(run.wait(std::chrono::seconds(static_cast<int>(60 + 900 / kFast)))) << run.output();
+  sim.stop();
+  const auto summary = nlohmann::json::parse(std::ifstream(dir / "run" / "summary.json"));
+  EXPECT_EQ(task(summary, "guard1")["on_time"], true) << summary.dump(2);
+  EXPECT_EQ(task(summary, "msg1")["status"], "completed");
+  EXPECT_GT(task(summary, "msg1")["completed_at_s"].get<double>(),
+            task(summary, "guard1")["completed_at_s"].get<double>());
+  EXPECT_EQ(summary["planner"]["failures"], 0);
+  EXPECT_NE(planner->output().find("plan in"), std::string::npos) << "the planner process planned";
+}
+
+// The paper's thesis: the planner is not a component everything relies on.
+TEST(NetworkRun, Trial2GoesOnWhenThePlannerProcessDiesAndUsesItAgainWhenItIsBack) {
+  const auto dir = folder("planner_killed");
+  const auto scenario = remote_trial2(dir);
+  auto planner = start_planner(dir, kPlannerKilledDomain, "planner1.log");
+  std::vector<std::string> sim_args{"sim", scenario.string(), "--dds", "--rate", std::to_string(std::min(10.0, kFast))};
+  std::vector<std::string> run_args{"run", scenario.string(), "--robot", "dds", "--out", (dir / "run").string()};
+  for (auto& a : net_args(kPlannerKilledDomain)) {
+    sim_args.push_back(a);
+    run_args.push_back(a);
+  }
+  MbaProcess sim{sim_args, dir / "sim.log"};
+  MbaProcess run{run_args, dir / "run.log"};
+  // Killed just after its first plan (for the Guard, requested at 0:26).
+  ASSERT_TRUE(wait_for([&] { return planner->output().find("plan in") != std::string::npos; }, 120s))
+      << planner->output() << run.output();
+  planner->stop(SIGKILL);
+  // The delivery's request (2:30) finds no planner: a failure, Select Task drives.
+  const auto failed = [&] {
+    std::ifstream events(dir / "run" / "events.jsonl");
+    for (std::string line; std::getline(events, line);)
+      if (line.find("no planner answered") != std::string::npos) return true;
+    return false;
+  };
+  ASSERT_TRUE(wait_for(failed, 120s)) << run.output();
+  planner = start_planner(dir, kPlannerKilledDomain, "planner2.log");
+  ASSERT_TRUE(run.wait(std::chrono::seconds(static_cast<int>(60 + 1800 / std::min(10.0, kFast))))) << run.output();
+  EXPECT_EQ(run.exit_code(), 0) << run.output();
+  sim.stop();
+  const auto summary = nlohmann::json::parse(std::ifstream(dir / "run" / "summary.json"));
+  EXPECT_EQ(task(summary, "guard1")["status"], "completed") << summary.dump(2);
+  EXPECT_EQ(task(summary, "msg1")["status"], "completed") << "every task is still done";
+  EXPECT_GT(summary["planner"]["failures"].get<int>(), 0);
+  EXPECT_NE(planner->output().find("plan in"), std::string::npos)
+      << "the planner started again is used again: " << planner->output();
+  planner->stop();
 }
 
 }  // namespace
