@@ -319,20 +319,10 @@ void PlanMotivation::express(MotivationContext& c) {
     return a->kind == reactive::ActionKind::Guard && still_open(rest_) && p &&
            distance(*p, c.percepts().pose().position) <= world_.radius_of(a->place) + kJostle;
   };
-  if (a->kind == reactive::ActionKind::Goto) {
-    if (still_open(rest_)) finish(dtw, rest_, TaskStatus::Cancelled);
-    rest_ = {};
-    if (still_open(proceed_) && dtw.find(proceed_)->params.get<WaypointRef>("destination")->name != a->place) {
-      finish(dtw, proceed_, TaskStatus::Cancelled);
-      proceed_ = {};
-    }
-    if (!proceed_) {
-      proceed_ = c.submit(std::string{tasks::kProceedTo}, {{"destination", WaypointRef{a->place}}}, parent_of(a->goal));
-      c.recommend(proceed_, Recommendation::Recommend);
-    }
-  } else if (!world_.is_at(a->place, c.percepts().pose().position) && !holding_guard()) {
-    // An action at a place the robot is not at (pushed aside, or the plan
-    // was made a moment ago from elsewhere): go there first, never wait.
+  // A Goto, or an action at a place the robot is not at (pushed aside, or
+  // the plan was made a moment ago from elsewhere): go there, never wait.
+  if (a->kind == reactive::ActionKind::Goto ||
+      (!world_.is_at(a->place, c.percepts().pose().position) && !holding_guard())) {
     if (still_open(rest_)) finish(dtw, rest_, TaskStatus::Cancelled);
     rest_ = {};
     if (still_open(proceed_) && dtw.find(proceed_)->params.get<WaypointRef>("destination")->name != a->place) {
