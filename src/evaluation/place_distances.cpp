@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "nav/cost_map.hpp"
+#include "scenario/scenario_simulator.hpp"
 
 namespace mba::evaluation {
 
@@ -18,7 +19,7 @@ PlaceDistances::PlaceDistances(const std::filesystem::path& waypoints_file)
   std::vector<nav::Waypoint> all = places_.waypoints;
   for (const auto& w : all) waypoints_.push_back(w.name);
   all.push_back({kDockName, places_.dock.position, std::nullopt, 0.5});
-  const nav::CostMap costs{places_.map.grid, {.robot_radius = kRunnerPlanningRadius}};
+  const nav::CostMap costs{places_.map.grid, {.robot_radius = kPlanningRadius}};
   table_.emplace(costs, all);
   for (std::size_t i = 0; i < table_->size(); ++i) {
     for (std::size_t j = 0; j < table_->size(); ++j) {

@@ -10,11 +10,6 @@
 
 namespace mba::evaluation {
 
-// The robot's centre keeps this far from walls on the runner's cost map
-// (kPlanningRadius in src/scenario/scenario_runner.cpp): distances measured
-// on the same map are the ones the robot's planner and paths see.
-inline constexpr double kRunnerPlanningRadius = 0.32;
-
 // A map's places (its waypoints and the dock, by the names scenario files
 // use) and the shortest-path distance between every two of them.
 class PlaceDistances {

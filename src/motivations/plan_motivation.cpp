@@ -18,9 +18,6 @@ namespace mba {
 namespace {
 
 constexpr double kUnreachable = 1e6;  // metres: beyond any window
-// How far from a place the robot may be jostled (by Avoid, by people) and
-// still count as there for what it is doing.
-constexpr double kJostle = 0.3;
 
 reactive::EngineOptions engine_options(const PluginConfig& c) {
   reactive::EngineOptions o;
@@ -113,9 +110,8 @@ planner::RobotNow PlanMotivation::robot_now(const MotivationContext& c) const {
   for (const Task& t : open_tasks(dtw, tasks::kGuard)) {
     const double start = to_seconds(*t.params.get<TimePoint>("start"));
     const std::string& area = t.params.get<WaypointRef>("area")->name;
-    const auto centre = world_.position_of(area);
-    const bool there = centre && distance(*centre, robot) <= world_.radius_of(area) + kJostle;
-    if (t.status == TaskStatus::Active && now.time >= start - guard_early_ && there && !now.guarding)
+    if (t.status == TaskStatus::Active && now.time >= start - guard_early_ && world_.is_near(area, robot) &&
+        !now.guarding)
       now.guarding = goal_name(t, 'g');
   }
   return now;
@@ -123,10 +119,7 @@ planner::RobotNow PlanMotivation::robot_now(const MotivationContext& c) const {
 
 bool PlanMotivation::at_a_task(const MotivationContext& c) const {
   const Vec2 robot = c.percepts().pose().position;
-  const auto near = [&](const std::string& place) {
-    const auto p = world_.position_of(place);
-    return p && distance(*p, robot) <= world_.radius_of(place) + kJostle;
-  };
+  const auto near = [&](const std::string& place) { return world_.is_near(place, robot); };
   const reactive::PlannedAction* a = engine_->current();
   if (a != nullptr && near(a->place)) return true;
   for (std::string_view type : {tasks::kGuard, tasks::kDeliver, tasks::kRecharge}) {
@@ -315,9 +308,8 @@ void PlanMotivation::express(MotivationContext& c) {
   }
   // A Guard begun holds the robot though Avoid jostle it off the spot.
   const auto holding_guard = [&] {
-    const auto p = world_.position_of(a->place);
-    return a->kind == reactive::ActionKind::Guard && still_open(rest_) && p &&
-           distance(*p, c.percepts().pose().position) <= world_.radius_of(a->place) + kJostle;
+    return a->kind == reactive::ActionKind::Guard && still_open(rest_) &&
+           world_.is_near(a->place, c.percepts().pose().position);
   };
   // A Goto, or an action at a place the robot is not at (pushed aside, or
   // the plan was made a moment ago from elsewhere): go there, never wait.

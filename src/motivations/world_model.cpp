@@ -20,6 +20,11 @@ bool WorldModel::is_at(const std::string& name, Vec2 robot) const {
   return p && distance(*p, robot) <= radius_of(name);
 }
 
+bool WorldModel::is_near(const std::string& name, Vec2 robot, double slack) const {
+  const auto p = position_of(name);
+  return p && distance(*p, robot) <= radius_of(name) + slack;
+}
+
 std::optional<std::string> next_location(const Task& task) {
   const auto waypoint = [&](const char* key) -> std::optional<std::string> {
     const auto* w = task.params.get<WaypointRef>(key);

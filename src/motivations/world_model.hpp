@@ -20,6 +20,12 @@ struct WorldModel {
   // How close counts as being there (the waypoint's radius; 0.5 m for the dock).
   [[nodiscard]] double radius_of(const std::string& name) const;
   [[nodiscard]] bool is_at(const std::string& name, Vec2 robot) const;
+  // At the place give or take `slack` metres beyond its radius: still there
+  // for what the robot does, though Avoid or people jostle it.
+  [[nodiscard]] bool is_near(const std::string& name, Vec2 robot, double slack = kJostle) const;
+
+  // How far from a place the robot may be pushed and still count as there.
+  static constexpr double kJostle = 0.3;
 };
 
 // Where a high-level task needs the robot next: a Guard's area, a

@@ -29,7 +29,6 @@ namespace mba {
 namespace {
 
 constexpr Duration kCyclePeriod = std::chrono::milliseconds(100);
-constexpr double kPlanningRadius = 0.32;  // the robot's radius and a margin
 
 // The order the paper lists them in; it is also the order they tick in when
 // due at the same instant, which keeps runs deterministic.
@@ -52,9 +51,8 @@ class GuardWatch {
       const TimePoint end = start + *g.params.get<Duration>("duration");
       if (now < start || now > end) continue;
       const std::string& area = g.params.get<WaypointRef>("area")->name;
-      // At the area, with 0.3 m of slack for a robot jostled by Avoid.
-      const auto centre = world_.position_of(area);
-      const bool there = centre && distance(*centre, robot) < world_.radius_of(area) + 0.3;
+      // At the area, with slack for a robot jostled by Avoid.
+      const bool there = world_.is_near(area, robot);
       auto& verdict = verdicts_[g.id];
       verdict = verdict.value_or(true) && there;
     }

@@ -15,6 +15,9 @@ namespace mba {
 inline constexpr Duration kSimStep = std::chrono::milliseconds(20);
 inline constexpr Duration kSensePeriod = std::chrono::milliseconds(100);
 inline constexpr double kRobotRadius = 0.25;
+// How far the robot's centre keeps from walls on the map it plans on: its
+// radius and a margin. The evaluation's distances are measured on it too.
+inline constexpr double kPlanningRadius = 0.32;
 
 [[nodiscard]] sim::Simulator make_simulator(const ScenarioSpec& spec, const nav::WaypointMap& places,
                                             std::uint64_t seed);

@@ -4,13 +4,6 @@
 
 namespace mba {
 
-namespace {
-
-// Slack around a place, as the GuardWatch allows a robot jostled by Avoid.
-constexpr double kPlaceSlack = 0.3;
-
-}  // namespace
-
 StandstillWatch::StandstillWatch(const TaskWorkspace& workspace, const WorldModel& world, double radius)
     : workspace_(workspace), world_(world), radius_(radius) {}
 
@@ -20,9 +13,7 @@ bool StandstillWatch::idle_with_work(Vec2 robot) const {
     if (!tasks::is_high_level(task.type)) continue;
     work = true;
     const auto place = next_location(task);
-    if (!place) continue;
-    const auto centre = world_.position_of(*place);
-    if (centre && distance(*centre, robot) < world_.radius_of(*place) + kPlaceSlack) return false;
+    if (place && world_.is_near(*place, robot)) return false;
   }
   return work;
 }
