@@ -18,3 +18,12 @@ mba_add_benchmark(replanning mba::reactive)
 add_executable(bench_planner planner_quality.cpp)
 target_link_libraries(bench_planner PRIVATE mba::planner CLI11::CLI11 fmt::fmt mba_compile_options)
 target_compile_definitions(bench_planner PRIVATE MBA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The modules as processes on the network: a command too, as it starts
+# `mba run` and `mba planner serve` and runs for about a minute.
+add_executable(bench_network network_bench.cpp)
+target_link_libraries(bench_network PRIVATE mba::scenario CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json
+                                            mba_compile_options)
+target_include_directories(bench_network PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+target_compile_definitions(bench_network PRIVATE MBA_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MBA_CLI="$<TARGET_FILE:mba>")
+add_dependencies(bench_network mba)

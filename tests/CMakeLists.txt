@@ -9,6 +9,8 @@ function(mba_add_test folder)
   add_executable(${_target} ${_sources})
   target_link_libraries(${_target} PRIVATE ${ARGN} GTest::gtest GTest::gmock GTest::gtest_main)
   target_compile_definitions(${_target} PRIVATE MBA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # What several folders' tests share (support/: starting processes).
+  target_include_directories(${_target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
   gtest_discover_tests(${_target} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${folder})
 endfunction()
 

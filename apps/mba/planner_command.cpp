@@ -22,7 +22,6 @@ namespace {
 struct ServeOptions {
   std::string engine = "builtin";
   std::string command;
-  bool anytime = false;
   NetworkOptions network;
 };
 
@@ -30,9 +29,8 @@ int serve(const ServeOptions& o) {
   const StopSignals stop;  // before DDS starts its threads
   const auto engine = planner::make_planner({o.engine, o.command});
   const auto participant = make_participant(o.network);
-  net::PlannerServer server{*participant, *engine, topic_names(o.network), {.anytime = o.anytime}};
-  fmt::print(stderr, "mba planner serve: {} on DDS domain {}, {}\n", engine->name(), participant->domain(),
-             o.anytime ? "improving each plan until the call's time limit" : "answering with the first plan");
+  net::PlannerServer server{*participant, *engine, topic_names(o.network)};
+  fmt::print(stderr, "mba planner serve: {} on DDS domain {}\n", engine->name(), participant->domain());
   server.serve(stop.token(), [](const net::ServedCall& c) {
     fmt::print("call {}: {} in {:.2f} s: {}\n", c.call_id, c.status, c.seconds, c.summary);
     std::fflush(stdout);  // one line per call, as it happens, also into a pipe
@@ -51,7 +49,6 @@ void add_planner_command(CLI::App& app, int& exit_status) {
                   fmt::format("The planner: builtin (default), external (with --command) or one of {}",
                               planner::external_preset_names()));
   cmd->add_option("--command", o->command, "An external planner's command, with {domain} and {problem} ({plan})");
-  cmd->add_flag("--anytime", o->anytime, "Improve each plan until the call's time limit instead of the first plan");
   add_network_options(*cmd, o->network);
   cmd->footer(
       "Prints a line per call served. The Plan motivation with `planner: {engine: remote}` sends its calls here; "

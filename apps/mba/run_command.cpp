@@ -9,6 +9,7 @@
 #include "motivations/paper_tasks.hpp"
 #include "net/dds_error.hpp"
 #include "network_options.hpp"
+#include "planner/external_planner.hpp"
 #include "scenario/network_robot.hpp"
 #include "scenario/request_bridge.hpp"
 #include "scenario/scenario_file.hpp"
@@ -24,6 +25,7 @@ struct RunCommandOptions {
   std::string out;
   std::optional<std::uint64_t> seed;
   std::string planner;
+  std::string engine;
   bool realtime = false;
   bool quiet = false;
   bool png = false;
@@ -40,12 +42,14 @@ int run(const RunCommandOptions& o) {
   std::optional<NetworkRobot> network_robot;
   std::optional<RequestBridge> request_bridge;
   if (o.robot == "dds") stop.emplace();
-  const ScenarioSpec spec = load_scenario(o.scenario);
+  ScenarioSpec spec = load_scenario(o.scenario);
+  if (!o.engine.empty()) spec.planner["engine"] = o.engine;
   RunOptions options;
   // A planner in a process of its own needs the network too.
   if (o.robot == "dds" || spec.planner.value("engine", std::string{}) == "remote") {
     participant = make_participant(o.network);
     options.participant = participant.get();
+    options.topic_names = topic_names(o.network);
   }
   if (o.robot == "dds") {
     network_robot.emplace(*participant, topic_names(o.network));
@@ -113,6 +117,10 @@ void add_run_command(CLI::App& app, int& exit_status) {
   cmd->add_option("--seed", o->seed, "Seed, instead of the scenario's");
   cmd->add_option("--planner", o->planner, "Turn the Plan motivation on or off, instead of the scenario's")
       ->check(CLI::IsMember({"on", "off"}));
+  cmd->add_option("--engine", o->engine,
+                  fmt::format("The planner engine instead of the scenario's: builtin, remote (mba planner serve) or "
+                              "one of {}",
+                              planner::external_preset_names()));
   cmd->add_flag("--realtime", o->realtime, "Pace simulated time to the wall clock");
   cmd->add_flag("--quiet", o->quiet, "Print only the summary, not the trace as it goes");
   cmd->add_flag("--png", o->png, "Write map.png and timeline.png besides the SVG pictures");

@@ -20,6 +20,8 @@ struct SimCommandOptions {
   std::string scenario;
   bool dds = false;
   double rate = 1.0;
+  bool lockstep = false;
+  double wait_for_driver = 0.0;
   std::optional<std::uint64_t> seed;
   bool quiet = false;
   NetworkOptions network;
@@ -36,13 +38,20 @@ int run_sim(const SimCommandOptions& o) {
   const auto participant = make_participant(o.network);
   SimNodeOptions options;
   options.rate = o.rate;
+  options.lockstep = o.lockstep;
+  options.wait_for_driver = o.wait_for_driver;
   options.names = topic_names(o.network);
   if (!o.quiet) options.on_status = [](const std::string& line) { fmt::print(stderr, "mba sim: {}\n", line); };
-  fmt::print(stderr, "mba sim: {} on DDS domain {} at {}x real time\n", spec.name, participant->domain(), o.rate);
+  fmt::print(stderr, "mba sim: {} on DDS domain {} {}\n", spec.name, participant->domain(),
+             o.lockstep ? std::string{"in lockstep with its cmd_vel"} : fmt::format("at {}x real time", o.rate));
   const SimNodeResult r = run_sim_node(spec, *participant, options, stop.token());
   fmt::print("{}: {} simulated in {:.1f} s ({:.1f}x); {} commands obeyed, {} stops for want of one, {} collisions\n",
              spec.name, format_mm_ss(at_seconds(r.sim_time_s)), r.wall_time_s,
              r.wall_time_s > 0 ? r.sim_time_s / r.wall_time_s : 0.0, r.commands, r.watchdog_stops, r.collisions);
+  const LatencyRecord& l = r.command_latency;
+  fmt::print(
+      "scan to cmd_vel: median {:.3f} ms, 99th percentile {:.3f} ms, max {:.3f} ms over {} scans; {} unanswered\n",
+      l.quantile(0.5), l.quantile(0.99), l.max(), l.count(), r.unanswered_scans);
   return 0;
 }
 
@@ -57,12 +66,19 @@ void add_sim_command(CLI::App& app, int& exit_status) {
       ->check(CLI::ExistingFile);
   cmd->add_flag("--dds", o->dds, "Publish scan, odom, battery_state and /clock, obey cmd_vel (required)");
   cmd->add_option("--rate", o->rate, "Simulated seconds per wall second (default 1)")->check(CLI::PositiveNumber);
+  cmd->add_flag("--lockstep", o->lockstep,
+                "Wait for the cmd_vel that answers each scan (up to 0.5 s) instead of keeping to --rate: as fast as "
+                "the decision layer follows");
+  cmd->add_option("--wait-for-driver", o->wait_for_driver,
+                  "Start time only once something publishes cmd_vel, or after this many seconds (default 0: at once)")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--seed", o->seed, "Seed, instead of the scenario's");
   cmd->add_flag("--quiet", o->quiet, "No status lines on stderr");
   add_network_options(*cmd, o->network);
   cmd->footer(
       "Runs until the scenario's duration, SIGINT or SIGTERM. A robot that hears no cmd_vel for 0.5 s "
-      "stops. docs/ROS2.md lists the topics.");
+      "stops. At the end it prints the wall time from each scan to the first cmd_vel after it. docs/ROS2.md lists "
+      "the topics.");
   cmd->callback([o, &exit_status] {
     try {
       exit_status = run_sim(*o);

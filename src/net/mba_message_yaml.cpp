@@ -73,6 +73,8 @@ std::string to_yaml(const msgs::PlanningRequest& msg) {
   y.text("domain", text(msg.domain));
   y.text("problem", text(msg.problem));
   y.real("time_limit", msg.time_limit);
+  y.boolean("anytime", msg.anytime);
+  y.integer("max_expansions", id(msg.max_expansions));
   return y.str();
 }
 

@@ -32,11 +32,6 @@ constexpr std::size_t kAnswersKept = 16;
 // A caller that has just started may not yet be known to the writer.
 constexpr auto kReaderWait = std::chrono::milliseconds{200};
 
-QosProfile with_depth(QosProfile qos, int depth) {
-  qos.depth = depth;
-  return qos;
-}
-
 // The share of a call's time limit kept for its answer to travel back: the
 // caller gives up soon after the limit.
 double reserve_for(double time_limit) { return std::clamp(0.1 * time_limit, 0.02, 0.5); }
@@ -80,10 +75,8 @@ struct PlannerServer::Job {
   std::jthread worker;                   // last: joined before the rest goes
 };
 
-PlannerServer::PlannerServer(const Participant& participant, planner::Planner& engine, const TopicNames& names,
-                             PlannerServerOptions options)
+PlannerServer::PlannerServer(const Participant& participant, planner::Planner& engine, const TopicNames& names)
     : engine_(engine),
-      options_(options),
       requests_(participant, names, topics::planning_request, with_depth(topics::planning_request.qos, kRequestDepth)),
       results_(participant, names, topics::planning_result) {}
 
@@ -190,7 +183,7 @@ PlanningAnswer PlannerServer::answer(const Queued& q, std::stop_token stop) {
   try {
     const planner::PlanRequest request{&domain, &problem,
                                        std::chrono::milliseconds{static_cast<long>(std::floor(1000.0 * budget))},
-                                       options_.anytime, 0};
+                                       q.call.anytime, static_cast<std::size_t>(q.call.max_expansions)};
     r = engine_.plan(request, stop);
   } catch (const std::exception& e) {  // planners must not throw; one that does fails this call only
     r = {};

@@ -20,13 +20,6 @@
 
 namespace mba::net {
 
-struct PlannerServerOptions {
-  // Keep improving the first plan until the call's time limit, as `mba plan
-  // --anytime`; otherwise the first plan is the answer. A PlanningRequest
-  // does not say which it wants, so the server decides for all its calls.
-  bool anytime = false;
-};
-
 // What the server did with one call, for its log.
 struct ServedCall {
   std::string call_id;
@@ -49,8 +42,7 @@ struct ServedCall {
 class PlannerServer {
  public:
   // `engine` must outlive the server. The participant may be shared.
-  PlannerServer(const Participant& participant, planner::Planner& engine, const TopicNames& names = {},
-                PlannerServerOptions options = {});
+  PlannerServer(const Participant& participant, planner::Planner& engine, const TopicNames& names = {});
   ~PlannerServer();
   PlannerServer(const PlannerServer&) = delete;
   PlannerServer& operator=(const PlannerServer&) = delete;
@@ -78,7 +70,6 @@ class PlannerServer {
   void send(const PlanningAnswer& answer);
 
   planner::Planner& engine_;
-  PlannerServerOptions options_;
   Reader<msgs::PlanningRequest> requests_;
   Writer<msgs::PlanningResult> results_;
   std::mutex send_mutex_;  // the job's thread and the serving one both answer

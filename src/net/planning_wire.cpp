@@ -28,11 +28,18 @@ Sample<msgs::PlanningRequest> to_message(const PlanningCall& call) {
   assign(m->domain, call.domain);
   assign(m->problem, call.problem);
   m->time_limit = call.time_limit;
+  m->anytime = call.anytime;
+  m->max_expansions = call.max_expansions;
   return m;
 }
 
 PlanningCall from_message(const msgs::PlanningRequest& m) {
-  return {std::string{text(m.call_id)}, std::string{text(m.domain)}, std::string{text(m.problem)}, m.time_limit};
+  return {std::string{text(m.call_id)},
+          std::string{text(m.domain)},
+          std::string{text(m.problem)},
+          m.time_limit,
+          m.anytime,
+          m.max_expansions};
 }
 
 Sample<msgs::PlanningResult> to_message(const PlanningAnswer& answer) {

@@ -41,6 +41,10 @@ struct PlanningCall {
   std::string domain;       // PDDL text
   std::string problem;      // PDDL text
   double time_limit = 0.0;  // seconds from the call's reception
+  bool anytime = false;     // improve the first plan until the time limit
+  // The built-in planner's budget of expanded states (0: none): the same
+  // call then gives the same plan on any machine.
+  std::uint64_t max_expansions = 0;
 };
 
 // A PlanningResult's fields as C++ values. With a plan, `message` is the

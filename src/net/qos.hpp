@@ -41,6 +41,12 @@ inline constexpr QosProfile latched{Reliability::Reliable, Durability::Transient
 inline constexpr QosProfile monitor{Reliability::BestEffort, Durability::Volatile, 100};
 }  // namespace qos
 
+// The same profile, keeping the last `depth` messages.
+[[nodiscard]] constexpr QosProfile with_depth(QosProfile profile, int depth) {
+  profile.depth = depth;
+  return profile;
+}
+
 // "reliable, volatile, keep last 10", for docs and messages.
 [[nodiscard]] std::string describe(const QosProfile& profile);
 

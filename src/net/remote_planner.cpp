@@ -37,11 +37,6 @@ std::string make_client_id() {
   return fmt::format("{}-{}-{:08x}", host.data(), getpid(), random());
 }
 
-QosProfile with_depth(QosProfile qos, int depth) {
-  qos.depth = depth;
-  return qos;
-}
-
 std::string seconds_text(std::chrono::milliseconds d) {
   return fmt::format("{:g} s", static_cast<double>(d.count()) / 1000.0);
 }
@@ -127,6 +122,8 @@ planner::PlanResult RemotePlanner::plan(const planner::PlanRequest& request, std
   call.domain = pddl::write_domain(*request.domain);
   call.problem = pddl::write_problem(*request.problem);
   call.time_limit = std::chrono::duration<double>(request.time_limit).count();
+  call.anytime = request.anytime;
+  call.max_expansions = request.max_expansions;
   std::uint64_t mine = 0;
   {
     const std::lock_guard lock(mutex_);

@@ -16,6 +16,19 @@ NetworkRobot::NetworkRobot(const net::Participant& participant, const net::Topic
 
 void NetworkRobot::poll() {
   const auto wall = Wall::now();
+  // The clock first: a simulator publishes an instant's readings before
+  // its clock reaches that instant (sim_node.cpp), and one process's
+  // messages arrive in the order they were sent, so the readings of every
+  // instant up to the clock read here are there to be taken after it.
+  for (const auto& c : clock_in_.take()) {
+    const TimePoint source = net::from_ros_clock(*c);
+    if (!clock_) {
+      clock_ = source;
+    } else if (last_source_clock_ && source > *last_source_clock_) {
+      *clock_ += source - *last_source_clock_;
+    }
+    last_source_clock_ = source;
+  }
   for (const auto& s : scan_in_.take()) {
     scan_ = net::from_ros_scan(*s);
     last_scan_ = wall;
@@ -32,15 +45,6 @@ void NetworkRobot::poll() {
       battery_ = r->charge;
       docked_ = r->charging;
     }
-  }
-  for (const auto& c : clock_in_.take()) {
-    const TimePoint source = net::from_ros_clock(*c);
-    if (!clock_) {
-      clock_ = source;
-    } else if (last_source_clock_ && source > *last_source_clock_) {
-      *clock_ += source - *last_source_clock_;
-    }
-    last_source_clock_ = source;
   }
 }
 

@@ -22,6 +22,9 @@ class NetworkRobot {
 
   // Takes what has arrived.
   void poll();
+  // Waits until the robot's /clock has sent something, or `timeout`: a
+  // decision layer following the clock acts the moment it moves.
+  void wait_for_clock(std::chrono::nanoseconds timeout) const { (void)clock_in_.wait(timeout); }
   // The robot's time, never going back: a /clock that jumps back (its
   // simulator started again) continues from where it was.
   [[nodiscard]] std::optional<TimePoint> clock() const { return clock_; }

@@ -15,6 +15,8 @@
 #include "motivations/plan_motivation.hpp"
 #include "motivations/standard_motivations.hpp"
 #include "net/remote_planner.hpp"
+#include "scenario/decision_broadcast.hpp"
+#include "scenario/latency_record.hpp"
 #include "scenario/network_robot.hpp"
 #include "scenario/request_bridge.hpp"
 #include "scenario/scenario_simulator.hpp"
@@ -104,7 +106,7 @@ RunResult run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
     if (options.participant == nullptr)
       throw std::invalid_argument(
           "planner engine remote: the run was given no DDS participant (RunOptions::participant)");
-    return std::make_unique<net::RemotePlanner>(*options.participant);
+    return std::make_unique<net::RemotePlanner>(*options.participant, options.topic_names);
   };
   register_standard_motivations(motivation_registry, world, spec.requests, planners, &inbox);
   std::vector<std::unique_ptr<MotivationHost>> hosts;
@@ -145,6 +147,8 @@ RunResult run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
 
   // The records.
   EventLog log{workspace, event_file};
+  std::optional<DecisionBroadcast> broadcast;
+  if (options.participant != nullptr) broadcast.emplace(workspace, *options.participant, options.topic_names);
   layer.add_observer(log);
   TaskLedger ledger{workspace};
   GuardWatch guards{workspace, world};
@@ -183,7 +187,12 @@ RunResult run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
                      }
                    }});
   }
+  // Wall time from the percepts' arrival to the motor command: the
+  // decision layer's reaction (everything due at that instant).
+  LatencyRecord reaction;
+  std::optional<std::chrono::steady_clock::time_point> sensed_at;
   scheduler.add({"sensors", kSensePeriod, [&](TimePoint now) {
+                   sensed_at = std::chrono::steady_clock::now();
                    std::optional<Percepts> p = simulator ? sense(*simulator, now) : network->percepts(now);
                    if (!p) return;  // nothing heard from the robot yet
                    p->localization = estimate;
@@ -200,13 +209,20 @@ RunResult run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
                    }});
   }
   for (auto& host : hosts) scheduler.add(host->module());
-  scheduler.add({"behaviors", kCyclePeriod, [&](TimePoint now) {
-                   const CycleOutput out = layer.cycle(percepts.latest(), now);
-                   command = out.command;
-                   estimate = out.pose_estimate;
-                   // A robot that is not there gets no motion, whatever the behaviors say.
-                   if (network != nullptr) network->command(robot_silent ? MotorCommand{} : command);
-                 }});
+  scheduler.add(
+      {"behaviors", kCyclePeriod, [&](TimePoint now) {
+         const CycleOutput out = layer.cycle(percepts.latest(), now);
+         command = out.command;
+         estimate = out.pose_estimate;
+         // A robot that is not there gets no motion, whatever the behaviors say.
+         if (network != nullptr) network->command(robot_silent ? MotorCommand{} : command);
+         if (sensed_at) {
+           reaction.add(
+               std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - *sensed_at).count());
+           sensed_at.reset();
+         }
+         if (broadcast) broadcast->publish_decision(now, layer);
+       }});
   scheduler.add({"supervisor", seconds(1.0), [&](TimePoint now) {
                    for (; next_switch < spec.planner_switches.size() && spec.planner_switches[next_switch].at <= now;
                         ++next_switch) {
@@ -263,6 +279,8 @@ RunResult run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
       const auto target = options.use_sim_time ? network->clock() : std::optional{wall.now()};
       if (target && *target > clock.now() && !robot_silent) {
         scheduler.run_until(std::min(*target, spec.duration));
+      } else if (options.use_sim_time) {
+        network->wait_for_clock(std::chrono::milliseconds(10));
       } else {
         std::this_thread::sleep_for(std::chrono::milliseconds(1));
       }
@@ -292,6 +310,11 @@ RunResult run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
         {"failures", plan != nullptr ? plan->failures() : 0}}},
       {"tasks", ledger.to_json()},
       {"longest_standstill_s", to_seconds(standstill.longest())},
+      {"reaction_ms",
+       {{"cycles", reaction.count()},
+        {"median", reaction.quantile(0.5)},
+        {"p99", reaction.quantile(0.99)},
+        {"max", reaction.max()}}},
       {"longest_standstill_at_s",
        standstill.longest_began() ? nlohmann::json(to_seconds(*standstill.longest_began())) : nlohmann::json(nullptr)},
   };

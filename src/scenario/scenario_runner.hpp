@@ -7,6 +7,7 @@
 #include <stop_token>
 #include <string>
 
+#include "net/topic_names.hpp"
 #include "scenario/scenario_spec.hpp"
 
 namespace mba {
@@ -32,8 +33,11 @@ struct RunOptions {
   // cycle; Obey checks and answers them.
   RequestBridge* requests = nullptr;
   // The process's DDS participant, for a planner in a process of its own
-  // (`planner: {engine: remote}`, served by `mba planner serve`).
+  // (`planner: {engine: remote}`, served by `mba planner serve`). With one,
+  // the run also publishes its DTW events (mba/task_events) and each
+  // cycle's decision (mba/decision).
   const net::Participant* participant = nullptr;
+  net::TopicNames topic_names;  // where the run's topics are, remapped
   bool use_sim_time = true;
   std::stop_token stop;
 };

@@ -51,9 +51,10 @@ TEST(MessageYaml, TextOfSeveralLinesIsABlock) {
   assign(call->domain, "(define (domain mba)\n  (:requirements :typing))\n");
   assign(call->problem, "");
   call->time_limit = 5.0;
+  call->max_expansions = 20000;
   EXPECT_EQ(to_yaml(*call),
             "call_id: c1\ndomain: |\n  (define (domain mba)\n    (:requirements :typing))\nproblem: ''\n"
-            "time_limit: 5.0\n");
+            "time_limit: 5.0\nanytime: false\nmax_expansions: 20000\n");
 }
 
 TEST(MessageYaml, Decision) {

@@ -16,6 +16,7 @@
 #include <future>
 #include <mutex>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "net/fields.hpp"
@@ -46,6 +47,7 @@ constexpr std::uint32_t other_calls = 173;
 constexpr std::uint32_t invalid_plan = 174;
 constexpr std::uint32_t newer_call = 175;
 constexpr std::uint32_t bad_engine = 176;
+constexpr std::uint32_t request_fields = 177;
 }  // namespace domain_id
 
 const std::filesystem::path kExamples = std::filesystem::path{MBA_SOURCE_DIR} / "domains/mba/examples";
@@ -344,13 +346,59 @@ TEST(PlannerServeCommand, AnUnknownEngineExitsTwo) {
   std::filesystem::remove_all(dir, ignored);
 }
 
+// Says no plan, and keeps what it was asked.
+class RecordingPlanner final : public planner::Planner {
+ public:
+  [[nodiscard]] std::string name() const override { return "recording"; }
+  planner::PlanResult plan(const planner::PlanRequest& request, std::stop_token) override {
+    const std::lock_guard lock(mutex_);
+    requests_.push_back({request.anytime, request.max_expansions});
+    planner::PlanResult r;
+    r.status = planner::PlanStatus::NoPlanInTime;
+    return r;
+  }
+  [[nodiscard]] std::vector<std::pair<bool, std::size_t>> requests() const {
+    const std::lock_guard lock(mutex_);
+    return requests_;
+  }
+
+ private:
+  mutable std::mutex mutex_;
+  std::vector<std::pair<bool, std::size_t>> requests_;
+};
+
+// A simulated run's planner asks for an expansion budget, not time, so that
+// its plans are the same on any machine: the planner process must plan so.
+TEST(RemotePlanner, TheCallSaysWhetherToImproveAndItsExpansionBudget) {
+  const SmallProblem small;
+  const Participant p{domain_id::request_fields, loopback_config()};
+  RecordingPlanner engine;
+  ServerThread server{p, engine};
+  RemotePlanner remote{p};
+  ASSERT_TRUE(remote.wait_for_planners(1, 20s));
+
+  planner::PlanRequest first = small.request(5s);
+  first.anytime = false;
+  first.max_expansions = 0;
+  planner::PlanRequest budgeted = small.request(5s);
+  budgeted.anytime = true;
+  budgeted.max_expansions = 12345;
+  EXPECT_FALSE(remote.plan(first, {}).has_plan());
+  EXPECT_FALSE(remote.plan(budgeted, {}).has_plan());
+  ASSERT_EQ(server.served(2).size(), 2U);
+  const auto asked = engine.requests();
+  ASSERT_EQ(asked.size(), 2U);
+  EXPECT_EQ(asked[0], std::make_pair(false, std::size_t{0}));
+  EXPECT_EQ(asked[1], std::make_pair(true, std::size_t{12345}));
+}
+
 TEST(PlannerServeCommand, HelpNamesTheEnginesAndOptions) {
   const std::filesystem::path dir = make_temp_dir();
   ASSERT_FALSE(dir.empty());
   test::SpawnedProcess serve{{MBA_CLI, "planner", "serve", "--help"}, dir / "out"};
   EXPECT_EQ(serve.wait_exit(20s), 0);
   const std::string out = serve.output();
-  for (const char* word : {"--engine", "--command", "--anytime", "--domain", "--loopback", "popf", "engine: remote"})
+  for (const char* word : {"--engine", "--command", "--domain", "--loopback", "popf", "engine: remote"})
     EXPECT_THAT(out, HasSubstr(word));
   std::error_code ignored;
   std::filesystem::remove_all(dir, ignored);

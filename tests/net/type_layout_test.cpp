@@ -131,7 +131,8 @@ TEST(TypeLayout, Decision) {
 
 TEST(TypeLayout, PlanningRequest) {
   expect_layout<msgs::PlanningRequest>(18, "mba_msgs::msg::dds_::PlanningRequest_",
-                                       {"call_id: string", "domain: string", "problem: string", "time_limit: double"});
+                                       {"call_id: string", "domain: string", "problem: string", "time_limit: double",
+                                        "anytime: boolean", "max_expansions: uint64"});
 }
 
 TEST(TypeLayout, PlanningResult) {

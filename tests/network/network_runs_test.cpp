@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "mba_process.hpp"
+#include "net/fields.hpp"
 #include "net/loopback_config.hpp"
 #include "net/percept_conversions.hpp"
 #include "net/reader.hpp"
@@ -33,6 +34,7 @@ constexpr int kSimulatorKilledDomain = 192;
 constexpr int kRequestsDomain = 193;
 constexpr int kPlannerKilledDomain = 194;
 constexpr int kThreeProcessesDomain = 195;
+constexpr int kBroadcastDomain = 196;
 
 const std::string kTrial2 = MBA_SOURCE_DIR "/scenarios/aaai/trial2.yaml";
 
@@ -100,6 +102,79 @@ TEST(NetworkRun, Trial2WithTheSimulatorInAProcessOfItsOwnEndsAsInOne) {
   EXPECT_EQ(task(summary, "guard1")["on_time"], true) << run.output();
   EXPECT_GT(task(summary, "msg1")["completed_at_s"].get<double>(),
             task(summary, "guard1")["completed_at_s"].get<double>());
+}
+
+// What a dashboard or `ros2 bag` hears of the decision layer: every DTW
+// event in order, and a decision each cycle.
+TEST(NetworkRun, TheDecisionLayerPublishesItsTaskEventsAndDecisions) {
+  const auto dir = folder("broadcast");
+  const net::Participant listener{kBroadcastDomain, net::loopback_config()};
+  // Deep enough for the whole run: a reliable reader that keeps the last N
+  // loses the oldest when more come between two takes.
+  net::Reader<net::msgs::TaskEvent> events{listener, net::TopicNames{}, net::topics::task_events,
+                                           net::with_depth(net::topics::task_events.qos, 100000)};
+  net::Reader<net::msgs::Decision> decisions{listener, net::TopicNames{}, net::topics::decision,
+                                             net::with_depth(net::topics::decision.qos, 100000)};
+  // In lockstep: each scan waits for its command, so the run goes as fast
+  // as the decision layer, under the sanitizers too.
+  std::vector<std::string> sim_args{"sim", kTrial2, "--dds", "--lockstep", "--wait-for-driver", "60"};
+  for (auto& a : net_args(kBroadcastDomain)) sim_args.push_back(a);
+  MbaProcess sim{sim_args, dir / "sim.log"};
+  MbaProcess run = start_decision_layer(dir, kBroadcastDomain);
+
+  std::vector<std::uint64_t> seqs;
+  bool guard_added = false;
+  bool guard_succeeded = false;
+  bool goto_active = false;
+  bool guard_selected = false;
+  std::size_t decision_count = 0;
+  const auto take = [&] {
+    for (const auto& e : events.take()) {
+      seqs.push_back(e->seq);
+      const std::string kind{net::text(e->kind)};
+      const std::string type{net::text(e->type)};
+      if (kind == "task_added" && type == "Guard") {
+        guard_added = true;
+        EXPECT_EQ(nlohmann::json::parse(net::text(e->params_json))["area"]["waypoint"], "p6");
+        EXPECT_EQ(std::string{net::text(e->source)}, "Obey");
+      }
+      if (kind == "task_status" && type == "Guard" && net::text(e->status) == "succeeded") guard_succeeded = true;
+    }
+    for (const auto& d : decisions.take()) {
+      ++decision_count;
+      for (const auto& s : net::strings(d->selected)) guard_selected = guard_selected || s == "G(O/p6)";
+      for (const auto& b : net::strings(d->activated)) goto_active = goto_active || b == "Goto";
+    }
+  };
+  const auto deadline = std::chrono::steady_clock::now() + 300s;
+  while (run.running() && std::chrono::steady_clock::now() < deadline) {
+    take();
+    std::this_thread::sleep_for(10ms);
+  }
+  std::this_thread::sleep_for(200ms);
+  take();
+  ASSERT_FALSE(run.running()) << run.output();
+  EXPECT_EQ(run.exit_code(), 0) << run.output();
+  EXPECT_EQ(sim.stop(), 0) << sim.output();
+
+  ASSERT_FALSE(seqs.empty());
+  // 1, 2, 3 ...: none lost, none out of order.
+  for (std::size_t i = 0; i < seqs.size(); ++i) ASSERT_EQ(seqs[i], i + 1) << "event " << i;
+  const auto lines = [&] {
+    std::ifstream log(dir / "run" / "events.jsonl");
+    std::size_t n = 0;
+    for (std::string line; std::getline(log, line);) n += line.find("\"seq\"") != std::string::npos ? 1 : 0;
+    return n;
+  }();
+  EXPECT_EQ(seqs.size(), lines) << "every DTW event of the event log";
+  EXPECT_TRUE(guard_added);
+  EXPECT_TRUE(guard_succeeded);
+  EXPECT_TRUE(guard_selected);
+  EXPECT_TRUE(goto_active);
+  // A decision every 0.1 s of the run (10:53 of trial 2).
+  const auto summary = nlohmann::json::parse(std::ifstream(dir / "run" / "summary.json"));
+  EXPECT_NEAR(static_cast<double>(decision_count), summary["sim_time_s"].get<double>() * 10.0, 5.0);
+  EXPECT_NE(sim.output().find("scan to cmd_vel: median"), std::string::npos) << sim.output();
 }
 
 // The robot's own view, as a ROS 2 tool would read it: odometry and /clock.

@@ -15,12 +15,12 @@
 #include <thread>
 #include <vector>
 
-namespace mba::net::test {
+namespace mba::test {
 
-// A program started by the test (posix_spawn: nothing runs between fork and
-// exec in this multi-threaded process), its stdout and stderr into a file.
-// Whatever the test does, the process is gone when this is: killed by its
-// pid and waited for.
+// A program started by a test or a benchmark (posix_spawn: nothing runs
+// between fork and exec in this multi-threaded process), its stdout and
+// stderr into a file. Whatever the caller does, the process is gone when
+// this is: killed by its pid and waited for.
 class SpawnedProcess {
  public:
   SpawnedProcess(const std::vector<std::string>& args, const std::filesystem::path& output) : output_(output) {
@@ -45,21 +45,26 @@ class SpawnedProcess {
   }
 
   [[nodiscard]] bool started() const { return pid_ > 0; }
-  [[nodiscard]] bool running() const { return pid_ > 0 && !status_; }
-  void signal(int sig) const {
+  // Not ended, as far as waitpid tells now.
+  [[nodiscard]] bool running() {
+    reap();
+    return pid_ > 0 && !status_;
+  }
+  void signal(int sig) {
     if (running()) ::kill(pid_, sig);
+  }
+  // Sends `sig` and waits for the end (10 s, then SIGKILL): its exit status.
+  int stop(int sig = SIGTERM) {
+    signal(sig);
+    if (const auto status = wait_exit(std::chrono::seconds{10})) return *status;
+    ::kill(pid_, SIGKILL);
+    return wait_exit(std::chrono::seconds{10}).value_or(-1);
   }
   // Its exit status (128 + the signal that ended it), once it has ended;
   // nothing if it is still running after `timeout`.
   std::optional<int> wait_exit(std::chrono::milliseconds timeout) {
     const auto deadline = std::chrono::steady_clock::now() + timeout;
     while (running()) {
-      int status = 0;
-      const pid_t r = waitpid(pid_, &status, WNOHANG);
-      if (r == pid_ || r < 0) {
-        status_ = r < 0 ? -1 : WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-        break;
-      }
       if (std::chrono::steady_clock::now() >= deadline) return std::nullopt;
       std::this_thread::sleep_for(std::chrono::milliseconds{10});
     }
@@ -74,6 +79,13 @@ class SpawnedProcess {
   std::filesystem::path output_;
   pid_t pid_ = -1;
   std::optional<int> status_;
+
+  void reap() {
+    if (pid_ <= 0 || status_) return;
+    int status = 0;
+    const pid_t r = waitpid(pid_, &status, WNOHANG);
+    if (r == pid_ || r < 0) status_ = r < 0 ? -1 : WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  }
 };
 
-}  // namespace mba::net::test
+}  // namespace mba::test
