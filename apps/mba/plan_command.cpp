@@ -24,6 +24,7 @@ struct PlanOptions {
   double timeout = 10.0;
   std::string planner = "builtin";
   std::string command;
+  std::optional<double> separation;
   bool anytime = false;
   std::string search;  // the built-in planner's phases; empty: its default
   bool no_polish = false;
@@ -58,7 +59,7 @@ int plan(const PlanOptions& o) {
     } else {
       if (!o.search.empty() || o.no_polish)
         throw std::invalid_argument("--search and --no-polish are for the built-in planner only");
-      engine = planner::make_planner(planner::PlannerChoice{o.planner, o.command});
+      engine = planner::make_planner(planner::PlannerChoice{o.planner, o.command, o.separation});
     }
   } catch (const pddl::SyntaxError& e) {
     fmt::print(stderr, "mba plan: {}\n", e.what());
@@ -122,6 +123,10 @@ void add_plan_command(CLI::App& app, int& exit_status) {
                   "builtin, external (with --command), or a preset: " + planner::external_preset_names())
       ->capture_default_str();
   cmd->add_option("--command", o->command, "external planner command with {domain}, {problem} and {plan} placeholders");
+  cmd->add_option("--separation", o->separation,
+                  "an external planner's gap between dependent happenings, which its plans are validated with "
+                  "(VAL's -t); default: its preset's (0.001 for popf and optic), else 0.01")
+      ->check(CLI::Range(0.001, 0.01));
   cmd->add_flag("--anytime", o->anytime, "keep improving the plan until the timeout");
   cmd->add_option("--search", o->search,
                   "the built-in planner's phases, in order: beam:WIDTH, first:WEIGHT (greedy, until a first plan), "

@@ -49,8 +49,10 @@ PlanMotivation::PlanMotivation(const WorldModel& world, const PluginConfig& c, c
       speed_(c.value("speed", 0.4)),
       guard_early_(c.value("guard_early", 10.0)),
       domain_(pddl::parse_domain(planner::robot_domain_text(), "domains/mba/domain.pddl")),
-      planner_(planner::make_planner({c.value("engine", std::string{"builtin"}), c.value("command", std::string{})},
-                                     others)) {
+      planner_(planner::make_planner(
+          {c.value("engine", std::string{"builtin"}), c.value("command", std::string{}),
+           c.contains("separation") ? std::optional<double>{c.at("separation").get<double>()} : std::nullopt},
+          others)) {
   if (c.contains("priorities")) {
     priorities_.guard = c.at("priorities").value("guard", priorities_.guard);
     priorities_.delivery = c.at("priorities").value("delivery", priorities_.delivery);

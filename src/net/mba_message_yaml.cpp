@@ -86,6 +86,7 @@ std::string to_yaml(const msgs::PlanningResult& msg) {
   y.real("makespan", msg.makespan);
   y.real("cpu_seconds", msg.cpu_seconds);
   y.text("message", text(msg.message));
+  y.real("separation", msg.separation);
   return y.str();
 }
 

@@ -194,6 +194,7 @@ PlanningAnswer PlannerServer::answer(const Queued& q, std::stop_token stop) {
     a.status = planning_status::plan;
     a.plan = pddl::write_plan(*r.plan);
     a.makespan = r.makespan;
+    a.separation = r.separation;
     a.message = planner::to_string(r.status);
     return a;
   }

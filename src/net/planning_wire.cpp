@@ -50,13 +50,18 @@ Sample<msgs::PlanningResult> to_message(const PlanningAnswer& answer) {
   m->makespan = answer.makespan;
   m->cpu_seconds = answer.cpu_seconds;
   assign(m->message, answer.message);
+  m->separation = answer.separation;
   return m;
 }
 
 PlanningAnswer from_message(const msgs::PlanningResult& m) {
-  return {
-      std::string{text(m.call_id)}, std::string{text(m.status)}, std::string{text(m.plan)}, m.makespan, m.cpu_seconds,
-      std::string{text(m.message)}};
+  return {std::string{text(m.call_id)},
+          std::string{text(m.status)},
+          std::string{text(m.plan)},
+          m.makespan,
+          m.cpu_seconds,
+          std::string{text(m.message)},
+          m.separation};
 }
 
 }  // namespace mba::net

@@ -56,6 +56,7 @@ struct PlanningAnswer {
   double makespan = std::numeric_limits<double>::quiet_NaN();
   double cpu_seconds = 0.0;
   std::string message;
+  double separation = std::numeric_limits<double>::quiet_NaN();  // what the plan is validated with
 };
 
 [[nodiscard]] Sample<msgs::PlanningRequest> to_message(const PlanningCall& call);

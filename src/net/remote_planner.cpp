@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <random>
 #include <thread>
 #include <utility>
@@ -61,8 +62,12 @@ planner::PlanResult result_of(const PlanningAnswer& a, const planner::PlanReques
     } catch (const pddl::SyntaxError& e) {
       return ended(PlanStatus::Failed, fmt::format("the planner process sent a plan that does not read: {}", e.what()));
     }
+    // As tight as the planner that made it keeps (OPTIC's 0.001 s), never
+    // tighter: a plan must not pass for valid by claiming a tiny tolerance.
+    const double separation = std::isfinite(a.separation) ? std::clamp(a.separation, 0.001, 0.01) : 0.01;
     try {
-      const pddl::ValidationResult check = pddl::validate(pddl::ground(*request.domain, *request.problem), plan);
+      const pddl::ValidationResult check =
+          pddl::validate(pddl::ground(*request.domain, *request.problem), plan, {.tolerance = separation});
       if (!check.valid)
         return ended(PlanStatus::Failed, fmt::format("the planner process sent an invalid plan: {}", check.describe()));
       r.makespan = check.makespan;
@@ -73,6 +78,7 @@ planner::PlanResult result_of(const PlanningAnswer& a, const planner::PlanReques
     r.status =
         a.message == planner::to_string(PlanStatus::SolvedOptimal) ? PlanStatus::SolvedOptimal : PlanStatus::Solved;
     r.plan = std::move(plan);
+    r.separation = separation;
     r.statistics.plans_found = 1;
     return r;
   }

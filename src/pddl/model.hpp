@@ -87,7 +87,13 @@ struct Action {
 };
 
 // The same over a list of types with their parents, as while a domain is read.
+// Either side may be an (either t1 t2 ...) type: each of `type`'s members
+// must descend from one of `ancestor`'s.
 bool is_subtype(const std::vector<TypedName>& types, const std::string& type, const std::string& ancestor);
+
+// An (either t1 t2 ...) type, which the parser keeps as that text, is its
+// members {"t1", "t2", ...}; any other type is itself.
+std::vector<std::string> either_members(const std::string& type);
 
 struct Skeleton {
   std::string name;

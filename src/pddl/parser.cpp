@@ -160,7 +160,8 @@ class Parser {
     return out;
   }
 
-  // name* [- type] ... ; `either` types are refused by name.
+  // name* [- type] ... ; a type may be (either t1 t2 ...), kept as that
+  // text (see either_members).
   std::vector<TypedName> typed_list(const SExpr& list, std::size_t from, bool check_types,
                                     const char* default_type = "object") {
     std::vector<TypedName> out;
@@ -170,9 +171,7 @@ class Parser {
       if (item.is_symbol("-")) {
         if (i + 1 >= list.items.size()) fail(item, "expected a type after '-'");
         const SExpr& type = list.items[i + 1];
-        if (type.head() == "either") fail(type, "(either ...) types are not supported");
-        const std::string name = symbol(type, "a type name");
-        if (check_types) check_type(type, name);
+        const std::string name = type_name(type, check_types);
         for (std::size_t k = untyped_from; k < out.size(); ++k) out[k].type = name;
         untyped_from = out.size();
         ++i;
@@ -181,6 +180,23 @@ class Parser {
       out.push_back(TypedName{symbol(item, "a name"), default_type});
     }
     return out;
+  }
+
+  // A type name, or (either t1 t2 ...) as the text "(either t1 t2)".
+  std::string type_name(const SExpr& type, bool check_types) const {
+    if (!type.is_list) {
+      const std::string name = symbol(type, "a type name");
+      if (check_types) check_type(type, name);
+      return name;
+    }
+    if (type.head() != "either" || type.items.size() < 2) fail(type, "expected a type name or (either TYPE ...)");
+    std::string text = "(either";
+    for (std::size_t k = 1; k < type.items.size(); ++k) {
+      const std::string member = symbol(type.items[k], "a type name in (either ...)");
+      if (check_types) check_type(type.items[k], member);
+      text += ' ' + member;
+    }
+    return text + ')';
   }
 
   void check_type(const SExpr& at, const std::string& name) const {
@@ -198,6 +214,8 @@ class Parser {
       for (auto& t : typed_list(section, 1, false)) {
         if (std::ranges::find(d.types, t.name, &TypedName::name) != d.types.end())
           fail(section, fmt::format("type '{}' is declared twice", t.name));
+        if (t.type.starts_with("(either"))
+          fail(section, fmt::format("type '{}': a type's parent must be one type, not {}", t.name, t.type));
         d.types.push_back(t);
       }
       // A parent named only after '-' is a type too, a child of object.

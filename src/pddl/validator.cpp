@@ -114,8 +114,10 @@ class Validator {
                        plan_.steps[h.index].signature(), plan_.steps[h.index].line, h.time);
   }
 
-  // Happenings within the tolerance of each other are one instant to VAL;
-  // two of them that interfere leave the outcome undefined.
+  // Happenings closer than the tolerance are one instant to VAL; two of
+  // them that interfere leave the outcome undefined. Exactly the tolerance
+  // apart (as printed: 100.001 after 100) is apart, as VAL has it: OPTIC's
+  // and POPF's plans, 0.001 s apart, pass `Validate -t 0.001`.
   bool check_mutex() {
     std::vector<Footprint> footprints;
     for (const auto& h : happenings_) footprints.push_back(footprint(h));
@@ -123,14 +125,14 @@ class Validator {
       for (std::size_t j = i + 1; j < happenings_.size(); ++j) {
         const Happening& a = happenings_[i];
         const Happening& b = happenings_[j];
-        if (b.time - a.time > options_.tolerance + 1e-9) break;
+        if (b.time - a.time >= options_.tolerance - 1e-9) break;
         const bool same_step =
             a.kind != HappeningKind::TimedLiteral && b.kind != HappeningKind::TimedLiteral && a.index == b.index;
         if (same_step || (a.kind == HappeningKind::TimedLiteral && b.kind == HappeningKind::TimedLiteral)) continue;
         if (!interfere(footprints[i], footprints[j])) continue;
         const Happening& later = b.kind == HappeningKind::TimedLiteral ? a : b;
-        fail(later.index, fmt::format("{} and {} interfere and are not separated by more than the tolerance {}",
-                                      describe(a), describe(b), options_.tolerance));
+        fail(later.index, fmt::format("{} and {} interfere and are closer than the tolerance {} s", describe(a),
+                                      describe(b), options_.tolerance));
         return false;
       }
     }
@@ -158,7 +160,7 @@ class Validator {
           fail(i, fmt::format("{} at {:.6f}: its duration is undefined (an undefined fluent)", s.signature(), s.time));
           return false;
         }
-        if (std::abs(expected - *s.duration) > options_.tolerance) {
+        if (std::abs(expected - *s.duration) > options_.duration_tolerance) {
           fail(i, fmt::format("{} at {:.6f}: its duration is {:.6f}, but the plan gives {:.6f}", s.signature(), s.time,
                               expected, *s.duration));
           return false;

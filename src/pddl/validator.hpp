@@ -9,10 +9,15 @@
 namespace mba::pddl {
 
 struct ValidationOptions {
-  // Happenings closer than this are simultaneous; VAL's default is 0.01 s.
-  // Simultaneous happenings that interfere make a plan invalid (PDDL 2.1's
-  // mutual exclusion), so a planner must separate them by more than this.
+  // Happenings closer than this are simultaneous, as with VAL's -t (its
+  // default is 0.01 s). Simultaneous happenings that interfere make a plan
+  // invalid (PDDL 2.1's mutual exclusion), so a planner must separate them
+  // by at least this.
   double tolerance = 0.01;
+  // How far a step's duration may be from the domain's: planners print
+  // durations rounded, or computed in their own arithmetic (OPTIC gives
+  // 96.667 for 96.668625), whatever separation they keep.
+  double duration_tolerance = 0.01;
 };
 
 struct Violation {

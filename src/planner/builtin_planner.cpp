@@ -47,6 +47,7 @@ PlanResult BuiltinPlanner::plan(const PlanRequest& request, std::stop_token stop
   result.plan = outcome.best;
   result.makespan = check.makespan;
   result.metric = check.metric;
+  result.separation = options.tolerance;
   return result;
 }
 

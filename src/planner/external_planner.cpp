@@ -9,6 +9,7 @@
 #include <fstream>
 
 #include "pddl/ground_task.hpp"
+#include "pddl/negation_compilation.hpp"
 #include "pddl/parser.hpp"
 #include "pddl/syntax_error.hpp"
 #include "pddl/validator.hpp"
@@ -23,14 +24,21 @@ namespace fs = std::filesystem;
 struct Preset {
   std::string_view name;
   std::string_view command;
+  double separation;
+  bool negative_conditions = true;
 };
 
-// What each planner is usually called as, on its own command line.
+// What each planner is usually called as, on its own command line, and the
+// gap it leaves between dependent happenings: POPF and OPTIC schedule with
+// an epsilon of 0.001 s (VAL accepts their plans with -t 0.001). Both get
+// their tasks without negative conditions: OPTIC stops at one ("does not
+// fully support ADL"), and POPF's search does not see them (the robot
+// domain's small problem: no plan in 30 s as it is, one in 0.04 s without).
 constexpr std::array<Preset, 4> kPresets = {{
-    {"popf", "popf {domain} {problem}"},
-    {"optic", "optic-clp -N {domain} {problem}"},
-    {"lpg-td", "lpg-td -o {domain} -f {problem} -out {plan} -n 3"},
-    {"tfd", "plan.py {domain} {problem} {plan}"},
+    {"popf", "popf {domain} {problem}", 0.001, false},
+    {"optic", "optic-clp -N {domain} {problem}", 0.001, false},
+    {"lpg-td", "lpg-td -o {domain} -f {problem} -out {plan} -n 3", 0.01},
+    {"tfd", "plan.py {domain} {problem} {plan}", 0.01},
 }};
 
 std::string replace_all(std::string text, std::string_view from, const std::string& to) {
@@ -86,7 +94,8 @@ std::string read_or_empty(const fs::path& p) {
 
 std::optional<ExternalPlannerConfig> external_preset(std::string_view name) {
   for (const auto& p : kPresets)
-    if (p.name == name) return ExternalPlannerConfig{std::string(p.command), std::string(p.name)};
+    if (p.name == name)
+      return ExternalPlannerConfig{std::string(p.command), std::string(p.name), p.separation, p.negative_conditions};
   return std::nullopt;
 }
 
@@ -115,8 +124,15 @@ PlanResult ExternalPlanner::plan(const PlanRequest& request, std::stop_token sto
   const fs::path domain_file = dir / "domain.pddl";
   const fs::path problem_file = dir / "problem.pddl";
   const fs::path plan_file = dir / "plan.txt";
-  std::ofstream(domain_file) << pddl::write_domain(*request.domain);
-  std::ofstream(problem_file) << pddl::write_problem(*request.problem);
+  if (config_.negative_conditions) {
+    std::ofstream(domain_file) << pddl::write_domain(*request.domain);
+    std::ofstream(problem_file) << pddl::write_problem(*request.problem);
+  } else {
+    // Its plans are plans for the original too: the actions are the same.
+    const pddl::DomainAndProblem positive = pddl::compile_negative_conditions(*request.domain, *request.problem);
+    std::ofstream(domain_file) << pddl::write_domain(positive.domain);
+    std::ofstream(problem_file) << pddl::write_problem(positive.problem);
+  }
   std::string command = config_.command;
   command = replace_all(command, "{domain}", quoted(domain_file));
   command = replace_all(command, "{problem}", quoted(problem_file));
@@ -147,7 +163,7 @@ PlanResult ExternalPlanner::plan(const PlanRequest& request, std::stop_token sto
       continue;
     }
     for (auto& plan : plans) {
-      const auto check = pddl::validate(task, plan);
+      const auto check = pddl::validate(task, plan, {.tolerance = config_.separation});
       if (!check.valid) {
         if (first_problem.empty())
           first_problem = fmt::format("its plan in {} is invalid: {}", source, check.describe());
@@ -169,6 +185,7 @@ PlanResult ExternalPlanner::plan(const PlanRequest& request, std::stop_token sto
 
   if (result.plan) {
     result.status = PlanStatus::Solved;
+    result.separation = config_.separation;
     return result;
   }
   if (!run.started) {

@@ -15,10 +15,17 @@ namespace mba::planner {
 struct ExternalPlannerConfig {
   std::string command;
   std::string name = "external";
+  // The gap its plans keep between happenings that interfere: they are
+  // validated with this tolerance, as VAL is run with -t.
+  double separation = 0.01;
+  // Whether it reads negative conditions; if not (OPTIC), it is given the
+  // task with them compiled away (pddl::compile_negative_conditions).
+  bool negative_conditions = true;
 };
 
 // The conventions of well-known planners, by name: "popf", "optic",
-// "lpg-td", "tfd". Empty when the name is unknown.
+// "lpg-td", "tfd", with the separation each keeps. Empty when the name is
+// unknown.
 std::optional<ExternalPlannerConfig> external_preset(std::string_view name);
 std::string external_preset_names();  // "popf, optic, lpg-td, tfd"
 

@@ -51,6 +51,10 @@ struct PlanResult {
   double makespan = 0.0;
   std::optional<double> metric;  // the problem's metric on the best plan
   std::string message;           // why, when there is no plan
+  // The gap the plan keeps between happenings that interfere, which it is
+  // validated with (VAL's -t): 0.01 s, VAL's default, or the planner's own
+  // (OPTIC and POPF keep 0.001 s). Whoever checks the plan again uses it.
+  double separation = 0.01;
   SearchStatistics statistics;
 
   [[nodiscard]] bool has_plan() const { return plan.has_value(); }

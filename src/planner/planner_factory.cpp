@@ -22,10 +22,12 @@ std::unique_ptr<Planner> make_planner(const PlannerChoice& choice) {
   if (choice.engine == "external") {
     if (choice.command.empty())
       throw std::invalid_argument("an external planner needs a command, e.g. \"popf {domain} {problem}\"");
-    return std::make_unique<ExternalPlanner>(ExternalPlannerConfig{choice.command, "external"});
+    return std::make_unique<ExternalPlanner>(
+        ExternalPlannerConfig{choice.command, "external", choice.separation.value_or(0.01)});
   }
   if (auto preset = external_preset(choice.engine)) {
     if (!choice.command.empty()) preset->command = choice.command;
+    if (choice.separation) preset->separation = *choice.separation;
     return std::make_unique<ExternalPlanner>(*preset);
   }
   throw std::invalid_argument(fmt::format("unknown planner '{}' (expected builtin, external, or one of {})",

@@ -2,6 +2,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "planner/planner.hpp"
@@ -13,6 +14,9 @@ namespace mba::planner {
 struct PlannerChoice {
   std::string engine = "builtin";
   std::string command;
+  // An external planner's separation between dependent happenings, instead
+  // of its preset's (or VAL's 0.01 s for a plain command).
+  std::optional<double> separation;
 };
 
 // Throws std::invalid_argument, saying what is accepted, on a bad choice.

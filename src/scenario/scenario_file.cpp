@@ -135,11 +135,17 @@ class ScenarioReader {
   void read_planner(const YAML::Node& node, ScenarioSpec& s) const {
     if (!node) return;
     file_.require_map(node, "planner");
-    file_.reject_unknown_keys(node,
-                              {"enabled", "engine", "command", "speed", "message_seconds", "guard_early",
-                               "leg_overhead", "latency", "time_limit", "max_expansions", "anytime", "timeout_margin",
-                               "top_speed", "stand_still", "timeout_slack", "priorities", "threaded", "period"},
-                              "planner");
+    file_.reject_unknown_keys(
+        node,
+        {"enabled", "engine", "command", "speed", "message_seconds", "guard_early", "leg_overhead", "latency",
+         "time_limit", "max_expansions", "anytime", "timeout_margin", "top_speed", "stand_still", "timeout_slack",
+         "priorities", "threaded", "period", "separation"},
+        "planner");
+    if (node["separation"]) {
+      const double separation = file_.get_or<double>(node, "separation", 0.01, "seconds, from 0.001 to 0.01");
+      if (!(separation >= 0.001 && separation <= 0.01))
+        file_.fail(node["separation"], "planner separation: expected seconds from 0.001 to 0.01");
+    }
     s.planner = to_json(node);
     s.planner_enabled = file_.get_or<bool>(node, "enabled", false, "true or false");
     const auto engine = file_.get_or<std::string>(node, "engine", "builtin", "builtin, external or a preset");

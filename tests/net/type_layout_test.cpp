@@ -138,7 +138,7 @@ TEST(TypeLayout, PlanningRequest) {
 TEST(TypeLayout, PlanningResult) {
   expect_layout<msgs::PlanningResult>(19, "mba_msgs::msg::dds_::PlanningResult_",
                                       {"call_id: string", "status: string", "plan: string", "makespan: double",
-                                       "cpu_seconds: double", "message: string"});
+                                       "cpu_seconds: double", "message: string", "separation: double"});
 }
 
 }  // namespace

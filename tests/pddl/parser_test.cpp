@@ -97,6 +97,40 @@ TEST(PddlParser, RoundTripsThroughTheWriter) {
   EXPECT_EQ(parse_problem(write_problem(small), "small.pddl", robot), small);
 }
 
+// Zenotravel's (at ?x - (either person aircraft) ?c - city).
+constexpr const char* kEither = R"((define (domain zeno)
+  (:requirements :typing)
+  (:types person aircraft city)
+  (:predicates (at ?x - (either person aircraft) ?c - city) (in ?p - person ?a - aircraft))
+  (:action board :parameters (?p - person ?a - aircraft ?c - city)
+    :precondition (and (at ?p ?c) (at ?a ?c)) :effect (and (not (at ?p ?c)) (in ?p ?a)))))";
+
+TEST(PddlParser, EitherTypesTakeAnyOfTheirMembers) {
+  const Domain d = parse_domain(kEither, "zeno.pddl");
+  EXPECT_EQ(d.predicates[0].parameters[0].type, "(either person aircraft)");
+  EXPECT_TRUE(d.is_subtype("person", "(either person aircraft)"));
+  EXPECT_TRUE(d.is_subtype("aircraft", "(either person aircraft)"));
+  EXPECT_FALSE(d.is_subtype("city", "(either person aircraft)"));
+  EXPECT_TRUE(d.is_subtype("(either person aircraft)", "(either aircraft person)"));
+  EXPECT_FALSE(d.is_subtype("(either person city)", "(either person aircraft)"));
+  EXPECT_TRUE(d.is_subtype("(either person aircraft)", "object"));
+  EXPECT_EQ(parse_domain(write_domain(d), "again.pddl"), d) << write_domain(d);
+
+  const std::string objects = "(:objects ann - person plane - aircraft paris rome - city)";
+  const Problem p = parse_problem("(define (problem z1) (:domain zeno) " + objects +
+                                      " (:init (at ann paris) (at plane paris)) (:goal (in ann plane)))",
+                                  "z1.pddl", d);
+  EXPECT_EQ(p.init.size(), 2U);
+  try {
+    (void)parse_problem("(define (problem z2) (:domain zeno) " + objects + " (:init (at rome paris)) (:goal (and)))",
+                        "z2.pddl", d);
+    FAIL() << "a city taken for a person or an aircraft";
+  } catch (const SyntaxError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("z2.pddl:1:"));
+    EXPECT_THAT(e.what(), HasSubstr("(either person aircraft)"));
+  }
+}
+
 TEST(PddlParser, NumbersReadBackExactly) {
   const Domain robot = testing::robot_domain();
   Problem p = testing::small_problem(robot);
@@ -175,7 +209,11 @@ INSTANTIATE_TEST_SUITE_P(
             "(define (domain d) (:predicates (p)) (:action a :parameters () :precondition (p) :effect (p) :cost 3))",
             "1:94", "unexpected ':cost'"},
         BadText{"(define (domain d) (:derived (p) (p)))", "1:20", "derived predicates"},
-        BadText{"(define (domain d) (:types a - (either b c)))", "1:32", "(either ...) types are not supported"},
+        BadText{"(define (domain d) (:types b c a - (either b c)))", "1:20", "a type's parent must be one type"},
+        BadText{"(define (domain d) (:types b) (:predicates (p ?x - (either))))", "1:52",
+                "expected a type name or (either TYPE ...)"},
+        BadText{"(define (domain d) (:types b) (:predicates (p ?x - (either b z))))", "1:62",
+                "type 'z' is not declared"},
         BadText{"(define (domain d) (:predicates (p) (p)))", "1:37", "declared twice"},
         BadText{"(define (domain d) (:functions (f) - object))", "1:36", "only numeric functions"},
         BadText{"(define (domain d) (:whatever))", "1:20", "unknown domain section ':whatever'"}));

@@ -58,6 +58,9 @@ TEST_F(Validator, RejectsADurationThatTheDomainDoesNotGive) {
   ASSERT_FALSE(rounded.valid);  // the goal is not met, but the duration is fine
   EXPECT_EQ(rounded.violation->plan_line, 0);
   EXPECT_THAT(rounded.violation->message, HasSubstr("the goal is not met"));
+  // A planner that separates happenings by 1 ms still rounds its durations.
+  const auto tight = check("0.000: (goto r p1 p2) [10.004]\n", ValidationOptions{.tolerance = 0.001});
+  EXPECT_EQ(tight.violation->plan_line, 0) << tight.describe();
 }
 
 TEST_F(Validator, RejectsAGuardBeforeItsWindowOpens) {
@@ -96,6 +99,15 @@ TEST_F(Validator, RejectsInterferingHappeningsWithinTheTolerance) {
   const auto fine = check("0.000: (goto r p1 p2) [10.000]\n10.005: (get-message r m1 p2) [2.000]\n",
                           ValidationOptions{.tolerance = 0.001});
   EXPECT_EQ(fine.violation->plan_line, 0);
+  // Exactly the tolerance apart is apart, as VAL -t 0.001 takes OPTIC's
+  // plans; a little less is not.
+  const auto epsilon = check("0.000: (goto r p1 p2) [10.000]\n10.001: (get-message r m1 p2) [2.000]\n",
+                             ValidationOptions{.tolerance = 0.001});
+  EXPECT_EQ(epsilon.violation->plan_line, 0) << epsilon.describe();
+  const auto under = check("0.000: (goto r p1 p2) [10.000]\n10.0009: (get-message r m1 p2) [2.000]\n",
+                           ValidationOptions{.tolerance = 0.001});
+  EXPECT_EQ(under.violation->plan_line, 2) << under.describe();
+  EXPECT_THAT(under.violation->message, HasSubstr("closer than the tolerance 0.001 s"));
 }
 
 TEST_F(Validator, RejectsAnInvariantBrokenByAnotherAction) {

@@ -4,9 +4,12 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <thread>
 
 #include "pddl/parser.hpp"
+#include "pddl/validator.hpp"
+#include "peer_planners.hpp"
 #include "planner/external_planner.hpp"
 #include "planner/planner_factory.hpp"
 #include "planner/robot_problem.hpp"
@@ -112,11 +115,54 @@ TEST_F(ExternalPlannerTest, AMissingProgramIsNamed) {
   EXPECT_THAT(r.message, HasSubstr("command not found"));
 }
 
+// OPTIC and POPF leave 1 ms between dependent happenings, which VAL
+// accepts with -t 0.001; a plain command is held to VAL's 0.01 s.
+TEST_F(ExternalPlannerTest, PlansAreCheckedWithThePlannersOwnSeparation) {
+  const std::string tight =
+      "0.000: (get-message r m p1) [2.000]\n2.001: (goto r p1 p2) [10.000]\n"
+      "12.002: (give-message r m p2) [2.000]\n";
+  const std::string command = "printf '" + tight + "' # {domain} {problem}";
+  ExternalPlanner plain({command, "plain"});
+  const PlanResult refused = plain.plan(PlanRequest{&domain_, &problem_, 3000ms, true}, {});
+  EXPECT_FALSE(refused.has_plan());
+  EXPECT_THAT(refused.message, HasSubstr("closer than the tolerance 0.01 s"));
+
+  ExternalPlanner optic_like({command, "optic-like", 0.001});
+  const PlanResult accepted = optic_like.plan(PlanRequest{&domain_, &problem_, 3000ms, true}, {});
+  ASSERT_TRUE(accepted.has_plan()) << accepted.message;
+  EXPECT_DOUBLE_EQ(accepted.separation, 0.001);
+  EXPECT_NEAR(accepted.makespan, 14.002, 1e-9);
+
+  auto chosen = make_planner({"external", command, 0.001});
+  EXPECT_TRUE(chosen->plan(PlanRequest{&domain_, &problem_, 3000ms, true}, {}).has_plan());
+}
+
+// OPTIC stops at a negative condition; the robot domain's Guard has one.
+TEST_F(ExternalPlannerTest, APlannerWithoutNegativeConditionsGetsThemCompiledAway) {
+  const std::filesystem::path seen = std::filesystem::temp_directory_path() / "mba-external-negation-domain.pddl";
+  std::filesystem::remove(seen);
+  const std::string command = "cp {domain} " + seen.string() + "; printf '" + good_ + "' # {problem}";
+  ExternalPlannerConfig config{command, "positive", 0.01, false};
+  ExternalPlanner planner(config);
+  ASSERT_TRUE(planner.plan(PlanRequest{&domain_, &problem_, 3000ms, true}, {}).has_plan());
+  std::ifstream in(seen);
+  const std::string text{std::istreambuf_iterator<char>(in), {}};
+  EXPECT_THAT(text, HasSubstr("(not-guarded ?g)"));
+  EXPECT_THAT(text, ::testing::Not(HasSubstr(":negative-preconditions")));
+  std::filesystem::remove(seen);
+}
+
 TEST(PlannerFactory, KnowsTheBuiltinTheExternalAndThePresets) {
   EXPECT_EQ(make_planner({"builtin", ""})->name(), "builtin");
   EXPECT_EQ(make_planner({"popf", ""})->name(), "popf");
   EXPECT_EQ(make_planner({"tfd", ""})->name(), "tfd");
   EXPECT_EQ(external_preset("lpg-td")->command, "lpg-td -o {domain} -f {problem} -out {plan} -n 3");
+  EXPECT_DOUBLE_EQ(external_preset("optic")->separation, 0.001);
+  EXPECT_DOUBLE_EQ(external_preset("popf")->separation, 0.001);
+  EXPECT_DOUBLE_EQ(external_preset("lpg-td")->separation, 0.01);
+  EXPECT_FALSE(external_preset("optic")->negative_conditions);
+  EXPECT_FALSE(external_preset("popf")->negative_conditions);
+  EXPECT_TRUE(external_preset("tfd")->negative_conditions);
   EXPECT_THROW(make_planner({"external", ""}), std::invalid_argument);
   EXPECT_THROW(make_planner({"external", "planner-without-placeholders"}), std::invalid_argument);
   try {
@@ -126,6 +172,29 @@ TEST(PlannerFactory, KnowsTheBuiltinTheExternalAndThePresets) {
     EXPECT_THAT(e.what(), HasSubstr("expected builtin, external, or one of popf, optic, lpg-td, tfd"));
   }
 }
+
+// The real OPTIC and POPF, where installed, on the robot domain's small
+// problem: a valid plan, checked with their separation of 1 ms.
+class PeerPlannerTest : public ::testing::TestWithParam<test::PeerPlanner> {};
+
+TEST_P(PeerPlannerTest, PlansTheRobotDomain) {
+  const test::PeerPlanner peer = GetParam();
+  const auto binary = test::find_peer(peer);
+  if (!binary) GTEST_SKIP() << test::peer_missing(peer);
+  const pddl::Domain domain = pddl::load_domain(std::string(MBA_SOURCE_DIR) + "/domains/mba/domain.pddl");
+  const pddl::Problem problem =
+      pddl::load_problem(std::string(MBA_SOURCE_DIR) + "/domains/mba/examples/small.pddl", domain);
+  const auto planner = make_planner({peer.preset, test::peer_command(peer, *binary)});
+  const PlanResult r = planner->plan(PlanRequest{&domain, &problem, 20000ms, true}, {});
+  ASSERT_TRUE(r.has_plan()) << r.message;
+  EXPECT_DOUBLE_EQ(r.separation, 0.001);
+  const auto check = pddl::validate(pddl::ground(domain, problem), *r.plan, {.tolerance = 0.001});
+  EXPECT_TRUE(check.valid) << check.describe();
+  // The Guard's window opens at 100 and it lasts 50 s.
+  EXPECT_GE(r.makespan, 150.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Installed, PeerPlannerTest, ::testing::Values(test::kOptic, test::kPopf), test::PeerName{});
 
 }  // namespace
 }  // namespace mba::planner

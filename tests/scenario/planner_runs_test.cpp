@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "peer_planners.hpp"
 #include "run_helpers.hpp"
 
 namespace mba {
@@ -225,6 +226,31 @@ TEST(ExternalPlanner, WhenItFailsSelectTaskCarriesOn) {
   EXPECT_THAT(calls[0]["summary"].get<std::string>(), HasSubstr("command not found"));
   for (const auto& e : events_named(r, "task_added")) EXPECT_NE(e["source"], "Plan") << e.dump();
 }
+
+// OPTIC and POPF themselves, where installed, as the scenario's planner:
+// trial 2 ends as with the built-in planner (both tasks done, the Guard on
+// time, the delivery after it). Their first plans put the Guard before the
+// message at p3, so the delivery comes later than the built-in planner's.
+class PeerPlannerRun : public ::testing::TestWithParam<test::PeerPlanner> {};
+
+TEST_P(PeerPlannerRun, DrivesTrial2ToTheBuiltinOnesOutcome) {
+  const test::PeerPlanner peer = GetParam();
+  const auto binary = test::find_peer(peer);
+  if (!binary) GTEST_SKIP() << test::peer_missing(peer);
+  const RunFiles r = run_with_planner("aaai/trial2.yaml", std::string{"trial2_"} + peer.preset,
+                                      {{"engine", peer.preset}, {"command", test::peer_command(peer, *binary)}});
+  const RunFiles builtin = run_with_planner("aaai/trial2.yaml", "trial2_builtin_beside_peers", {});
+  for (const char* id : {"guard1", "msg1"}) {
+    EXPECT_EQ(task(r, id)["status"], task(builtin, id)["status"]) << id;
+    EXPECT_EQ(task(r, id)["on_time"], task(builtin, id)["on_time"]) << id;
+  }
+  EXPECT_EQ(task(r, "guard1")["on_time"], true);
+  EXPECT_GT(task(r, "msg1")["completed_at_s"].get<double>(), task(r, "guard1")["completed_at_s"].get<double>());
+  EXPECT_EQ(r.summary["planner"]["failures"], 0) << "every plan valid with the planner's 1 ms separation";
+  EXPECT_GT(r.summary["planner"]["calls"].get<int>(), 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Installed, PeerPlannerRun, ::testing::Values(test::kOptic, test::kPopf), test::PeerName{});
 
 }  // namespace
 }  // namespace mba

@@ -105,6 +105,7 @@ TEST_F(ScenarioFiles, RefusesEachKindOfBadFileWithItsLine) {
       {"planner: {enabled: true, engine: external}\n", ":3:10: planner command: expected a command with {domain}"},
       {"planner: {enabled: true, engine: external, command: \"popf\"}\n", "planner command: expected a command"},
       {"planner: {latency: soon}\n", "latency: expected seconds or measured, got 'soon'"},
+      {"planner: {engine: optic, separation: 0.1}\n", "planner separation: expected seconds from 0.001 to 0.01"},
       {"planner: {colour: red}\n", "planner: unknown key 'colour'"},
       {"requests:\n  - {at: 10, deliver: {from: p3, to: p8, priority: high}}\n", "priority: expected a number"},
   };
