@@ -27,3 +27,10 @@ target_link_libraries(bench_network PRIVATE mba::scenario CLI11::CLI11 fmt::fmt 
 target_include_directories(bench_network PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_compile_definitions(bench_network PRIVATE MBA_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MBA_CLI="$<TARGET_FILE:mba>")
 add_dependencies(bench_network mba)
+
+# The IPC temporal sets, beside OPTIC and POPF: a command, as each instance
+# takes up to a minute per planner.
+add_executable(bench_ipc ipc_bench.cpp)
+target_link_libraries(bench_ipc PRIVATE mba::planner mba::pddl CLI11::CLI11 fmt::fmt mba_compile_options)
+target_compile_definitions(bench_ipc PRIVATE MBA_CLI="$<TARGET_FILE:mba>")
+add_dependencies(bench_ipc mba)

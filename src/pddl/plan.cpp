@@ -162,4 +162,28 @@ std::string write_plan(const Plan& plan, int decimals) {
   return out;
 }
 
+// A line shaped like a plan step ("12.5: (..."), or a comment.
+std::string plan_lines(std::string_view text) {
+  std::string kept;
+  std::size_t begin = 0;
+  while (begin < text.size()) {
+    std::size_t end = text.find('\n', begin);
+    if (end == std::string_view::npos) end = text.size();
+    const std::string_view line = text.substr(begin, end - begin);
+    const std::size_t i = line.find_first_not_of(" \t");
+    const bool comment = i != std::string_view::npos && line[i] == ';';
+    bool step = false;
+    if (i != std::string_view::npos && std::isdigit(static_cast<unsigned char>(line[i])) != 0) {
+      const std::size_t colon = line.find(':', i);
+      const std::size_t paren = line.find('(', i);
+      step = colon != std::string_view::npos && paren != std::string_view::npos && colon < paren &&
+             line.find_first_not_of("0123456789.eE+- \t", i) == colon;
+    }
+    if (comment || step) kept.append(line);
+    kept.push_back('\n');  // a line dropped stays a line: the reader's line numbers hold
+    begin = end + 1;
+  }
+  return kept;
+}
+
 }  // namespace mba::pddl

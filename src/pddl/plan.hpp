@@ -40,6 +40,11 @@ Plan parse_plan(std::string_view text, const std::string& file);
 // parse_plan.
 std::vector<Plan> parse_plans(std::string_view text, const std::string& file);
 
+// What of a planner's output the plan reader should see: the lines shaped
+// like a plan step and the comments (which announce new plans); every other
+// line becomes blank, so that line numbers still point into the output.
+std::string plan_lines(std::string_view text);
+
 // The plan in the IPC format, times and durations with `decimals` digits.
 std::string write_plan(const Plan& plan, int decimals = 6);
 

@@ -87,13 +87,18 @@ class Validator {
     return true;
   }
 
+  // Times on a grid of 0.1 µs: an end computed as 13.002 + 10.000 is
+  // 23.002000000000002 in floating point, and must be the same instant as
+  // a start printed 23.002 (as VAL has it), not a moment after it.
+  static double instant(double t) { return std::round(t * 1e7) / 1e7; }
+
   void build_happenings() {
     for (std::size_t i = 0; i < plan_.steps.size(); ++i) {
-      happenings_.push_back(Happening{plan_.steps[i].time, HappeningKind::Start, i});
-      if (action_of(i).durative) happenings_.push_back(Happening{plan_.steps[i].end(), HappeningKind::End, i});
+      happenings_.push_back(Happening{instant(plan_.steps[i].time), HappeningKind::Start, i});
+      if (action_of(i).durative) happenings_.push_back(Happening{instant(plan_.steps[i].end()), HappeningKind::End, i});
     }
     for (std::size_t i = 0; i < task_.timed_literals.size(); ++i)
-      happenings_.push_back(Happening{task_.timed_literals[i].time, HappeningKind::TimedLiteral, i});
+      happenings_.push_back(Happening{instant(task_.timed_literals[i].time), HappeningKind::TimedLiteral, i});
     std::ranges::stable_sort(happenings_, [](const Happening& a, const Happening& b) {
       return a.time != b.time ? a.time < b.time : a.kind < b.kind;
     });

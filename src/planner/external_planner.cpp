@@ -49,36 +49,6 @@ std::string replace_all(std::string text, std::string_view from, const std::stri
 
 std::string quoted(const fs::path& p) { return fmt::format("'{}'", replace_all(p.string(), "'", "'\\''")); }
 
-// Planners print much besides their plans; only lines shaped like a plan
-// step ("12.5: (...") and announcements of a new plan are kept for the
-// strict plan reader.
-std::string plan_lines(const std::string& text) {
-  std::string kept;
-  std::size_t begin = 0;
-  while (begin < text.size()) {
-    std::size_t end = text.find('\n', begin);
-    if (end == std::string::npos) end = text.size();
-    const std::string_view line(text.data() + begin, end - begin);
-    std::size_t i = line.find_first_not_of(" \t");
-    const bool comment = i != std::string_view::npos && line[i] == ';';
-    bool step = false;
-    if (i != std::string_view::npos && std::isdigit(static_cast<unsigned char>(line[i])) != 0) {
-      const std::size_t colon = line.find(':', i);
-      const std::size_t paren = line.find('(', i);
-      step = colon != std::string_view::npos && paren != std::string_view::npos && colon < paren &&
-             line.find_first_not_of("0123456789.eE+- \t", i) == colon;
-    }
-    if (comment || step) {
-      kept.append(line);
-      kept.push_back('\n');
-    } else {
-      kept.push_back('\n');  // keep line numbers
-    }
-    begin = end + 1;
-  }
-  return kept;
-}
-
 fs::path make_work_directory() {
   std::string pattern = (fs::temp_directory_path() / "mba-plan-XXXXXX").string();
   if (mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("cannot create a working directory for the planner");
@@ -144,12 +114,12 @@ PlanResult ExternalPlanner::plan(const PlanRequest& request, std::stop_token sto
 
   // Every plan it left: on stdout, in {plan}, in {plan}.N and {plan}_N.SOL.
   std::vector<std::pair<std::string, std::string>> sources;  // name, text
-  sources.emplace_back("stdout", plan_lines(read_or_empty(dir / "stdout.txt")));
+  sources.emplace_back("stdout", pddl::plan_lines(read_or_empty(dir / "stdout.txt")));
   std::vector<fs::path> files;
   for (const auto& entry : fs::directory_iterator(dir))
     if (entry.path().filename().string().starts_with("plan.txt")) files.push_back(entry.path());
   std::ranges::sort(files);
-  for (const auto& f : files) sources.emplace_back(f.filename().string(), plan_lines(read_or_empty(f)));
+  for (const auto& f : files) sources.emplace_back(f.filename().string(), pddl::plan_lines(read_or_empty(f)));
 
   const pddl::GroundTask task = pddl::ground(*request.domain, *request.problem);
   std::optional<double> best_objective;

@@ -198,5 +198,27 @@ TEST(ValidatorNumeric, ConcurrentIncreasesOfOneFluentDoNotInterfere) {
   EXPECT_THAT(clash.violation->message, HasSubstr("interfere"));
 }
 
+// An invariant may become true at the very start of the action that needs
+// it, even when the end that makes it true is computed in floating point
+// (0.1 + 0.2 is 0.30000000000000004): as driverlog's plans by POPF and
+// OPTIC have it, and VAL takes them.
+TEST(ValidatorInstants, AnEndAndAStartPrintedAtOneTimeAreOneInstant) {
+  const Domain d = parse_domain(R"((define (domain arrive)
+      (:requirements :durative-actions)
+      (:predicates (there) (done))
+      (:durative-action go :parameters () :duration (= ?duration 0.2)
+        :condition () :effect (at end (there)))
+      (:durative-action work :parameters () :duration (= ?duration 1)
+        :condition (over all (there)) :effect (at end (done)))))",
+                                "arrive.pddl");
+  const Problem p = parse_problem("(define (problem a) (:domain arrive) (:init) (:goal (done)))", "a.pddl", d);
+  const GroundTask task = ground(d, p);
+  const auto r = validate(task, parse_plan("0.100: (go) [0.200]\n0.300: (work) [1.000]\n", "plan.txt"));
+  EXPECT_TRUE(r.valid) << r.describe();
+  const auto early = validate(task, parse_plan("0.100: (go) [0.200]\n0.290: (work) [1.000]\n", "early.txt"));
+  ASSERT_FALSE(early.valid);
+  EXPECT_THAT(early.violation->message, HasSubstr("its invariant (there) is false"));
+}
+
 }  // namespace
 }  // namespace mba::pddl

@@ -1,0 +1,330 @@
+// bench_ipc: the built-in planner on the IPC's temporal benchmark sets, side
+// by side with OPTIC and POPF where they are installed. Every planner runs as
+// a process of its own with the same time limit; every plan it prints is
+// checked with MBA's validator and, when it is installed, VAL. Prints per
+// domain the coverage, the median time to a first plan and the IPC quality
+// score (the best makespan any planner found over this planner's, summed
+// over the instances). docs/PERFORMANCE.md has the figures.
+#include <fmt/format.h>
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <optional>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "pddl/ground_task.hpp"
+#include "pddl/parser.hpp"
+#include "pddl/plan.hpp"
+#include "pddl/validator.hpp"
+#include "planner/child_process.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+namespace pddl = mba::pddl;
+using Clock = std::chrono::steady_clock;
+
+struct Contender {
+  std::string name;
+  std::string command;  // with {domain} and {problem}
+  double separation;    // what its plans are validated with
+  // Beyond the time limit: mba stops itself at its --timeout and prints its
+  // best plan, which takes a moment; the peers are stopped at the limit.
+  double grace = 0.0;
+};
+
+struct Instance {
+  std::string set;  // the folder's name, e.g. depots-time-simple-automatic
+  int number = 0;
+  fs::path domain;
+  fs::path problem;
+};
+
+struct Outcome {
+  bool solved = false;
+  double first_s = NAN;      // time to its first valid plan
+  double makespan = NAN;     // of its best valid plan
+  std::string verdict;       // "plan", "no plan", "unsolvable", "invalid: ...", "error: ..."
+  std::optional<bool> val;   // VAL's word on the best plan, where VAL is installed
+  std::string disagreement;  // a plan VAL takes and mba validate does not
+};
+
+std::string read_file(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+std::string quoted(const fs::path& p) { return "'" + p.string() + "'"; }
+
+std::string fill(std::string command, const Instance& i) {
+  for (const auto& [key, value] : {std::pair{std::string{"{domain}"}, quoted(i.domain)},
+                                   std::pair{std::string{"{problem}"}, quoted(fs::absolute(i.problem))}}) {
+    for (auto at = command.find(key); at != std::string::npos; at = command.find(key, at + value.size()))
+      command.replace(at, key.size(), value);
+  }
+  return command;
+}
+
+// The potassco/pddl-instances layout: <set>/domain.pddl with
+// <set>/instances/instance-N.pddl, or <set>/domains/domain-N.pddl beside
+// each instance.
+std::vector<Instance> find_instances(const fs::path& root, const std::set<int>& numbers,
+                                     const std::vector<std::string>& sets) {
+  std::vector<Instance> out;
+  const std::regex instance_name{R"(instance-(\d+)\.pddl)"};
+  for (const auto& entry : fs::recursive_directory_iterator(root)) {
+    if (!entry.is_directory() || entry.path().filename() != "instances") continue;
+    const fs::path set_dir = entry.path().parent_path();
+    const std::string set = set_dir.filename().string();
+    if (!sets.empty() && std::ranges::none_of(sets, [&](const std::string& s) { return set.find(s) != set.npos; }))
+      continue;
+    for (const auto& file : fs::directory_iterator(entry.path())) {
+      std::smatch m;
+      const std::string name = file.path().filename().string();
+      if (!std::regex_match(name, m, instance_name)) continue;
+      const int n = std::stoi(m[1]);
+      if (!numbers.empty() && !numbers.contains(n)) continue;
+      fs::path domain = set_dir / "domain.pddl";
+      if (!fs::exists(domain)) domain = set_dir / "domains" / fmt::format("domain-{}.pddl", n);
+      if (fs::exists(domain)) out.push_back({set, n, domain, file.path()});
+    }
+  }
+  std::ranges::sort(
+      out, [](const Instance& a, const Instance& b) { return std::tie(a.set, a.number) < std::tie(b.set, b.number); });
+  return out;
+}
+
+// When the first plan came: the planner's own word ("; 0.012 s: a plan"
+// from mba plan, "; Time 0.09" before OPTIC's and POPF's), else the run's end.
+double first_plan_time(const std::string& out, const std::string& err, double ran) {
+  static const std::regex mba_line{R"(; ([0-9.]+) s: a plan)"};
+  static const std::regex peer_time{R"(; Time ([0-9.]+))"};
+  static const std::regex step_line{R"((^|\n)[ \t]*[0-9.]+[ \t]*:[ \t]*\()"};
+  std::smatch m;
+  if (std::regex_search(err, m, mba_line)) return std::stod(m[1]);
+  const std::string before =
+      std::regex_search(out, m, step_line) ? out.substr(0, static_cast<std::size_t>(m.position(0))) : out;
+  double last = NAN;
+  for (auto it = std::sregex_iterator(before.begin(), before.end(), peer_time); it != std::sregex_iterator(); ++it)
+    last = std::stod((*it)[1]);
+  return std::isnan(last) ? ran : last;
+}
+
+std::optional<bool> val_check(const std::string& val, const Instance& i, const pddl::Plan& plan, double separation,
+                              const fs::path& dir) {
+  if (val.empty()) return std::nullopt;
+  const fs::path plan_file = dir / "best.plan";
+  std::ofstream(plan_file) << pddl::write_plan(plan, 3);
+  const std::string command =
+      fmt::format("{} -t {} {} {} {}", val, separation, quoted(i.domain), quoted(i.problem), quoted(plan_file));
+  (void)mba::planner::run_child_process(command, dir, dir / "val.out", dir / "val.err",
+                                        Clock::now() + std::chrono::seconds(60), {});
+  return read_file(dir / "val.out").find("Plan valid") != std::string::npos;
+}
+
+Outcome run(const Contender& c, const Instance& i, double limit, const std::string& val) {
+  Outcome o;
+  const fs::path dir = fs::temp_directory_path() / fmt::format("bench-ipc-{}-{}-{}", c.name, i.set, i.number);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const auto deadline = Clock::now() + std::chrono::milliseconds(static_cast<long>((limit + c.grace) * 1000));
+  const auto r = mba::planner::run_child_process(fill(c.command, i), dir, dir / "stdout", dir / "stderr", deadline, {});
+  const std::string out = read_file(dir / "stdout");
+  const std::string err = read_file(dir / "stderr");
+  if (!r.started) {
+    o.verdict = "error: " + r.error;
+    return o;
+  }
+  try {
+    const pddl::Domain domain = pddl::load_domain(i.domain);
+    const pddl::Problem problem = pddl::load_problem(i.problem, domain);
+    const pddl::GroundTask task = pddl::ground(domain, problem);
+    std::optional<pddl::Plan> best;
+    std::optional<pddl::Plan> refused;  // the last plan mba validate refused
+    for (auto& plan : pddl::parse_plans(pddl::plan_lines(out), c.name + " stdout")) {
+      if (plan.steps.empty()) continue;
+      const auto check = pddl::validate(task, plan, {.tolerance = c.separation});
+      if (!check.valid) {
+        if (o.verdict.empty()) o.verdict = "invalid: " + check.describe();
+        refused = plan;
+        continue;
+      }
+      if (!o.solved || check.makespan < o.makespan) {
+        o.makespan = check.makespan;
+        best = plan;
+      }
+      o.solved = true;
+    }
+    if (best) {
+      o.verdict = "plan";
+      o.first_s = first_plan_time(out, err, r.seconds);
+      o.val = val_check(val, i, *best, c.separation, dir);
+    } else if (refused && val_check(val, i, *refused, c.separation, dir).value_or(false)) {
+      // VAL is the judge of the competitions: its word counts, and the
+      // difference is reported.
+      o.disagreement = o.verdict;
+      o.solved = true;
+      o.val = true;
+      o.makespan = refused->makespan();
+      o.first_s = first_plan_time(out, err, r.seconds);
+      o.verdict = "plan (VAL only)";
+    }
+  } catch (const std::exception& e) {
+    // MBA's reader refusing the domain counts against the built-in planner
+    // only; a peer's output that does not read is the peer's.
+    o.verdict = std::string{"error: "} + e.what();
+  }
+  if (!o.solved && o.verdict.empty()) {
+    // mba plan says "; unsolvable: ..." only with a proof.
+    o.verdict = out.find("; unsolvable") != std::string::npos                       ? "unsolvable"
+                : r.timed_out || out.find("; no plan in time") != std::string::npos ? "no plan in time"
+                                                                                    : "no plan";
+  }
+  fs::remove_all(dir);
+  return o;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return NAN;
+  std::ranges::sort(v);
+  return v.size() % 2 == 1 ? v[v.size() / 2] : (v[v.size() / 2 - 1] + v[v.size() / 2]) / 2.0;
+}
+
+std::string from_env(const char* name) {
+  const char* v = std::getenv(name);
+  return v != nullptr ? v : "";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"The built-in planner on the IPC temporal sets, beside OPTIC and POPF, every plan validated",
+               "bench_ipc"};
+  std::string root = from_env("MBA_IPC_DIR");
+  double limit = 60.0;
+  std::string numbers_text = "1,2,3,5";
+  std::vector<std::string> sets;
+  std::string optic = from_env("MBA_OPTIC");
+  std::string popf = from_env("MBA_POPF");
+  std::string val = from_env("MBA_VAL");
+  std::string mba = MBA_CLI;
+  std::string mba_options = "--anytime";
+  app.add_option("DIR", root, "A folder in the layout of potassco/pddl-instances (default: $MBA_IPC_DIR)");
+  app.add_option("--time-limit", limit, "Seconds per planner and instance")->capture_default_str();
+  app.add_option("--instances", numbers_text, "Instance numbers, comma-separated; 'all' for every one")
+      ->capture_default_str();
+  app.add_option("--sets", sets, "Only the sets whose folder name contains one of these (comma-separated)")
+      ->delimiter(',');
+  app.add_option("--optic", optic, "OPTIC's binary, optic-clp (default: $MBA_OPTIC)");
+  app.add_option("--popf", popf, "POPF's binary (default: $MBA_POPF)");
+  app.add_option("--val", val, "VAL's Validate (default: $MBA_VAL)");
+  app.add_option("--mba-options", mba_options, "Options for mba plan")->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+
+  if (root.empty()) {
+    fmt::print(stderr,
+               "bench_ipc: no benchmark folder (DIR or MBA_IPC_DIR): nothing run. The IPC sets stay outside the "
+               "project: fetch potassco/pddl-instances (docs/PERFORMANCE.md).\n");
+    return 0;
+  }
+  std::set<int> numbers;
+  if (numbers_text != "all") {
+    std::stringstream s{numbers_text};
+    for (std::string n; std::getline(s, n, ',');) numbers.insert(std::stoi(n));
+  }
+  const std::vector<Instance> instances = find_instances(root, numbers, sets);
+  if (instances.empty()) {
+    fmt::print(stderr, "bench_ipc: no instance-N.pddl under {}\n", root);
+    return 2;
+  }
+  std::vector<Contender> contenders{
+      {"mba", fmt::format("{} plan {{domain}} {{problem}} --timeout {} {}", mba, limit, mba_options), 0.01, 5.0}};
+  for (const auto& [name, binary, options] : {std::tuple{"optic", optic, ""}, std::tuple{"popf", popf, ""}}) {
+    if (binary.empty() || !fs::exists(binary)) {
+      fmt::print(stderr, "bench_ipc: {} is not installed (--{} or MBA_{}): not run\n", name, name,
+                 name == std::string{"optic"} ? "OPTIC" : "POPF");
+      continue;
+    }
+    // Line-buffered, so that the plans an anytime run printed survive its
+    // being stopped at the limit.
+    contenders.push_back({name, fmt::format("stdbuf -oL {} {}{{domain}} {{problem}}", binary, options), 0.001});
+  }
+  if (val.empty() || !fs::exists(val)) {
+    fmt::print(stderr,
+               "bench_ipc: VAL is not installed (--val or MBA_VAL): plans are checked by mba's validator only\n");
+    val.clear();
+  }
+
+  // outcomes[set][instance][contender]
+  std::map<std::string, std::map<int, std::map<std::string, Outcome>>> outcomes;
+  std::size_t done = 0;
+  const std::size_t total = instances.size() * contenders.size();
+  for (const Instance& i : instances) {
+    for (const Contender& c : contenders) {
+      const Outcome o = run(c, i, limit, val);
+      ++done;
+      fmt::print(stderr, "[{}/{}] {} {} {}: {}{}{}\n", done, total, i.set, i.number, c.name, o.verdict,
+                 o.solved ? fmt::format(", first after {:.2f} s, makespan {:.3f}", o.first_s, o.makespan) : "",
+                 o.val ? (*o.val ? ", VAL: valid" : ", VAL: INVALID") : "");
+      outcomes[i.set][i.number][c.name] = o;
+    }
+  }
+
+  fmt::print("{} s per planner and instance; quality: best makespan found by any over this planner's, summed\n", limit);
+  fmt::print("{:<52} {:>9}", "set", "instances");
+  for (const Contender& c : contenders) fmt::print(" | {:>6} {:>9} {:>7}", c.name, "first[s]", "quality");
+  fmt::print("\n");
+  std::map<std::string, std::vector<double>> all_firsts;
+  std::map<std::string, std::pair<int, double>> totals;
+  for (const auto& [set, by_instance] : outcomes) {
+    std::map<std::string, std::vector<double>> firsts;
+    std::map<std::string, std::pair<int, double>> row;
+    for (const auto& [n, by_planner] : by_instance) {
+      double best = INFINITY;
+      for (const auto& [name, o] : by_planner)
+        if (o.solved) best = std::min(best, o.makespan);
+      for (const auto& [name, o] : by_planner) {
+        if (!o.solved) continue;
+        row[name].first += 1;
+        row[name].second += o.makespan > 0 ? best / o.makespan : 1.0;
+        firsts[name].push_back(o.first_s);
+        all_firsts[name].push_back(o.first_s);
+      }
+    }
+    fmt::print("{:<52} {:>9}", set, by_instance.size());
+    for (const Contender& c : contenders) {
+      fmt::print(" | {:>6} {:>9.3f} {:>7.2f}", row[c.name].first, median(firsts[c.name]), row[c.name].second);
+      totals[c.name].first += row[c.name].first;
+      totals[c.name].second += row[c.name].second;
+    }
+    fmt::print("\n");
+  }
+  fmt::print("{:<52} {:>9}", "all", instances.size());
+  for (const Contender& c : contenders)
+    fmt::print(" | {:>6} {:>9.3f} {:>7.2f}", totals[c.name].first, median(all_firsts[c.name]), totals[c.name].second);
+  fmt::print("\n");
+  for (const auto& [set, by_instance] : outcomes)
+    for (const auto& [n, by_planner] : by_instance)
+      for (const auto& [name, o] : by_planner)
+        if (!o.disagreement.empty())
+          fmt::print("VAL takes {}'s plan for {} {}; mba validate: {}\n", name, set, n, o.disagreement);
+  // Where mba said "unsolvable", another planner's valid plan proves it wrong.
+  for (const auto& [set, by_instance] : outcomes)
+    for (const auto& [n, by_planner] : by_instance) {
+      const auto it = by_planner.find("mba");
+      if (it == by_planner.end() || it->second.verdict != "unsolvable") continue;
+      for (const auto& [name, o] : by_planner)
+        if (o.solved) fmt::print("WRONG: mba said unsolvable for {} {}, {} found a plan\n", set, n, name);
+    }
+  return 0;
+}
