@@ -145,15 +145,40 @@ Outcome run(const Contender& c, const Instance& i, double limit, const std::stri
     o.verdict = "error: " + r.error;
     return o;
   }
+  std::optional<pddl::GroundTask> task;
+  std::string unreadable;
   try {
     const pddl::Domain domain = pddl::load_domain(i.domain);
-    const pddl::Problem problem = pddl::load_problem(i.problem, domain);
-    const pddl::GroundTask task = pddl::ground(domain, problem);
+    task = pddl::ground(domain, pddl::load_problem(i.problem, domain));
+  } catch (const std::exception& e) {
+    unreadable = e.what();
+  }
+  try {
+    if (!task) {
+      // A domain MBA cannot read is the built-in planner's failure; a peer's
+      // plans for it are VAL's to judge.
+      const auto plans = pddl::parse_plans(pddl::plan_lines(out), c.name + " stdout");
+      if (plans.empty() || plans.back().steps.empty() || val.empty()) {
+        o.verdict = val.empty() && !plans.empty() ? "unchecked: mba cannot read the domain and VAL is absent"
+                                                  : "error: " + unreadable;
+      } else if (val_check(val, i, plans.back(), c.separation, dir).value_or(false)) {
+        o.solved = true;
+        o.val = true;
+        o.makespan = plans.back().makespan();
+        o.first_s = first_plan_time(out, err, r.seconds);
+        o.verdict = "plan (VAL only: mba cannot read the domain)";
+      } else {
+        o.val = false;
+        o.verdict = "invalid for VAL";
+      }
+      fs::remove_all(dir);
+      return o;
+    }
     std::optional<pddl::Plan> best;
     std::optional<pddl::Plan> refused;  // the last plan mba validate refused
     for (auto& plan : pddl::parse_plans(pddl::plan_lines(out), c.name + " stdout")) {
       if (plan.steps.empty()) continue;
-      const auto check = pddl::validate(task, plan, {.tolerance = c.separation});
+      const auto check = pddl::validate(*task, plan, {.tolerance = c.separation});
       if (!check.valid) {
         if (o.verdict.empty()) o.verdict = "invalid: " + check.describe();
         refused = plan;

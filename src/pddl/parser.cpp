@@ -506,6 +506,13 @@ class Parser {
         return Expression{.kind = ExprKind::TotalTime};
       }
       if (e.atom == "#t") fail(e, "continuous effects (#t) are not supported");
+      // PDDL 2.1 lets a function without parameters go without its
+      // parentheses: (increase total-fuel-used 3), as zenotravel has it.
+      if (const auto it = functions_.find(e.atom); it != functions_.end() && it->second.parameters.empty()) {
+        Expression f{.kind = ExprKind::Fluent};
+        f.fluent.name = e.atom;
+        return f;
+      }
       fail(e, fmt::format("expected a number or a (function ...), found '{}'", e.atom));
     }
     if (e.items.empty()) fail(e, "expected a numeric expression, found ()");

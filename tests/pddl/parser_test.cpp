@@ -131,6 +131,26 @@ TEST(PddlParser, EitherTypesTakeAnyOfTheirMembers) {
   }
 }
 
+// PDDL 2.1's f-head may be a bare function symbol: (increase total-fuel-used 3).
+TEST(PddlParser, AFunctionWithoutParametersNeedsNoParentheses) {
+  const Domain d = parse_domain(R"((define (domain fuel) (:requirements :fluents)
+      (:functions (used) (burn ?x))
+      (:action fly :parameters (?x) :precondition (< used 10)
+        :effect (and (increase used (burn ?x))))))",
+                                "fuel.pddl");
+  const Domain with_parentheses = parse_domain(R"((define (domain fuel) (:requirements :fluents)
+      (:functions (used) (burn ?x))
+      (:action fly :parameters (?x) :precondition (< (used) 10)
+        :effect (and (increase (used) (burn ?x))))))",
+                                               "fuel2.pddl");
+  EXPECT_EQ(d, with_parentheses);
+  // A function with parameters still needs them.
+  EXPECT_THROW((void)parse_domain(R"((define (domain fuel) (:requirements :fluents) (:functions (burn ?x))
+      (:action fly :parameters (?x) :precondition (< burn 10) :effect (and))))",
+                                  "fuel3.pddl"),
+               SyntaxError);
+}
+
 TEST(PddlParser, NumbersReadBackExactly) {
   const Domain robot = testing::robot_domain();
   Problem p = testing::small_problem(robot);
