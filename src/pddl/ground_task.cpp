@@ -65,6 +65,9 @@ bool GroundCondition::holds(const State& state, double duration) const {
     if (state.atoms[static_cast<std::size_t>(l.atom)] != l.positive) return false;
   for (const auto& n : numeric)
     if (!n.holds(state.values, duration)) return false;
+  for (const auto& alternatives : any_of)
+    if (std::ranges::none_of(alternatives, [&](const GroundCondition& c) { return c.holds(state, duration); }))
+      return false;
   return true;
 }
 
@@ -73,6 +76,14 @@ void GroundCondition::collect_fluents(std::vector<int>& out) const {
     n.left.collect_fluents(out);
     n.right.collect_fluents(out);
   }
+  for (const auto& alternatives : any_of)
+    for (const auto& c : alternatives) c.collect_fluents(out);
+}
+
+void GroundCondition::collect_atoms(std::vector<int>& out) const {
+  for (const auto& l : literals) out.push_back(l.atom);
+  for (const auto& alternatives : any_of)
+    for (const auto& c : alternatives) c.collect_atoms(out);
 }
 
 bool GroundEffects::apply(State& state, double duration) const {
@@ -175,6 +186,12 @@ std::string GroundTask::first_unmet(const GroundCondition& condition, const Stat
     return fmt::format("a numeric condition{}{}", n.negated ? " (negated)" : "",
                        values.empty() ? "" : " with" + values);
   }
+  for (const auto& alternatives : condition.any_of) {
+    if (std::ranges::any_of(alternatives, [&](const GroundCondition& c) { return c.holds(state, duration); })) continue;
+    std::string unmet;
+    for (const auto& c : alternatives) unmet += (unmet.empty() ? "" : " or ") + first_unmet(c, state, duration);
+    return fmt::format("one of {} alternatives (unmet: {})", alternatives.size(), unmet);
+  }
   return "";
 }
 
@@ -274,7 +291,11 @@ class Grounder {
                                                              : initial_keys_.contains(call_text(c.atom.name, args));
         return value == positive;
       }
-      case ConditionKind::Compare: return true;
+      case ConditionKind::Compare:
+      case ConditionKind::Or:
+      case ConditionKind::Imply:
+      case ConditionKind::Exists:
+      case ConditionKind::Forall: return true;
     }
     return true;
   }
@@ -292,8 +313,10 @@ class Grounder {
     std::vector<std::string> out;
     for (const auto& t : atom.args) {
       if (!t.empty() && t[0] == '?') {
-        const auto it = std::ranges::find(names, t);
-        out.push_back(binding[static_cast<std::size_t>(it - names.begin())]);
+        // The innermost binding: a quantifier's variable may shadow a parameter.
+        std::size_t i = names.size();
+        while (i > 0 && names[i - 1] != t) --i;
+        out.push_back(binding[i - 1]);
       } else {
         out.push_back(t);
       }
@@ -337,12 +360,53 @@ class Grounder {
     return out;
   }
 
+  // Grounds `c` (negated unless `positive`) into `out`, pushing negation
+  // inwards (De Morgan): a conjunction adds to `out`, a disjunction becomes
+  // one of out.any_of, a quantifier one of those over the objects of its
+  // variables' types.
   void flatten(const Condition& c, bool positive, const std::vector<std::string>& names, const Binding& binding,
                GroundCondition& out) {
+    const auto alternatives_of = [&](const std::vector<std::pair<const Condition*, bool>>& parts) {
+      std::vector<GroundCondition> alternatives;
+      for (const auto& [part, polarity] : parts) flatten(*part, polarity, names, binding, alternatives.emplace_back());
+      add_disjunction(std::move(alternatives), out);
+    };
+    const auto each_child = [&](bool polarity) {
+      std::vector<std::pair<const Condition*, bool>> parts;
+      for (const auto& child : c.children) parts.emplace_back(&child, polarity);
+      return parts;
+    };
     switch (c.kind) {
       case ConditionKind::And:
-        for (const auto& child : c.children) flatten(child, positive, names, binding, out);
+      case ConditionKind::Or:
+        // A conjunction, or a negated disjunction, adds its parts; the others are disjunctions.
+        if ((c.kind == ConditionKind::And) == positive) {
+          for (const auto& child : c.children) flatten(child, positive, names, binding, out);
+        } else {
+          alternatives_of(each_child(positive));
+        }
         return;
+      case ConditionKind::Imply:
+        // (imply a b) is (or (not a) b); negated, (and a (not b)).
+        if (positive) {
+          alternatives_of({{&c.children[0], false}, {&c.children[1], true}});
+        } else {
+          flatten(c.children[0], true, names, binding, out);
+          flatten(c.children[1], false, names, binding, out);
+        }
+        return;
+      case ConditionKind::Exists:
+      case ConditionKind::Forall: {
+        // A universal (or a negated existential) adds its body for every
+        // object; the others are disjunctions over the objects.
+        const bool conjunction = (c.kind == ConditionKind::Forall) == positive;
+        std::vector<GroundCondition> alternatives;
+        for_each_binding(c.variables, names, binding, [&](const std::vector<std::string>& n, const Binding& b) {
+          flatten(c.children[0], positive, n, b, conjunction ? out : alternatives.emplace_back());
+        });
+        if (!conjunction) add_disjunction(std::move(alternatives), out);
+        return;
+      }
       case ConditionKind::Not: flatten(c.children[0], !positive, names, binding, out); return;
       case ConditionKind::Equality: {
         const auto args = args_of(c.atom, names, binding);
@@ -368,6 +432,42 @@ class Grounder {
         out.numeric.push_back(std::move(n));
         return;
       }
+    }
+  }
+
+  // Calls `body` with `names` and `binding` extended by each assignment of
+  // objects to `variables` (of their types).
+  template <typename Body>
+  void for_each_binding(const std::vector<TypedName>& variables, std::vector<std::string> names, Binding binding,
+                        Body&& body, std::size_t index = 0) {
+    if (index == variables.size()) {
+      body(names, binding);
+      return;
+    }
+    names.push_back(variables[index].name);
+    binding.emplace_back();
+    for (const auto& o : objects_) {
+      if (!domain_.is_subtype(o.type, variables[index].type)) continue;
+      binding.back() = o.name;
+      for_each_binding(variables, names, binding, body, index + 1);
+    }
+  }
+
+  // One of `alternatives` must hold: those a static fact makes false are
+  // dropped, one that always holds makes the whole always hold, a single
+  // one is simply part of the conjunction.
+  static void add_disjunction(std::vector<GroundCondition> alternatives, GroundCondition& out) {
+    std::erase_if(alternatives, [](const GroundCondition& a) { return a.never; });
+    if (std::ranges::any_of(alternatives, &GroundCondition::always)) return;
+    if (alternatives.empty()) {
+      out.never = true;
+    } else if (alternatives.size() == 1) {
+      auto& only = alternatives.front();
+      out.literals.insert(out.literals.end(), only.literals.begin(), only.literals.end());
+      std::ranges::move(only.numeric, std::back_inserter(out.numeric));
+      std::ranges::move(only.any_of, std::back_inserter(out.any_of));
+    } else {
+      out.any_of.push_back(std::move(alternatives));
     }
   }
 

@@ -49,16 +49,22 @@ struct NumericCondition {
   [[nodiscard]] bool holds(std::span<const double> values, double duration = kUndefined) const;
 };
 
-// A conjunction of literals and numeric comparisons. Static facts are already
-// decided: `never` marks a condition that a static fact makes false.
+// A conjunction of literals, numeric comparisons and disjunctions (what
+// `or`, `imply` and `exists` ground to; `forall` grounds to a conjunction).
+// Static facts are already decided: `never` marks a condition that a static
+// fact makes false, and alternatives they decide are gone.
 struct GroundCondition {
   std::vector<Literal> literals;
   std::vector<NumericCondition> numeric;
+  std::vector<std::vector<GroundCondition>> any_of;  // each: one of its alternatives holds
   bool never = false;
 
   [[nodiscard]] bool holds(const State& state, double duration = kUndefined) const;
   // Appends the fluents its numeric comparisons read.
   void collect_fluents(std::vector<int>& out) const;
+  // Appends the atoms it reads, alternatives included.
+  void collect_atoms(std::vector<int>& out) const;
+  [[nodiscard]] bool always() const { return !never && literals.empty() && numeric.empty() && any_of.empty(); }
 };
 
 struct NumericEffect {

@@ -42,16 +42,18 @@ struct Expression {
 
 enum class Comparator { Less, LessEqual, Equal, GreaterEqual, Greater };
 
-enum class ConditionKind { And, Atom, Not, Equality, Compare };
+enum class ConditionKind { And, Atom, Not, Equality, Compare, Or, Imply, Exists, Forall };
 
-// A goal description: a conjunction of literals (atoms, their negations,
-// equality of terms) and numeric comparisons. `Not` wraps one child.
+// A goal description: atoms, equality of terms and numeric comparisons,
+// combined by and, or, not, imply and quantifiers over typed variables.
+// `Not` wraps one child, `Imply` two (if, then), a quantifier one (its body).
 struct Condition {
   ConditionKind kind = ConditionKind::And;
   Atom atom;                                  // Atom; Equality uses args[0] == args[1]
   Comparator comparator = Comparator::Equal;  // Compare
   std::vector<Expression> sides;              // Compare: left, right
-  std::vector<Condition> children;            // And, Not
+  std::vector<Condition> children;            // And, Or, Not, Imply, Exists, Forall
+  std::vector<TypedName> variables;           // Exists, Forall
   bool operator==(const Condition&) const = default;
 };
 

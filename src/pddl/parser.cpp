@@ -18,13 +18,8 @@ namespace {
 // Requirements PDDL defines that MBA does not implement, so that a domain
 // using them is refused by name rather than misread.
 const std::set<std::string, std::less<>> kKnownUnsupported = {":adl",
-                                                              ":disjunctive-preconditions",
-                                                              ":existential-preconditions",
-                                                              ":universal-preconditions",
-                                                              ":quantified-preconditions",
                                                               ":conditional-effects",
                                                               ":derived-predicates",
-                                                              ":duration-inequalities",
                                                               ":continuous-effects",
                                                               ":preferences",
                                                               ":constraints",
@@ -407,15 +402,20 @@ class Parser {
       for (std::size_t i = 1; i < e.items.size(); ++i) c.children.push_back(condition(e.items[i], scope));
       return c;
     }
-    if (head == "or" || head == "imply") fail(e, fmt::format("disjunctive conditions ('{}') are not supported", head));
-    if (head == "exists" || head == "forall")
-      fail(e, fmt::format("quantified conditions ('{}') are not supported", head));
+    if (head == "or") {
+      Condition c{.kind = ConditionKind::Or};
+      for (std::size_t i = 1; i < e.items.size(); ++i) c.children.push_back(condition(e.items[i], scope));
+      return c;
+    }
+    if (head == "imply") {
+      if (e.items.size() != 3) fail(e, "expected (imply CONDITION CONDITION)");
+      return Condition{.kind = ConditionKind::Imply,
+                       .children = {condition(e.items[1], scope), condition(e.items[2], scope)}};
+    }
+    if (head == "exists" || head == "forall") return quantified(e, scope);
     if (head == "not") {
       if (e.items.size() != 2) fail(e, "expected (not CONDITION)");
-      Condition inner = condition(e.items[1], scope);
-      if (inner.kind == ConditionKind::And)
-        fail(e.items[1], "only an atom, an equality or a comparison can be negated");
-      return Condition{.kind = ConditionKind::Not, .children = {std::move(inner)}};
+      return Condition{.kind = ConditionKind::Not, .children = {condition(e.items[1], scope)}};
     }
     static const std::map<std::string, Comparator, std::less<>> comparators = {{"<", Comparator::Less},
                                                                                {"<=", Comparator::LessEqual},
@@ -441,6 +441,27 @@ class Parser {
     if (head == "at" && e.items.size() == 3 && (e.items[1].is_symbol("start") || e.items[1].is_symbol("end")))
       fail(e, "a timed condition belongs in a :durative-action's :condition");
     return Condition{.kind = ConditionKind::Atom, .atom = atom(e, scope)};
+  }
+
+  // (exists (?x - t ...) CONDITION) or (forall ...): the body sees the
+  // variables around it and the quantified ones, even in a problem's goal.
+  Condition quantified(const SExpr& e, const Scope& scope) {
+    const std::string& head = e.head();
+    if (e.items.size() != 3 || !e.items[1].is_list)
+      fail(e, fmt::format("expected ({} (?VARIABLE - TYPE ...) CONDITION)", head));
+    Condition c{.kind = head == "exists" ? ConditionKind::Exists : ConditionKind::Forall};
+    c.variables = typed_list(e.items[1], 0, true);
+    if (c.variables.empty()) fail(e.items[1], fmt::format("({} ...) quantifies over no variable", head));
+    for (std::size_t i = 0; i < c.variables.size(); ++i)
+      if (c.variables[i].name[0] != '?')
+        fail(e.items[1], fmt::format("expected a variable such as ?x, found '{}'", c.variables[i].name));
+    std::vector<TypedName> visible = scope.variables != nullptr ? *scope.variables : std::vector<TypedName>{};
+    visible.insert(visible.end(), c.variables.begin(), c.variables.end());
+    Scope inner = scope;
+    inner.variables = &visible;
+    inner.ground = false;
+    c.children.push_back(condition(e.items[2], inner));
+    return c;
   }
 
   Atom atom(const SExpr& e, const Scope& scope) {

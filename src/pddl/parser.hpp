@@ -9,10 +9,24 @@
 namespace mba::pddl {
 
 // The PDDL 2.2 subset MBA reads, by requirement flag. A domain or problem
-// that declares any other requirement is refused with its name.
+// that declares any other requirement is refused with its name. Domains
+// declare :duration-inequalities when some of them use it (IPC 2002 rovers
+// declares it and uses none): the flag is accepted, and a duration given
+// by an inequality is refused where it is written.
 inline constexpr std::string_view kSupportedRequirements[] = {
-    ":strips",          ":typing",  ":negative-preconditions", ":equality", ":durative-actions",
-    ":numeric-fluents", ":fluents", ":timed-initial-literals",
+    ":strips",
+    ":typing",
+    ":negative-preconditions",
+    ":disjunctive-preconditions",
+    ":existential-preconditions",
+    ":universal-preconditions",
+    ":quantified-preconditions",
+    ":equality",
+    ":durative-actions",
+    ":numeric-fluents",
+    ":fluents",
+    ":timed-initial-literals",
+    ":duration-inequalities",
 };
 
 // Parse a domain or problem text; `file` names it in errors. Throws

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 
 #include "pddl/model.hpp"
 #include "pddl/number.hpp"
@@ -158,6 +159,18 @@ std::string write_plan(const Plan& plan, int decimals) {
     out += fmt::format("{:.{}f}: {}", s.time, decimals, s.signature());
     if (s.duration) out += fmt::format(" [{:.{}f}]", *s.duration, decimals);
     out += '\n';
+  }
+  return out;
+}
+
+Plan on_print_grid(const Plan& plan, int decimals) {
+  const double scale = std::pow(10.0, decimals);
+  const auto round = [scale](double t) { return std::round(t * scale) / scale; };
+  Plan out = plan;
+  for (auto& s : out.steps) {
+    const double end = round(s.end());
+    s.time = round(s.time);
+    if (s.duration) s.duration = round(end - s.time);
   }
   return out;
 }

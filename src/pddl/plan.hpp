@@ -48,4 +48,12 @@ std::string plan_lines(std::string_view text);
 // The plan in the IPC format, times and durations with `decimals` digits.
 std::string write_plan(const Plan& plan, int decimals = 6);
 
+// The plan as write_plan prints it: each start and each end rounded to
+// `decimals` digits, the duration the difference. Rounding the start and
+// the duration each on its own would not do: a start printed at 9.317544
+// could then come before the end it follows, printed at 9.317545. The
+// durations move by less than a unit of the last digit, well inside a
+// validator's duration tolerance.
+Plan on_print_grid(const Plan& plan, int decimals = 6);
+
 }  // namespace mba::pddl

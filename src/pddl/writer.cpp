@@ -123,16 +123,19 @@ std::string write_expression(const Expression& e) {
 }
 
 std::string write_condition(const Condition& c) {
-  switch (c.kind) {
-    case ConditionKind::And: {
-      std::string out = "(and";
-      for (const auto& child : c.children) {
-        out += ' ';
-        out += write_condition(child);
-      }
-      out += ')';
-      return out;
+  const auto with_children = [&c](std::string out) {
+    for (const auto& child : c.children) {
+      out += ' ';
+      out += write_condition(child);
     }
+    return out + ')';
+  };
+  switch (c.kind) {
+    case ConditionKind::And: return with_children("(and");
+    case ConditionKind::Or: return with_children("(or");
+    case ConditionKind::Imply: return with_children("(imply");
+    case ConditionKind::Exists: return with_children(fmt::format("(exists ({})", typed_list(c.variables)));
+    case ConditionKind::Forall: return with_children(fmt::format("(forall ({})", typed_list(c.variables)));
     case ConditionKind::Atom: return write_atom(c.atom);
     case ConditionKind::Not: return fmt::format("(not {})", write_condition(c.children[0]));
     case ConditionKind::Equality: return fmt::format("(= {} {})", c.atom.args[0], c.atom.args[1]);

@@ -36,15 +36,17 @@ PlanResult BuiltinPlanner::plan(const PlanRequest& request, std::stop_token stop
                                          : "the search phases ended without a plan (none of them complete)";
     return result;
   }
+  // Checked as it will be printed, so that a printed plan validates too.
+  const pddl::Plan plan = pddl::on_print_grid(*outcome.best);
   const pddl::ValidationResult check =
-      pddl::validate(task, *outcome.best, pddl::ValidationOptions{.tolerance = options.tolerance});
+      pddl::validate(task, plan, pddl::ValidationOptions{.tolerance = options.tolerance});
   if (!check.valid) {
     result.status = PlanStatus::Failed;
     result.message = "the built-in planner produced a plan that does not validate: " + check.describe();
     return result;
   }
   result.status = outcome.proven_optimal ? PlanStatus::SolvedOptimal : PlanStatus::Solved;
-  result.plan = outcome.best;
+  result.plan = plan;
   result.makespan = check.makespan;
   result.metric = check.metric;
   result.separation = options.tolerance;

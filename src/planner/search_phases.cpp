@@ -9,7 +9,8 @@
 namespace mba::planner {
 namespace {
 
-constexpr std::string_view kExpected = "expected beam:WIDTH, first:WEIGHT or complete:WEIGHT";
+constexpr std::string_view kExpected =
+    "expected beam:WIDTH, greedy:WEIGHT, concurrent:WEIGHT, first:WEIGHT or complete:WEIGHT";
 
 SearchPhase parse_phase(std::string_view text) {
   const auto colon = text.find(':');
@@ -31,6 +32,8 @@ SearchPhase parse_phase(std::string_view text) {
     return SearchPhase{k, number};
   };
   if (kind == "first") return weighted(SearchPhase::FirstPlan);
+  if (kind == "greedy") return weighted(SearchPhase::Greedy);
+  if (kind == "concurrent") return weighted(SearchPhase::Concurrent);
   if (kind == "complete") return weighted(SearchPhase::Complete);
   throw std::invalid_argument(fmt::format("search phase '{}': unknown kind '{}'; {}", text, kind, kExpected));
 }
@@ -54,7 +57,11 @@ std::string to_string(const std::vector<SearchPhase>& phases) {
   std::string out;
   for (const auto& p : phases) {
     if (!out.empty()) out += ',';
-    const char* kind = p.kind == SearchPhase::Beam ? "beam" : p.kind == SearchPhase::FirstPlan ? "first" : "complete";
+    const char* kind = p.kind == SearchPhase::Beam         ? "beam"
+                       : p.kind == SearchPhase::FirstPlan  ? "first"
+                       : p.kind == SearchPhase::Greedy     ? "greedy"
+                       : p.kind == SearchPhase::Concurrent ? "concurrent"
+                                                           : "complete";
     out += fmt::format("{}:{}", kind, p.parameter);
   }
   return out;

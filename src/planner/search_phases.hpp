@@ -10,7 +10,7 @@ namespace mba::planner {
 
 // The built-in planner's search schedule as text, for the command line and
 // for experiments: phases separated by commas, each `beam:WIDTH`,
-// `first:WEIGHT` or `complete:WEIGHT`, e.g. "beam:16,first:5,complete:1".
+// `greedy:WEIGHT`, `first:WEIGHT` or `complete:WEIGHT`, e.g. "beam:16,first:5,complete:1".
 // Throws std::invalid_argument naming the phase and what was expected.
 std::vector<SearchPhase> parse_search_phases(std::string_view text);
 std::string to_string(const std::vector<SearchPhase>& phases);

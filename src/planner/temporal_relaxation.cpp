@@ -171,6 +171,7 @@ RelaxedEstimate TemporalRelaxation::estimate(const pddl::State& state, double no
     const int a = supporter_[static_cast<std::size_t>(atom)].action;
     if (a < 0 || in_plan_[static_cast<std::size_t>(a)] != 0) continue;
     in_plan_[static_cast<std::size_t>(a)] = 1;
+    ++estimate.relaxed_actions;
     total += duration_[static_cast<std::size_t>(a)];
     const auto& action = task_.actions[static_cast<std::size_t>(a)];
     for (const auto* c : {&action.at_start, &action.over_all, &action.at_end})

@@ -19,6 +19,10 @@ struct ScheduledEnd {
 struct RelaxedEstimate {
   double earliest_goal = kUnreachable;  // h_max: admissible lower bound on the time still needed
   double relaxed_plan = kUnreachable;   // the durations of a relaxed plan: informative, not admissible
+  // The actions that relaxed plan starts (FF's heuristic, which guides a
+  // search for any plan, not a quick one): the ends already pending are
+  // not among them.
+  int relaxed_actions = 0;
   [[nodiscard]] bool dead_end() const { return earliest_goal == kUnreachable; }
 };
 

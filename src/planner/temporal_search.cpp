@@ -13,6 +13,10 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// What a greedy phase that is not the last may use of the time (or the
+// expansions) left when it begins.
+constexpr double kShareOfAGreedyPhase = 0.5;
+
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 // True when the expression can only grow as time passes and accumulators
@@ -51,6 +55,22 @@ std::vector<int> atoms_that_change(const pddl::GroundTask& task) {
 
 }  // namespace
 
+std::vector<SearchPhase> one_agent_phases() {
+  return {
+      {SearchPhase::Beam, 8},      {SearchPhase::Beam, 16},    {SearchPhase::Beam, 64},
+      {SearchPhase::FirstPlan, 5}, {SearchPhase::Beam, 256},   {SearchPhase::Beam, 1024},
+      {SearchPhase::Beam, 4096},   {SearchPhase::Beam, 16384}, {SearchPhase::Complete, 1},
+  };
+}
+
+std::vector<SearchPhase> general_phases() {
+  return {
+      {SearchPhase::Greedy, 3},   {SearchPhase::Concurrent, 3}, {SearchPhase::Beam, 8},    {SearchPhase::Beam, 16},
+      {SearchPhase::Beam, 64},    {SearchPhase::Beam, 256},     {SearchPhase::Beam, 1024}, {SearchPhase::Beam, 4096},
+      {SearchPhase::Beam, 16384}, {SearchPhase::Complete, 1},
+  };
+}
+
 TemporalSearch::TemporalSearch(const pddl::GroundTask& task, SearchOptions options)
     : task_(task), options_(std::move(options)), relaxation_(task), sequential_(task) {
   for (const auto& a : task.actions) {
@@ -66,6 +86,7 @@ TemporalSearch::TemporalSearch(const pddl::GroundTask& task, SearchOptions optio
   }
   const auto group = sequential_.one_at_a_time();
   everything_one_at_a_time_ = !group.empty() && std::ranges::all_of(group, [](char in) { return in != 0; });
+  if (options_.phases.empty()) options_.phases = everything_one_at_a_time_ ? one_agent_phases() : general_phases();
 
   // A fluent that no condition, duration or other fluent's effect reads only
   // accumulates (like the distance travelled): it belongs to the objective,
@@ -91,7 +112,13 @@ TemporalSearch::TemporalSearch(const pddl::GroundTask& task, SearchOptions optio
   metric_monotone_ = !task.metric || (task.metric->minimize && is_monotone(task.metric->expression, accumulator));
   // Skipping a detour ends no later and adds no more to the accumulators:
   // with a metric that only grows with those, it can never cost a best plan.
-  if (everything_one_at_a_time_ && metric_monotone_ && sequential_.locations())
+  // Where conditions have alternatives, what a move makes possible is more
+  // than the places it reaches: no pruning then.
+  const auto has_alternatives = [](const pddl::GroundAction& a) {
+    return !a.at_start.any_of.empty() || !a.over_all.any_of.empty() || !a.at_end.any_of.empty();
+  };
+  const bool disjunctive = !task.goal.any_of.empty() || std::ranges::any_of(task.actions, has_alternatives);
+  if (everything_one_at_a_time_ && metric_monotone_ && sequential_.locations() && !disjunctive)
     if (auto relevance = MoveRelevance::find(task, *sequential_.locations(), sequential_.group_atom(), fluent_in_key_))
       move_relevance_.emplace(std::move(*relevance));
 }
@@ -336,6 +363,7 @@ void TemporalSearch::expand_from(const Node& node, int index, std::vector<Node>&
   for (auto& s : successors) {
     ++out.statistics.generated;
     s.parent = index;
+    s.steps = node.steps + (s.action >= 0 ? 1 : 0);
     s.cost = objective(s, s.time);
     s.waited = s.action < 0 && s.pending.empty() && node.pending.empty();
   }
@@ -396,10 +424,20 @@ bool TemporalSearch::evaluate(Node& node) {
   if (windows == kUnreachable) return false;
   const double lower = std::max({e.earliest_goal, windows, one_at_a_time});
   node.h = std::max(lower, e.relaxed_plan);
+  node.h_actions = e.relaxed_actions;
   const double makespan_bound = std::max(node.makespan, node.time + lower);
   node.bound = metric_monotone_ ? objective(node, makespan_bound) : -kUnreachable;
   node.cost = objective(node, node.time);
   return true;
+}
+
+double TemporalSearch::heuristic(const Node& node, Guidance guidance) {
+  switch (guidance) {
+    case Guidance::Makespan: return node.h;
+    case Guidance::ActionsWithPending: return node.h_actions + static_cast<double>(node.pending.size());
+    case Guidance::ActionsToStart: return node.h_actions;
+  }
+  return node.h;
 }
 
 void TemporalSearch::record_plan(std::vector<Node>& nodes, const Node& goal, SearchOutcome& out) const {
@@ -420,6 +458,22 @@ bool TemporalSearch::out_of_budget(SearchOutcome& out) const {
   const bool spent = options_.max_expansions > 0 && out.statistics.expanded >= options_.max_expansions;
   if (spent) out.timed_out = true;
   return spent;
+}
+
+void TemporalSearch::share_what_is_left(double fraction, const SearchOutcome& out) {
+  const auto now = Clock::now();
+  phase_deadline_ = options_.deadline == Clock::time_point::max()
+                        ? Clock::time_point::max()
+                        : now + std::chrono::duration_cast<Clock::duration>((options_.deadline - now) * fraction);
+  phase_expansions_ = options_.max_expansions == 0
+                          ? 0
+                          : out.statistics.expanded +
+                                static_cast<std::size_t>(
+                                    fraction * static_cast<double>(options_.max_expansions - out.statistics.expanded));
+}
+
+bool TemporalSearch::past_phase_share(const SearchOutcome& out) const {
+  return (phase_expansions_ > 0 && out.statistics.expanded >= phase_expansions_) || Clock::now() >= phase_deadline_;
 }
 
 bool TemporalSearch::must_stop(std::stop_token stop, SearchOutcome& out) const {
@@ -446,7 +500,8 @@ pddl::Plan TemporalSearch::extract(const std::vector<Node>& nodes, int index) co
   return plan;
 }
 
-bool TemporalSearch::run_phase(double weight, bool last_phase, std::stop_token stop, SearchOutcome& out) {
+bool TemporalSearch::run_phase(double weight, bool last_phase, Guidance guidance, std::stop_token stop,
+                               SearchOutcome& out) {
   struct Entry {
     double f;
     double g;
@@ -478,7 +533,7 @@ bool TemporalSearch::run_phase(double weight, bool last_phase, std::stop_token s
   double best_h = kUnreachable;
   int boost = 0;
   while (!preferred.empty() || !all.empty()) {
-    if (++pops % 64 == 0 && must_stop(stop, out)) return false;
+    if (++pops % 64 == 0 && (must_stop(stop, out) || past_phase_share(out))) return false;
     // Progress (a state better than any seen) earns the helpful queue a
     // run of pops of its own, as Fast Downward's preferred-operator boost.
     const bool take_preferred = !preferred.empty() && (boost > 0 || pops % 2 == 0 || all.empty());
@@ -491,12 +546,13 @@ bool TemporalSearch::run_phase(double weight, bool last_phase, std::stop_token s
     stored.closed = true;
     if (seen.beaten(stored.waited, key(stored, stored.waited), stored.cost)) continue;
     if (!evaluate(stored) || !improves(stored.bound)) continue;
-    if (stored.h < best_h) {
-      best_h = stored.h;
+    const double h = heuristic(stored, guidance);
+    if (h < best_h) {
+      best_h = h;
       boost = 1000;
     }
     const Node node = stored;
-    if (out_of_budget(out)) return false;
+    if (out_of_budget(out) || past_phase_share(out)) return false;
     expand_from(node, entry.index, successors, out);
     for (auto& s : successors) {
       if (is_goal(s)) {
@@ -511,7 +567,9 @@ bool TemporalSearch::run_phase(double weight, bool last_phase, std::stop_token s
       s.preferred = s.action < 0 || relaxation_.in_relaxed_plan(s.action);
       nodes.push_back(std::move(s));
       const Node& added = nodes.back();
-      const Entry e{added.time + weight * node.h, added.time, static_cast<int>(nodes.size()) - 1};
+      const double g = guidance == Guidance::Makespan ? added.time : added.steps;
+      const double parent_h = heuristic(node, guidance);
+      const Entry e{g + weight * parent_h, g, static_cast<int>(nodes.size()) - 1};
       all.push(e);
       if (added.preferred) preferred.push(e);
     }
@@ -557,14 +615,36 @@ SearchOutcome TemporalSearch::run(std::stop_token stop) {
         break;
       }
       case SearchPhase::FirstPlan:
-        if (!out.best) out.exhausted = run_phase(phase.parameter, false, stop, out);
+        if (!out.best) out.exhausted = run_phase(phase.parameter, false, Guidance::Makespan, stop, out);
         break;
-      case SearchPhase::Complete: out.exhausted = run_phase(phase.parameter, true, stop, out); break;
+      case SearchPhase::Greedy:
+      case SearchPhase::Concurrent: {
+        // Each plan it finds bounds it anew, until it finds none better.
+        // Unless it is the last phase, it has half of what is left (time or
+        // expansions): where it cannot find a plan, the next one may.
+        const Guidance guidance =
+            phase.kind == SearchPhase::Greedy ? Guidance::ActionsWithPending : Guidance::ActionsToStart;
+        share_what_is_left(&phase == &options_.phases.back() ? 1.0 : kShareOfAGreedyPhase, out);
+        for (;;) {
+          const std::size_t before = out.statistics.plans_found;
+          out.exhausted = run_phase(phase.parameter, false, guidance, stop, out);
+          if (out.exhausted || out.statistics.plans_found == before || done() || past_phase_share(out)) break;
+          if (!everything_one_at_a_time_) compress(stop, out);
+        }
+        share_what_is_left(1.0, out);
+        break;
+      }
+      case SearchPhase::Complete:
+        out.exhausted = run_phase(phase.parameter, true, Guidance::Makespan, stop, out);
+        break;
     }
     // A new plan is worth polishing before the next phase: a better one
-    // bounds that phase more tightly.
-    if (options_.anytime && options_.polish && !out.exhausted && out.statistics.plans_found > plans_before)
-      polish(stop, out);
+    // bounds that phase more tightly. Where several agents act, its steps
+    // move as early as they can first, even for a first plan only: that is
+    // cheap beside the search, and makes the plan's steps overlap.
+    const bool found = out.statistics.plans_found > plans_before && !out.cancelled;
+    if (found && !everything_one_at_a_time_) compress(stop, out);
+    if (options_.anytime && options_.polish && !out.exhausted && found) polish(stop, out);
   }
   out.proven_optimal = out.exhausted && out.best.has_value() && metric_monotone_;
   out.statistics.total_seconds = seconds_since(began_);

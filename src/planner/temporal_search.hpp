@@ -13,6 +13,7 @@
 #include "pddl/ground_task.hpp"
 #include "pddl/interference.hpp"
 #include "pddl/plan.hpp"
+#include "pddl/validator.hpp"
 #include "planner/deadline_check.hpp"
 #include "planner/location_graph.hpp"
 #include "planner/move_relevance.hpp"
@@ -26,11 +27,33 @@ struct SearchPhase {
   enum Kind {
     Beam,       // breadth-first, the `parameter` best states per depth: incomplete, bounded work
     FirstPlan,  // greedy weighted A* (weight `parameter`) until a first plan; skipped once there is one
-    Complete,   // weighted A* (weight `parameter`) until the space is exhausted: proves optimality
+    // Weighted A* over the number of actions (weight `parameter` on FF's
+    // count of the relaxed plan's actions), as LAMA and POPF look for any
+    // plan at all, until a plan better than the best so far: time plays no
+    // part, which is what gets it through domains where the search by time
+    // drowns (many objects, many equally timed orders). Greedy counts the
+    // ends still pending as actions to do, and so lets each action end
+    // before the next: fewest actions. Concurrent counts only actions still
+    // to start, and so starts every helpful action it can at once: plans
+    // whose agents work side by side.
+    Greedy,
+    Concurrent,
+    Complete,  // weighted A* (weight `parameter`) until the space is exhausted: proves optimality
   };
   Kind kind = Complete;
   double parameter = 1.0;
 };
+
+// The default schedules. Where one agent does every action, one at a time
+// (the robot domain), the order of its tasks decides the makespan: small
+// beams give a good first plan in milliseconds, greedy best-first search by
+// time follows if they find none, wider beams (each bounded by the best plan
+// so far) improve it, and a complete A* last proves the best plan optimal or
+// runs out of time. Anywhere else (many agents, actions that overlap) a
+// beam by time can search long without reaching a goal: greedy search by
+// actions finds a first plan, and the same beams and A* improve it.
+std::vector<SearchPhase> one_agent_phases();
+std::vector<SearchPhase> general_phases();
 
 struct SearchOptions {
   // Dependent happenings are this far apart, more than the validator's (and
@@ -38,16 +61,10 @@ struct SearchOptions {
   double epsilon = 0.02;
   double tolerance = 0.01;
   bool anytime = true;
-  // The phases, in order, as Fast Downward's iterated search: small beams
-  // for a first plan in milliseconds, greedy best-first search if they find
-  // none, wider beams (each bounded by the best plan so far) to improve it,
-  // and last a complete A* that proves the best plan optimal or runs out of
-  // time. Without `anytime` the first plan ends the search.
-  std::vector<SearchPhase> phases = {
-      {SearchPhase::Beam, 8},      {SearchPhase::Beam, 16},    {SearchPhase::Beam, 64},
-      {SearchPhase::FirstPlan, 5}, {SearchPhase::Beam, 256},   {SearchPhase::Beam, 1024},
-      {SearchPhase::Beam, 4096},   {SearchPhase::Beam, 16384}, {SearchPhase::Complete, 1},
-  };
+  // The phases, in order, as Fast Downward's iterated search; empty: the
+  // default for the task's shape (default_phases). Without `anytime` the
+  // first plan ends the search.
+  std::vector<SearchPhase> phases;
   // In anytime runs, after a phase that found a plan: local search over the
   // order of its actions other than moves (where MoveRelevance holds).
   bool polish = true;
@@ -102,6 +119,8 @@ class TemporalSearch {
     bool preferred = false;  // made by a helpful action of its parent
     bool closed = false;     // popped once already (it may sit in both queues)
     bool waited = false;     // made by waiting for a timed literal with nothing pending
+    int steps = 0;           // actions started on the way here
+    int h_actions = 0;       // the relaxed plan's actions, by evaluate()
   };
 
   // The cheapest cost each state was reached at, by key. States made by
@@ -128,7 +147,10 @@ class TemporalSearch {
     }
   };
 
-  bool run_phase(double weight, bool last_phase, std::stop_token stop, SearchOutcome& out);
+  // What a best-first phase orders its states by: time, or actions.
+  enum class Guidance { Makespan, ActionsWithPending, ActionsToStart };
+  bool run_phase(double weight, bool last_phase, Guidance guidance, std::stop_token stop, SearchOutcome& out);
+  static double heuristic(const Node& node, Guidance guidance);
   void index_by_trigger();
   void expand(const Node& node, std::vector<Node>& successors) const;
   // Expands the node stored at `index`: successors with parent, cost and
@@ -159,6 +181,10 @@ class TemporalSearch {
   std::optional<Node> run_in_order(Node at, std::span<const int> order, double bound, std::vector<Node>* trail,
                                    pddl::Plan* plan, SearchOutcome& out) const;
   std::optional<Node> start_when_possible(Node at, int action, pddl::Plan* plan, SearchOutcome& out) const;
+  // Compression (plan_compression.cpp): each step of the best plan moved as
+  // early as the plan stays valid; kept when the objective improves.
+  void compress(std::stop_token stop, SearchOutcome& out);
+  [[nodiscard]] double objective_of(const pddl::ValidationResult& check) const;
   struct BeamCost {
     std::size_t width = 0;
     double seconds = 0.0;
@@ -169,7 +195,10 @@ class TemporalSearch {
   double cheap_bound(const Node& node) const;  // the one-at-a-time bound: no relaxed planning graph
   bool settles_where_seen(const Node& node, const SeenCosts& seen) const;
   bool must_stop(std::stop_token stop, SearchOutcome& out) const;  // cancelled or past the deadline
-  bool out_of_budget(SearchOutcome& out) const;                    // the expansion budget is spent
+  // A phase's share: `fraction` of the time and expansions left, from now.
+  void share_what_is_left(double fraction, const SearchOutcome& out);
+  bool past_phase_share(const SearchOutcome& out) const;
+  bool out_of_budget(SearchOutcome& out) const;  // the expansion budget is spent
   std::vector<ScheduledEnd> scheduled_ends(const Node& node) const;
   bool evaluate(Node& node);
   // Dead end (infinity) when the windowed actions in `required` cannot all
@@ -195,6 +224,8 @@ class TemporalSearch {
   std::vector<char> usable_;                     // scratch for evaluate: the actions the relaxation may use
   bool metric_monotone_ = true;                  // the bound may prune by the metric
   std::chrono::steady_clock::time_point began_;
+  std::chrono::steady_clock::time_point phase_deadline_ = std::chrono::steady_clock::time_point::max();
+  std::size_t phase_expansions_ = 0;  // 0: no share of expansions
 };
 
 }  // namespace mba::planner

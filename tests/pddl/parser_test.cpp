@@ -151,6 +151,19 @@ TEST(PddlParser, AFunctionWithoutParametersNeedsNoParentheses) {
                SyntaxError);
 }
 
+// IPC 2002's rovers declares :duration-inequalities and gives every
+// duration with (= ?duration ...): such a domain is read; an inequality
+// itself is refused where it is written (PddlDomainErrors).
+TEST(PddlParser, TheDurationInequalitiesFlagAloneIsRead) {
+  const Domain d = parse_domain(R"((define (domain r) (:requirements :durative-actions :duration-inequalities)
+      (:predicates (p))
+      (:durative-action a :parameters () :duration (= ?duration 5) :condition () :effect (at end (p)))))",
+                                "r.pddl");
+  ASSERT_EQ(d.actions.size(), 1U);
+  EXPECT_EQ(d.actions[0].duration.value, 5.0);
+  EXPECT_THAT(d.requirements, ::testing::Contains(":duration-inequalities"));
+}
+
 TEST(PddlParser, NumbersReadBackExactly) {
   const Domain robot = testing::robot_domain();
   Problem p = testing::small_problem(robot);
@@ -199,12 +212,21 @@ INSTANTIATE_TEST_SUITE_P(
             "1:86", "'?z' is not a parameter"},
         BadText{"(define (domain d) (:predicates (p ?x)) (:action a :parameters (?y) :precondition (p) :effect ()))",
                 "1:83", "takes 1 argument(s), found 0"},
-        BadText{
-            "(define (domain d) (:predicates (p)) (:action a :parameters () :precondition (or (p) (p)) :effect ()))",
-            "1:78", "disjunctive conditions ('or') are not supported"},
-        BadText{"(define (domain d) (:predicates (p)) (:action a :parameters () :precondition (forall (?x) (p)) "
+        BadText{"(define (domain d) (:predicates (p)) (:action a :parameters () :precondition (imply (p)) "
                 ":effect ()))",
-                "1:78", "quantified conditions"},
+                "1:78", "expected (imply CONDITION CONDITION)"},
+        BadText{"(define (domain d) (:predicates (p)) (:action a :parameters () :precondition (forall ?x (p)) "
+                ":effect ()))",
+                "1:78", "expected (forall (?VARIABLE - TYPE ...) CONDITION)"},
+        BadText{"(define (domain d) (:predicates (p)) (:action a :parameters () :precondition (exists () (p)) "
+                ":effect ()))",
+                "1:86", "quantifies over no variable"},
+        BadText{"(define (domain d) (:predicates (p ?x)) (:action a :parameters () :precondition (exists (x) (p x)) "
+                ":effect ()))",
+                "1:89", "expected a variable such as ?x, found 'x'"},
+        BadText{"(define (domain d) (:predicates (p ?x)) (:action a :parameters () :precondition (forall (?x) (p ?y)) "
+                ":effect ()))",
+                "1:97", "'?y' is not a parameter"},
         BadText{"(define (domain d) (:predicates (p)) (:action a :parameters () :effect (when (p) (p))))", "1:72",
                 "'when' effects are not supported"},
         BadText{"(define (domain d) (:predicates (p)) (:durative-action a :parameters () :duration (<= ?duration 3) "
@@ -218,9 +240,6 @@ INSTANTIATE_TEST_SUITE_P(
         BadText{"(define (domain d) (:predicates (p)) (:durative-action a :parameters () :duration (= ?duration 1) "
                 ":condition (at begin (p)) :effect ()))",
                 "1:110", "expected (at start ...), (over all ...) or (at end ...)"},
-        BadText{"(define (domain d) (:predicates (p)) (:action a :parameters () :precondition (not (and (p))) "
-                ":effect ()))",
-                "1:83", "only an atom, an equality or a comparison can be negated"},
         BadText{"(define (domain d) (:functions (f)) (:action a :parameters () :precondition (< (f) x) :effect ()))",
                 "1:84", "expected a number or a (function ...), found 'x'"},
         BadText{"(define (domain d) (:functions (f)) (:action a :parameters () :precondition (< (g) 1) :effect ()))",

@@ -9,23 +9,26 @@ namespace mba::planner {
 namespace {
 
 TEST(SearchPhases, ParsesEachKindInOrder) {
-  const auto phases = parse_search_phases("beam:16,first:5,complete:1.5");
-  ASSERT_EQ(phases.size(), 3U);
+  const auto phases = parse_search_phases("beam:16,first:5,complete:1.5,greedy:3");
+  ASSERT_EQ(phases.size(), 4U);
   EXPECT_EQ(phases[0].kind, SearchPhase::Beam);
   EXPECT_EQ(phases[0].parameter, 16.0);
   EXPECT_EQ(phases[1].kind, SearchPhase::FirstPlan);
   EXPECT_EQ(phases[1].parameter, 5.0);
   EXPECT_EQ(phases[2].kind, SearchPhase::Complete);
   EXPECT_EQ(phases[2].parameter, 1.5);
+  EXPECT_EQ(phases[3].kind, SearchPhase::Greedy);
+  EXPECT_EQ(phases[3].parameter, 3.0);
 }
 
-TEST(SearchPhases, TheDefaultRoundTrips) {
-  const auto defaults = SearchOptions{}.phases;
-  const auto again = parse_search_phases(to_string(defaults));
-  ASSERT_EQ(again.size(), defaults.size());
-  for (std::size_t i = 0; i < again.size(); ++i) {
-    EXPECT_EQ(again[i].kind, defaults[i].kind);
-    EXPECT_EQ(again[i].parameter, defaults[i].parameter);
+TEST(SearchPhases, TheDefaultsRoundTrip) {
+  for (const auto& defaults : {one_agent_phases(), general_phases()}) {
+    const auto again = parse_search_phases(to_string(defaults));
+    ASSERT_EQ(again.size(), defaults.size());
+    for (std::size_t i = 0; i < again.size(); ++i) {
+      EXPECT_EQ(again[i].kind, defaults[i].kind);
+      EXPECT_EQ(again[i].parameter, defaults[i].parameter);
+    }
   }
 }
 
@@ -45,14 +48,16 @@ TEST_P(SearchPhasesError, NamesWhatIsWrong) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Cases, SearchPhasesError,
-    ::testing::Values(BadPhases{"", "none given"}, BadPhases{"beam", "expected beam:WIDTH"},
-                      BadPhases{"beam:x", "'x' is not a number"}, BadPhases{"beam:0", "whole number from 1"},
-                      BadPhases{"beam:2.5", "whole number from 1"}, BadPhases{"first:0.5", "at least 1"},
-                      BadPhases{"dfs:3", "unknown kind 'dfs'"}, BadPhases{"beam:16,", "nothing after the last comma"},
-                      BadPhases{"beam:16,,first:5", "expected beam:WIDTH"}),
-    [](const auto& param) { return "case" + std::to_string(param.index); });
+INSTANTIATE_TEST_SUITE_P(Cases, SearchPhasesError,
+                         ::testing::Values(BadPhases{"", "none given"}, BadPhases{"beam", "expected beam:WIDTH"},
+                                           BadPhases{"beam:x", "'x' is not a number"},
+                                           BadPhases{"beam:0", "whole number from 1"},
+                                           BadPhases{"beam:2.5", "whole number from 1"},
+                                           BadPhases{"first:0.5", "at least 1"}, BadPhases{"greedy:0", "at least 1"},
+                                           BadPhases{"dfs:3", "unknown kind 'dfs'"},
+                                           BadPhases{"beam:16,", "nothing after the last comma"},
+                                           BadPhases{"beam:16,,first:5", "expected beam:WIDTH"}),
+                         [](const auto& param) { return "case" + std::to_string(param.index); });
 
 }  // namespace
 }  // namespace mba::planner

@@ -1,0 +1,136 @@
+// The built-in planner on domains other than the robot's: several agents,
+// dead ends, a proof that no plan exists. Every makespan here is worked out
+// by hand in the comment beside it.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <fmt/format.h>
+
+#include "pddl/ground_task.hpp"
+#include "pddl/parser.hpp"
+#include "pddl/validator.hpp"
+#include "planner/builtin_planner.hpp"
+#include "planner/search_phases.hpp"
+
+namespace mba::planner {
+namespace {
+
+using namespace std::chrono_literals;
+
+// The search's separation between dependent happenings.
+const double kEpsilon = SearchOptions{}.epsilon;
+
+PlanResult solve(const pddl::Domain& d, const pddl::Problem& p, const std::string& phases = "",
+                 std::size_t max_expansions = 0, bool anytime = false) {
+  SearchOptions options;
+  if (!phases.empty()) options.phases = parse_search_phases(phases);
+  BuiltinPlanner planner(options);
+  PlanRequest request{&d, &p, 10000ms, anytime};
+  request.max_expansions = max_expansions;
+  return planner.plan(request, std::stop_token{});
+}
+
+const char* kHaulDomain = R"(
+(define (domain haul) (:requirements :typing :durative-actions)
+  (:types truck package place)
+  (:predicates (at ?t - truck ?p - place) (lies ?k - package ?p - place) (in ?k - package ?t - truck)
+               (road ?a ?b - place))
+  (:durative-action drive :parameters (?t - truck ?a ?b - place) :duration (= ?duration 10)
+    :condition (and (at start (at ?t ?a)) (at start (road ?a ?b)))
+    :effect (and (at start (not (at ?t ?a))) (at end (at ?t ?b))))
+  (:durative-action load :parameters (?k - package ?t - truck ?p - place) :duration (= ?duration 1)
+    :condition (and (at start (lies ?k ?p)) (over all (at ?t ?p)))
+    :effect (and (at start (not (lies ?k ?p))) (at end (in ?k ?t))))
+  (:durative-action unload :parameters (?k - package ?t - truck ?p - place) :duration (= ?duration 1)
+    :condition (and (at start (in ?k ?t)) (over all (at ?t ?p)))
+    :effect (and (at start (not (in ?k ?t))) (at end (lies ?k ?p)))))
+)";
+
+// `trucks` trucks, each with a package of its own to take from a_i to b_i.
+std::string haul_problem(int trucks) {
+  std::string objects;
+  std::string init;
+  std::string goal;
+  for (int i = 0; i < trucks; ++i) {
+    objects += fmt::format(" t{0} - truck k{0} - package a{0} b{0} - place", i);
+    init += fmt::format(" (at t{0} a{0}) (lies k{0} a{0}) (road a{0} b{0})", i);
+    goal += fmt::format(" (lies k{0} b{0})", i);
+  }
+  return fmt::format("(define (problem h) (:domain haul) (:objects{}) (:init{}) (:goal (and{})))", objects, init, goal);
+}
+
+// Each truck loads (1 s), drives once the load has ended (it may not leave
+// while loading: 1 + epsilon), and unloads on arrival (11 + 2 epsilon to
+// 12 + 2 epsilon). The trucks do not depend on each other, so the best plan
+// runs them side by side: 12 + 2 epsilon, however many there are. Doing
+// one truck at a time would take 12 per truck.
+TEST(GeneralSearch, AgentsThatDoNotDependOnEachOtherWorkAtOnce) {
+  const auto domain = pddl::parse_domain(kHaulDomain, "haul.pddl");
+  const auto problem = pddl::parse_problem(haul_problem(4), "h.pddl", domain);
+  const auto r = solve(domain, problem);
+  ASSERT_TRUE(r.has_plan()) << r.message;
+  EXPECT_EQ(r.plan->steps.size(), 12U);
+  EXPECT_NEAR(r.makespan, 12.0 + 2 * kEpsilon, 1e-6);
+  const auto check = pddl::validate(pddl::ground(domain, problem), *r.plan);
+  EXPECT_TRUE(check.valid) << check.describe();
+}
+
+const char* kBridgeDomain = R"(
+(define (domain bridge) (:requirements :typing :durative-actions)
+  (:types flag)
+  (:predicates (bridge) (crossed) (warm) (waved ?f - flag))
+  (:durative-action burn :parameters () :duration (= ?duration 1)
+    :condition (at start (bridge))
+    :effect (and (at start (not (bridge))) (at end (warm))))
+  (:durative-action cross :parameters () :duration (= ?duration 2)
+    :condition (and (at start (bridge)) (at start (warm)))
+    :effect (at end (crossed)))
+  (:durative-action wave :parameters (?f - flag) :duration (= ?duration 1)
+    :condition (at start (warm))
+    :effect (at end (waved ?f))))
+)";
+
+// Crossing needs the warmth of the burning bridge, and the bridge itself:
+// no plan. Ignoring deletions it looks possible (burn, then cross), so
+// the root is expanded; but once the bridge burns, nothing can cross, which
+// the relaxation sees in that very state. Without that, the search would go
+// on through the 2^8 ways of waving the flags before giving up.
+TEST(GeneralSearch, ADeadEndIsSeenAtOnce) {
+  const auto domain = pddl::parse_domain(kBridgeDomain, "bridge.pddl");
+  const auto problem = pddl::parse_problem(
+      "(define (problem b) (:domain bridge) (:objects f1 f2 f3 f4 f5 f6 f7 f8 - flag) (:init (bridge)) "
+      "(:goal (crossed)))",
+      "b.pddl", domain);
+  const auto r = solve(domain, problem);
+  EXPECT_EQ(r.status, PlanStatus::Unsolvable) << r.message;
+  EXPECT_EQ(r.statistics.expanded, 1U);
+}
+
+const char* kTokenDomain = R"(
+(define (domain token) (:requirements :typing :durative-actions)
+  (:types job token)
+  (:predicates (free ?k - token) (done ?j - job))
+  (:durative-action work :parameters (?j - job ?k - token) :duration (= ?duration 1)
+    :condition (at start (free ?k)) :effect (and (at start (not (free ?k))) (at end (done ?j)))))
+)";
+
+// Three jobs, two tokens, and each job uses one up. Ignoring deletions (the
+// relaxation) every job looks possible until both tokens are gone; only
+// searching the states in between shows that none is a goal. The planner
+// says unsolvable because it searched them all, and only then: with a
+// budget too small for that, it says it found no plan.
+TEST(GeneralSearch, UnsolvableOnlyWithAProof) {
+  const auto domain = pddl::parse_domain(kTokenDomain, "token.pddl");
+  const auto problem = pddl::parse_problem(
+      "(define (problem t) (:domain token) (:objects j1 j2 j3 - job k1 k2 - token) (:init (free k1) (free k2)) "
+      "(:goal (and (done j1) (done j2) (done j3))))",
+      "t.pddl", domain);
+  const auto proven = solve(domain, problem);
+  EXPECT_EQ(proven.status, PlanStatus::Unsolvable) << proven.message;
+  EXPECT_GT(proven.statistics.expanded, 1U);
+  const auto cut_short = solve(domain, problem, "", 1);
+  EXPECT_EQ(cut_short.status, PlanStatus::NoPlanInTime) << cut_short.message;
+}
+
+}  // namespace
+}  // namespace mba::planner
