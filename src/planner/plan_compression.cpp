@@ -32,7 +32,10 @@ double TemporalSearch::objective_of(const pddl::ValidationResult& check) const {
 }
 
 void TemporalSearch::compress(std::stop_token stop, SearchOutcome& out) {
-  if (!out.best || out.best->steps.size() < 2) return;
+  // Once per plan: a greedy phase compresses each plan it finds, and the
+  // end of the phase would otherwise compress its last one again.
+  if (!out.best || out.best->steps.size() < 2 || out.statistics.plans_found == compressed_plans_) return;
+  compressed_plans_ = out.statistics.plans_found;
   const pddl::ValidationOptions checking{.tolerance = options_.tolerance};
   pddl::Plan plan = *out.best;
   sort_by_time(plan);
@@ -70,7 +73,10 @@ void TemporalSearch::compress(std::stop_token stop, SearchOutcome& out) {
     }
     if (!moved) break;
   }
-  if (best < out.best_objective - 1e-9) publish(std::move(plan), best, out);
+  if (best < out.best_objective - 1e-9) {
+    publish(std::move(plan), best, out);
+    compressed_plans_ = out.statistics.plans_found;
+  }
 }
 
 }  // namespace mba::planner

@@ -226,6 +226,7 @@ class TemporalSearch {
   std::chrono::steady_clock::time_point began_;
   std::chrono::steady_clock::time_point phase_deadline_ = std::chrono::steady_clock::time_point::max();
   std::size_t phase_expansions_ = 0;  // 0: no share of expansions
+  std::size_t compressed_plans_ = 0;  // plans_found when the best plan was last compressed
 };
 
 }  // namespace mba::planner
