@@ -207,11 +207,19 @@ class Parser {
       d.requirements = requirements(section);
     } else if (key == ":types") {
       for (auto& t : typed_list(section, 1, false)) {
-        if (std::ranges::find(d.types, t.name, &TypedName::name) != d.types.end())
-          fail(section, fmt::format("type '{}' is declared twice", t.name));
         if (t.type.starts_with("(either"))
           fail(section, fmt::format("type '{}': a type's parent must be one type, not {}", t.name, t.type));
-        d.types.push_back(t);
+        // Declared again (IPC 2006 storage: "area - object" then "area crate
+        // - surface"): a parent more specific than object replaces object.
+        const auto earlier = std::ranges::find(d.types, t.name, &TypedName::name);
+        if (earlier == d.types.end()) {
+          d.types.push_back(t);
+        } else if (earlier->type == "object") {
+          earlier->type = t.type;
+        } else if (t.type != "object" && t.type != earlier->type) {
+          fail(section,
+               fmt::format("type '{}' is declared twice, with parents '{}' and '{}'", t.name, earlier->type, t.type));
+        }
       }
       // A parent named only after '-' is a type too, a child of object.
       for (std::size_t i = 0; i < d.types.size(); ++i) {
@@ -489,8 +497,9 @@ class Parser {
 
   std::string type_of(const std::string& name, const Scope& scope) const {
     if (!name.empty() && name[0] == '?') {
-      for (const auto& v : *scope.variables)
-        if (v.name == name) return v.type;
+      // The innermost: a quantifier's variable may shadow a parameter.
+      for (auto v = scope.variables->rbegin(); v != scope.variables->rend(); ++v)
+        if (v->name == name) return v->type;
       return {};
     }
     const auto it = objects_.find(name);

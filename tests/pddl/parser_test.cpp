@@ -164,6 +164,26 @@ TEST(PddlParser, TheDurationInequalitiesFlagAloneIsRead) {
   EXPECT_THAT(d.requirements, ::testing::Contains(":duration-inequalities"));
 }
 
+// IPC 2006 storage declares area under object, then under surface.
+TEST(PddlParser, ATypeDeclaredAgainTakesTheMoreSpecificParent) {
+  const Domain d = parse_domain(
+      "(define (domain s) (:requirements :typing) (:types hoist area - object "
+      "store - area area crate - surface))",
+      "s.pddl");
+  EXPECT_TRUE(d.is_subtype("store", "surface"));
+  EXPECT_EQ(parse_domain(write_domain(d), "again.pddl"), d);
+  EXPECT_THROW((void)parse_domain("(define (domain s) (:types a - b a - c))", "s2.pddl"), SyntaxError);
+}
+
+// Inside (exists (?r - key) ...), ?r is the key, whatever the action's ?r is.
+TEST(PddlParser, AQuantifiedVariableIsTypedAsTheQuantifierSays) {
+  const Domain d = parse_domain(R"((define (domain k) (:requirements :typing :existential-preconditions)
+      (:types room key) (:predicates (has ?k - key) (done ?r - room))
+      (:action a :parameters (?r - room) :precondition (exists (?r - key) (has ?r)) :effect (done ?r))))",
+                                "k.pddl");
+  EXPECT_EQ(d.actions.size(), 1U);
+}
+
 TEST(PddlParser, NumbersReadBackExactly) {
   const Domain robot = testing::robot_domain();
   Problem p = testing::small_problem(robot);
