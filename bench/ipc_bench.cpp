@@ -9,6 +9,7 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -120,13 +121,24 @@ double first_plan_time(const std::string& out, const std::string& err, double ra
   return std::isnan(last) ? ran : last;
 }
 
+// PDDL's names are case-insensitive, and plans are written in lower case;
+// VAL matches names as spelt (IPC 2004 airport's airplane_DAEWH). VAL reads
+// lower-case copies of the files.
+fs::path lower_case_copy(const fs::path& file, const fs::path& to) {
+  std::string text = read_file(file);
+  std::ranges::transform(text, text.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::ofstream(to) << text;
+  return to;
+}
+
 std::optional<bool> val_check(const std::string& val, const Instance& i, const pddl::Plan& plan, double separation,
                               const fs::path& dir) {
   if (val.empty()) return std::nullopt;
   const fs::path plan_file = dir / "best.plan";
   std::ofstream(plan_file) << pddl::write_plan(plan, 3);
   const std::string command =
-      fmt::format("{} -t {} {} {} {}", val, separation, quoted(i.domain), quoted(i.problem), quoted(plan_file));
+      fmt::format("{} -t {} {} {} {}", val, separation, quoted(lower_case_copy(i.domain, dir / "val-domain.pddl")),
+                  quoted(lower_case_copy(i.problem, dir / "val-problem.pddl")), quoted(plan_file));
   (void)mba::planner::run_child_process(command, dir, dir / "val.out", dir / "val.err",
                                         Clock::now() + std::chrono::seconds(60), {});
   return read_file(dir / "val.out").find("Plan valid") != std::string::npos;

@@ -86,30 +86,89 @@ void GroundCondition::collect_atoms(std::vector<int>& out) const {
     for (const auto& c : alternatives) c.collect_atoms(out);
 }
 
-bool GroundEffects::apply(State& state, double duration) const {
-  std::vector<double> updated;
-  updated.reserve(numeric.size());
-  for (const auto& e : numeric) {
-    const double current = state.values[static_cast<std::size_t>(e.fluent)];
-    const double v = e.value.evaluate(state.values, duration);
-    double result = kUndefined;
-    switch (e.kind) {
-      case EffectKind::Assign: result = v; break;
-      case EffectKind::Increase: result = current + v; break;
-      case EffectKind::Decrease: result = current - v; break;
-      case EffectKind::ScaleUp: result = current * v; break;
-      case EffectKind::ScaleDown: result = v == 0.0 ? kUndefined : current / v; break;
-      case EffectKind::Add:
-      case EffectKind::Delete: break;
-    }
-    if (std::isnan(result)) return false;
-    updated.push_back(result);
+namespace {
+
+struct NewValue {
+  int fluent = -1;
+  double value = kUndefined;
+  bool additive = false;  // `value` is added to the fluent, with the other additions
+};
+
+// What numeric effect `e` does on `state`: increases and decreases add up,
+// as VAL has it, so that two (when ...) that each add 1 add 2. The value is
+// NaN where it reads an undefined fluent.
+NewValue new_value(const NumericEffect& e, const State& state, double duration) {
+  const double current = state.values[static_cast<std::size_t>(e.fluent)];
+  const double v = e.value.evaluate(state.values, duration);
+  switch (e.kind) {
+    case EffectKind::Assign: return {e.fluent, v};
+    case EffectKind::Increase: return {e.fluent, std::isnan(current) ? kUndefined : v, true};
+    case EffectKind::Decrease: return {e.fluent, std::isnan(current) ? kUndefined : -v, true};
+    case EffectKind::ScaleUp: return {e.fluent, current * v};
+    case EffectKind::ScaleDown: return {e.fluent, v == 0.0 ? kUndefined : current / v};
+    case EffectKind::Add:
+    case EffectKind::Delete: break;
   }
-  for (const int a : del) state.atoms[static_cast<std::size_t>(a)] = false;
-  for (const int a : add) state.atoms[static_cast<std::size_t>(a)] = true;
-  for (std::size_t i = 0; i < numeric.size(); ++i)
-    state.values[static_cast<std::size_t>(numeric[i].fluent)] = updated[i];
+  return {};
+}
+
+}  // namespace
+
+bool GroundEffects::apply(State& state, double duration) const {
+  std::vector<const ConditionalEffect*> firing;
+  for (const auto& c : conditional)
+    if (c.condition.holds(state, duration)) firing.push_back(&c);
+  std::vector<NewValue> updated;
+  updated.reserve(numeric.size());
+  const auto compute = [&](const std::vector<NumericEffect>& effects) {
+    for (const auto& e : effects) {
+      updated.push_back(new_value(e, state, duration));
+      if (std::isnan(updated.back().value)) return false;
+    }
+    return true;
+  };
+  if (!compute(numeric)) return false;
+  for (const auto* c : firing)
+    if (!compute(c->numeric)) return false;
+  const auto set = [&](const std::vector<int>& atoms, bool value) {
+    for (const int a : atoms) state.atoms[static_cast<std::size_t>(a)] = value;
+  };
+  set(del, false);
+  for (const auto* c : firing) set(c->del, false);
+  set(add, true);
+  for (const auto* c : firing) set(c->add, true);
+  for (const auto& u : updated)
+    if (!u.additive) state.values[static_cast<std::size_t>(u.fluent)] = u.value;
+  for (const auto& u : updated)
+    if (u.additive) state.values[static_cast<std::size_t>(u.fluent)] += u.value;
   return true;
+}
+
+void GroundTask::update_derived(State& state) const {
+  if (derived_rules.empty()) return;
+  for (const int a : derived_atoms) state.atoms[static_cast<std::size_t>(a)] = false;
+  for (std::size_t begin = 0; begin < derived_rules.size();) {
+    std::size_t end = begin;
+    while (end < derived_rules.size() && derived_rules[end].stratum == derived_rules[begin].stratum) ++end;
+    for (bool grew = true; grew;) {
+      grew = false;
+      for (std::size_t r = begin; r < end; ++r) {
+        const auto head = static_cast<std::size_t>(derived_rules[r].head);
+        if (state.atoms[head] || !derived_rules[r].body.holds(state)) continue;
+        state.atoms[head] = true;
+        grew = true;
+      }
+    }
+    begin = end;
+  }
+}
+
+void GroundTask::expand_derived(std::vector<int>& atoms) const {
+  if (derived_reads.empty()) return;
+  const std::size_t n = atoms.size();
+  for (std::size_t i = 0; i < n; ++i)
+    if (const auto it = derived_reads.find(atoms[i]); it != derived_reads.end())
+      atoms.insert(atoms.end(), it->second.begin(), it->second.end());
 }
 
 std::string GroundAction::signature() const { return call_text(name, args); }
@@ -140,11 +199,21 @@ void GroundTask::remove_unreachable_actions() {
         continue;
       usable[a] = 1;
       for (const auto* e : {&actions[a].start_effects, &actions[a].end_effects})
-        for (const int x : e->add)
+        e->for_each_add([&](int x) {
           if (reached[static_cast<std::size_t>(x)] == 0) {
             reached[static_cast<std::size_t>(x)] = 1;
             grew = true;
           }
+        });
+    }
+    for (const auto& rule : derived_rules) {
+      if (reached[static_cast<std::size_t>(rule.head)] != 0) continue;
+      if (std::ranges::all_of(rule.body.literals, [&](const Literal& l) {
+            return !l.positive || reached[static_cast<std::size_t>(l.atom)] != 0;
+          })) {
+        reached[static_cast<std::size_t>(rule.head)] = 1;
+        grew = true;
+      }
     }
   }
   std::vector<GroundAction> kept;
@@ -162,8 +231,9 @@ std::vector<char> GroundTask::clock_atoms() const {
   for (const auto& t : timed_literals) only_timed[static_cast<std::size_t>(t.atom)] = 1;
   for (const auto& a : actions)
     for (const auto* effects : {&a.start_effects, &a.end_effects}) {
-      for (const int x : effects->add) only_timed[static_cast<std::size_t>(x)] = 0;
-      for (const int x : effects->del) only_timed[static_cast<std::size_t>(x)] = 0;
+      const auto changed = [&](int x) { only_timed[static_cast<std::size_t>(x)] = 0; };
+      effects->for_each_add(changed);
+      effects->for_each_delete(changed);
     }
   return only_timed;
 }
@@ -209,6 +279,7 @@ class Grounder {
         }
       }
     for (const auto& t : problem.timed_literals) changing_predicates_.insert(t.atom.name);
+    for (const auto& r : domain.derived) changing_predicates_.insert(r.head.name);
     for (const auto& a : problem.init) initial_keys_.insert(call_text(a.name, a.args));
     for (const auto& v : problem.init_values) initial_values_[call_text(v.fluent.name, v.fluent.args)] = v.value;
     for (const auto& c : domain.constants) objects_.push_back(c);
@@ -217,6 +288,7 @@ class Grounder {
 
   GroundTask run() {
     for (const auto& a : domain_.actions) ground_action(a);
+    ground_derived_rules();
     const std::vector<std::string> none;
     task_.goal = condition_of(problem_.goal, none, {});
     for (const auto& t : problem_.timed_literals)
@@ -232,11 +304,49 @@ class Grounder {
     for (std::size_t i = 0; i < task_.fluent_names.size(); ++i)
       if (const auto it = initial_values_.find(task_.fluent_names[i]); it != initial_values_.end())
         task_.initial.values[i] = it->second;
+    task_.update_derived(task_.initial);
     return std::move(task_);
   }
 
  private:
   using Binding = std::vector<std::string>;  // parameter index -> object
+
+  void ground_derived_rules() {
+    const Strata strata = stratify(domain_.derived);
+    for (const auto& r : domain_.derived)
+      for_each_binding(r.head.parameters, {}, {}, [&](const std::vector<std::string>& names, const Binding& binding) {
+        DerivedRule rule;
+        flatten(r.body, true, names, binding, rule.body);
+        if (rule.body.never) return;
+        rule.head = atom_id(call_text(r.head.name, binding));
+        rule.stratum = strata.level.at(r.head.name);
+        task_.derived_rules.push_back(std::move(rule));
+      });
+    std::ranges::stable_sort(task_.derived_rules, {}, &DerivedRule::stratum);
+    std::set<int> heads;
+    std::map<int, std::vector<int>> direct;
+    for (const auto& rule : task_.derived_rules) {
+      heads.insert(rule.head);
+      rule.body.collect_atoms(direct[rule.head]);
+    }
+    task_.derived_atoms.assign(heads.begin(), heads.end());
+    // Through other derived atoms, to the atoms that actions change.
+    for (const int head : heads) {
+      std::set<int> reads;
+      std::set<int> seen{head};
+      std::vector<int> open = direct[head];
+      while (!open.empty()) {
+        const int atom = open.back();
+        open.pop_back();
+        if (!heads.contains(atom)) {
+          reads.insert(atom);
+        } else if (seen.insert(atom).second) {
+          open.insert(open.end(), direct[atom].begin(), direct[atom].end());
+        }
+      }
+      task_.derived_reads[head].assign(reads.begin(), reads.end());
+    }
+  }
 
   void ground_action(const Action& a) {
     std::vector<std::vector<std::string>> candidates;
@@ -331,7 +441,17 @@ class Grounder {
     g.name = a.name;
     g.args = binding;
     g.durative = a.durative;
-    if (a.durative) g.duration = expression_of(a.duration, names, binding);
+    if (a.durative && a.duration_bounds.empty()) g.duration = expression_of(a.duration, names, binding);
+    if (a.durative && !a.duration_bounds.empty()) {
+      GroundExpression least{.kind = ExprKind::Number, .value = 0.0};
+      GroundExpression greatest{.kind = ExprKind::Number, .value = std::numeric_limits<double>::infinity()};
+      for (const auto& b : a.duration_bounds)
+        (b.comparator == Comparator::GreaterEqual ? least : greatest) = expression_of(b.value, names, binding);
+      if (greatest.is_constant() && least.is_constant() && !(greatest.value >= least.value)) return;
+      g.duration = least;
+      g.duration_bounds.emplace(std::move(least), std::move(greatest));
+      task_.durations_at_bounds_only = true;
+    }
     for (const auto& c : a.conditions) {
       GroundCondition& target = c.when == TimeSpec::AtStart   ? g.at_start
                                 : c.when == TimeSpec::OverAll ? g.over_all
@@ -339,19 +459,64 @@ class Grounder {
       flatten(c.condition, true, names, binding, target);
     }
     if (g.at_start.never || g.over_all.never || g.at_end.never) return;
-    if (g.durative && g.duration.is_constant() && !(g.duration.value > 0.0)) return;  // never a legal duration
+    if (g.durative && g.duration.is_constant() && !(g.duration.value >= 0.0)) return;  // never a legal duration
     for (const auto& e : a.effects) {
       GroundEffects& target = e.when == TimeSpec::AtEnd ? g.end_effects : g.start_effects;
-      if (e.kind == EffectKind::Add || e.kind == EffectKind::Delete) {
-        const int id = atom_id(call_text(e.atom.name, args_of(e.atom, names, binding)));
-        (e.kind == EffectKind::Add ? target.add : target.del).push_back(id);
-      } else {
-        target.numeric.push_back(NumericEffect{fluent_id(call_text(e.atom.name, args_of(e.atom, names, binding))),
-                                               e.kind, expression_of(e.value, names, binding)});
-      }
+      for_each_binding(e.variables, names, binding, [&](const std::vector<std::string>& n, const Binding& b) {
+        GroundCondition condition;
+        for (const auto& c : e.conditions) flatten(c, true, n, b, condition);
+        if (condition.never) return;
+        if (condition.always()) {
+          add_effect(e, n, b, target.add, target.del, target.numeric);
+          return;
+        }
+        auto& conditional = target.conditional.emplace_back();
+        conditional.condition = std::move(condition);
+        add_effect(e, n, b, conditional.add, conditional.del, conditional.numeric);
+      });
+    }
+    const bool longest_too =
+        g.duration_bounds &&
+        !(g.duration_bounds->second.is_constant() && std::isinf(g.duration_bounds->second.value)) && reads_duration(a);
+    if (longest_too) {
+      GroundAction longest = g;
+      longest.duration = g.duration_bounds->second;
+      task_.actions.push_back(std::move(longest));
     }
     task_.action_index[g.signature()] = static_cast<int>(task_.actions.size());
     task_.actions.push_back(std::move(g));
+  }
+
+  // Whether a condition or an effect of `a` reads ?duration: then which
+  // duration the plan picks matters for more than when the action ends.
+  static bool reads_duration(const Action& a) {
+    const auto in_expression = [](const Expression& e, auto&& self) -> bool {
+      if (e.kind == ExprKind::Duration) return true;
+      return std::ranges::any_of(e.operands, [&](const Expression& o) { return self(o, self); });
+    };
+    const auto in_condition = [&](const Condition& c, auto&& self) -> bool {
+      if (std::ranges::any_of(c.sides, [&](const Expression& e) { return in_expression(e, in_expression); }))
+        return true;
+      return std::ranges::any_of(c.children, [&](const Condition& child) { return self(child, self); });
+    };
+    return std::ranges::any_of(a.conditions,
+                               [&](const TimedCondition& c) { return in_condition(c.condition, in_condition); }) ||
+           std::ranges::any_of(a.effects, [&](const Effect& e) {
+             return in_expression(e.value, in_expression) || std::ranges::any_of(e.conditions, [&](const Condition& c) {
+                      return in_condition(c, in_condition);
+                    });
+           });
+  }
+
+  void add_effect(const Effect& e, const std::vector<std::string>& names, const Binding& binding, std::vector<int>& add,
+                  std::vector<int>& del, std::vector<NumericEffect>& numeric) {
+    if (e.kind == EffectKind::Add || e.kind == EffectKind::Delete) {
+      const int id = atom_id(call_text(e.atom.name, args_of(e.atom, names, binding)));
+      (e.kind == EffectKind::Add ? add : del).push_back(id);
+    } else {
+      numeric.push_back(NumericEffect{fluent_id(call_text(e.atom.name, args_of(e.atom, names, binding))), e.kind,
+                                      expression_of(e.value, names, binding)});
+    }
   }
 
   GroundCondition condition_of(const Condition& c, const std::vector<std::string>& names, const Binding& binding) {

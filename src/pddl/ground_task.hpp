@@ -73,15 +73,47 @@ struct NumericEffect {
   GroundExpression value;
 };
 
+// Effects under a (when ...): they happen where `condition` holds in the
+// state before the happening.
+struct ConditionalEffect {
+  GroundCondition condition;
+  std::vector<int> add;
+  std::vector<int> del;
+  std::vector<NumericEffect> numeric;
+};
+
 struct GroundEffects {
   std::vector<int> add;
   std::vector<int> del;
   std::vector<NumericEffect> numeric;
+  std::vector<ConditionalEffect> conditional;
 
-  // Applies the effects to `state` as one happening: every value is computed
-  // from the state before it, deletions come before additions. Returns false
-  // (and changes nothing numeric) when an effect reads an undefined fluent.
+  // Applies the effects to `state` as one happening: every condition and
+  // value is computed from the state before it, deletions come before
+  // additions. Returns false (and changes nothing numeric) when an effect
+  // reads an undefined fluent.
   bool apply(State& state, double duration = kUndefined) const;
+  // Calls f(atom) for each atom it may add (or delete): the unconditional
+  // ones and those of every (when ...), as analyses that must not miss an
+  // effect want them.
+  template <typename F>
+  void for_each_add(F&& f) const {
+    for (const int a : add) f(a);
+    for (const auto& c : conditional)
+      for (const int a : c.add) f(a);
+  }
+  template <typename F>
+  void for_each_delete(F&& f) const {
+    for (const int a : del) f(a);
+    for (const auto& c : conditional)
+      for (const int a : c.del) f(a);
+  }
+  template <typename F>
+  void for_each_numeric(F&& f) const {
+    for (const auto& n : numeric) f(n);
+    for (const auto& c : conditional)
+      for (const auto& n : c.numeric) f(n);
+  }
 };
 
 struct GroundAction {
@@ -94,14 +126,30 @@ struct GroundAction {
   GroundCondition at_end;
   GroundEffects start_effects;
   GroundEffects end_effects;
+  // Where the domain bounds the duration instead of fixing it: the least and
+  // the greatest (infinity where none) it may take. `duration` is then the
+  // one the search gives this instance: the least, and, where conditions or
+  // effects read ?duration, a second instance of the same signature has the
+  // greatest.
+  std::optional<std::pair<GroundExpression, GroundExpression>> duration_bounds;
 
   [[nodiscard]] std::string signature() const;  // "(goto r p1 p3)"
+  [[nodiscard]] bool has_conditional_effects() const {
+    return !start_effects.conditional.empty() || !end_effects.conditional.empty();
+  }
 };
 
 struct GroundTimedLiteral {
   double time = 0.0;
   int atom = -1;
   bool positive = true;
+};
+
+// One binding of a derived predicate's rule: `head` holds where `body` does.
+struct DerivedRule {
+  int head = -1;
+  GroundCondition body;
+  std::size_t stratum = 0;
 };
 
 struct GroundMetric {
@@ -120,6 +168,21 @@ struct GroundTask {
   std::vector<GroundTimedLiteral> timed_literals;  // by time
   GroundCondition goal;
   std::optional<GroundMetric> metric;
+  // Some durations are chosen from bounds, and the search tries the bounds
+  // only: an exhausted search proves nothing then.
+  bool durations_at_bounds_only = false;
+  std::vector<DerivedRule> derived_rules;  // by stratum
+  std::vector<int> derived_atoms;          // the heads of the rules
+  // Per derived atom, the other atoms its rules read, through other derived
+  // ones: what a condition on it really reads.
+  std::map<int, std::vector<int>> derived_reads;
+
+  // Sets the derived atoms of `state` from the others and the values: the
+  // least fixpoint of the rules, stratum by stratum. Whatever changes a
+  // state calls it after each happening.
+  void update_derived(State& state) const;
+  // Appends, for each derived atom in `atoms`, what it really reads.
+  void expand_derived(std::vector<int>& atoms) const;
 
   // The action with this name and these arguments, if any instance of it can
   // ever apply.

@@ -15,17 +15,21 @@ void read_condition(const GroundCondition& c, Footprint& f) {
   c.collect_fluents(f.fluents_read);
 }
 
+// A (when ...) counts as if it happened, and its condition as read.
 void write_effects(const GroundEffects& e, Footprint& f) {
-  f.adds.insert(f.adds.end(), e.add.begin(), e.add.end());
-  f.deletes.insert(f.deletes.end(), e.del.begin(), e.del.end());
-  for (const auto& n : e.numeric) {
+  e.for_each_add([&](int x) { f.adds.push_back(x); });
+  e.for_each_delete([&](int x) { f.deletes.push_back(x); });
+  e.for_each_numeric([&](const NumericEffect& n) {
     n.value.collect_fluents(f.fluents_read);
     const bool additive = n.kind == EffectKind::Increase || n.kind == EffectKind::Decrease;
     (additive ? f.fluents_added : f.fluents_assigned).push_back(n.fluent);
-  }
+  });
+  for (const auto& c : e.conditional) read_condition(c.condition, f);
 }
 
-Footprint finish(Footprint f) {
+// Reading a derived atom reads what its rules read.
+Footprint finish(const GroundTask& task, Footprint f) {
+  task.expand_derived(f.reads);
   for (auto* v : {&f.reads, &f.adds, &f.deletes, &f.fluents_read, &f.fluents_assigned, &f.fluents_added}) normalise(*v);
   return f;
 }
@@ -52,19 +56,19 @@ bool one_way(const Footprint& x, const Footprint& y) {
 
 }  // namespace
 
-Footprint start_footprint(const GroundAction& action) {
+Footprint start_footprint(const GroundTask& task, const GroundAction& action) {
   Footprint f;
   read_condition(action.at_start, f);
   action.duration.collect_fluents(f.fluents_read);
   write_effects(action.start_effects, f);
-  return finish(std::move(f));
+  return finish(task, std::move(f));
 }
 
-Footprint end_footprint(const GroundAction& action) {
+Footprint end_footprint(const GroundTask& task, const GroundAction& action) {
   Footprint f;
   read_condition(action.at_end, f);
   write_effects(action.end_effects, f);
-  return finish(std::move(f));
+  return finish(task, std::move(f));
 }
 
 Footprint timed_literal_footprint(const GroundTimedLiteral& literal) {

@@ -19,8 +19,8 @@ struct Footprint {
   std::vector<int> fluents_added;     // increase, decrease: commute with each other
 };
 
-Footprint start_footprint(const GroundAction& action);
-Footprint end_footprint(const GroundAction& action);
+Footprint start_footprint(const GroundTask& task, const GroundAction& action);
+Footprint end_footprint(const GroundTask& task, const GroundAction& action);
 Footprint timed_literal_footprint(const GroundTimedLiteral& literal);
 
 bool interfere(const Footprint& a, const Footprint& b);

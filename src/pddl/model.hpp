@@ -1,5 +1,6 @@
 #pragma once
 
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -70,12 +71,26 @@ struct TimedCondition {
 enum class EffectKind { Add, Delete, Assign, Increase, Decrease, ScaleUp, ScaleDown };
 
 // One effect: an atom added or deleted, or a numeric fluent changed by value.
+// Under (forall (?x - t) ...) it happens for every object of the type; under
+// (when CONDITION ...) only where the condition holds, at the effect's own
+// time, in the state before it. The parser gives each effect of a
+// (forall ... (when c (and e1 e2))) its own copy of the variables and the
+// condition, which means the same.
 struct Effect {
   TimeSpec when = TimeSpec::AtStart;
   EffectKind kind = EffectKind::Add;
   Atom atom;  // the atom, or the fluent that changes
   Expression value;
+  std::vector<TypedName> variables;   // forall, outermost first
+  std::vector<Condition> conditions;  // when, outermost first; all must hold
   bool operator==(const Effect&) const = default;
+};
+
+// ?duration >= value (GreaterEqual) or ?duration <= value (LessEqual).
+struct DurationBound {
+  Comparator comparator = Comparator::GreaterEqual;
+  Expression value;
+  bool operator==(const DurationBound&) const = default;
 };
 
 struct Action {
@@ -83,6 +98,9 @@ struct Action {
   std::vector<TypedName> parameters;
   bool durative = false;
   Expression duration;  // (= ?duration <expression>); durative only
+  // (:duration (and (>= ?duration MIN) (<= ?duration MAX))), either or
+  // both, instead of `duration`: the plan picks a duration between them.
+  std::vector<DurationBound> duration_bounds;
   std::vector<TimedCondition> conditions;
   std::vector<Effect> effects;
   bool operator==(const Action&) const = default;
@@ -103,6 +121,26 @@ struct Skeleton {
   bool operator==(const Skeleton&) const = default;
 };
 
+// (:derived (name ?x - t ...) CONDITION): the atom holds exactly where the
+// condition does, in every state; no effect and no initial fact sets it.
+// Rules may use each other, and a rule's negation only where no cycle goes
+// through it (stratified, as PDDL 2.2 has it).
+struct DerivedPredicate {
+  Skeleton head;
+  Condition body;
+  bool operator==(const DerivedPredicate&) const = default;
+};
+
+// The order in which derived predicates are worked out: each one's level is
+// above those its rules read negated and no lower than those they read as
+// they are. `unstratified` names one that depends on its own negation
+// (then the levels mean nothing).
+struct Strata {
+  std::map<std::string, std::size_t, std::less<>> level;
+  std::string unstratified;
+};
+Strata stratify(const std::vector<DerivedPredicate>& rules);
+
 struct Domain {
   std::string name;
   std::vector<std::string> requirements;
@@ -110,8 +148,11 @@ struct Domain {
   std::vector<TypedName> constants;
   std::vector<Skeleton> predicates;
   std::vector<Skeleton> functions;
+  std::vector<DerivedPredicate> derived;
   std::vector<Action> actions;
   bool operator==(const Domain&) const = default;
+
+  [[nodiscard]] bool is_derived(const std::string& predicate) const;
 
   [[nodiscard]] const Action* find_action(const std::string& action_name) const;
   // True when `type` is `ancestor` or descends from it.

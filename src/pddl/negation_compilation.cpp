@@ -51,9 +51,16 @@ std::vector<std::vector<std::string>> tuples(const Domain& domain, const std::ve
 
 DomainAndProblem compile_negative_conditions(const Domain& domain, const Problem& problem) {
   std::set<std::string> negated;
-  for (const Action& a : domain.actions)
+  for (const Action& a : domain.actions) {
     for (const TimedCondition& c : a.conditions) collect_negated(c.condition, negated);
+    for (const Effect& e : a.effects)
+      for (const Condition& c : e.conditions) collect_negated(c, negated);
+  }
   collect_negated(problem.goal, negated);
+  for (const DerivedPredicate& r : domain.derived) collect_negated(r.body, negated);
+  // A derived predicate's negation is its rules' business: no effect could
+  // keep a complement of it up to date.
+  for (const DerivedPredicate& r : domain.derived) negated.erase(r.head.name);
 
   DomainAndProblem out{domain, problem};
   if (negated.empty()) return out;
@@ -70,18 +77,20 @@ DomainAndProblem compile_negative_conditions(const Domain& domain, const Problem
   for (Action& a : out.domain.actions) {
     for (TimedCondition& c : a.conditions) rewrite(c.condition, complements);
     std::vector<Effect> effects;
-    for (const Effect& e : a.effects) {
+    for (Effect e : a.effects) {
+      for (Condition& c : e.conditions) rewrite(c, complements);
       effects.push_back(e);
       const auto it = complements.find(e.atom.name);
       if (it == complements.end() || (e.kind != EffectKind::Add && e.kind != EffectKind::Delete)) continue;
-      effects.push_back({e.when,
-                         e.kind == EffectKind::Add ? EffectKind::Delete : EffectKind::Add,
-                         Atom{it->second, e.atom.args},
-                         {}});
+      // The complement changes with the atom: under the same forall and when.
+      e.kind = e.kind == EffectKind::Add ? EffectKind::Delete : EffectKind::Add;
+      e.atom = Atom{it->second, e.atom.args};
+      effects.push_back(std::move(e));
     }
     a.effects = std::move(effects);
   }
   rewrite(out.problem.goal, complements);
+  for (DerivedPredicate& r : out.domain.derived) rewrite(r.body, complements);
 
   std::vector<TypedName> objects = domain.constants;
   objects.insert(objects.end(), problem.objects.begin(), problem.objects.end());

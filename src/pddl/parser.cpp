@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -17,16 +18,20 @@ namespace {
 
 // Requirements PDDL defines that MBA does not implement, so that a domain
 // using them is refused by name rather than misread.
-const std::set<std::string, std::less<>> kKnownUnsupported = {":adl",
-                                                              ":conditional-effects",
-                                                              ":derived-predicates",
-                                                              ":continuous-effects",
+const std::set<std::string, std::less<>> kKnownUnsupported = {":continuous-effects",
                                                               ":preferences",
                                                               ":constraints",
                                                               ":action-costs",
                                                               ":object-fluents",
                                                               ":timed-initial-fluents",
                                                               ":numeric-fluents-with-objects"};
+
+// What surrounds an effect while it is read: the (forall ...) variables and
+// the (when ...) conditions it is under.
+struct EffectContext {
+  std::vector<TypedName> variables;
+  std::vector<Condition> conditions;
+};
 
 struct Signature {
   std::vector<TypedName> parameters;
@@ -48,7 +53,15 @@ class Parser {
     const SExpr& root = single_define(text);
     Domain d;
     d.name = header_name(root, "domain");
+    // What is derived is known before any action is read: no effect may set it.
+    for (std::size_t i = 2; i < root.items.size(); ++i) {
+      const SExpr& s = root.items[i];
+      if (s.head() == ":derived" && s.items.size() > 1 && s.items[1].is_list && !s.items[1].items.empty() &&
+          s.items[1].items[0].is_atom())
+        derived_names_.insert(s.items[1].items[0].atom);
+    }
     for (std::size_t i = 2; i < root.items.size(); ++i) domain_section(root.items[i], d);
+    check_stratified(d);
     return d;
   }
 
@@ -258,14 +271,35 @@ class Parser {
       if (d.find_action(a.name) != nullptr) fail(section, fmt::format("action '{}' is declared twice", a.name));
       d.actions.push_back(std::move(a));
     } else if (key == ":derived") {
-      fail(section, "derived predicates (:derived) are not supported");
+      if (section.items.size() != 3) fail(section, "expected (:derived (PREDICATE ?x - type ...) CONDITION)");
+      DerivedPredicate r;
+      r.head = skeleton(section.items[1], "(PREDICATE ?x - type ...)");
+      const auto declared = predicates_.find(r.head.name);
+      if (declared == predicates_.end())
+        fail(section.items[1], fmt::format("derived predicate '{}' is not declared in :predicates", r.head.name));
+      if (declared->second.parameters.size() != r.head.parameters.size())
+        fail(section.items[1], fmt::format("'{}' takes {} argument(s), found {}", r.head.name,
+                                           declared->second.parameters.size(), r.head.parameters.size()));
+      r.body = condition(section.items[2], Scope{.variables = &r.head.parameters});
+      derived_sections_.push_back(&section);
+      d.derived.push_back(std::move(r));
     } else if (key == ":constraints") {
       fail(section, "(:constraints ...) are not supported");
     } else {
       fail(section, fmt::format("unknown domain section '{}' (expected :requirements, :types, :constants, "
-                                ":predicates, :functions, :action or :durative-action)",
+                                ":predicates, :functions, :derived, :action or :durative-action)",
                                 describe(section)));
     }
+  }
+
+  void check_stratified(const Domain& d) const {
+    const Strata strata = stratify(d.derived);
+    if (strata.unstratified.empty()) return;
+    const auto at =
+        std::ranges::find(d.derived, strata.unstratified, [](const DerivedPredicate& r) { return r.head.name; });
+    fail(*derived_sections_[static_cast<std::size_t>(at - d.derived.begin())],
+         fmt::format("derived predicate '{}' depends on its own negation: the rules are not stratified",
+                     strata.unstratified));
   }
 
   Skeleton skeleton(const SExpr& e, const char* expected) {
@@ -296,7 +330,7 @@ class Parser {
           if (p.name.empty() || p.name[0] != '?')
             fail(value, fmt::format("parameter '{}' must start with '?'", p.name));
       } else if (k == ":duration" && durative) {
-        a.duration = duration(value, a);
+        duration(value, a);
         has_duration = true;
       } else if (k == ":condition" && durative) {
         timed_conditions(value, a);
@@ -326,35 +360,107 @@ class Parser {
 
   Scope scope_of(const Action& a) const { return Scope{.variables = &a.parameters, .duration_allowed = a.durative}; }
 
-  Expression duration(const SExpr& e, const Action& a) {
-    if (e.head() == "and" || e.head() == "<=" || e.head() == ">=" || e.head() == "at")
-      fail(e, "duration inequalities are not supported; expected (= ?duration EXPRESSION)");
-    if (e.head() != "=" || e.items.size() != 3 || !e.items[1].is_symbol("?duration"))
-      fail(e, "expected (= ?duration EXPRESSION)");
+  // (= ?duration EXPRESSION), or bounds: (>= ?duration MIN), (<= ?duration
+  // MAX), or both under (and ...).
+  void duration(const SExpr& e, Action& a) {
+    static const char* expected = "expected (= ?duration EXPRESSION), or (>= ?duration MIN) and (<= ?duration MAX)";
     Scope scope = scope_of(a);
     scope.duration_allowed = false;  // a duration defined by itself means nothing
-    return expression(e.items[2], scope);
+    if (e.head() == "at")
+      fail(e, "duration constraints at start or at end are not supported; expected them without (at ...)");
+    if (e.head() == "=" && e.items.size() == 3 && e.items[1].is_symbol("?duration")) {
+      a.duration = expression(e.items[2], scope);
+      return;
+    }
+    std::vector<const SExpr*> bounds;
+    if (e.head() == "and") {
+      for (std::size_t i = 1; i < e.items.size(); ++i) bounds.push_back(&e.items[i]);
+    } else {
+      bounds.push_back(&e);
+    }
+    if (bounds.empty()) fail(e, expected);
+    for (const SExpr* b : bounds) {
+      if (b->head() == "at")
+        fail(*b, "duration constraints at start or at end are not supported; expected them without (at ...)");
+      if ((b->head() != ">=" && b->head() != "<=") || b->items.size() != 3 || !b->items[1].is_symbol("?duration"))
+        fail(*b, fmt::format("{}{}", expected, b->head() == "=" ? " (an equality stands alone)" : ""));
+      const Comparator c = b->head() == ">=" ? Comparator::GreaterEqual : Comparator::LessEqual;
+      if (std::ranges::find(a.duration_bounds, c, &DurationBound::comparator) != a.duration_bounds.end())
+        fail(*b,
+             fmt::format("a second {} bound on ?duration; expected one lower and one upper bound at most", b->head()));
+      a.duration_bounds.push_back(DurationBound{c, expression(b->items[2], scope)});
+    }
   }
 
-  void timed_conditions(const SExpr& e, Action& a) {
+  void timed_conditions(const SExpr& e, Action& a) { timed_condition_list(e, scope_of(a), a.conditions); }
+
+  void timed_condition_list(const SExpr& e, const Scope& scope, std::vector<TimedCondition>& out) {
     if (e.is_list && e.items.empty()) return;
     if (e.head() == "and") {
-      for (std::size_t i = 1; i < e.items.size(); ++i) timed_conditions(e.items[i], a);
+      for (std::size_t i = 1; i < e.items.size(); ++i) timed_condition_list(e.items[i], scope, out);
       return;
     }
     const auto [when, body] = time_spec(e, true);
-    a.conditions.push_back(TimedCondition{when, condition(*body, scope_of(a))});
+    out.push_back(TimedCondition{when, condition(*body, scope)});
   }
 
-  void timed_effects(const SExpr& e, Action& a) {
+  void timed_effects(const SExpr& e, Action& a) { timed_effects(e, scope_of(a), {}, a.effects); }
+
+  void timed_effects(const SExpr& e, const Scope& scope, const EffectContext& context, std::vector<Effect>& out) {
     if (e.is_list && e.items.empty()) return;
     if (e.head() == "and") {
-      for (std::size_t i = 1; i < e.items.size(); ++i) timed_effects(e.items[i], a);
+      for (std::size_t i = 1; i < e.items.size(); ++i) timed_effects(e.items[i], scope, context, out);
       return;
     }
-    if (e.head() == "forall" || e.head() == "when") fail(e, fmt::format("'{}' effects are not supported", e.head()));
+    if (e.head() == "forall") {
+      forall_effect(e, scope, context, std::nullopt, out);
+      return;
+    }
+    if (e.head() == "when") {
+      if (e.items.size() != 3) fail(e, "expected (when (at start|at end CONDITION) (at start|at end EFFECT))");
+      std::vector<TimedCondition> conditions;
+      timed_condition_list(e.items[1], scope, conditions);
+      std::vector<Effect> inside;
+      timed_effects(e.items[2], scope, context, inside);
+      for (auto& effect : inside) {
+        for (const auto& c : conditions)
+          // VAL would check a condition at start for an effect at end; MBA
+          // checks a condition where its effect happens, and says so.
+          if (c.when != effect.when)
+            fail(e.items[1], fmt::format("a (when ...) whose condition is not at its effect's time ({}) is not "
+                                         "supported; expected the condition {}",
+                                         effect.when == TimeSpec::AtStart ? "at start" : "at end",
+                                         effect.when == TimeSpec::AtStart ? "(at start ...)" : "(at end ...)"));
+        const auto outer = effect.conditions.begin() + static_cast<std::ptrdiff_t>(context.conditions.size());
+        std::vector<Condition> own;
+        for (const auto& c : conditions) own.push_back(c.condition);
+        effect.conditions.insert(outer, own.begin(), own.end());
+        out.push_back(std::move(effect));
+      }
+      return;
+    }
     const auto [when, body] = time_spec(e, false);
-    effects(*body, when, scope_of(a), a.effects);
+    effects(*body, when, scope, context, out);
+  }
+
+  // (forall (?x - t ...) EFFECT): the body sees the variables around it and
+  // the new ones. `when` is the time of an effect inside (at ...), none while
+  // the body may still say its own time.
+  void forall_effect(const SExpr& e, const Scope& scope, const EffectContext& context, std::optional<TimeSpec> when,
+                     std::vector<Effect>& out) {
+    if (e.items.size() != 3 || !e.items[1].is_list) fail(e, "expected (forall (?VARIABLE - TYPE ...) EFFECT)");
+    const std::vector<TypedName> variables = quantified_variables(e.items[1], "forall");
+    std::vector<TypedName> visible = scope.variables != nullptr ? *scope.variables : std::vector<TypedName>{};
+    visible.insert(visible.end(), variables.begin(), variables.end());
+    Scope inner = scope;
+    inner.variables = &visible;
+    EffectContext deeper = context;
+    deeper.variables.insert(deeper.variables.end(), variables.begin(), variables.end());
+    if (when) {
+      effects(e.items[2], *when, inner, deeper, out);
+    } else {
+      timed_effects(e.items[2], inner, deeper, out);
+    }
   }
 
   std::pair<TimeSpec, const SExpr*> time_spec(const SExpr& e, bool condition_side) const {
@@ -369,19 +475,45 @@ class Parser {
   }
 
   void effects(const SExpr& e, TimeSpec when, const Scope& scope, std::vector<Effect>& out) {
+    effects(e, when, scope, {}, out);
+  }
+
+  void effects(const SExpr& e, TimeSpec when, const Scope& scope, const EffectContext& context,
+               std::vector<Effect>& out) {
     if (!e.is_list) fail(e, "expected an effect");
     if (e.items.empty()) return;
     const std::string& head = e.head();
     if (head == "and") {
-      for (std::size_t i = 1; i < e.items.size(); ++i) effects(e.items[i], when, scope, out);
+      for (std::size_t i = 1; i < e.items.size(); ++i) effects(e.items[i], when, scope, context, out);
       return;
     }
-    if (head == "forall" || head == "when") fail(e, fmt::format("'{}' effects are not supported", head));
+    if (head == "forall") {
+      forall_effect(e, scope, context, when, out);
+      return;
+    }
+    if (head == "when") {
+      if (e.items.size() != 3) fail(e, "expected (when CONDITION EFFECT)");
+      EffectContext inner = context;
+      // A conjunction is kept as its conjuncts, the form the writer prints.
+      Condition c = condition(e.items[1], scope);
+      if (c.kind == ConditionKind::And) {
+        std::ranges::move(c.children, std::back_inserter(inner.conditions));
+      } else {
+        inner.conditions.push_back(std::move(c));
+      }
+      effects(e.items[2], when, scope, inner, out);
+      return;
+    }
     if (head == "at" && e.items.size() == 3 && (e.items[1].is_symbol("start") || e.items[1].is_symbol("end")))
       fail(e, "a timed effect belongs in a :durative-action");
+    const auto effect = [&](EffectKind kind, Atom target, Expression value) {
+      if (derived_names_.contains(target.name))
+        fail(e, fmt::format("'{}' is a derived predicate: no effect may change it", target.name));
+      out.push_back(Effect{when, kind, std::move(target), std::move(value), context.variables, context.conditions});
+    };
     if (head == "not") {
       if (e.items.size() != 2) fail(e, "expected (not ATOM)");
-      out.push_back(Effect{when, EffectKind::Delete, atom(e.items[1], scope), {}});
+      effect(EffectKind::Delete, atom(e.items[1], scope), {});
       return;
     }
     static const std::map<std::string, EffectKind, std::less<>> numeric = {{"assign", EffectKind::Assign},
@@ -396,10 +528,10 @@ class Parser {
         fail(e.items[2], "continuous effects (#t) are not supported");
       Expression target = expression(e.items[1], scope);
       if (target.kind != ExprKind::Fluent) fail(e.items[1], "expected a numeric fluent such as (battery ?r)");
-      out.push_back(Effect{when, it->second, target.fluent, expression(e.items[2], scope)});
+      effect(it->second, target.fluent, expression(e.items[2], scope));
       return;
     }
-    out.push_back(Effect{when, EffectKind::Add, atom(e, scope), {}});
+    effect(EffectKind::Add, atom(e, scope), {});
   }
 
   Condition condition(const SExpr& e, const Scope& scope) {
@@ -458,11 +590,7 @@ class Parser {
     if (e.items.size() != 3 || !e.items[1].is_list)
       fail(e, fmt::format("expected ({} (?VARIABLE - TYPE ...) CONDITION)", head));
     Condition c{.kind = head == "exists" ? ConditionKind::Exists : ConditionKind::Forall};
-    c.variables = typed_list(e.items[1], 0, true);
-    if (c.variables.empty()) fail(e.items[1], fmt::format("({} ...) quantifies over no variable", head));
-    for (std::size_t i = 0; i < c.variables.size(); ++i)
-      if (c.variables[i].name[0] != '?')
-        fail(e.items[1], fmt::format("expected a variable such as ?x, found '{}'", c.variables[i].name));
+    c.variables = quantified_variables(e.items[1], head);
     std::vector<TypedName> visible = scope.variables != nullptr ? *scope.variables : std::vector<TypedName>{};
     visible.insert(visible.end(), c.variables.begin(), c.variables.end());
     Scope inner = scope;
@@ -470,6 +598,14 @@ class Parser {
     inner.ground = false;
     c.children.push_back(condition(e.items[2], inner));
     return c;
+  }
+
+  std::vector<TypedName> quantified_variables(const SExpr& list, const std::string& head) {
+    std::vector<TypedName> variables = typed_list(list, 0, true);
+    if (variables.empty()) fail(list, fmt::format("({} ...) quantifies over no variable", head));
+    for (const auto& v : variables)
+      if (v.name[0] != '?') fail(list, fmt::format("expected a variable such as ?x, found '{}'", v.name));
+    return variables;
   }
 
   Atom atom(const SExpr& e, const Scope& scope) {
@@ -596,11 +732,16 @@ class Parser {
         literal = &literal->items[1];
       }
       til.atom = atom(*literal, ground);
+      if (domain_->is_derived(til.atom.name))
+        fail(*literal, fmt::format("'{}' is a derived predicate: a timed literal cannot set it", til.atom.name));
       p.timed_literals.push_back(std::move(til));
       return;
     }
     if (head == "not") fail(e, "the initial state lists true facts only; (not ...) is not expected here");
     p.init.push_back(atom(e, ground));
+    if (domain_->is_derived(p.init.back().name))
+      fail(e, fmt::format("'{}' is a derived predicate: its rules, not the initial state, say where it holds",
+                          p.init.back().name));
   }
 
   const std::string& file_;
@@ -609,6 +750,8 @@ class Parser {
   std::vector<TypedName> types_;
   std::map<std::string, Skeleton, std::less<>> predicates_;
   std::map<std::string, Skeleton, std::less<>> functions_;
+  std::set<std::string, std::less<>> derived_names_;
+  std::vector<const SExpr*> derived_sections_;
   std::map<std::string, std::string, std::less<>> objects_;  // name -> type
 };
 

@@ -20,7 +20,9 @@ std::string ValidationResult::describe() const {
 
 namespace {
 
-enum class HappeningKind { End, TimedLiteral, Start };  // the order at one instant
+// The order at one instant. A durative action of duration 0 (IPC 2004 UMTS
+// has them, and VAL takes them) ends after the starts.
+enum class HappeningKind { End, TimedLiteral, Start, ZeroEnd };
 
 struct Happening {
   double time = 0.0;
@@ -78,8 +80,9 @@ class Validator {
         fail(i, fmt::format("{} is instantaneous; the step cannot have a duration", s.signature()));
         return false;
       }
-      if (a.durative && !(*s.duration > 0.0)) {
-        fail(i, fmt::format("{} has duration {}; a durative action needs a positive one", s.signature(), *s.duration));
+      if (a.durative && !(*s.duration >= 0.0)) {
+        fail(i,
+             fmt::format("{} has duration {}; a durative action needs one of 0 or more", s.signature(), *s.duration));
         return false;
       }
       ids_.push_back(*id);
@@ -95,7 +98,10 @@ class Validator {
   void build_happenings() {
     for (std::size_t i = 0; i < plan_.steps.size(); ++i) {
       happenings_.push_back(Happening{instant(plan_.steps[i].time), HappeningKind::Start, i});
-      if (action_of(i).durative) happenings_.push_back(Happening{instant(plan_.steps[i].end()), HappeningKind::End, i});
+      if (action_of(i).durative)
+        happenings_.push_back(Happening{instant(plan_.steps[i].end()),
+                                        *plan_.steps[i].duration == 0.0 ? HappeningKind::ZeroEnd : HappeningKind::End,
+                                        i});
     }
     for (std::size_t i = 0; i < task_.timed_literals.size(); ++i)
       happenings_.push_back(Happening{instant(task_.timed_literals[i].time), HappeningKind::TimedLiteral, i});
@@ -106,7 +112,8 @@ class Validator {
 
   Footprint footprint(const Happening& h) const {
     if (h.kind == HappeningKind::TimedLiteral) return timed_literal_footprint(task_.timed_literals[h.index]);
-    return h.kind == HappeningKind::Start ? start_footprint(action_of(h.index)) : end_footprint(action_of(h.index));
+    return h.kind == HappeningKind::Start ? start_footprint(task_, action_of(h.index))
+                                          : end_footprint(task_, action_of(h.index));
   }
 
   std::string describe(const Happening& h) const {
@@ -148,6 +155,7 @@ class Validator {
     if (h.kind == HappeningKind::TimedLiteral) {
       const auto& t = task_.timed_literals[h.index];
       state.atoms[static_cast<std::size_t>(t.atom)] = t.positive;
+      task_.update_derived(state);
       return true;
     }
     const std::size_t i = h.index;
@@ -159,7 +167,20 @@ class Validator {
                             task_.first_unmet(a.at_start, state, duration_of(i))));
         return false;
       }
-      if (a.durative) {
+      if (a.durative && a.duration_bounds) {
+        const double least = a.duration_bounds->first.evaluate(state.values);
+        const double greatest = a.duration_bounds->second.evaluate(state.values);
+        if (std::isnan(least) || std::isnan(greatest)) {
+          fail(i, fmt::format("{} at {:.6f}: a bound on its duration is undefined (an undefined fluent)", s.signature(),
+                              s.time));
+          return false;
+        }
+        if (*s.duration < least - options_.duration_tolerance || *s.duration > greatest + options_.duration_tolerance) {
+          fail(i, fmt::format("{} at {:.6f}: its duration must be between {:.6f} and {:.6f}, but the plan gives {:.6f}",
+                              s.signature(), s.time, least, greatest, *s.duration));
+          return false;
+        }
+      } else if (a.durative) {
         const double expected = a.duration.evaluate(state.values);
         if (std::isnan(expected)) {
           fail(i, fmt::format("{} at {:.6f}: its duration is undefined (an undefined fluent)", s.signature(), s.time));
@@ -175,6 +196,7 @@ class Validator {
         fail(i, fmt::format("{} at {:.6f}: an effect reads an undefined fluent", s.signature(), s.time));
         return false;
       }
+      task_.update_derived(state);
       running[i] = a.durative;
       return true;
     }
@@ -188,6 +210,7 @@ class Validator {
       fail(i, fmt::format("{} ending at {:.6f}: an effect reads an undefined fluent", s.signature(), s.end()));
       return false;
     }
+    task_.update_derived(state);
     return true;
   }
 

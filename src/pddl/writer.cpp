@@ -1,6 +1,7 @@
 #include "pddl/writer.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <array>
 #include <charconv>
@@ -56,7 +57,7 @@ const char* time_text(TimeSpec t) {
   return "";
 }
 
-std::string effect(const Effect& e) {
+std::string simple_effect(const Effect& e) {
   switch (e.kind) {
     case EffectKind::Add: return write_atom(e.atom);
     case EffectKind::Delete: return fmt::format("(not {})", write_atom(e.atom));
@@ -64,23 +65,51 @@ std::string effect(const Effect& e) {
   }
 }
 
+// The effect with its time (in a durative action), its (when ...) and its
+// (forall ...), in the form the parser reads back to the same Effect.
+std::string effect(const Effect& e, bool durative) {
+  const auto timed = [&](const std::string& text) {
+    return durative ? fmt::format("({} {})", time_text(e.when), text) : text;
+  };
+  std::string out = timed(simple_effect(e));
+  if (!e.conditions.empty()) {
+    std::vector<std::string> conditions;
+    for (const auto& c : e.conditions) conditions.push_back(timed(write_condition(c)));
+    // A lone conjunction keeps an (and ...) around it: the parser reads a
+    // (when (and ...)) as its conjuncts.
+    const bool lone = conditions.size() == 1 && (durative || e.conditions.front().kind != ConditionKind::And);
+    out = lone ? fmt::format("(when {} {})", conditions.front(), out)
+               : fmt::format("(when (and {}) {})", fmt::join(conditions, " "), out);
+  }
+  if (!e.variables.empty()) out = fmt::format("(forall ({}) {})", typed_list(e.variables), out);
+  return out;
+}
+
 std::string action(const Action& a) {
   std::string out = fmt::format("  ({} {}\n    :parameters ({})\n", a.durative ? ":durative-action" : ":action", a.name,
                                 typed_list(a.parameters));
   if (a.durative) {
-    out += fmt::format("    :duration (= ?duration {})\n", write_expression(a.duration));
+    if (a.duration_bounds.empty()) {
+      out += fmt::format("    :duration (= ?duration {})\n", write_expression(a.duration));
+    } else {
+      std::vector<std::string> bounds;
+      for (const auto& b : a.duration_bounds)
+        bounds.push_back(fmt::format("({} ?duration {})", comparator_text(b.comparator), write_expression(b.value)));
+      out += bounds.size() == 1 ? fmt::format("    :duration {}\n", bounds.front())
+                                : fmt::format("    :duration (and {})\n", fmt::join(bounds, " "));
+    }
     out += "    :condition (and";
     for (const auto& c : a.conditions)
       out += fmt::format("\n      ({} {})", time_text(c.when), write_condition(c.condition));
     out += ")\n    :effect (and";
-    for (const auto& e : a.effects) out += fmt::format("\n      ({} {})", time_text(e.when), effect(e));
+    for (const auto& e : a.effects) out += "\n      " + effect(e, true);
     out += "))\n";
     return out;
   }
   out += "    :precondition (and";
   for (const auto& c : a.conditions) out += "\n      " + write_condition(c.condition);
   out += ")\n    :effect (and";
-  for (const auto& e : a.effects) out += "\n      " + effect(e);
+  for (const auto& e : a.effects) out += "\n      " + effect(e, false);
   out += "))\n";
   return out;
 }
@@ -161,6 +190,8 @@ std::string write_domain(const Domain& d) {
     for (const auto& f : d.functions) out += "\n    " + skeleton(f);
     out += ")\n";
   }
+  for (const auto& r : d.derived)
+    out += fmt::format("  (:derived {}\n    {})\n", skeleton(r.head), write_condition(r.body));
   for (const auto& a : d.actions) out += action(a);
   return out + ")\n";
 }

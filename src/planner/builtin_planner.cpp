@@ -26,11 +26,15 @@ PlanResult BuiltinPlanner::plan(const PlanRequest& request, std::stop_token stop
     // Only a search that covered the whole space may call a problem
     // unsolvable; a schedule of incomplete phases (beams) that ends without
     // a plan has merely not found one.
-    result.status = outcome.cancelled   ? PlanStatus::Cancelled
-                    : outcome.exhausted ? PlanStatus::Unsolvable
-                                        : PlanStatus::NoPlanInTime;
-    result.message = outcome.cancelled   ? "cancelled before a plan was found"
-                     : outcome.exhausted ? "the search space is exhausted: no plan exists"
+    // Nor may one that tried only the bounds of durations chosen from inequalities.
+    const bool proof = outcome.exhausted && !task.durations_at_bounds_only;
+    result.status = outcome.cancelled ? PlanStatus::Cancelled
+                    : proof           ? PlanStatus::Unsolvable
+                                      : PlanStatus::NoPlanInTime;
+    result.message = outcome.cancelled ? "cancelled before a plan was found"
+                     : proof           ? "the search space is exhausted: no plan exists"
+                     : outcome.exhausted
+                         ? "no plan found: the search tried durations given by inequalities at their bounds only"
                      : outcome.timed_out ? fmt::format("no plan within {} ms or {} expanded states",
                                                        request.time_limit.count(), outcome.statistics.expanded)
                                          : "the search phases ended without a plan (none of them complete)";

@@ -20,7 +20,7 @@ int find_root(std::vector<int>& parent, int x) {
 // The atom an action deletes at start and the one it adds at end, other
 // than those it gives back (the group's own fact): a candidate move.
 std::optional<std::pair<int, int>> move_atoms(const pddl::GroundAction& a) {
-  if (!a.durative || !a.duration.is_constant()) return std::nullopt;
+  if (!a.durative || !a.duration.is_constant() || a.has_conditional_effects()) return std::nullopt;
   std::vector<int> taken;
   for (const int d : a.start_effects.del)
     if (std::ranges::find(a.end_effects.add, d) == a.end_effects.add.end()) taken.push_back(d);
@@ -76,10 +76,12 @@ std::optional<LocationGraph> LocationGraph::find(const pddl::GroundTask& task, s
   for (std::size_t a = 0; a < task.actions.size(); ++a) {
     const auto& action = task.actions[a];
     const auto in_family = [&](int x) { return g.place_of_atom_[static_cast<std::size_t>(x)] >= 0; };
-    const bool touches = std::ranges::any_of(action.start_effects.add, in_family) ||
-                         std::ranges::any_of(action.start_effects.del, in_family) ||
-                         std::ranges::any_of(action.end_effects.add, in_family) ||
-                         std::ranges::any_of(action.end_effects.del, in_family);
+    bool touches = false;
+    for (const auto* e : {&action.start_effects, &action.end_effects}) {
+      const auto touch = [&](int x) { touches = touches || in_family(x); };
+      e->for_each_add(touch);
+      e->for_each_delete(touch);
+    }
     if (!touches) continue;
     // Whatever changes the place must be a move of the agent, which needs
     // the place it leaves.

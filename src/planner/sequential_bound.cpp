@@ -16,11 +16,12 @@ bool needs_at_start(const pddl::GroundAction& a, int atom) {
 // The atoms an action's conditions or effects mention, each once.
 std::vector<int> touched(const pddl::GroundAction& a) {
   std::vector<int> atoms;
-  for (const auto* c : {&a.at_start, &a.over_all, &a.at_end})
-    for (const auto& l : c->literals) atoms.push_back(l.atom);
+  for (const auto* c : {&a.at_start, &a.over_all, &a.at_end}) c->collect_atoms(atoms);
   for (const auto* e : {&a.start_effects, &a.end_effects}) {
-    atoms.insert(atoms.end(), e->add.begin(), e->add.end());
-    atoms.insert(atoms.end(), e->del.begin(), e->del.end());
+    const auto touch = [&](int x) { atoms.push_back(x); };
+    e->for_each_add(touch);
+    e->for_each_delete(touch);
+    for (const auto& c : e->conditional) c.condition.collect_atoms(atoms);
   }
   std::ranges::sort(atoms);
   atoms.erase(std::unique(atoms.begin(), atoms.end()), atoms.end());
@@ -29,8 +30,8 @@ std::vector<int> touched(const pddl::GroundAction& a) {
 
 // Whether the action holds `atom` exactly for its duration.
 bool holds_for_its_duration(const pddl::GroundAction& a, int atom) {
-  return a.durative && needs_at_start(a, atom) && has(a.start_effects.del, atom) && has(a.end_effects.add, atom) &&
-         !has(a.start_effects.add, atom) && !has(a.end_effects.del, atom);
+  return a.durative && !a.has_conditional_effects() && needs_at_start(a, atom) && has(a.start_effects.del, atom) &&
+         has(a.end_effects.add, atom) && !has(a.start_effects.add, atom) && !has(a.end_effects.del, atom);
 }
 
 // The atom that the largest group of actions all hold for their duration, no
@@ -57,6 +58,9 @@ int largest_unit_group_atom(const pddl::GroundTask& task) {
 }  // namespace
 
 SequentialBound::SequentialBound(const pddl::GroundTask& task) : task_(task) {
+  // A derived atom has no achiever among the actions: the landmarks below
+  // would take it for unreachable. No bound then.
+  if (!task.derived_rules.empty()) return;
   group_atom_ = largest_unit_group_atom(task);
   if (group_atom_ < 0) return;
   in_group_.assign(task.actions.size(), 0);
@@ -67,7 +71,7 @@ SequentialBound::SequentialBound(const pddl::GroundTask& task) : task_(task) {
   std::vector<std::vector<int>> achievers(task.atom_names.size());
   for (std::size_t i = 0; i < task.actions.size(); ++i)
     for (const auto* e : {&task.actions[i].start_effects, &task.actions[i].end_effects})
-      for (const int add : e->add) achievers[static_cast<std::size_t>(add)].push_back(static_cast<int>(i));
+      e->for_each_add([&](int add) { achievers[static_cast<std::size_t>(add)].push_back(static_cast<int>(i)); });
   std::vector<char> by_til(task.atom_names.size(), 0);
   for (const auto& t : task.timed_literals) by_til[static_cast<std::size_t>(t.atom)] = 1;
 
@@ -147,8 +151,8 @@ void SequentialBound::for_each_needed(const pddl::State& state, std::span<const 
                                       Visit&& visit) const {
   arriving_.assign(task_.atom_names.size(), 0);
   for (const auto& p : pending)
-    for (const int add : task_.actions[static_cast<std::size_t>(p.action)].end_effects.add)
-      arriving_[static_cast<std::size_t>(add)] = 1;
+    task_.actions[static_cast<std::size_t>(p.action)].end_effects.for_each_add(
+        [&](int add) { arriving_[static_cast<std::size_t>(add)] = 1; });
   memo_.assign(landmarks_.size(), -1);
   for (std::size_t i = 0; i < landmarks_.size(); ++i)
     if (landmarks_[i].counted && needed(i, state, arriving_, memo_)) visit(landmarks_[i]);

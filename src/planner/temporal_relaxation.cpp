@@ -6,8 +6,12 @@
 
 namespace mba::planner {
 
+// Derived rules are nodes of the graph after the actions: a rule "starts"
+// once the positive literals of its body hold and gives its head at once.
 TemporalRelaxation::TemporalRelaxation(const pddl::GroundTask& task)
-    : task_(task), needed_by_(task.atom_names.size()), precondition_count_(task.actions.size(), 0) {
+    : task_(task),
+      needed_by_(task.atom_names.size()),
+      precondition_count_(task.actions.size() + task.derived_rules.size(), 0) {
   for (std::size_t a = 0; a < task.actions.size(); ++a) {
     const auto& action = task.actions[a];
     const double d = action.duration.is_constant() ? action.duration.value : std::nan("");
@@ -24,8 +28,17 @@ TemporalRelaxation::TemporalRelaxation(const pddl::GroundTask& task)
     need(action.over_all, false);
     need(action.at_end, !std::isnan(constant_duration_.back()));
   }
+  for (std::size_t r = 0; r < task.derived_rules.size(); ++r) {
+    const std::size_t node = task.actions.size() + r;
+    constant_duration_.push_back(0.0);
+    for (const auto& l : task.derived_rules[r].body.literals) {
+      if (!l.positive) continue;
+      needed_by_[static_cast<std::size_t>(l.atom)].push_back(Precondition{static_cast<int>(node), 0.0});
+      ++precondition_count_[node];
+    }
+  }
   window_only_ = task.clock_atoms();
-  window_needs_.resize(task.actions.size());
+  window_needs_.resize(precondition_count_.size());
   for (std::size_t a = 0; a < task.actions.size(); ++a) {
     const auto& action = task.actions[a];
     for (const auto& l : action.at_start.literals)
@@ -99,12 +112,13 @@ RelaxedEstimate TemporalRelaxation::estimate(const pddl::State& state, double no
                                              std::span<const char> usable) {
   const std::size_t atoms = task_.atom_names.size();
   const std::size_t actions = task_.actions.size();
+  const std::size_t nodes = precondition_count_.size();  // the actions, then the derived rules
   fact_time_.assign(atoms, kUnreachable);
   supporter_.assign(atoms, Supporter{});
   unmet_ = precondition_count_;
-  earliest_start_.assign(actions, 0.0);
-  relaxed_start_.assign(actions, kUnreachable);
-  duration_.resize(actions);
+  earliest_start_.assign(nodes, 0.0);
+  relaxed_start_.assign(nodes, kUnreachable);
+  duration_.assign(nodes, 0.0);
   heap_.clear();
   for (std::size_t a = 0; a < actions; ++a) {
     const double d =
@@ -116,8 +130,9 @@ RelaxedEstimate TemporalRelaxation::estimate(const pddl::State& state, double no
   double last_pending = 0.0;
   for (const auto& p : pending) {
     last_pending = std::max(last_pending, p.time - now);
-    for (const int add : task_.actions[static_cast<std::size_t>(p.action)].end_effects.add)
-      achieve(add, std::max(0.0, p.time - now), -1);
+    // A (when ...) is taken as met: the relaxation stays optimistic.
+    task_.actions[static_cast<std::size_t>(p.action)].end_effects.for_each_add(
+        [&](int add) { achieve(add, std::max(0.0, p.time - now), -1); });
   }
   for (std::size_t i = next_timed_literal; i < task_.timed_literals.size(); ++i) {
     const auto& til = task_.timed_literals[i];
@@ -125,6 +140,11 @@ RelaxedEstimate TemporalRelaxation::estimate(const pddl::State& state, double no
   }
   open_windows(state, now, next_timed_literal);
   const auto fire = [&](std::size_t a) {
+    if (a >= actions) {
+      relaxed_start_[a] = earliest_start_[a];
+      achieve(task_.derived_rules[a - actions].head, earliest_start_[a], static_cast<int>(a));
+      return;
+    }
     if (!usable.empty() && usable[a] == 0) return;
     const double d = duration_[a];
     if (std::isnan(d) || d < 0.0) return;
@@ -132,10 +152,10 @@ RelaxedEstimate TemporalRelaxation::estimate(const pddl::State& state, double no
     relaxed_start_[a] = start;
     if (start == kUnreachable) return;
     const auto& action = task_.actions[a];
-    for (const int add : action.start_effects.add) achieve(add, start, static_cast<int>(a));
-    for (const int add : action.end_effects.add) achieve(add, start + d, static_cast<int>(a));
+    action.start_effects.for_each_add([&](int add) { achieve(add, start, static_cast<int>(a)); });
+    action.end_effects.for_each_add([&](int add) { achieve(add, start + d, static_cast<int>(a)); });
   };
-  for (std::size_t a = 0; a < actions; ++a)
+  for (std::size_t a = 0; a < nodes; ++a)
     if (unmet_[a] == 0) fire(a);
   while (!heap_.empty()) {
     std::ranges::pop_heap(heap_, std::greater<>{});
@@ -151,7 +171,7 @@ RelaxedEstimate TemporalRelaxation::estimate(const pddl::State& state, double no
   }
 
   RelaxedEstimate estimate;
-  in_plan_.assign(actions, 0);
+  in_plan_.assign(nodes, 0);
   double goal_time = last_pending;
   for (const auto& l : task_.goal.literals) {
     if (!l.positive) continue;
@@ -171,6 +191,11 @@ RelaxedEstimate TemporalRelaxation::estimate(const pddl::State& state, double no
     const int a = supporter_[static_cast<std::size_t>(atom)].action;
     if (a < 0 || in_plan_[static_cast<std::size_t>(a)] != 0) continue;
     in_plan_[static_cast<std::size_t>(a)] = 1;
+    if (static_cast<std::size_t>(a) >= actions) {  // a derived rule: what its body needs
+      for (const auto& l : task_.derived_rules[static_cast<std::size_t>(a) - actions].body.literals)
+        if (l.positive) open.push_back(l.atom);
+      continue;
+    }
     ++estimate.relaxed_actions;
     total += duration_[static_cast<std::size_t>(a)];
     const auto& action = task_.actions[static_cast<std::size_t>(a)];

@@ -42,8 +42,8 @@ std::vector<int> atoms_that_change(const pddl::GroundTask& task) {
   for (std::size_t i = 0; i < can_be_true.size(); ++i) (task.initial.atoms[i] ? can_be_true : can_be_false)[i] = 1;
   for (const auto& a : task.actions)
     for (const auto* effects : {&a.start_effects, &a.end_effects}) {
-      for (const int x : effects->add) can_be_true[static_cast<std::size_t>(x)] = 1;
-      for (const int x : effects->del) can_be_false[static_cast<std::size_t>(x)] = 1;
+      effects->for_each_add([&](int x) { can_be_true[static_cast<std::size_t>(x)] = 1; });
+      effects->for_each_delete([&](int x) { can_be_false[static_cast<std::size_t>(x)] = 1; });
     }
   for (const auto& t : task.timed_literals)
     (t.positive ? can_be_true : can_be_false)[static_cast<std::size_t>(t.atom)] = 1;
@@ -74,8 +74,8 @@ std::vector<SearchPhase> general_phases() {
 TemporalSearch::TemporalSearch(const pddl::GroundTask& task, SearchOptions options)
     : task_(task), options_(std::move(options)), relaxation_(task), sequential_(task) {
   for (const auto& a : task.actions) {
-    start_footprints_.push_back(pddl::start_footprint(a));
-    end_footprints_.push_back(pddl::end_footprint(a));
+    start_footprints_.push_back(pddl::start_footprint(task, a));
+    end_footprints_.push_back(pddl::end_footprint(task, a));
   }
   for (const auto& t : task.timed_literals) til_footprints_.push_back(pddl::timed_literal_footprint(t));
   index_by_trigger();
@@ -95,8 +95,10 @@ TemporalSearch::TemporalSearch(const pddl::GroundTask& task, SearchOptions optio
   for (const auto& a : task.actions) {
     for (const auto* c : {&a.at_start, &a.over_all, &a.at_end}) c->collect_fluents(read);
     a.duration.collect_fluents(read);
-    for (const auto* effects : {&a.start_effects, &a.end_effects})
-      for (const auto& n : effects->numeric) n.value.collect_fluents(read);
+    for (const auto* effects : {&a.start_effects, &a.end_effects}) {
+      effects->for_each_numeric([&](const pddl::NumericEffect& n) { n.value.collect_fluents(read); });
+      for (const auto& c : effects->conditional) c.condition.collect_fluents(read);
+    }
   }
   task.goal.collect_fluents(read);
   fluent_in_key_.assign(task.fluent_names.size(), 0);
@@ -105,19 +107,21 @@ TemporalSearch::TemporalSearch(const pddl::GroundTask& task, SearchOptions optio
   for (std::size_t f = 0; f < accumulator.size(); ++f) accumulator[f] = fluent_in_key_[f] == 0 ? 1 : 0;
   for (const auto& a : task.actions)
     for (const auto* effects : {&a.start_effects, &a.end_effects})
-      for (const auto& n : effects->numeric) {
+      effects->for_each_numeric([&](const pddl::NumericEffect& n) {
         const bool grows = n.kind == pddl::EffectKind::Increase && n.value.is_constant() && n.value.value >= 0;
         if (!grows) accumulator[static_cast<std::size_t>(n.fluent)] = 0;
-      }
+      });
   metric_monotone_ = !task.metric || (task.metric->minimize && is_monotone(task.metric->expression, accumulator));
   // Skipping a detour ends no later and adds no more to the accumulators:
   // with a metric that only grows with those, it can never cost a best plan.
-  // Where conditions have alternatives, what a move makes possible is more
-  // than the places it reaches: no pruning then.
+  // Where conditions have alternatives or effects have conditions, what a
+  // move makes possible is more than the places it reaches: no pruning then.
   const auto has_alternatives = [](const pddl::GroundAction& a) {
-    return !a.at_start.any_of.empty() || !a.over_all.any_of.empty() || !a.at_end.any_of.empty();
+    return !a.at_start.any_of.empty() || !a.over_all.any_of.empty() || !a.at_end.any_of.empty() ||
+           a.has_conditional_effects();
   };
-  const bool disjunctive = !task.goal.any_of.empty() || std::ranges::any_of(task.actions, has_alternatives);
+  const bool disjunctive =
+      !task.goal.any_of.empty() || std::ranges::any_of(task.actions, has_alternatives) || !task.derived_rules.empty();
   if (everything_one_at_a_time_ && metric_monotone_ && sequential_.locations() && !disjunctive)
     if (auto relevance = MoveRelevance::find(task, *sequential_.locations(), sequential_.group_atom(), fluent_in_key_))
       move_relevance_.emplace(std::move(*relevance));
@@ -245,7 +249,10 @@ std::optional<TemporalSearch::Node> TemporalSearch::start(const Node& node, std:
   const auto& action = task_.actions[a];
   if (!action.at_start.holds(node.state)) return std::nullopt;
   const double d = action.durative ? action.duration.evaluate(node.state.values) : 0.0;
-  if (std::isnan(d) || (action.durative && d <= 0.0)) return std::nullopt;
+  if (std::isnan(d) || (action.durative && d < 0.0)) return std::nullopt;
+  if (action.duration_bounds && !(action.duration_bounds->first.evaluate(node.state.values) <=
+                                  action.duration_bounds->second.evaluate(node.state.values)))
+    return std::nullopt;  // no duration fits between the bounds here
   const int start = static_cast<int>(2 * a);
   const double s = node.time + (conflicts_with_last(node, node.time, start) ? options_.epsilon : 0.0);
   if (s > next_event) return std::nullopt;  // that event must happen first: advance to it
@@ -254,6 +261,7 @@ std::optional<TemporalSearch::Node> TemporalSearch::start(const Node& node, std:
   Node next;
   next.state = node.state;
   if (!action.start_effects.apply(next.state, d)) return std::nullopt;
+  task_.update_derived(next.state);
   if (action.durative && !action.over_all.holds(next.state, d)) return std::nullopt;
   next.pending = node.pending;
   if (!invariants_hold(next)) return std::nullopt;
@@ -309,11 +317,13 @@ std::optional<TemporalSearch::Node> TemporalSearch::advance(const Node& node) co
     const auto& action = task_.actions[static_cast<std::size_t>(p.action)];
     if (!action.at_end.holds(node.state, p.duration)) return std::nullopt;
     if (!action.end_effects.apply(next.state, p.duration)) return std::nullopt;
+    task_.update_derived(next.state);
     next.time = p.end;
     happening = 2 * p.action + 1;
   } else {
     const auto& til = task_.timed_literals[node.next_til];
     next.state.atoms[static_cast<std::size_t>(til.atom)] = til.positive;
+    task_.update_derived(next.state);
     ++next.next_til;
     next.time = std::max(node.time, til.time);
     happening = -static_cast<int>(node.next_til) - 1;
@@ -646,7 +656,7 @@ SearchOutcome TemporalSearch::run(std::stop_token stop) {
     if (found && !everything_one_at_a_time_) compress(stop, out);
     if (options_.anytime && options_.polish && !out.exhausted && found) polish(stop, out);
   }
-  out.proven_optimal = out.exhausted && out.best.has_value() && metric_monotone_;
+  out.proven_optimal = out.exhausted && out.best.has_value() && metric_monotone_ && !task_.durations_at_bounds_only;
   out.statistics.total_seconds = seconds_since(began_);
   return out;
 }

@@ -152,8 +152,8 @@ TEST(PddlParser, AFunctionWithoutParametersNeedsNoParentheses) {
 }
 
 // IPC 2002's rovers declares :duration-inequalities and gives every
-// duration with (= ?duration ...): such a domain is read; an inequality
-// itself is refused where it is written (PddlDomainErrors).
+// duration with (= ?duration ...): such a domain is read, with fixed
+// durations (the inequalities themselves: duration_inequalities_test).
 TEST(PddlParser, TheDurationInequalitiesFlagAloneIsRead) {
   const Domain d = parse_domain(R"((define (domain r) (:requirements :durative-actions :duration-inequalities)
       (:predicates (p))
@@ -222,7 +222,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadText{"(define (domain d)) (x)", "1:21", "one (define ...) only"},
         BadText{"(defin (domain d))", "1:1", "expected (define ...)"},
         BadText{"(define (problem d))", "1:9", "expected (domain NAME)"},
-        BadText{"(define (domain d) (:requirements :adl))", "1:35", "requirement :adl is not supported"},
+        BadText{"(define (domain d) (:requirements :preferences))", "1:35",
+                "requirement :preferences is not supported"},
         BadText{"(define (domain d) (:requirements :fancy))", "1:35", "unknown requirement ':fancy'"},
         BadText{"(define (domain d)\n  (:predicates (p ?x - thing)))", "2:24", "type 'thing' is not declared"},
         BadText{"(define (domain d) (:predicates (p)) (:action a :parameters () :precondition (q) :effect (p)))",
@@ -247,11 +248,21 @@ INSTANTIATE_TEST_SUITE_P(
         BadText{"(define (domain d) (:predicates (p ?x)) (:action a :parameters () :precondition (forall (?x) (p ?y)) "
                 ":effect ()))",
                 "1:97", "'?y' is not a parameter"},
-        BadText{"(define (domain d) (:predicates (p)) (:action a :parameters () :effect (when (p) (p))))", "1:72",
-                "'when' effects are not supported"},
-        BadText{"(define (domain d) (:predicates (p)) (:durative-action a :parameters () :duration (<= ?duration 3) "
+        BadText{"(define (domain d) (:predicates (p)) (:action a :parameters () :effect (when (p))))", "1:72",
+                "expected (when CONDITION EFFECT)"},
+        BadText{"(define (domain d) (:predicates (p ?x)) (:action a :parameters () :effect (forall (?x) (q ?x))))",
+                "1:89", "predicate 'q' is not declared"},
+        BadText{"(define (domain d) (:predicates (p ?x)) (:action a :parameters () :effect (forall (?x) (p ?y))))",
+                "1:91", "'?y' is not a parameter"},
+        BadText{"(define (domain d) (:predicates (p)) (:action a :parameters () :effect (forall () (p))))", "1:80",
+                "quantifies over no variable"},
+        BadText{"(define (domain d) (:predicates (p)) (:durative-action a :parameters () :duration (= ?duration 1) "
+                ":condition () :effect (when (over all (p)) (at end (p)))))",
+                "1:127", "expected the condition (at end ...)"},
+        BadText{"(define (domain d) (:predicates (p)) (:durative-action a :parameters () :duration (at start (<= "
+                "?duration 3)) "
                 ":condition () :effect ()))",
-                "1:83", "duration inequalities are not supported"},
+                "1:83", "duration constraints at start or at end are not supported"},
         BadText{"(define (domain d) (:predicates (p)) (:durative-action a :parameters () :condition () :effect ()))",
                 "1:38", "has no :duration"},
         BadText{"(define (domain d) (:functions (f)) (:durative-action a :parameters () :duration (= ?duration 1) "
@@ -267,7 +278,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadText{
             "(define (domain d) (:predicates (p)) (:action a :parameters () :precondition (p) :effect (p) :cost 3))",
             "1:94", "unexpected ':cost'"},
-        BadText{"(define (domain d) (:derived (p) (p)))", "1:20", "derived predicates"},
+        BadText{"(define (domain d) (:derived (p) (p)))", "1:30", "derived predicate 'p' is not declared"},
         BadText{"(define (domain d) (:types b c a - (either b c)))", "1:20", "a type's parent must be one type"},
         BadText{"(define (domain d) (:types b) (:predicates (p ?x - (either))))", "1:52",
                 "expected a type name or (either TYPE ...)"},
