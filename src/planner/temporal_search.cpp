@@ -16,6 +16,13 @@ using Clock = std::chrono::steady_clock;
 // What a greedy phase that is not the last may use of the time (or the
 // expansions) left when it begins.
 constexpr double kShareOfAGreedyPhase = 0.5;
+// The expansions each phase of the race to a first plan has in its first
+// round; they double every round.
+constexpr std::size_t kFirstRaceBudget = 1000;
+
+bool finds_first_plans(const SearchPhase& p) {
+  return p.kind == SearchPhase::Greedy || p.kind == SearchPhase::Concurrent || p.kind == SearchPhase::FirstPlan;
+}
 
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
@@ -65,9 +72,9 @@ std::vector<SearchPhase> one_agent_phases() {
 
 std::vector<SearchPhase> general_phases() {
   return {
-      {SearchPhase::Greedy, 3},   {SearchPhase::Concurrent, 3}, {SearchPhase::Beam, 8},    {SearchPhase::Beam, 16},
-      {SearchPhase::Beam, 64},    {SearchPhase::Beam, 256},     {SearchPhase::Beam, 1024}, {SearchPhase::Beam, 4096},
-      {SearchPhase::Beam, 16384}, {SearchPhase::Complete, 1},
+      {SearchPhase::Greedy, 3},  {SearchPhase::Concurrent, 3}, {SearchPhase::FirstPlan, 5}, {SearchPhase::Beam, 8},
+      {SearchPhase::Beam, 16},   {SearchPhase::Beam, 64},      {SearchPhase::Beam, 256},    {SearchPhase::Beam, 1024},
+      {SearchPhase::Beam, 4096}, {SearchPhase::Beam, 16384},   {SearchPhase::Complete, 1},
   };
 }
 
@@ -204,9 +211,17 @@ std::string TemporalSearch::key(const Node& node, bool with_clock) const {
 }
 
 bool TemporalSearch::conflicts_with_last(const Node& node, double time, int happening) const {
-  if (time - node.time > options_.tolerance) return false;
-  return std::ranges::any_of(node.last,
-                             [&](int other) { return pddl::interfere(footprint(other), footprint(happening)); });
+  return std::ranges::any_of(node.last, [&](const Happened& other) {
+    return time - other.time <= options_.tolerance && pddl::interfere(footprint(other.happening), footprint(happening));
+  });
+}
+
+std::vector<TemporalSearch::Happened> TemporalSearch::recent(const Node& node, double time, int happening) const {
+  std::vector<Happened> out;
+  for (const auto& h : node.last)
+    if (time - h.time <= options_.tolerance) out.push_back(h);
+  out.push_back(Happened{happening, time});
+  return out;
 }
 
 bool TemporalSearch::conflicts_with_pending(const Node& node, double time, int happening) const {
@@ -266,8 +281,7 @@ std::optional<TemporalSearch::Node> TemporalSearch::start(const Node& node, std:
   next.pending = node.pending;
   if (!invariants_hold(next)) return std::nullopt;
   next.time = s;
-  next.last = s == node.time ? node.last : std::vector<int>{};
-  next.last.push_back(start);
+  next.last = recent(node, s, start);
   next.next_til = node.next_til;
   next.makespan = std::max(node.makespan, s + d);
   next.action = static_cast<int>(a);
@@ -329,8 +343,7 @@ std::optional<TemporalSearch::Node> TemporalSearch::advance(const Node& node) co
     happening = -static_cast<int>(node.next_til) - 1;
   }
   if (next.time != node.time && conflicts_with_last(node, next.time, happening)) return std::nullopt;
-  next.last = next.time == node.time ? node.last : std::vector<int>{};
-  next.last.push_back(happening);
+  next.last = recent(node, next.time, happening);
   if (!invariants_hold(next)) return std::nullopt;
   return next;
 }
@@ -606,10 +619,45 @@ std::size_t TemporalSearch::width_that_fits(std::size_t wanted, const BeamCost& 
   return width > last.width ? width : 0;
 }
 
+TemporalSearch::Guidance TemporalSearch::guidance_of(const SearchPhase& p) {
+  return p.kind == SearchPhase::Greedy       ? Guidance::ActionsWithPending
+         : p.kind == SearchPhase::Concurrent ? Guidance::ActionsToStart
+                                             : Guidance::Makespan;
+}
+
+// Until a first plan, the schedule's leading greedy, concurrent and
+// first-plan phases take turns, each with an expansion budget that doubles
+// every round: one stuck on a plateau (greedy by actions on satellite with
+// time windows) keeps the time from another that finds a plan at once (by
+// makespan, there) for no longer than that one needs. Where one agent does
+// everything, the schedule runs as written: its beams come first.
+void TemporalSearch::race_to_a_first_plan(std::stop_token stop, SearchOutcome& out) {
+  std::vector<SearchPhase> lead;
+  for (const auto& p : options_.phases) {
+    if (!finds_first_plans(p)) break;
+    lead.push_back(p);
+  }
+  if (lead.size() < 2 || everything_one_at_a_time_) return;
+  // A phase cut off by its share returns without a word on the clock: ask it.
+  for (std::size_t budget = kFirstRaceBudget;
+       !out.best && !out.exhausted && !must_stop(stop, out) && !out_of_budget(out); budget *= 2) {
+    for (const auto& phase : lead) {
+      phase_deadline_ = options_.deadline;
+      phase_expansions_ = out.statistics.expanded + budget;
+      if (options_.max_expansions > 0) phase_expansions_ = std::min(phase_expansions_, options_.max_expansions);
+      out.exhausted = run_phase(phase.parameter, false, guidance_of(phase), stop, out);
+      if (out.best || out.exhausted || out.cancelled || out.timed_out) break;
+    }
+  }
+  share_what_is_left(1.0, out);
+}
+
 SearchOutcome TemporalSearch::run(std::stop_token stop) {
   began_ = Clock::now();
   SearchOutcome out;
   const auto done = [&] { return out.cancelled || out.timed_out || (!options_.anytime && out.best); };
+  race_to_a_first_plan(stop, out);
+  if (out.best && !everything_one_at_a_time_ && !out.cancelled) compress(stop, out);
   BeamCost last;
   for (const SearchPhase& phase : options_.phases) {
     if (done() || out.exhausted) break;
@@ -632,8 +680,7 @@ SearchOutcome TemporalSearch::run(std::stop_token stop) {
         // Each plan it finds bounds it anew, until it finds none better.
         // Unless it is the last phase, it has half of what is left (time or
         // expansions): where it cannot find a plan, the next one may.
-        const Guidance guidance =
-            phase.kind == SearchPhase::Greedy ? Guidance::ActionsWithPending : Guidance::ActionsToStart;
+        const Guidance guidance = guidance_of(phase);
         share_what_is_left(&phase == &options_.phases.back() ? 1.0 : kShareOfAGreedyPhase, out);
         for (;;) {
           const std::size_t before = out.statistics.plans_found;

@@ -102,10 +102,18 @@ class TemporalSearch {
     int action = -1;
     double duration = 0.0;  // for effects that read ?duration
   };
+  // A happening (2a start, 2a+1 end, -(k+1) timed literal k) and its time.
+  struct Happened {
+    int happening = 0;
+    double time = 0.0;
+  };
   struct Node {
     pddl::State state;
     std::vector<Pending> pending;  // by end time
-    std::vector<int> last;         // happenings at `time`: 2a start, 2a+1 end, -(k+1) timed literal k
+    // The happenings within the tolerance before `time`: not only those at
+    // `time` (an end at 170.710, then another end at 170.714, leave the
+    // first still too close for a start at 170.714 that it interferes with).
+    std::vector<Happened> last;
     double time = 0.0;
     double makespan = 0.0;
     std::uint32_t next_til = 0;
@@ -150,6 +158,8 @@ class TemporalSearch {
   // What a best-first phase orders its states by: time, or actions.
   enum class Guidance { Makespan, ActionsWithPending, ActionsToStart };
   bool run_phase(double weight, bool last_phase, Guidance guidance, std::stop_token stop, SearchOutcome& out);
+  void race_to_a_first_plan(std::stop_token stop, SearchOutcome& out);
+  static Guidance guidance_of(const SearchPhase& phase);
   static double heuristic(const Node& node, Guidance guidance);
   void index_by_trigger();
   void expand(const Node& node, std::vector<Node>& successors) const;
@@ -163,6 +173,8 @@ class TemporalSearch {
   std::optional<Node> advance(const Node& node) const;
   // A node that has just started an action, advanced until nothing is pending.
   std::optional<Node> settle(Node started) const;
+  // What `last` becomes after `happening` at `time`.
+  std::vector<Happened> recent(const Node& node, double time, int happening) const;
   bool conflicts_with_last(const Node& node, double time, int happening) const;
   bool conflicts_with_pending(const Node& node, double time, int happening) const;
   bool invariants_hold(const Node& node) const;

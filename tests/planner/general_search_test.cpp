@@ -132,5 +132,30 @@ TEST(GeneralSearch, UnsolvableOnlyWithAProof) {
   EXPECT_EQ(cut_short.status, PlanStatus::NoPlanInTime) << cut_short.message;
 }
 
+// Two ends 0.004 s apart, closer than the tolerance: a start that reads
+// what the first one made true keeps its separation from that one too, not
+// only from the second, which it does not read. a (1 s) gives p, b
+// (1.004 s) gives q, c (1 s) needs p: c starts at 1 + epsilon, whatever
+// happens between. (The search once started c at 1.004, and its plan did
+// not validate.)
+const char* kCloseEnds = R"(
+(define (domain close-ends) (:requirements :durative-actions)
+  (:predicates (p) (q) (r))
+  (:durative-action a :parameters () :duration (= ?duration 1) :condition (and) :effect (at end (p)))
+  (:durative-action b :parameters () :duration (= ?duration 1.004) :condition (and) :effect (at end (q)))
+  (:durative-action c :parameters () :duration (= ?duration 1) :condition (at start (p)) :effect (at end (r))))
+)";
+
+TEST(GeneralSearch, AStartKeepsItsSeparationFromEveryEndWithinTheTolerance) {
+  const auto domain = pddl::parse_domain(kCloseEnds, "close-ends.pddl");
+  const auto problem =
+      pddl::parse_problem("(define (problem c) (:domain close-ends) (:goal (and (q) (r))))", "c.pddl", domain);
+  // A* by makespan: its first plan is the quickest. (It cannot prove that
+  // within the budget: starts at every instant make many states.)
+  const auto r = solve(domain, problem, "complete:1", 2000, false);
+  ASSERT_TRUE(r.has_plan()) << r.message;  // a plan that does not validate is reported as a failure
+  EXPECT_NEAR(r.makespan, 1.0 + kEpsilon + 1.0, 1e-6);
+}
+
 }  // namespace
 }  // namespace mba::planner
