@@ -4,6 +4,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "makespan_cases.hpp"
 #include "pddl/ground_task.hpp"
 #include "pddl/parser.hpp"
 #include "pddl/syntax_error.hpp"
@@ -13,8 +14,6 @@
 
 namespace mba::planner {
 namespace {
-
-using namespace std::chrono_literals;
 
 // Moving the case (4 s) takes along every item in it; putting an item in or
 // taking it out (1 s) needs the case where the item is, throughout.
@@ -45,42 +44,29 @@ pddl::Problem briefcase_problem(const pddl::Domain& domain, const std::string& g
                              "p.pddl", domain);
 }
 
-struct Case {
-  const char* goal;
-  double makespan;
-};
+using test::MakespanCase;
 
-void PrintTo(const Case& c, std::ostream* os) { *os << c.goal; }
-
-class ConditionalEffects : public ::testing::TestWithParam<Case> {};
+class ConditionalEffects : public ::testing::TestWithParam<MakespanCase> {};
 
 // A start that reads what an end has just changed comes one separation
 // (0.02 s) after it.
 TEST_P(ConditionalEffects, PlansTheOptimalMakespan) {
   const auto domain = pddl::parse_domain(kBriefcase, "briefcase.pddl");
-  const auto problem = briefcase_problem(domain, GetParam().goal);
-  BuiltinPlanner planner;
-  PlanRequest request{&domain, &problem, 60000ms, true};
-  request.max_expansions = 5000;  // a budget, not the clock: the same search on every machine
-  const auto r = planner.plan(request, std::stop_token{});
-  ASSERT_TRUE(r.has_plan()) << r.message;
-  EXPECT_NEAR(r.makespan, GetParam().makespan, 1e-6);
-  const auto check = pddl::validate(pddl::ground(domain, problem), *r.plan);
-  EXPECT_TRUE(check.valid) << check.describe();
+  test::expect_makespan(domain, briefcase_problem(domain, GetParam().goal), GetParam().makespan);
 }
 
 INSTANTIATE_TEST_SUITE_P(Briefcase, ConditionalEffects,
                          ::testing::Values(
                              // both put in at once (1), then the move (4)
-                             Case{"(and (at a office) (at b office))", 5.02},
+                             MakespanCase{"(and (at a office) (at b office))", 5.02},
                              // only a goes in; b, not in the case, stays
-                             Case{"(and (at a office) (at b home))", 5.02},
+                             MakespanCase{"(and (at a office) (at b home))", 5.02},
                              // a goes, is taken out at the office as the case arrives (the
                              // condition over all holds after the start), the case comes back
                              // without it once a is out
-                             Case{"(and (at a office) (case-at home))", 10.04},
+                             MakespanCase{"(and (at a office) (case-at home))", 10.04},
                              // the (when ...) also counts: two items arrive with one move
-                             Case{"(>= (carried) 2)", 5.02}),
+                             MakespanCase{"(>= (carried) 2)", 5.02}),
                          [](const auto& param) { return "case" + std::to_string(param.index); });
 
 TEST(ConditionalEffects, TheValidatorAppliesAnEffectOnlyWhereItsConditionHolds) {

@@ -5,6 +5,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "makespan_cases.hpp"
 #include "pddl/ground_task.hpp"
 #include "pddl/parser.hpp"
 #include "pddl/syntax_error.hpp"
@@ -14,8 +15,6 @@
 
 namespace mba::planner {
 namespace {
-
-using namespace std::chrono_literals;
 
 // Rooms in a row, r1 - r2 - r3 - r4, each door opened in 2 s (doors may be
 // opened at once); a room is reachable from r1 through open doors, which is
@@ -42,39 +41,27 @@ pddl::Problem rooms_problem(const pddl::Domain& domain, const std::string& goal)
                              "p.pddl", domain);
 }
 
-struct Case {
-  const char* goal;
-  double makespan;
-};
+using test::MakespanCase;
 
-void PrintTo(const Case& c, std::ostream* os) { *os << c.goal; }
-
-class DerivedPredicates : public ::testing::TestWithParam<Case> {};
+class DerivedPredicates : public ::testing::TestWithParam<MakespanCase> {};
 
 // A start that reads what an end has just changed (through a rule, too)
 // comes one separation (0.02 s) after it.
 TEST_P(DerivedPredicates, PlansTheOptimalMakespan) {
   const auto domain = pddl::parse_domain(kRooms, "rooms.pddl");
-  const auto problem = rooms_problem(domain, GetParam().goal);
-  BuiltinPlanner planner;
-  PlanRequest request{&domain, &problem, 60000ms, true};
-  request.max_expansions = 5000;  // a budget, not the clock: the same search on every machine
-  const auto r = planner.plan(request, std::stop_token{});
-  ASSERT_TRUE(r.has_plan()) << r.message;
-  EXPECT_NEAR(r.makespan, GetParam().makespan, 1e-6);
-  const auto check = pddl::validate(pddl::ground(domain, problem), *r.plan);
-  EXPECT_TRUE(check.valid) << check.describe();
+  test::expect_makespan(domain, rooms_problem(domain, GetParam().goal), GetParam().makespan);
 }
 
 INSTANTIATE_TEST_SUITE_P(Rooms, DerivedPredicates,
-                         ::testing::Values(Case{"(visited r1)", 1.0},  // the entrance: at once
-                                                                       // three doors at once (2), then the visit (1)
-                                           Case{"(visited r4)", 3.02},
+                         ::testing::Values(MakespanCase{"(visited r1)",
+                                                        1.0},  // the entrance: at once
+                                                               // three doors at once (2), then the visit (1)
+                                           MakespanCase{"(visited r4)", 3.02},
                                            // r3 must stay unreachable (a negated derived atom of a
                                            // higher stratum): only the first door
-                                           Case{"(and (visited r2) (isolated r3))", 3.02},
+                                           MakespanCase{"(and (visited r2) (isolated r3))", 3.02},
                                            // a goal on the derived atom itself
-                                           Case{"(reachable r3)", 2.0}),
+                                           MakespanCase{"(reachable r3)", 2.0}),
                          [](const auto& param) { return "case" + std::to_string(param.index); });
 
 TEST(DerivedPredicates, AreWorkedOutInTheInitialStateAndAfterEveryHappening) {

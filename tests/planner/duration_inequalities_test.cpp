@@ -5,6 +5,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "makespan_cases.hpp"
 #include "pddl/ground_task.hpp"
 #include "pddl/parser.hpp"
 #include "pddl/syntax_error.hpp"
@@ -14,8 +15,6 @@
 
 namespace mba::planner {
 namespace {
-
-using namespace std::chrono_literals;
 
 // Charging (one at a time) adds 2 per second, for 1 to 10 s; working takes
 // 3 s or more; tidying at most 5 s.
@@ -39,38 +38,21 @@ pddl::Problem charger_problem(const pddl::Domain& domain, const std::string& goa
                              "p.pddl", domain);
 }
 
-PlanResult plan(const pddl::Domain& domain, const pddl::Problem& problem) {
-  BuiltinPlanner planner;
-  PlanRequest request{&domain, &problem, 60000ms, true};
-  request.max_expansions = 5000;  // a budget, not the clock: the same search on every machine
-  return planner.plan(request, std::stop_token{});
-}
+using test::MakespanCase;
 
-struct Case {
-  const char* goal;
-  double makespan;
-};
-
-void PrintTo(const Case& c, std::ostream* os) { *os << c.goal; }
-
-class DurationInequalities : public ::testing::TestWithParam<Case> {};
+class DurationInequalities : public ::testing::TestWithParam<MakespanCase> {};
 
 TEST_P(DurationInequalities, PlansTheOptimalMakespan) {
   const auto domain = pddl::parse_domain(kCharger, "charger.pddl");
-  const auto problem = charger_problem(domain, GetParam().goal);
-  const auto r = plan(domain, problem);
-  ASSERT_TRUE(r.has_plan()) << r.message;
-  EXPECT_NEAR(r.makespan, GetParam().makespan, 1e-6);
-  const auto check = pddl::validate(pddl::ground(domain, problem), *r.plan);
-  EXPECT_TRUE(check.valid) << check.describe();
+  test::expect_makespan(domain, charger_problem(domain, GetParam().goal), GetParam().makespan);
 }
 
 INSTANTIATE_TEST_SUITE_P(Charger, DurationInequalities,
-                         ::testing::Values(Case{"(worked)", 3.0},  // the least duration
-                                           Case{"(tidied)", 0.0},  // no lower bound: 0
+                         ::testing::Values(MakespanCase{"(worked)", 3.0},  // the least duration
+                                           MakespanCase{"(tidied)", 0.0},  // no lower bound: 0
                                            // 20 needs 10 s of charging: the greatest, in one go
-                                           Case{"(>= (battery) 20)", 10.0},
-                                           Case{"(and (worked) (>= (battery) 2))", 3.0}),
+                                           MakespanCase{"(>= (battery) 20)", 10.0},
+                                           MakespanCase{"(and (worked) (>= (battery) 2))", 3.0}),
                          [](const auto& param) { return "case" + std::to_string(param.index); });
 
 TEST(DurationInequalities, TheValidatorTakesAnyDurationBetweenTheBounds) {
@@ -99,7 +81,7 @@ TEST(DurationInequalities, AnExhaustedSearchOverTheBoundsIsNoProof) {
                                          "once.pddl");
   const auto problem = pddl::parse_problem(
       "(define (problem p) (:domain once) (:init (= (battery) 0)) (:goal (>= (battery) 21)))", "p.pddl", domain);
-  const auto r = plan(domain, problem);
+  const auto r = test::plan_on_a_budget(domain, problem);
   EXPECT_FALSE(r.has_plan());
   EXPECT_EQ(r.status, PlanStatus::NoPlanInTime) << r.message;
   EXPECT_THAT(r.message, ::testing::HasSubstr("at their bounds only"));

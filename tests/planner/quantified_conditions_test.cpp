@@ -4,6 +4,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "makespan_cases.hpp"
 #include "pddl/ground_task.hpp"
 #include "pddl/parser.hpp"
 #include "pddl/validator.hpp"
@@ -12,8 +13,6 @@
 
 namespace mba::planner {
 namespace {
-
-using namespace std::chrono_literals;
 
 const char* kLamps = R"(
 (define (domain lamps)
@@ -37,14 +36,9 @@ pddl::Problem lamps_problem(const pddl::Domain& domain, const std::string& goal)
       "p.pddl", domain);
 }
 
-struct Case {
-  const char* goal;
-  double makespan;
-};
+using test::MakespanCase;
 
-void PrintTo(const Case& c, std::ostream* os) { *os << c.goal; }
-
-class QuantifiedConditions : public ::testing::TestWithParam<Case> {};
+class QuantifiedConditions : public ::testing::TestWithParam<MakespanCase> {};
 
 // Lighting takes 2 s and the rooms may be lit at once; looking (1 s) needs
 // the room lit or open (r2 is open; unlocking takes 5 s, longer than
@@ -52,30 +46,21 @@ class QuantifiedConditions : public ::testing::TestWithParam<Case> {};
 // A start that reads what an end has just made true comes one separation
 // (0.02 s) after it.
 TEST_P(QuantifiedConditions, PlansTheOptimalMakespan) {
+  // (The complete phase does not prove these optima within the budget:
+  // starting actions at every instant makes many states with the same facts.)
   const auto domain = pddl::parse_domain(kLamps, "lamps.pddl");
-  const auto problem = lamps_problem(domain, GetParam().goal);
-  BuiltinPlanner planner;
-  // A budget, not the clock: the same search on every machine. (The
-  // complete phase does not prove these optima within it: starting actions
-  // at every instant makes many states with the same facts.)
-  PlanRequest request{&domain, &problem, 60000ms, true};
-  request.max_expansions = 5000;
-  const auto r = planner.plan(request, std::stop_token{});
-  ASSERT_TRUE(r.has_plan()) << r.message;
-  EXPECT_NEAR(r.makespan, GetParam().makespan, 1e-6);
-  const auto check = pddl::validate(pddl::ground(domain, problem), *r.plan);
-  EXPECT_TRUE(check.valid) << check.describe();
+  test::expect_makespan(domain, lamps_problem(domain, GetParam().goal), GetParam().makespan);
 }
 
 INSTANTIATE_TEST_SUITE_P(
     Lamps, QuantifiedConditions,
-    ::testing::Values(Case{"(done)", 3.02},                                     // three lights at once, then finish
-                      Case{"(seen r2)", 1.0},                                   // r2 is open: look at once
-                      Case{"(seen r1)", 3.02},                                  // light r1, then look
-                      Case{"(exists (?r - room) (seen ?r))", 1.0},              // r2 will do
-                      Case{"(and (lit r1) (imply (lit r1) (seen r3)))", 3.02},  // light r1 and r3, look at r3
-                      Case{"(not (forall (?r - room) (not (seen ?r))))", 1.0},  // exists, in other words
-                      Case{"(or (done) (and (seen r1) (seen r3)))", 3.02}),
+    ::testing::Values(MakespanCase{"(done)", 3.02},                         // three lights at once, then finish
+                      MakespanCase{"(seen r2)", 1.0},                       // r2 is open: look at once
+                      MakespanCase{"(seen r1)", 3.02},                      // light r1, then look
+                      MakespanCase{"(exists (?r - room) (seen ?r))", 1.0},  // r2 will do
+                      MakespanCase{"(and (lit r1) (imply (lit r1) (seen r3)))", 3.02},  // light r1 and r3, look at r3
+                      MakespanCase{"(not (forall (?r - room) (not (seen ?r))))", 1.0},  // exists, in other words
+                      MakespanCase{"(or (done) (and (seen r1) (seen r3)))", 3.02}),
     [](const auto& param) { return "case" + std::to_string(param.index); });
 
 TEST(QuantifiedConditions, TheValidatorNamesWhatIsUnmet) {
