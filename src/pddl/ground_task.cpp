@@ -114,6 +114,13 @@ NewValue new_value(const NumericEffect& e, const State& state, double duration) 
 
 }  // namespace
 
+void GroundCondition::collect_mentioned(std::vector<int>& out) const {
+  for (const auto& l : literals) out.push_back(l.atom);
+  out.insert(out.end(), mentioned.begin(), mentioned.end());
+  for (const auto& alternatives : any_of)
+    for (const auto& c : alternatives) c.collect_mentioned(out);
+}
+
 bool GroundEffects::apply(State& state, double duration) const {
   std::vector<const ConditionalEffect*> firing;
   for (const auto& c : conditional)
@@ -622,13 +629,20 @@ class Grounder {
   // dropped, one that always holds makes the whole always hold, a single
   // one is simply part of the conjunction.
   static void add_disjunction(std::vector<GroundCondition> alternatives, GroundCondition& out) {
+    const auto mention = [&](const GroundCondition& a) { a.collect_mentioned(out.mentioned); };
+    for (const auto& a : alternatives)
+      if (a.never) mention(a);
     std::erase_if(alternatives, [](const GroundCondition& a) { return a.never; });
-    if (std::ranges::any_of(alternatives, &GroundCondition::always)) return;
+    if (std::ranges::any_of(alternatives, &GroundCondition::always)) {
+      std::ranges::for_each(alternatives, mention);
+      return;
+    }
     if (alternatives.empty()) {
       out.never = true;
     } else if (alternatives.size() == 1) {
       auto& only = alternatives.front();
       out.literals.insert(out.literals.end(), only.literals.begin(), only.literals.end());
+      out.mentioned.insert(out.mentioned.end(), only.mentioned.begin(), only.mentioned.end());
       std::ranges::move(only.numeric, std::back_inserter(out.numeric));
       std::ranges::move(only.any_of, std::back_inserter(out.any_of));
     } else {

@@ -57,6 +57,11 @@ struct GroundCondition {
   std::vector<Literal> literals;
   std::vector<NumericCondition> numeric;
   std::vector<std::vector<GroundCondition>> any_of;  // each: one of its alternatives holds
+  // Atoms of alternatives that static facts decided, which the condition
+  // no longer tests: VAL still counts them as read when it looks for
+  // interfering happenings (openstacks' ship-order and the (made ?p) of a
+  // product the order does not include), and so does MBA.
+  std::vector<int> mentioned;
   bool never = false;
 
   [[nodiscard]] bool holds(const State& state, double duration = kUndefined) const;
@@ -64,6 +69,8 @@ struct GroundCondition {
   void collect_fluents(std::vector<int>& out) const;
   // Appends the atoms it reads, alternatives included.
   void collect_atoms(std::vector<int>& out) const;
+  // The same, and the atoms it mentions: what interference counts as read.
+  void collect_mentioned(std::vector<int>& out) const;
   [[nodiscard]] bool always() const { return !never && literals.empty() && numeric.empty() && any_of.empty(); }
 };
 

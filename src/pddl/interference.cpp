@@ -11,7 +11,7 @@ void normalise(std::vector<int>& v) {
 }
 
 void read_condition(const GroundCondition& c, Footprint& f) {
-  c.collect_atoms(f.reads);
+  c.collect_mentioned(f.reads);
   c.collect_fluents(f.fluents_read);
 }
 

@@ -96,5 +96,30 @@ TEST(QuantifiedConditions, AQuantifiedVariableShadowsAParameter) {
   EXPECT_TRUE(pddl::validate(task, pddl::parse_plan("0.0: (mark a)", "plan.txt")).valid);
 }
 
+// A condition that static facts decide still names its atoms, and VAL
+// counts them as read: shipping o (which does not include b) at the instant
+// making b ends interferes, as for VAL on IPC 2008 openstacks.
+TEST(QuantifiedConditions, WhatStaticFactsDecideStillCountsAsReadForInterference) {
+  const auto domain = pddl::parse_domain(R"(
+(define (domain shop) (:requirements :typing :durative-actions :quantified-preconditions :disjunctive-preconditions)
+  (:types product order) (:predicates (includes ?o - order ?p - product) (made ?p - product) (shipped ?o - order))
+  (:durative-action make :parameters (?p - product) :duration (= ?duration 2) :condition (and) :effect (at end (made ?p)))
+  (:durative-action ship :parameters (?o - order) :duration (= ?duration 1)
+    :condition (at start (forall (?p - product) (imply (includes ?o ?p) (made ?p))))
+    :effect (at end (shipped ?o))))
+)",
+                                         "shop.pddl");
+  const auto problem = pddl::parse_problem(
+      "(define (problem p) (:domain shop) (:objects a b - product o - order) (:init (includes o a)) "
+      "(:goal (and (shipped o) (made b))))",
+      "p.pddl", domain);
+  const auto task = pddl::ground(domain, problem);
+  const auto same_instant =
+      pddl::validate(task, pddl::parse_plan("0: (make a) [2]\n0.03: (make b) [1.99]\n2.02: (ship o) [1]", "plan.txt"));
+  ASSERT_FALSE(same_instant.valid);
+  EXPECT_THAT(same_instant.describe(), ::testing::HasSubstr("interfere"));
+  test::expect_makespan(domain, problem, 2.0 + 0.02 + 1.0);
+}
+
 }  // namespace
 }  // namespace mba::planner
