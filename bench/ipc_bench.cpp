@@ -5,10 +5,18 @@
 // domain the coverage, the median time to a first plan and the IPC quality
 // score (the best makespan any planner found over this planner's, summed
 // over the instances). docs/PERFORMANCE.md has the figures.
+//
+// A run over a whole development set at 60 s takes hours: --results keeps
+// every outcome in a file as it comes, and a later run with the same file
+// takes them from there instead of running them again (--rerun names the
+// planners whose outcomes are run again, as after a change to mba).
 #include <fmt/format.h>
+
+#include <nlohmann/json.hpp>
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <atomic>
 #include <cctype>
 #include <chrono>
 #include <cmath>
@@ -16,11 +24,13 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <mutex>
 #include <optional>
 #include <regex>
 #include <set>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "pddl/ground_task.hpp"
@@ -231,6 +241,54 @@ Outcome run(const Contender& c, const Instance& i, double limit, const std::stri
   return o;
 }
 
+// One line of a results file per planner, instance and time limit.
+nlohmann::json to_json(const std::string& planner, const Instance& i, double limit, const Outcome& o) {
+  nlohmann::json j{{"planner", planner}, {"set", i.set},       {"instance", i.number},
+                   {"limit", limit},     {"solved", o.solved}, {"verdict", o.verdict}};
+  if (o.solved) {
+    j["first_s"] = o.first_s;
+    j["makespan"] = o.makespan;
+  }
+  if (o.val) j["val"] = *o.val;
+  if (!o.disagreement.empty()) j["disagreement"] = o.disagreement;
+  return j;
+}
+
+Outcome outcome_of(const nlohmann::json& j) {
+  Outcome o;
+  o.solved = j.at("solved").get<bool>();
+  o.verdict = j.at("verdict").get<std::string>();
+  if (o.solved) {
+    o.first_s = j.at("first_s").get<double>();
+    o.makespan = j.at("makespan").get<double>();
+  }
+  if (j.contains("val")) o.val = j["val"].get<bool>();
+  o.disagreement = j.value("disagreement", "");
+  return o;
+}
+
+using Key = std::tuple<std::string, std::string, int, double>;  // planner, set, instance, limit
+
+// What an earlier run with this results file found; a line that does not
+// read is named and the run stops, as a results file is the bench's own.
+std::map<Key, Outcome> load_results(const fs::path& file) {
+  std::map<Key, Outcome> out;
+  std::ifstream in(file);
+  int line_number = 0;
+  for (std::string line; std::getline(in, line);) {
+    ++line_number;
+    if (line.empty()) continue;
+    try {
+      const auto j = nlohmann::json::parse(line);
+      out[{j.at("planner").get<std::string>(), j.at("set").get<std::string>(), j.at("instance").get<int>(),
+           j.at("limit").get<double>()}] = outcome_of(j);
+    } catch (const std::exception& e) {
+      throw std::runtime_error(fmt::format("{}:{}: not a bench_ipc result: {}", file.string(), line_number, e.what()));
+    }
+  }
+  return out;
+}
+
 double median(std::vector<double> v) {
   if (v.empty()) return NAN;
   std::ranges::sort(v);
@@ -256,6 +314,9 @@ int main(int argc, char** argv) {
   std::string val = from_env("MBA_VAL");
   std::string mba = MBA_CLI;
   std::string mba_options = "--anytime";
+  std::string results_file;
+  std::vector<std::string> rerun;
+  int jobs = 1;
   app.add_option("DIR", root, "A folder in the layout of potassco/pddl-instances (default: $MBA_IPC_DIR)");
   app.add_option("--time-limit", limit, "Seconds per planner and instance")->capture_default_str();
   app.add_option("--instances", numbers_text, "Instance numbers, comma-separated; 'all' for every one")
@@ -266,6 +327,17 @@ int main(int argc, char** argv) {
   app.add_option("--popf", popf, "POPF's binary (default: $MBA_POPF)");
   app.add_option("--val", val, "VAL's Validate (default: $MBA_VAL)");
   app.add_option("--mba-options", mba_options, "Options for mba plan")->capture_default_str();
+  app.add_option("--mba", mba, "The mba binary to run (default: the one built beside this bench)")
+      ->capture_default_str();
+  app.add_option("--results", results_file,
+                 "A file of outcomes (JSON lines): each outcome is added as it comes, and those already in it are "
+                 "taken from it instead of run again");
+  app.add_option("--rerun", rerun,
+                 "Planners whose outcomes in --results are run again (comma-separated: mba,optic,popf)")
+      ->delimiter(',');
+  app.add_option("--jobs", jobs, "Runs at once, each a planner on an instance (each planner uses one core)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   CLI11_PARSE(app, argc, argv);
 
   if (root.empty()) {
@@ -302,20 +374,50 @@ int main(int argc, char** argv) {
     val.clear();
   }
 
-  // outcomes[set][instance][contender]
-  std::map<std::string, std::map<int, std::map<std::string, Outcome>>> outcomes;
-  std::size_t done = 0;
-  const std::size_t total = instances.size() * contenders.size();
-  for (const Instance& i : instances) {
-    for (const Contender& c : contenders) {
-      const Outcome o = run(c, i, limit, val);
-      ++done;
-      fmt::print(stderr, "[{}/{}] {} {} {}: {}{}{}\n", done, total, i.set, i.number, c.name, o.verdict,
-                 o.solved ? fmt::format(", first after {:.2f} s, makespan {:.3f}", o.first_s, o.makespan) : "",
-                 o.val ? (*o.val ? ", VAL: valid" : ", VAL: INVALID") : "");
-      outcomes[i.set][i.number][c.name] = o;
+  std::map<Key, Outcome> saved;
+  if (!results_file.empty()) {
+    try {
+      saved = load_results(results_file);
+    } catch (const std::exception& e) {
+      fmt::print(stderr, "bench_ipc: {}\n", e.what());
+      return 2;
     }
   }
+  std::ofstream results_out;
+  if (!results_file.empty()) results_out.open(results_file, std::ios::app);
+
+  // Instance 1 of every set, then instance 2 of every set, ...: a run
+  // stopped half-way has covered every set alike.
+  std::vector<std::pair<const Instance*, const Contender*>> runs;
+  for (const Instance& i : instances)
+    for (const Contender& c : contenders) runs.emplace_back(&i, &c);
+  std::ranges::stable_sort(runs, [](const auto& a, const auto& b) { return a.first->number < b.first->number; });
+
+  // outcomes[set][instance][contender]
+  std::map<std::string, std::map<int, std::map<std::string, Outcome>>> outcomes;
+  std::mutex lock;  // outcomes, done, stderr and the results file
+  std::size_t done = 0;
+  std::atomic<std::size_t> next = 0;
+  const auto work = [&] {
+    for (std::size_t k = next++; k < runs.size(); k = next++) {
+      const Instance& i = *runs[k].first;
+      const Contender& c = *runs[k].second;
+      const auto it = saved.find(Key{c.name, i.set, i.number, limit});
+      const bool again = it == saved.end() || std::ranges::find(rerun, c.name) != rerun.end();
+      const Outcome o = again ? run(c, i, limit, val) : it->second;
+      const std::scoped_lock hold{lock};
+      ++done;
+      fmt::print(stderr, "[{}/{}] {} {} {}: {}{}{}{}\n", done, runs.size(), i.set, i.number, c.name, o.verdict,
+                 o.solved ? fmt::format(", first after {:.2f} s, makespan {:.3f}", o.first_s, o.makespan) : "",
+                 o.val ? (*o.val ? ", VAL: valid" : ", VAL: INVALID") : "", again ? "" : " (from --results)");
+      if (again && results_out.is_open()) results_out << to_json(c.name, i, limit, o).dump() << std::endl;
+      outcomes[i.set][i.number][c.name] = o;
+    }
+  };
+  std::vector<std::jthread> workers;
+  for (int w = 1; w < jobs; ++w) workers.emplace_back(work);
+  work();
+  workers.clear();
 
   fmt::print("{} s per planner and instance; quality: best makespan found by any over this planner's, summed\n", limit);
   fmt::print("{:<52} {:>9}", "set", "instances");
