@@ -11,12 +11,12 @@ mba_add_benchmark(decision_cycle mba::core)
 mba_add_benchmark(navigation mba::nav mba::sim)
 mba_add_benchmark(simulator mba::sim)
 mba_add_benchmark(scenario mba::scenario)
-mba_add_benchmark(replanning mba::reactive)
+mba_add_benchmark(replanning mba::reactive mba::paper_problems)
 
 # Planning quality needs seconds per instance and a table, not Google
 # Benchmark's repetitions: a command of its own (see docs/PERFORMANCE.md).
 add_executable(bench_planner planner_quality.cpp)
-target_link_libraries(bench_planner PRIVATE mba::planner CLI11::CLI11 fmt::fmt mba_compile_options)
+target_link_libraries(bench_planner PRIVATE mba::planner mba::paper_problems CLI11::CLI11 fmt::fmt mba_compile_options)
 target_compile_definitions(bench_planner PRIVATE MBA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The modules as processes on the network: a command too, as it starts

@@ -9,12 +9,12 @@
 #include <fstream>
 #include <string>
 
+#include "paper_problems/robot_instances.hpp"
+#include "paper_problems/robot_optimum.hpp"
 #include "pddl/ground_task.hpp"
 #include "pddl/parser.hpp"
 #include "pddl/writer.hpp"
 #include "planner/builtin_planner.hpp"
-#include "planner/robot_instances.hpp"
-#include "planner/robot_optimum.hpp"
 #include "planner/search_phases.hpp"
 #include "planner/sequential_bound.hpp"
 #include "planner/temporal_relaxation.hpp"
@@ -59,9 +59,9 @@ int main(int argc, char** argv) {
     const int tasks = row.deliveries + row.guards;
     if (tasks > max_tasks || tasks < min_tasks) continue;
     for (int seed = 1; seed <= seeds; ++seed) {
-      const auto inst = mba::planner::make_robot_instance(
+      const auto inst = mba::paper::make_robot_instance(
           {row.waypoints, row.deliveries, row.guards, static_cast<std::uint32_t>(seed)});
-      const auto problem = mba::planner::make_robot_problem(domain, inst.world, inst.now, inst.goals);
+      const auto problem = mba::paper::make_robot_problem(domain, inst.world, inst.now, inst.goals);
       if (!problems_dir.empty()) {
         std::filesystem::create_directories(problems_dir);
         std::ofstream(fmt::format("{}/wps{}-tasks{}-seed{}.pddl", problems_dir, row.waypoints, tasks, seed))
@@ -70,7 +70,7 @@ int main(int argc, char** argv) {
       if (tasks > 16 && tasks <= optimum_up_to)
         fmt::print(stderr, "computing the optimum of {} tasks on {} waypoints, seed {}...\n", tasks, row.waypoints,
                    seed);
-      const double optimum = tasks <= optimum_up_to ? mba::planner::optimal_makespan(inst) : NAN;
+      const double optimum = tasks <= optimum_up_to ? mba::paper::optimal_makespan(inst) : NAN;
       // Beyond the dynamic programme's reach, an admissible lower bound
       // (the planner's own, at the initial state) bounds the gap from above.
       const auto task = mba::pddl::ground(domain, problem);

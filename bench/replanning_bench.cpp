@@ -8,17 +8,16 @@
 #include <memory>
 #include <thread>
 
+#include "paper_problems/robot_instances.hpp"
 #include "pddl/parser.hpp"
 #include "planner/builtin_planner.hpp"
-#include "planner/robot_domain.hpp"
-#include "planner/robot_instances.hpp"
 #include "reactive/reactive_engine.hpp"
 
 namespace {
 
 using namespace mba;
 
-void wait_for_plan(reactive::ReactiveEngine& engine, const planner::RobotNow& now) {
+void wait_for_plan(reactive::ReactiveEngine& engine, const reactive::State& now) {
   while (engine.current() == nullptr) {
     engine.tick(now);
     std::this_thread::sleep_for(std::chrono::microseconds(20));
@@ -30,12 +29,11 @@ void BM_NewGoalToRecommendation(benchmark::State& state) {
   const int goals = static_cast<int>(state.range(0));
   const int guards = goals / 4;
   const auto seed = static_cast<std::uint32_t>(state.range(1));
-  const auto inst = planner::make_robot_instance({8, goals - guards, guards, seed});
-  const auto domain = pddl::parse_domain(planner::robot_domain_text(), "domain.pddl");
+  const auto inst = paper::make_robot_instance({8, goals - guards, guards, seed});
+  const auto domain = pddl::load_domain(std::string(MBA_SOURCE_DIR) + "/domains/mba/domain.pddl");
   planner::BuiltinPlanner builtin;
-  std::vector<reactive::Goal> all;
-  for (const auto& d : inst.goals.deliveries) all.push_back({d.name, 1, d});
-  for (const auto& g : inst.goals.guards) all.push_back({g.name, 10, g});
+  std::vector<reactive::Goal> all = paper::goals_of(inst.world, inst.now, inst.goals);
+  const reactive::State now = paper::state_of(inst.world, inst.now);
   const reactive::Goal last = all.back();
   all.pop_back();
   const auto serves_last = [&](const reactive::ReactiveEngine& engine) {
@@ -45,14 +43,13 @@ void BM_NewGoalToRecommendation(benchmark::State& state) {
   for (auto _ : state) {
     state.PauseTiming();
     engine.reset();  // stops the improvement still running from the last round
-    engine = std::make_unique<reactive::ReactiveEngine>(domain, builtin, inst.world,
-                                                        reactive::EngineOptions{.threaded = true});
-    for (const auto& g : all) engine->new_goal(g, inst.now);
-    if (!all.empty()) wait_for_plan(*engine, inst.now);
+    engine = std::make_unique<reactive::ReactiveEngine>(domain, builtin, reactive::EngineOptions{.threaded = true});
+    for (const auto& g : all) engine->new_goal(g, now);
+    if (!all.empty()) wait_for_plan(*engine, now);
     state.ResumeTiming();
-    engine->new_goal(last, inst.now);
+    engine->new_goal(last, now);
     while (!serves_last(*engine)) {
-      engine->tick(inst.now);
+      engine->tick(now);
       std::this_thread::sleep_for(std::chrono::microseconds(20));
     }
   }

@@ -20,13 +20,14 @@ mba_add_test(trace trace)
 mba_add_test(io io)
 mba_add_test(nav nav)
 mba_add_test(pddl pddl)
-mba_add_test(planner planner)
-mba_add_test(reactive reactive)
+mba_add_test(planner planner paper_problems)
+mba_add_test(reactive reactive paper_problems application)
 mba_add_test(sim sim)
 # The localizer on the simulator's readings: the nav and sim modules together.
 mba_add_test(localization nav sim)
 mba_add_test(behaviors behaviors)
-mba_add_test(motivations motivations)
+mba_add_test(application application paper_problems)
+mba_add_test(motivations motivations application)
 mba_add_test(scenario scenario)
 # The end-to-end runs call `mba plan` as an external planner.
 target_compile_definitions(test_scenario PRIVATE MBA_CLI="$<TARGET_FILE:mba>")
@@ -43,7 +44,7 @@ if(MBA_SANITIZE)
   target_compile_definitions(test_network PRIVATE MBA_SIM_RATE=4.0)
 endif()
 # Threaded code; .ci/run runs this label under ThreadSanitizer too.
-mba_add_test(threaded core reactive)
+mba_add_test(threaded core reactive paper_problems)
 # The net module on Cyclone DDS: wire types, QoS, loopback publish/subscribe
 # (each test on a DDS domain of its own, 120-160: tests/net/test_domains.hpp),
 # and `mba echo` as a user runs it.

@@ -1,12 +1,10 @@
 // `mba run SCENARIO`: a scenario in the simulator, or driving a robot on the
-// network (--robot dds), with the paper's trace printed as it goes; and
-// `mba tasks`: the task registry.
+// network (--robot dds), with the paper's trace printed as it goes.
 #include <fmt/format.h>
 #include <memory>
 
 #include "commands.hpp"
 #include "io/file_error.hpp"
-#include "motivations/paper_tasks.hpp"
 #include "net/dds_error.hpp"
 #include "network_options.hpp"
 #include "planner/external_planner.hpp"
@@ -89,24 +87,6 @@ int run(const RunCommandOptions& o) {
   return 0;
 }
 
-int list_tasks() {
-  TaskTypeRegistry types;
-  tasks::register_paper_tasks(types);
-  fmt::print("{:<7} {:<16} {:<64} {}\n", "letter", "name", "parameters (* shown in traces, [optional])",
-             "what, and who submits it");
-  for (const auto& t : types.all()) {
-    std::string params;
-    for (const auto& p : t.params) {
-      params += fmt::format("{}{}{}:{}{}", params.empty() ? "" : ", ", p.required ? "" : "[", p.name, to_string(p.kind),
-                            p.shown_in_trace ? "*" : "");
-      if (!p.required) params += "]";
-    }
-    fmt::print("{:<7} {:<16} {:<64} {}{}\n", t.letter, t.name, params.empty() ? "-" : params, t.description,
-               t.in_trace ? "" : " [not in traces]");
-  }
-  return 0;
-}
-
 }  // namespace
 
 void add_run_command(CLI::App& app, int& exit_status) {
@@ -143,9 +123,6 @@ void add_run_command(CLI::App& app, int& exit_status) {
       exit_status = 1;
     }
   });
-
-  CLI::App* tasks_cmd = app.add_subcommand("tasks", "Print the task registry: letters, names, parameters, sources");
-  tasks_cmd->callback([&exit_status] { exit_status = list_tasks(); });
 }
 
 }  // namespace mba::cli

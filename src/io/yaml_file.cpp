@@ -1,18 +1,18 @@
 #include "io/yaml_file.hpp"
 
+#include "io/text_file.hpp"
+
 #include <algorithm>
 #include <fstream>
 #include <sstream>
 
 namespace mba {
 
-YamlFile::YamlFile(std::filesystem::path file) : path_(std::move(file)) {
-  std::ifstream in(path_);
-  if (!in) throw FileError(path_, "cannot open the file");
-  std::stringstream text;
-  text << in.rdbuf();
+YamlFile::YamlFile(std::filesystem::path file) : YamlFile(file, read_text_file(file)) {}
+
+YamlFile::YamlFile(std::filesystem::path file, std::string_view text) : path_(std::move(file)) {
   try {
-    root_ = YAML::Load(text.str());
+    root_ = YAML::Load(std::string{text});
   } catch (const YAML::ParserException& e) {
     throw FileError(path_, e.mark.line + 1, e.mark.column + 1, fmt::format("not valid YAML: {}", e.msg));
   }

@@ -19,6 +19,8 @@ class YamlFile {
  public:
   // Throws FileError when the file is missing or is not YAML.
   explicit YamlFile(std::filesystem::path file);
+  // `text` read as if it were `file` (a file built into the program).
+  YamlFile(std::filesystem::path file, std::string_view text);
 
   [[nodiscard]] const YAML::Node& root() const { return root_; }
   [[nodiscard]] const std::filesystem::path& path() const { return path_; }

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "motivations/paper_tasks.hpp"
+#include "motivations/framework_tasks.hpp"
 #include "motivations/task_queries.hpp"
 #include "nav/path_smoothing.hpp"
 

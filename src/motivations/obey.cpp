@@ -3,13 +3,15 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
 
-#include "motivations/paper_tasks.hpp"
+#include "motivations/framework_tasks.hpp"
 #include "motivations/task_queries.hpp"
 
 namespace mba {
 
-Obey::Obey(std::vector<UserRequest> requests, Duration period) : requests_(std::move(requests)), period_(period) {
+Obey::Obey(std::vector<UserRequest> requests, const WorldModel& world, RequestInbox* inbox, Duration period)
+    : requests_(std::move(requests)), period_(period), world_(&world), inbox_(inbox) {
   std::stable_sort(requests_.begin(), requests_.end(), [](const auto& a, const auto& b) { return a.at < b.at; });
   for (const UserRequest& r : requests_) {
     // A cancellation's own id names nothing (as in scenario files).
@@ -17,19 +19,15 @@ Obey::Obey(std::vector<UserRequest> requests, Duration period) : requests_(std::
   }
 }
 
-Obey::Obey(std::vector<UserRequest> requests, const WorldModel& world, RequestInbox& inbox, Duration period)
-    : Obey(std::move(requests), period) {
-  world_ = &world;
-  inbox_ = &inbox;
-}
-
 void Obey::tick(MotivationContext& c) {
   for (; next_ < requests_.size() && requests_[next_].at <= c.now(); ++next_) {
     const UserRequest& r = requests_[next_];
     if (const auto* g = std::get_if<GuardRequest>(&r.what)) {
-      guard(c, r.id, *g);
+      task(c, r.id, to_task_request(*g));
     } else if (const auto* d = std::get_if<DeliverRequest>(&r.what)) {
-      deliver(c, r.id, *d);
+      task(c, r.id, to_task_request(*d));
+    } else if (const auto* t = std::get_if<TaskRequest>(&r.what)) {
+      task(c, r.id, *t);
     } else if (const auto* cancellation = std::get_if<CancelRequest>(&r.what)) {
       cancel(c, *cancellation);
     }
@@ -38,22 +36,14 @@ void Obey::tick(MotivationContext& c) {
   for (IncomingRequest& r : inbox_->take(kTakenPerTick)) inbox_->answer(answer(c, std::move(r)));
 }
 
-TaskId Obey::guard(MotivationContext& c, const std::string& id, const GuardRequest& g) {
-  Parameters params{{"area", WaypointRef{g.area}}, {"start", g.start}, {"duration", g.duration}, {"request", id}};
-  if (g.priority) params.set("priority", *g.priority);
-  const TaskId task = c.submit(std::string{tasks::kGuard}, std::move(params));
-  c.recommend(task, Recommendation::Recommend);
-  tasks_[id] = task;
-  return task;
-}
-
-TaskId Obey::deliver(MotivationContext& c, const std::string& id, const DeliverRequest& d) {
-  Parameters params{{"from", WaypointRef{d.from}},
-                    {"to", WaypointRef{d.to}},
-                    {"stage", std::string{tasks::kStageGet}},
-                    {"request", id}};
-  if (d.priority) params.set("priority", *d.priority);
-  const TaskId task = c.submit(std::string{tasks::kDeliver}, std::move(params));
+TaskId Obey::task(MotivationContext& c, const std::string& id, const TaskRequest& r) {
+  Parameters params = r.params;
+  // A recipe of several stages begins at its first.
+  const app::TaskType* type = world_->application.find(r.type);
+  if (type != nullptr && type->recipe.size() > 1) params.set("stage", type->recipe.front().name);
+  params.set("request", id);
+  if (r.priority) params.set("priority", *r.priority);
+  const TaskId task = c.submit(r.type, std::move(params));
   c.recommend(task, Recommendation::Recommend);
   tasks_[id] = task;
   return task;
@@ -74,9 +64,11 @@ RequestAnswer Obey::answer(MotivationContext& c, IncomingRequest r) {
   used_ids_.insert(r.id);
   TaskId task;
   if (const auto* g = std::get_if<GuardRequest>(&r.what)) {
-    task = guard(c, r.id, *g);
+    task = this->task(c, r.id, to_task_request(*g));
   } else if (const auto* d = std::get_if<DeliverRequest>(&r.what)) {
-    task = deliver(c, r.id, *d);
+    task = this->task(c, r.id, to_task_request(*d));
+  } else if (const auto* t = std::get_if<TaskRequest>(&r.what)) {
+    task = this->task(c, r.id, *t);
   } else if (const auto* cancellation = std::get_if<CancelRequest>(&r.what)) {
     cancel(c, *cancellation);
   } else if (const auto* planner = std::get_if<PlannerRequest>(&r.what)) {
@@ -86,21 +78,43 @@ RequestAnswer Obey::answer(MotivationContext& c, IncomingRequest r) {
 }
 
 std::optional<std::string> Obey::refusal(const MotivationContext& c, const IncomingRequest& r) const {
-  if (const auto* g = std::get_if<GuardRequest>(&r.what)) {
-    if (auto why = unknown_place(g->area)) return why;
-    if (g->start < c.now())
-      return fmt::format("guard start {} is before now ({})", format_mm_ss(g->start), format_mm_ss(c.now()));
-    if (g->duration <= Duration::zero()) return std::string{"guard duration: expected a positive number of seconds"};
-  } else if (const auto* d = std::get_if<DeliverRequest>(&r.what)) {
-    if (auto why = unknown_place(d->from)) return why;
-    if (auto why = unknown_place(d->to)) return why;
-  } else if (const auto* cancellation = std::get_if<CancelRequest>(&r.what)) {
+  if (const auto* g = std::get_if<GuardRequest>(&r.what)) return refusal(c, to_task_request(*g));
+  if (const auto* d = std::get_if<DeliverRequest>(&r.what)) return refusal(c, to_task_request(*d));
+  if (const auto* t = std::get_if<TaskRequest>(&r.what)) return refusal(c, *t);
+  if (const auto* cancellation = std::get_if<CancelRequest>(&r.what)) {
     const auto it = tasks_.find(cancellation->id);
     if (it == tasks_.end()) return fmt::format("cancel: no request has the id '{}'", cancellation->id);
     const auto task = c.workspace().find(it->second);
     if (!task || is_terminal(task->status))
       return fmt::format("cancel: request '{}' is done with ({})", cancellation->id,
                          task ? to_string(task->status) : std::string_view{"removed"});
+  }
+  return std::nullopt;
+}
+
+std::optional<std::string> Obey::refusal(const MotivationContext& c, const TaskRequest& r) const {
+  const app::TaskType* type = world_->application.find(r.type);
+  if (type == nullptr) {
+    std::string known;
+    for (const auto& t : world_->application.types)
+      known += fmt::format("{}{}", known.empty() ? "" : ", ", t.info.name);
+    return fmt::format("unknown task type '{}' (the application {} has: {})", r.type, world_->application.name, known);
+  }
+  if (auto why = c.workspace().types().check(r.type, r.params)) return why;
+  std::string name = r.type;
+  std::ranges::transform(name, name.begin(), [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
+  for (const auto& [param, value] : r.params) {
+    if (const auto* w = std::get_if<WaypointRef>(&value)) {
+      if (auto why = unknown_place(w->name)) return why;
+    }
+    if (const auto* d = std::get_if<Duration>(&value); d != nullptr && *d <= Duration::zero())
+      return fmt::format("{} {}: expected a positive number of seconds", name, param);
+  }
+  if (type->period) {
+    const auto* start = r.params.get<TimePoint>(type->period->start);
+    if (start != nullptr && *start < c.now())
+      return fmt::format("{} {} {} is before now ({})", name, type->period->start, format_mm_ss(*start),
+                         format_mm_ss(c.now()));
   }
   return std::nullopt;
 }

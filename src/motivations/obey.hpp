@@ -14,14 +14,16 @@
 
 namespace mba {
 
-// Obey (instinctual): takes the user's requests at their times — a Guard or
-// a Deliver-Message becomes a high-level task it recommends; a cancellation
-// cancels the task of an earlier request.
+// Obey (instinctual): takes the user's requests at their times — a task of
+// any type the application declares (the paper's Guard and Deliver-Message
+// by their shorthand too) becomes a high-level task it recommends; a
+// cancellation cancels the task of an earlier request.
 //
 // With an inbox it also takes the requests that arrive while it runs, a few
 // each tick, and answers each one. Scripted requests were checked when their
 // file was read; these are checked here, against the world as it is now:
-// known waypoints, a Guard that starts no earlier than now and lasts, a
+// a type the application declares with its parameters, known waypoints,
+// a period (a Guard's) that starts no earlier than now, durations that last, a
 // cancellation of a request it knows and that is still open, an id not used
 // before (an empty one is made: net-1, net-2 ...). A refused request changes
 // nothing. A planner switch is accepted and left in the inbox for the
@@ -32,9 +34,9 @@ class Obey final : public Motivation {
   // spreads over ticks instead of making one of them long.
   static constexpr std::size_t kTakenPerTick = 16;
 
-  explicit Obey(std::vector<UserRequest> requests, Duration period = std::chrono::milliseconds(100));
-  // `world` and `inbox` must outlive it.
-  Obey(std::vector<UserRequest> requests, const WorldModel& world, RequestInbox& inbox,
+  // `world` and `inbox` must outlive it; without an inbox it takes the
+  // scripted requests only.
+  Obey(std::vector<UserRequest> requests, const WorldModel& world, RequestInbox* inbox = nullptr,
        Duration period = std::chrono::milliseconds(100));
   SourceKind kind() const override { return SourceKind::Instinctual; }
   Duration period() const override { return period_; }
@@ -44,19 +46,20 @@ class Obey final : public Motivation {
   [[nodiscard]] const std::map<std::string, TaskId>& tasks_by_request() const { return tasks_; }
 
  private:
-  TaskId guard(MotivationContext& c, const std::string& id, const GuardRequest& g);
-  TaskId deliver(MotivationContext& c, const std::string& id, const DeliverRequest& d);
+  // The task a request asks for, recommended.
+  TaskId task(MotivationContext& c, const std::string& id, const TaskRequest& request);
   void cancel(MotivationContext& c, const CancelRequest& cancel);
 
   RequestAnswer answer(MotivationContext& c, IncomingRequest request);
   // Why the request cannot be done, or nothing when it can.
   [[nodiscard]] std::optional<std::string> refusal(const MotivationContext& c, const IncomingRequest& request) const;
+  [[nodiscard]] std::optional<std::string> refusal(const MotivationContext& c, const TaskRequest& request) const;
   [[nodiscard]] std::optional<std::string> unknown_place(const std::string& name) const;
   [[nodiscard]] std::string fresh_id();
 
   std::vector<UserRequest> requests_;  // in time order
   Duration period_;
-  const WorldModel* world_ = nullptr;
+  const WorldModel* world_;
   RequestInbox* inbox_ = nullptr;
   std::size_t next_ = 0;
   std::map<std::string, TaskId> tasks_;

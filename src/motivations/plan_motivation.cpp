@@ -3,21 +3,22 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <limits>
 
-#include "motivations/paper_tasks.hpp"
+#include "application/recipe.hpp"
+#include "motivations/framework_tasks.hpp"
 #include "motivations/task_queries.hpp"
-#include "nav/distance_table.hpp"
-#include "pddl/parser.hpp"
 #include "planner/planner_factory.hpp"
-#include "planner/robot_domain.hpp"
 
 namespace mba {
 namespace {
 
-constexpr double kUnreachable = 1e6;  // metres: beyond any window
+bool same_times(const reactive::ProblemPart& a, const reactive::ProblemPart& b) {
+  return std::ranges::equal(a.timed, b.timed, [](const reactive::TimedFact& x, const reactive::TimedFact& y) {
+    return x.at == y.at && x.atom == y.atom && x.holds == y.holds;
+  });
+}
 
 reactive::EngineOptions engine_options(const PluginConfig& c) {
   reactive::EngineOptions o;
@@ -34,106 +35,90 @@ reactive::EngineOptions engine_options(const PluginConfig& c) {
   o.max_expansions = c.value("max_expansions", o.max_expansions);
   o.threaded = c.value("threaded", false);
   o.anytime = c.value("anytime", true);
-  o.top_speed = c.value("top_speed", 0.5);
   return o;
+}
+
+std::map<std::string, double, std::less<>> priorities_of(const PluginConfig& c) {
+  std::map<std::string, double, std::less<>> out;
+  if (c.contains("priorities"))
+    for (const auto& [type, value] : c.at("priorities").items()) out[type] = value.get<double>();
+  return out;
 }
 
 }  // namespace
 
 PlanMotivation::PlanMotivation(const WorldModel& world, const PluginConfig& c, const planner::PlannerMaker& others)
     : world_(world),
-      distances_(world.costs, world.places.waypoints),
-      leg_overhead_(c.value("leg_overhead", 1.0)),
+      app_(world.application),
       period_(seconds(c.value("period", 1.0))),
       enabled_(c.value("enabled", false)),
       speed_(c.value("speed", 0.4)),
-      guard_early_(c.value("guard_early", 10.0)),
-      domain_(pddl::parse_domain(planner::robot_domain_text(), "domains/mba/domain.pddl")),
-      planner_(planner::make_planner(
-          {c.value("engine", std::string{"builtin"}), c.value("command", std::string{}),
-           c.contains("separation") ? std::optional<double>{c.at("separation").get<double>()} : std::nullopt},
-          others)) {
-  if (c.contains("priorities")) {
-    priorities_.guard = c.at("priorities").value("guard", priorities_.guard);
-    priorities_.delivery = c.at("priorities").value("delivery", priorities_.delivery);
+      constants_(app::constants_with(app_, c)) {
+  if (!app_.planning) {
+    if (enabled_)
+      throw std::invalid_argument(
+          fmt::format("Plan: the application {} ({}) has no planning model", app_.name, app_.file.string()));
+    return;
   }
-  // The planner's world model: the waypoints and the shortest-path distance
-  // between every pair, the robot's average speed.
-  planner::RobotWorld model;
-  const nav::DistanceTable table(world.costs, world.places.waypoints);
-  model.waypoints = table.names();
-  model.distances.assign(table.size(), std::vector<double>(table.size(), 0.0));
-  // Each leg costs a little more than its length (the robot slows down at
-  // a waypoint), so that a plan goes straight rather than through a
-  // waypoint on the way.
-  for (std::size_t i = 0; i < table.size(); ++i)
-    for (std::size_t j = 0; j < table.size(); ++j) {
-      const auto d = table.between(i, j);
-      model.distances[i][j] = i == j ? 0.0 : d ? *d + leg_overhead_ : kUnreachable;  // unreachable: beyond any window
-    }
-  model.speed = speed_;
-  model.message_time = c.value("message_seconds", 5.0);
-  engine_ = std::make_unique<reactive::ReactiveEngine>(domain_, *planner_, std::move(model), engine_options(c));
+  states_ = std::make_unique<app::PlanningStateMaker>(
+      app_, world.costs, world.places,
+      app::PlanningSpeeds{speed_, c.value("top_speed", 0.5), c.value("leg_overhead", 1.0)}, constants_);
+  goal_maker_ = std::make_unique<app::GoalMaker>(app_, constants_, priorities_of(c));
+  planner_ = planner::make_planner(
+      {c.value("engine", std::string{"builtin"}), c.value("command", std::string{}),
+       c.contains("separation") ? std::optional<double>{c.at("separation").get<double>()} : std::nullopt},
+      others);
+  engine_ = std::make_unique<reactive::ReactiveEngine>(app_.planning->domain, *planner_, engine_options(c));
   stand_still_limit_ = c.value("stand_still", stand_still_limit_);
 }
 
 PlanMotivation::~PlanMotivation() = default;
 
-int PlanMotivation::calls() const { return engine_->calls(); }
-int PlanMotivation::failures() const { return engine_->failures(); }
+int PlanMotivation::calls() const { return engine_ ? engine_->calls() : 0; }
+int PlanMotivation::failures() const { return engine_ ? engine_->failures() : 0; }
 
 std::vector<reactive::EngineNotice> PlanMotivation::take_notices() { return std::exchange(notices_, {}); }
 
-planner::RobotNow PlanMotivation::robot_now(const MotivationContext& c) const {
-  planner::RobotNow now;
-  now.time = to_seconds(c.now());
-  const Vec2 robot = c.percepts().pose().position;
-  for (const auto& w : world_.places.waypoints) {
-    if (distance(w.position, robot) <= w.radius) now.at = w.name;
+reactive::State PlanMotivation::state_now(const MotivationContext& c) const {
+  return states_->now(to_seconds(c.now()), c.percepts().pose().position, c.percepts().battery);
+}
+
+std::vector<Task> PlanMotivation::planned_tasks(const TaskWorkspace& dtw) const {
+  std::vector<Task> out;
+  for (const app::TaskType& type : app_.types) {
+    if (!type.planning) continue;
+    for (Task& t : open_tasks(dtw, type.info.name)) out.push_back(std::move(t));
   }
-  if (now.at.empty()) {
-    // At no waypoint: the pose is a place of its own, as far from each
-    // waypoint as the path planner says, so that the plan begins with the
-    // move from here and a move under way keeps its progress.
-    planner::PoseAsPlace pose;
-    for (const auto& d : distances_.from(robot)) pose.distances.push_back(d ? *d + leg_overhead_ : kUnreachable);
-    while (world_.places.find(pose.name) != nullptr) pose.name += "_";
-    now.at = pose.name;
-    now.pose = std::move(pose);
-  }
-  const TaskWorkspace& dtw = c.workspace();
-  // What is under way, from the DTW: the message on board (the first, if
-  // the robot has picked up several without the planner), and the Guard
-  // the robot holds (its stay begun, its period come).
-  for (const Task& t : open_tasks(dtw, tasks::kDeliver)) {
-    const auto* stage = t.params.get<std::string>("stage");
-    if (stage != nullptr && *stage == tasks::kStageGive && !now.carrying) now.carrying = goal_name(t, 'm');
-  }
-  for (const Task& t : open_tasks(dtw, tasks::kGuard)) {
-    const double start = to_seconds(*t.params.get<TimePoint>("start"));
-    const std::string& area = t.params.get<WaypointRef>("area")->name;
-    if (t.status == TaskStatus::Active && now.time >= start - guard_early_ && world_.is_near(area, robot) &&
-        !now.guarding)
-      now.guarding = goal_name(t, 'g');
-  }
-  return now;
+  return out;
+}
+
+std::optional<Task> PlanMotivation::open_task_of(const TaskWorkspace& dtw, const std::string& goal) const {
+  const auto it = tasks_of_goal_.find(goal);
+  if (it == tasks_of_goal_.end()) return std::nullopt;
+  for (const TaskId id : it->second)
+    if (auto t = dtw.find(id); t && t->is_open()) return t;
+  return std::nullopt;
+}
+
+std::optional<app::RobotAction> PlanMotivation::current_action() const {
+  const reactive::PlannedAction* a = engine_->current();
+  if (a == nullptr) return std::nullopt;
+  return app::read_action(*app_.planning, *a);
 }
 
 bool PlanMotivation::at_a_task(const MotivationContext& c) const {
   const Vec2 robot = c.percepts().pose().position;
   const auto near = [&](const std::string& place) { return world_.is_near(place, robot); };
-  const reactive::PlannedAction* a = engine_->current();
-  if (a != nullptr && near(a->place)) return true;
-  for (std::string_view type : {tasks::kGuard, tasks::kDeliver, tasks::kRecharge}) {
-    for (const Task& t : open_tasks(c.workspace(), type)) {
-      const auto place = next_location(t);
-      if (place && near(*place)) return true;
-    }
+  if (const auto a = current_action(); a && near(a->place)) return true;
+  for (const Task& t : c.workspace().query({.open_only = true})) {
+    if (!world_.is_high_level(t.type)) continue;
+    const auto place = world_.next_location(t);
+    if (place && near(*place)) return true;
   }
   return false;
 }
 
-void PlanMotivation::watch_stand_still(const MotivationContext& c, const planner::RobotNow& now) {
+void PlanMotivation::watch_stand_still(const MotivationContext& c, const reactive::State& now) {
   const Vec2 robot = c.percepts().pose().position;
   constexpr double kStill = 0.25;  // metres: less than this is standing still
   if (engine_->current() == nullptr || distance(robot, still_at_) > kStill || at_a_task(c)) {
@@ -147,50 +132,11 @@ void PlanMotivation::watch_stand_still(const MotivationContext& c, const planner
   still_since_ = c.now();
 }
 
-// A goal's name in PDDL: the request's id when it is a plain name that no
-// waypoint has, else one made from the task's id.
-std::string PlanMotivation::goal_name(const Task& t, char prefix) const {
-  const auto* request = t.params.get<std::string>("request");
-  const auto plain = [](const std::string& s) {
-    return !s.empty() && std::isalpha(static_cast<unsigned char>(s[0])) != 0 && std::ranges::all_of(s, [](char ch) {
-      return std::islower(static_cast<unsigned char>(ch)) != 0 || std::isdigit(static_cast<unsigned char>(ch)) != 0 ||
-             ch == '-' || ch == '_';
-    });
-  };
-  if (request != nullptr && plain(*request) && *request != "r" && world_.places.find(*request) == nullptr)
-    return *request;
-  return fmt::format("{}{}", prefix, t.id.value);
-}
-
-std::optional<reactive::Goal> PlanMotivation::goal_of(const Task& t) const {
-  reactive::Goal g;
-  const auto* priority = t.params.get<double>("priority");
-  if (t.type == tasks::kDeliver) {
-    g.id = goal_name(t, 'm');
-    g.priority = priority != nullptr ? *priority : priorities_.delivery;
-    g.what =
-        planner::DeliveryGoal{g.id, t.params.get<WaypointRef>("from")->name, t.params.get<WaypointRef>("to")->name};
-    return g;
-  }
-  if (t.type == tasks::kGuard) {
-    g.id = goal_name(t, 'g');
-    g.priority = priority != nullptr ? *priority : priorities_.guard;
-    const double start = to_seconds(*t.params.get<TimePoint>("start"));
-    const double duration = to_seconds(*t.params.get<Duration>("duration"));
-    // On time means there from the start: the Guard may begin a little
-    // early, never late, and the Rest motivation holds the robot to its end.
-    g.what = planner::GuardGoal{g.id, t.params.get<WaypointRef>("area")->name, start - guard_early_, duration,
-                                start + duration};
-    return g;
-  }
-  return std::nullopt;
-}
-
-void PlanMotivation::follow_progress(MotivationContext& c, const planner::RobotNow& now) {
-  const reactive::PlannedAction* a = engine_->current();
-  if (a == nullptr) return;
+void PlanMotivation::follow_progress(MotivationContext& c, const reactive::State& now) {
+  const auto a = current_action();
+  if (!a) return;
   const TaskWorkspace& dtw = c.workspace();
-  if (a->kind == reactive::ActionKind::Goto) {
+  if (a->is_move()) {
     if (world_.is_at(a->place, c.percepts().pose().position)) {
       engine_->action_completed(now);
       return;
@@ -204,57 +150,84 @@ void PlanMotivation::follow_progress(MotivationContext& c, const planner::RobotN
     }
     return;
   }
-  const auto it = task_of_goal_.find(a->goal);
-  const auto task = it == task_of_goal_.end() ? std::nullopt : dtw.find(it->second);
-  if (!task) return;
-  if (a->kind == reactive::ActionKind::GetMessage) {
-    const auto* stage = task->params.get<std::string>("stage");
-    if (!task->is_open() || (stage != nullptr && *stage == tasks::kStageGive)) engine_->action_completed(now);
-  } else if (a->kind == reactive::ActionKind::Guard) {
-    // A Guard standing for several at one place ends when they all have.
-    bool all_closed = true;
-    bool any_kept = false;
-    for (const std::string& g : a->guards) {
-      const auto member = task_of_goal_.find(g);
-      const auto t = member == task_of_goal_.end() ? std::nullopt : dtw.find(member->second);
-      if (t && t->is_open()) all_closed = false;
-      if (t && t->status == TaskStatus::Succeeded) any_kept = true;
-    }
-    if (!all_closed) return;
-    if (any_kept || task->status == TaskStatus::Succeeded) {
+  const std::string& goal = engine_->current()->goal;
+  const auto members = tasks_of_goal_.find(goal);
+  if (members == tasks_of_goal_.end()) return;
+  const auto first = dtw.find(members->second.front());
+  if (!first) return;
+  if (a->meaning->until) {
+    // Done when its task has passed the stage (or ended).
+    const app::TaskType* type = app_.find(first->type);
+    const app::Stage* until = type != nullptr ? type->stage(*a->meaning->until) : nullptr;
+    const app::Stage* at = type != nullptr ? app::current_stage(*type, *first) : nullptr;
+    if (!first->is_open() ||
+        (until != nullptr && at != nullptr && app::stage_index(*type, *at) > app::stage_index(*type, *until)))
       engine_->action_completed(now);
-    } else {
-      engine_->action_failed(now);
-    }
-  } else if (!task->is_open()) {
-    if (task->status == TaskStatus::Succeeded) {
-      engine_->action_completed(now);
-    } else {
-      engine_->action_failed(now);
-    }
+    return;
+  }
+  // Done when the tasks it stands for have all ended: kept if any was.
+  bool all_closed = true;
+  bool any_kept = false;
+  for (const TaskId id : members->second) {
+    const auto t = dtw.find(id);
+    if (t && t->is_open()) all_closed = false;
+    if (t && t->status == TaskStatus::Succeeded) any_kept = true;
+  }
+  if (!all_closed) return;
+  if (any_kept) {
+    engine_->action_completed(now);
+  } else {
+    engine_->action_failed(now);
   }
 }
 
-void PlanMotivation::sync_goals(MotivationContext& c, const planner::RobotNow& now) {
+std::vector<app::TaskGoal> PlanMotivation::wanted_goals(const MotivationContext& c, double now) const {
+  const Vec2 robot = c.percepts().pose().position;
+  const auto held = [&](const Task& t, const std::string& place) {
+    return t.status == TaskStatus::Active && world_.is_near(place, robot);
+  };
+  const auto taken = [&](std::string_view name) { return world_.places.find(name) != nullptr; };
+  return goal_maker_->goals(planned_tasks(c.workspace()), now, held, taken);
+}
+
+void PlanMotivation::refresh_goals(std::vector<app::TaskGoal>& wanted) {
+  for (app::TaskGoal& g : wanted) {
+    const auto known = goals_.find(g.goal.id);
+    // New goals, and goals that now stand for other tasks, are news for
+    // the engine: sync_goals tells it after the current action's progress.
+    if (known == goals_.end() || tasks_of_goal_[g.goal.id] != g.tasks) continue;
+    const reactive::ProblemPart& was = known->second.part;
+    if (was.facts == g.goal.part.facts && was.retracted == g.goal.part.retracted &&
+        was.fluents == g.goal.part.fluents && known->second.deadline == g.goal.deadline && same_times(was, g.goal.part))
+      continue;
+    // What it adds to the problem moved on (a stage done, the robot holding
+    // it): the plan stands, and the next call plans from there.
+    known->second = g.goal;
+    engine_->update_goal(g.goal);
+  }
+}
+
+void PlanMotivation::sync_goals(MotivationContext& c, std::vector<app::TaskGoal> wanted, const reactive::State& now) {
   const TaskWorkspace& dtw = c.workspace();
-  for (auto it = task_of_goal_.begin(); it != task_of_goal_.end();) {
-    const auto task = dtw.find(it->second);
-    if (task && task->is_open()) {
+  // Goals whose tasks have all ended, or that another goal now stands for.
+  for (auto it = tasks_of_goal_.begin(); it != tasks_of_goal_.end();) {
+    if (std::ranges::any_of(wanted, [&](const app::TaskGoal& g) { return g.goal.id == it->first; })) {
       ++it;
       continue;
     }
     const std::string id = it->first;
-    it = task_of_goal_.erase(it);
-    const bool done = task && task->status == TaskStatus::Succeeded;
+    bool done = false;
+    for (const TaskId t : it->second)
+      if (const auto task = dtw.find(t); task && task->status == TaskStatus::Succeeded) done = true;
+    it = tasks_of_goal_.erase(it);
+    goals_.erase(id);
     engine_->cancelled_goal(id, now, done ? "achieved" : "withdrawn");  // no longer a goal either way
   }
-  for (std::string_view type : {tasks::kGuard, tasks::kDeliver}) {
-    for (const Task& t : open_tasks(dtw, type)) {
-      auto goal = goal_of(t);
-      if (!goal || task_of_goal_.contains(goal->id)) continue;
-      task_of_goal_[goal->id] = t.id;
-      engine_->new_goal(std::move(*goal), now);
-    }
+  for (app::TaskGoal& g : wanted) {
+    if (goals_.contains(g.goal.id) && tasks_of_goal_[g.goal.id] == g.tasks) continue;
+    tasks_of_goal_[g.goal.id] = g.tasks;
+    goals_[g.goal.id] = g.goal;
+    engine_->new_goal(std::move(g.goal), now);
   }
 }
 
@@ -262,10 +235,11 @@ void PlanMotivation::apply_cancellations(MotivationContext& c) {
   auto notices = engine_->take_notices();
   for (const auto& n : notices) {
     if (n.kind != "goal_cancelled") continue;
-    const auto it = task_of_goal_.find(n.goal);
-    if (it == task_of_goal_.end()) continue;
-    finish(c.workspace(), it->second, TaskStatus::Cancelled);
-    task_of_goal_.erase(it);
+    const auto it = tasks_of_goal_.find(n.goal);
+    if (it == tasks_of_goal_.end()) continue;
+    for (const TaskId t : it->second) finish(c.workspace(), t, TaskStatus::Cancelled);
+    goals_.erase(it->first);
+    tasks_of_goal_.erase(it);
   }
   notices_.insert(notices_.end(), notices.begin(), notices.end());
 }
@@ -283,19 +257,17 @@ void PlanMotivation::withdraw(MotivationContext& c) {
 
 void PlanMotivation::express(MotivationContext& c) {
   TaskWorkspace& dtw = c.workspace();
-  const reactive::PlannedAction* a = engine_->current();
-  // The task the action's primitive task goes under: its goal's, or for a
-  // Guard standing for several the first still open (a closed task takes
-  // no children).
-  const auto parent_of = [&](const std::string& goal) {
-    std::vector<std::string> candidates{goal};
-    if (a != nullptr && a->goal == goal) candidates.insert(candidates.end(), a->guards.begin(), a->guards.end());
-    for (const std::string& g : candidates) {
-      const auto it = task_of_goal_.find(g);
-      if (it == task_of_goal_.end()) continue;
-      if (const auto t = dtw.find(it->second); t && t->is_open()) return it->second;
-    }
-    return TaskId{};
+  const auto a = current_action();
+  if (!a) {
+    withdraw(c);
+    return;
+  }
+  const std::string& goal = engine_->current()->goal;
+  // The task the action's primitive task goes under: the first still open
+  // of those its goal stands for (a closed task takes no children).
+  const auto parent = [&] {
+    const auto t = open_task_of(dtw, goal);
+    return t ? t->id : TaskId{};
   };
   const auto still_open = [&](TaskId& t) {
     if (!t) return false;
@@ -304,19 +276,12 @@ void PlanMotivation::express(MotivationContext& c) {
     t = {};
     return false;
   };
-  if (a == nullptr) {
-    withdraw(c);
-    return;
-  }
-  // A Guard begun holds the robot though Avoid jostle it off the spot.
-  const auto holding_guard = [&] {
-    return a->kind == reactive::ActionKind::Guard && still_open(rest_) &&
-           world_.is_near(a->place, c.percepts().pose().position);
-  };
-  // A Goto, or an action at a place the robot is not at (pushed aside, or
+  const Vec2 robot = c.percepts().pose().position;
+  // An action that holds the robot, begun, holds it though Avoid jostle it off the spot.
+  const auto holding = [&] { return a->meaning->hold && still_open(rest_) && world_.is_near(a->place, robot); };
+  // A move, or an action at a place the robot is not at (pushed aside, or
   // the plan was made a moment ago from elsewhere): go there, never wait.
-  if (a->kind == reactive::ActionKind::Goto ||
-      (!world_.is_at(a->place, c.percepts().pose().position) && !holding_guard())) {
+  if (a->is_move() || (!world_.is_at(a->place, robot) && !holding())) {
     if (still_open(rest_)) finish(dtw, rest_, TaskStatus::Cancelled);
     rest_ = {};
     if (still_open(proceed_) && dtw.find(proceed_)->params.get<WaypointRef>("destination")->name != a->place) {
@@ -324,19 +289,20 @@ void PlanMotivation::express(MotivationContext& c) {
       proceed_ = {};
     }
     if (!proceed_) {
-      proceed_ = c.submit(std::string{tasks::kProceedTo}, {{"destination", WaypointRef{a->place}}}, parent_of(a->goal));
+      proceed_ = c.submit(std::string{tasks::kProceedTo}, {{"destination", WaypointRef{a->place}}}, parent());
       c.recommend(proceed_, Recommendation::Recommend);
     }
   } else {
     if (still_open(proceed_)) finish(dtw, proceed_, TaskStatus::Cancelled);
     proceed_ = {};
-    if (a->kind == reactive::ActionKind::Guard && !still_open(rest_)) {
-      rest_ = c.submit(std::string{tasks::kRest}, {{"area", WaypointRef{a->place}}}, parent_of(a->goal));
+    if (a->meaning->hold && !still_open(rest_)) {
+      rest_ = c.submit(std::string{tasks::kRest}, {{"area", WaypointRef{a->place}}}, parent());
       c.recommend(rest_, Recommendation::Recommend);
     }
   }
   // Against the choices that contradict the plan: another source's journey
-  // elsewhere, or an early stay for a Guard while the plan says go.
+  // elsewhere, or an early stay for a task whose period has not begun while
+  // the plan says go.
   const SourceId self = c.self();
   for (const Task& t : dtw.query({.type = std::string{tasks::kProceedTo}})) {
     if (!t.is_open() || t.source == self || discouraged_.contains(t.id)) continue;
@@ -344,12 +310,14 @@ void PlanMotivation::express(MotivationContext& c) {
     c.recommend(t.id, Recommendation::Discourage);
     discouraged_.insert(t.id);
   }
-  if (a->kind == reactive::ActionKind::Goto) {
+  if (a->is_move()) {
     for (const Task& t : dtw.query({.type = std::string{tasks::kRest}})) {
       if (!t.is_open() || t.source == self || discouraged_.contains(t.id) || !t.parent) continue;
-      const auto parent = dtw.find(t.parent);
-      if (!parent || parent->type != tasks::kGuard) continue;
-      if (c.now() >= *parent->params.get<TimePoint>("start")) continue;  // the Guard has begun: stay
+      const auto parent_task = dtw.find(t.parent);
+      const app::TaskType* type = parent_task ? app_.find(parent_task->type) : nullptr;
+      if (type == nullptr || !type->period) continue;
+      const auto* start = parent_task->params.get<TimePoint>(type->period->start);
+      if (start == nullptr || c.now() >= *start) continue;  // its period has begun: stay
       c.recommend(t.id, Recommendation::Discourage);
       discouraged_.insert(t.id);
     }
@@ -357,15 +325,16 @@ void PlanMotivation::express(MotivationContext& c) {
 }
 
 void PlanMotivation::tick(MotivationContext& c) {
-  if (!enabled_) {
-    if (!task_of_goal_.empty() || proceed_ || rest_) {
+  if (!enabled_ || !engine_) {
+    if (!tasks_of_goal_.empty() || proceed_ || rest_) {
       withdraw(c);
-      engine_->clear();
-      task_of_goal_.clear();
+      if (engine_) engine_->clear();
+      tasks_of_goal_.clear();
+      goals_.clear();
     }
     return;
   }
-  const planner::RobotNow now = robot_now(c);
+  const reactive::State now = state_now(c);
   if (!open_tasks(c.workspace(), tasks::kRecharge).empty()) {
     withdraw(c);  // charging beats everything
     suspended_ = true;
@@ -375,16 +344,27 @@ void PlanMotivation::tick(MotivationContext& c) {
     suspended_ = false;
     engine_->replan("charged, plan again", now);
   }
+  // The goals' parts as they are now, before any event plans with them;
+  // the goals added and ended after the progress of the current action.
+  std::vector<app::TaskGoal> wanted = wanted_goals(c, now.time);
+  refresh_goals(wanted);
   follow_progress(c, now);
-  sync_goals(c, now);
-  if (engine_->stalled() && now.carrying != carrying_) engine_->replan("a message changed hands", now);
-  carrying_ = now.carrying;
+  // The progress may have ended tasks: what is wanted is asked again.
+  sync_goals(c, wanted_goals(c, now.time), now);
+  // A task moving on to its next stage (a message got without the plan)
+  // is worth a new plan when the last one stalled.
+  std::map<TaskId, std::string> stages;
+  for (const Task& t : planned_tasks(c.workspace()))
+    if (const auto* s = t.params.get<std::string>("stage")) stages[t.id] = *s;
+  if (engine_->stalled() && stages != stages_) engine_->replan("a task moved on to its next stage", now);
+  stages_ = std::move(stages);
   watch_stand_still(c, now);
-  const reactive::PlannedAction* a = engine_->current();
-  if (a != nullptr && a->kind == reactive::ActionKind::Goto) {
+  if (const auto a = current_action(); a && a->is_move()) {
     const auto to = world_.position_of(a->place);
-    const double eta = to ? distance(*to, c.percepts().pose().position) / speed_ : 0.0;
-    engine_->sensed(now, eta);
+    const Vec2 robot = c.percepts().pose().position;
+    const double eta = to ? distance(*to, robot) / speed_ : 0.0;
+    // The state where the move ends, with what the goals say now.
+    engine_->sensed(now, states_->at(a->place, now.time + std::max(0.0, eta), c.percepts().battery));
   }
   engine_->tick(now);
   apply_cancellations(c);

@@ -6,9 +6,11 @@
 #include <string>
 #include <vector>
 
+#include "application/planning_state.hpp"
+#include "application/robot_action.hpp"
+#include "application/task_goals.hpp"
 #include "core/motivation.hpp"
 #include "motivations/world_model.hpp"
-#include "nav/distances_to_places.hpp"
 #include "pddl/model.hpp"
 #include "planner/planner.hpp"
 #include "planner/planner_factory.hpp"
@@ -17,24 +19,27 @@
 namespace mba {
 
 // Plan (rational): the paper's planner as one motivational source among
-// others. It turns the DTW's Deliver-Message and Guard tasks into goals,
-// the robot's nearest waypoint and the time into the state, and the events
-// of the DTW into Algorithm 1's; the plan's current action becomes a
-// ProceedTo (source P) or, during a Guard, a Rest, and it discourages
-// Select Task's choices that contradict the plan. Switched off, failing or
-// waiting for the planner, it recommends nothing and Select Task leads.
-// While a Recharge is open it stands back: charging beats everything.
+// others. It turns the DTW's high-level tasks into goals and the robot's
+// place and the time into the state, as the application's planning model
+// says, and the events of the DTW into Algorithm 1's; the plan's current
+// action becomes a ProceedTo (source P) or, for an action that holds the
+// robot (a Guard), a Rest, and it discourages Select Task's choices that
+// contradict the plan. Switched off, failing or waiting for the planner, it
+// recommends nothing and Select Task leads. While a Recharge is open it
+// stands back: charging beats everything.
 class PlanMotivation final : public Motivation {
  public:
   // Settings (all optional): enabled, engine (builtin | external | a preset),
-  // command, speed (m/s the plan assumes), top_speed (m/s: a Guard is given
-  // up only when not even this reaches it), message_seconds, guard_early
-  // (seconds before a Guard's start the robot may take up position),
-  // latency (seconds, or "measured"), time_limit, max_expansions,
-  // timeout_margin, timeout_slack, priorities {guard, delivery},
-  // stand_still (seconds the robot may stand still away from every task
-  // before Plan stands back), period. `others` makes the engines the
-  // planner module does not know ("remote": a planner process).
+  // command, speed (m/s the plan assumes), top_speed (m/s: a goal with a
+  // deadline is given up only when not even this reaches it), leg_overhead,
+  // any constant of the application by its name (the paper's
+  // message_seconds, guard_early), latency (seconds, or "measured"),
+  // time_limit, max_expansions, timeout_margin, timeout_slack, priorities
+  // {type: number}, stand_still (seconds the robot may stand still away
+  // from every task before Plan stands back), period. `others` makes the
+  // engines the planner module does not know ("remote": a planner process).
+  // Throws std::invalid_argument when enabled for an application that has
+  // no planning model.
   PlanMotivation(const WorldModel& world, const PluginConfig& config, const planner::PlannerMaker& others = {});
   ~PlanMotivation() override;
 
@@ -50,31 +55,40 @@ class PlanMotivation final : public Motivation {
   std::vector<reactive::EngineNotice> take_notices();
 
  private:
-  planner::RobotNow robot_now(const MotivationContext& c) const;
+  reactive::State state_now(const MotivationContext& c) const;
   // The robot standing still away from every task while following the plan:
   // the plan makes no progress, and Plan stands back.
-  void watch_stand_still(const MotivationContext& c, const planner::RobotNow& now);
+  void watch_stand_still(const MotivationContext& c, const reactive::State& now);
   [[nodiscard]] bool at_a_task(const MotivationContext& c) const;
-  void follow_progress(MotivationContext& c, const planner::RobotNow& now);
-  void sync_goals(MotivationContext& c, const planner::RobotNow& now);
+  void follow_progress(MotivationContext& c, const reactive::State& now);
+  // The goals the DTW's tasks make now.
+  [[nodiscard]] std::vector<app::TaskGoal> wanted_goals(const MotivationContext& c, double now) const;
+  // Gives the engine the new parts of goals it has.
+  void refresh_goals(std::vector<app::TaskGoal>& wanted);
+  // Tells the engine of the goals added and ended.
+  void sync_goals(MotivationContext& c, std::vector<app::TaskGoal> wanted, const reactive::State& now);
   void apply_cancellations(MotivationContext& c);
   void express(MotivationContext& c);
   void withdraw(MotivationContext& c);
-  std::optional<reactive::Goal> goal_of(const Task& task) const;
-  std::string goal_name(const Task& task, char prefix) const;
+  // The current action as the robot does it; nothing without a plan.
+  [[nodiscard]] std::optional<app::RobotAction> current_action() const;
+  // The open tasks of the types that plan, in id order.
+  [[nodiscard]] std::vector<Task> planned_tasks(const TaskWorkspace& dtw) const;
+  // The first still open of the tasks a goal stands for.
+  [[nodiscard]] std::optional<Task> open_task_of(const TaskWorkspace& dtw, const std::string& goal) const;
 
   const WorldModel& world_;
-  nav::DistancesToPlaces distances_;
-  double leg_overhead_ = 1.0;
+  const app::Application& app_;
   Duration period_;
   bool enabled_ = false;
   double speed_ = 0.4;
-  double guard_early_ = 10.0;
-  reactive::GoalPriorities priorities_;
-  pddl::Domain domain_;
+  std::map<std::string, double, std::less<>> constants_;
+  std::unique_ptr<app::PlanningStateMaker> states_;
+  std::unique_ptr<app::GoalMaker> goal_maker_;
   std::unique_ptr<planner::Planner> planner_;
   std::unique_ptr<reactive::ReactiveEngine> engine_;
-  std::map<std::string, TaskId> task_of_goal_;
+  std::map<std::string, std::vector<TaskId>> tasks_of_goal_;
+  std::map<std::string, reactive::Goal> goals_;  // as last given to the engine
   std::vector<reactive::EngineNotice> notices_;
   TaskId proceed_{};
   TaskId rest_{};
@@ -83,7 +97,7 @@ class PlanMotivation final : public Motivation {
   double stand_still_limit_ = 30.0;
   Vec2 still_at_{};
   TimePoint still_since_{};
-  std::optional<std::string> carrying_;  // as last seen: a message got is an event
+  std::map<TaskId, std::string> stages_;  // as last seen: a task moving on is an event
 };
 
 }  // namespace mba

@@ -5,6 +5,7 @@
 #include <variant>
 #include <vector>
 
+#include "core/parameters.hpp"
 #include "geometry/mission_time.hpp"
 
 namespace mba {
@@ -22,6 +23,18 @@ struct DeliverRequest {
   std::optional<double> priority;
 };
 
+// A task of any type the application declares, with its parameters as
+// the declaration says (a Guard: area, start, duration).
+struct TaskRequest {
+  std::string type;
+  Parameters params;
+  std::optional<double> priority;  // for the planner; its default by type when absent
+};
+
+// The paper's shorthand requests as what they ask for.
+[[nodiscard]] TaskRequest to_task_request(const GuardRequest& guard);
+[[nodiscard]] TaskRequest to_task_request(const DeliverRequest& delivery);
+
 struct CancelRequest {
   std::string id;  // the request to cancel
 };
@@ -30,7 +43,7 @@ struct CancelRequest {
 struct UserRequest {
   TimePoint at;
   std::string id;
-  std::variant<GuardRequest, DeliverRequest, CancelRequest> what;
+  std::variant<GuardRequest, DeliverRequest, CancelRequest, TaskRequest> what;
 };
 
 }  // namespace mba

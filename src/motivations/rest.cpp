@@ -1,22 +1,53 @@
 #include "motivations/rest.hpp"
 
-#include "motivations/paper_tasks.hpp"
+#include "application/recipe.hpp"
+#include "motivations/framework_tasks.hpp"
 #include "motivations/task_queries.hpp"
 
 namespace mba {
+namespace {
+
+// The time a task's period ends; nothing for a task without one.
+std::optional<TimePoint> period_end(const app::TaskType* type, const Task& task) {
+  if (type == nullptr || !type->period) return std::nullopt;
+  const auto* start = task.params.get<TimePoint>(type->period->start);
+  const auto* duration = task.params.get<Duration>(type->period->duration);
+  if (start == nullptr || duration == nullptr) return std::nullopt;
+  return *start + *duration;
+}
+
+std::optional<TimePoint> period_start(const app::TaskType* type, const Task& task) {
+  if (type == nullptr || !type->period) return std::nullopt;
+  const auto* start = task.params.get<TimePoint>(type->period->start);
+  return start != nullptr ? std::optional{*start} : std::nullopt;
+}
+
+}  // namespace
 
 RestMotivation::RestMotivation(const WorldModel& world, const PluginConfig& c)
     : world_(world),
-      message_time_(seconds(c.value("message_seconds", 5.0))),
+      constants_(app::constants_with(world.application, c)),
       full_battery_(c.value("full_battery", 0.95)),
       period_(seconds(c.value("period", 0.2))) {}
 
+const app::Stage* RestMotivation::stage_of(const Task& task) const {
+  const app::TaskType* type = world_.type_of(task);
+  return type != nullptr ? app::current_stage(*type, task) : nullptr;
+}
+
 bool RestMotivation::stay_done(MotivationContext& c, const Task& task, TimePoint since) {
-  if (task.type == tasks::kGuard) {
-    return c.now() >= *task.params.get<TimePoint>("start") + *task.params.get<Duration>("duration");
-  }
   if (task.type == tasks::kRecharge) return c.percepts().battery >= full_battery_;
-  return c.now() - since >= message_time_;
+  const app::Stage* stage = stage_of(task);
+  if (stage == nullptr) return true;
+  switch (stage->stay.kind) {
+    case app::StayRule::Kind::Period: return c.now() >= period_end(world_.type_of(task), task).value_or(c.now());
+    case app::StayRule::Kind::Seconds: break;
+  }
+  const double wait = stage->stay.seconds.evaluate([&](std::string_view name) -> std::optional<double> {
+    const auto it = constants_.find(name);
+    return it != constants_.end() ? std::optional{it->second} : std::nullopt;
+  });
+  return c.now() - since >= seconds(wait);
 }
 
 void RestMotivation::end_stay(MotivationContext& c, TaskId task, TaskStatus rest_status) {
@@ -28,12 +59,15 @@ void RestMotivation::end_stay(MotivationContext& c, TaskId task, TaskStatus rest
 
 void RestMotivation::complete(MotivationContext& c, const Task& task) {
   end_stay(c, task.id, TaskStatus::Succeeded);
-  if (task.type == tasks::kDeliver) {
-    const auto* stage = task.params.get<std::string>("stage");
-    if (stage == nullptr || *stage == tasks::kStageGet) {
-      Parameters next = task.params;
-      next.set("stage", std::string{tasks::kStageGive});
-      c.workspace().modify(task.id, std::move(next));
+  // On to the recipe's next stage, if it has one.
+  const app::TaskType* type = world_.type_of(task);
+  const app::Stage* stage = stage_of(task);
+  if (type != nullptr && stage != nullptr) {
+    const std::size_t next = app::stage_index(*type, *stage) + 1;
+    if (next < type->recipe.size()) {
+      Parameters params = task.params;
+      params.set("stage", type->recipe[next].name);
+      c.workspace().modify(task.id, std::move(params));
       return;
     }
   }
@@ -54,19 +88,22 @@ void RestMotivation::tick(MotivationContext& c) {
   }
   const bool recharging = !open_tasks(dtw, tasks::kRecharge).empty();
   const Vec2 robot = c.percepts().pose().position;
-  for (std::string_view type : {tasks::kRecharge, tasks::kGuard, tasks::kDeliver}) {
-    for (const Task& task : open_tasks(dtw, type)) {
-      if (recharging && type != tasks::kRecharge) {
+  std::vector<std::string> types{std::string{tasks::kRecharge}};
+  for (const app::TaskType& t : world_.application.types) types.push_back(t.info.name);
+  for (const std::string& type_name : types) {
+    for (const Task& task : open_tasks(dtw, type_name)) {
+      if (recharging && type_name != tasks::kRecharge) {
         end_stay(c, task.id, TaskStatus::Cancelled);  // charging first
         continue;
       }
-      if (type == tasks::kGuard &&
-          c.now() >= *task.params.get<TimePoint>("start") + *task.params.get<Duration>("duration") &&
-          !stays_.contains(task.id)) {
+      const app::TaskType* type = world_.type_of(task);
+      const app::Stage* stage = stage_of(task);
+      const bool in_period = stage != nullptr && stage->stay.kind == app::StayRule::Kind::Period;
+      if (in_period && c.now() >= period_end(type, task).value_or(TimePoint::max()) && !stays_.contains(task.id)) {
         finish(dtw, task.id, TaskStatus::Failed);  // its period passed without the robot there
         continue;
       }
-      const auto place = next_location(task);
+      const auto place = world_.next_location(task);
       const auto stay = stays_.find(task.id);
       if (stay == stays_.end()) {
         // Stays at the place the robot is at run side by side: two Guards
@@ -79,9 +116,9 @@ void RestMotivation::tick(MotivationContext& c) {
         if (task.status == TaskStatus::Pending) dtw.set_status(task.id, TaskStatus::Active);
         continue;
       }
-      // Waiting for a Guard to begin, the robot may be sent elsewhere first
+      // Waiting for a period to begin, the robot may be sent elsewhere first
       // (the planner does so): the stay ends, and starts again on return.
-      if (type == tasks::kGuard && c.now() < *task.params.get<TimePoint>("start") && place &&
+      if (in_period && c.now() < period_start(type, task).value_or(TimePoint::min()) && place &&
           !world_.is_at(*place, robot)) {
         end_stay(c, task.id, TaskStatus::Cancelled);
         continue;

@@ -7,14 +7,16 @@
 
 namespace mba {
 
-// Rest (instinctual): keeps the robot where a task needs it to stay. At a
-// Guard's area it rests until the guard period is over (and fails the Guard
-// once its period has passed without it); at a Deliver-Message's `from` and
-// `to` it stops briefly to get and to give the message; at the dock, during
-// a Recharge, until the battery is full. It completes those tasks. Stays for
+// Rest (instinctual): keeps the robot where a task needs it to stay, as the
+// stage of its recipe it is at says: through a period (a Guard's: it fails
+// the task once its period has passed without the robot there), for some
+// seconds (a Deliver-Message's stops to get and to give the message), or,
+// during a Recharge at the dock, until the battery is full. It moves the
+// task on to its next stage, and completes it after the last. Stays for
 // several tasks at one place run side by side.
 //
-// Settings: message_seconds (5), full_battery (0.95), period (0.2 s).
+// Settings: any constant of the application by its name (the paper's
+// message_seconds, 5), full_battery (0.95), period (0.2 s).
 class RestMotivation final : public Motivation {
  public:
   RestMotivation(const WorldModel& world, const PluginConfig& config);
@@ -30,11 +32,12 @@ class RestMotivation final : public Motivation {
 
   // Whether the stay for `task` is over; `since` is when it began.
   bool stay_done(MotivationContext& c, const Task& task, TimePoint since);
+  [[nodiscard]] const app::Stage* stage_of(const Task& task) const;
   void complete(MotivationContext& c, const Task& task);
   void end_stay(MotivationContext& c, TaskId task, TaskStatus rest_status);
 
   const WorldModel& world_;
-  Duration message_time_;
+  std::map<std::string, double, std::less<>> constants_;
   double full_battery_;
   Duration period_;
   std::map<TaskId, Stay> stays_;  // by the task stayed for

@@ -2,7 +2,7 @@
 
 #include <limits>
 
-#include "motivations/paper_tasks.hpp"
+#include "motivations/framework_tasks.hpp"
 #include "motivations/task_queries.hpp"
 
 namespace mba {
@@ -36,15 +36,16 @@ void SelectTask::tick(MotivationContext& c) {
   const Vec2 robot = c.percepts().pose().position;
   std::vector<Task> candidates = open_tasks(dtw, tasks::kRecharge);
   if (candidates.empty()) {
-    for (std::string_view type : {tasks::kGuard, tasks::kDeliver}) {
-      for (Task& t : open_tasks(dtw, type)) candidates.push_back(std::move(t));
+    for (const app::TaskType& type : world_.application.types) {
+      if (type.recipe.empty()) continue;
+      for (Task& t : open_tasks(dtw, type.info.name)) candidates.push_back(std::move(t));
     }
   }
   const Task* best = nullptr;
   std::string best_place;
   double best_distance = std::numeric_limits<double>::infinity();
   for (const Task& t : candidates) {
-    const auto place = next_location(t);
+    const auto place = world_.next_location(t);
     const auto at = place ? world_.position_of(*place) : std::nullopt;
     if (!at) continue;
     const double d = distance(*at, robot);

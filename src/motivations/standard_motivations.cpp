@@ -17,8 +17,7 @@ void register_standard_motivations(MotivationRegistry& registry, const WorldMode
   registry.add(
       "Obey",
       [requests, &world, inbox](const PluginConfig&) -> std::unique_ptr<Motivation> {
-        if (inbox == nullptr) return std::make_unique<Obey>(requests);
-        return std::make_unique<Obey>(requests, world, *inbox);
+        return std::make_unique<Obey>(requests, world, inbox);
       },
       {"O"}, "turns the user's requests into tasks: the scenario's, and with an inbox those that arrive");
   registry.add<Explore>("Explore", {"E"}, "Explore, Localize, and Wander when idle");

@@ -1,6 +1,6 @@
 #include "motivations/survive.hpp"
 
-#include "motivations/paper_tasks.hpp"
+#include "motivations/framework_tasks.hpp"
 #include "motivations/task_queries.hpp"
 
 namespace mba {

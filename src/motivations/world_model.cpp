@@ -1,6 +1,7 @@
 #include "motivations/world_model.hpp"
 
-#include "motivations/paper_tasks.hpp"
+#include "application/recipe.hpp"
+#include "motivations/framework_tasks.hpp"
 
 namespace mba {
 
@@ -25,18 +26,18 @@ bool WorldModel::is_near(const std::string& name, Vec2 robot, double slack) cons
   return p && distance(*p, robot) <= radius_of(name) + slack;
 }
 
-std::optional<std::string> next_location(const Task& task) {
-  const auto waypoint = [&](const char* key) -> std::optional<std::string> {
-    const auto* w = task.params.get<WaypointRef>(key);
-    return w ? std::optional{w->name} : std::nullopt;
-  };
-  if (task.type == tasks::kGuard) return waypoint("area");
+bool WorldModel::is_high_level(std::string_view type) const {
+  if (type == tasks::kRecharge) return true;
+  const app::TaskType* t = application.find(type);
+  return t != nullptr && !t->recipe.empty();
+}
+
+std::optional<std::string> WorldModel::next_location(const Task& task) const {
   if (task.type == tasks::kRecharge) return std::string{tasks::kDock};
-  if (task.type == tasks::kDeliver) {
-    const auto* stage = task.params.get<std::string>("stage");
-    return stage != nullptr && *stage == tasks::kStageGive ? waypoint("to") : waypoint("from");
-  }
-  return std::nullopt;
+  const app::TaskType* type = type_of(task);
+  if (type == nullptr) return std::nullopt;
+  const app::Stage* stage = app::current_stage(*type, task);
+  return stage != nullptr ? app::place_of(*stage, task) : std::nullopt;
 }
 
 }  // namespace mba

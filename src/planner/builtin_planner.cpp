@@ -19,6 +19,13 @@ PlanResult BuiltinPlanner::plan(const PlanRequest& request, std::stop_token stop
   options.anytime = request.anytime;
   options.deadline = std::chrono::steady_clock::now() + request.time_limit;
   if (request.max_expansions > 0) options.max_expansions = request.max_expansions;
+  // Every improvement, in order: the best may fail as printed where an
+  // earlier one does not.
+  std::vector<pddl::Plan> found;
+  options.on_plan = [&found, report = options_.on_plan](const pddl::Plan& p, double objective) {
+    found.push_back(p);
+    if (report) report(p, objective);
+  };
   TemporalSearch search(task, options);
   const SearchOutcome outcome = search.run(stop);
   result.statistics = outcome.statistics;
@@ -41,15 +48,32 @@ PlanResult BuiltinPlanner::plan(const PlanRequest& request, std::stop_token stop
     return result;
   }
   // Checked as it will be printed, so that a printed plan validates too.
-  const pddl::Plan plan = pddl::on_print_grid(*outcome.best);
-  const pddl::ValidationResult check =
-      pddl::validate(task, plan, pddl::ValidationOptions{.tolerance = options.tolerance});
+  // Times on the print grid can break a plan whose numbers sit on a bound
+  // (IPC 2002 rovers: a rover recharged to exactly the 80 its next recharge
+  // allows, by a duration rounded up): then the best earlier plan that
+  // validates as printed is the answer.
+  std::vector<const pddl::Plan*> candidates{&*outcome.best};
+  for (auto it = found.rbegin(); it != found.rend(); ++it) candidates.push_back(&*it);
+  pddl::Plan plan;
+  pddl::ValidationResult check;
+  std::string first_problem;
+  bool is_best = true;
+  for (const pddl::Plan* candidate : candidates) {
+    plan = pddl::on_print_grid(*candidate);
+    check = pddl::validate(task, plan, pddl::ValidationOptions{.tolerance = options.tolerance});
+    if (check.valid) break;
+    if (first_problem.empty()) first_problem = check.describe();
+    is_best = false;
+  }
   if (!check.valid) {
     result.status = PlanStatus::Failed;
-    result.message = "the built-in planner produced a plan that does not validate: " + check.describe();
+    result.message = "the built-in planner produced a plan that does not validate: " + first_problem;
     return result;
   }
-  result.status = outcome.proven_optimal ? PlanStatus::SolvedOptimal : PlanStatus::Solved;
+  if (!is_best)
+    result.message =
+        "the best plan found does not validate as printed (" + first_problem + "): the best earlier one that does";
+  result.status = outcome.proven_optimal && is_best ? PlanStatus::SolvedOptimal : PlanStatus::Solved;
   result.plan = plan;
   result.makespan = check.makespan;
   result.metric = check.metric;

@@ -1,29 +1,60 @@
 #pragma once
 
+#include <optional>
 #include <string>
-#include <variant>
 #include <vector>
 
-#include "planner/robot_problem.hpp"
+#include "pddl/model.hpp"
 
 namespace mba::reactive {
 
-// The paper's "preferences among goals": charging beats everything, a Guard
-// beats a delivery. A scenario may set other values.
-struct GoalPriorities {
-  double guard = 10.0;
-  double delivery = 1.0;
+// A literal that changes at a mission time (seconds): a window opening or
+// closing. The problem made at time t holds those due by t in its initial
+// state and the others as timed initial literals, t subtracted.
+struct TimedFact {
+  double at = 0.0;
+  pddl::Atom atom;
+  bool holds = true;
 };
 
-// One goal G of Algorithm 1: a high-level task the plan must achieve. `id`
-// is its name in the PDDL problem (a message or guard object).
+// What the state or a goal puts in a planning problem, in mission time.
+struct ProblemPart {
+  std::vector<pddl::TypedName> objects;
+  std::vector<pddl::Atom> facts;
+  // Facts of the state that do not hold while this goal is under way (the
+  // robot carrying its message is not free).
+  std::vector<pddl::Atom> retracted;
+  std::vector<pddl::FluentValue> fluents;
+  std::vector<TimedFact> timed;
+  std::vector<pddl::Atom> goal;  // all of them: what achieved means
+};
+
+// One goal G of Algorithm 1: a high-level task, as what it adds to the
+// problem. `id` is its object's name there.
 struct Goal {
   std::string id;
   double priority = 1.0;
-  std::variant<planner::DeliveryGoal, planner::GuardGoal> what;
+  // The latest it can be done by (mission seconds), when it has a window:
+  // such a goal may be given up when no plan meets it. A goal without one
+  // can always wait, and is never given up.
+  std::optional<double> deadline;
+  ProblemPart part;
 };
 
-// The goals as the robot problem generator takes them.
-planner::RobotGoals to_robot_goals(const std::vector<Goal>& goals);
+// The state S, as the planner takes it: the world (places, distances), what
+// holds of the robot now, and how plans are judged.
+struct State {
+  double time = 0.0;  // mission seconds: the plan's time zero
+  ProblemPart world;
+  std::optional<pddl::Metric> metric;
+  // The fluents that differ at the robot's top speed (its speed): a goal is
+  // given up only when not even that reaches it. Empty: no faster speed.
+  std::vector<pddl::FluentValue> at_top_speed;
+};
+
+// The problem of reaching `goals` from `state`, at the average speed or the
+// top one. Duplicate objects and facts are written once.
+[[nodiscard]] pddl::Problem make_problem(const pddl::Domain& domain, const State& state, const std::vector<Goal>& goals,
+                                         bool at_top_speed = false);
 
 }  // namespace mba::reactive

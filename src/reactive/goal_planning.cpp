@@ -17,32 +17,32 @@ std::string names(const std::vector<Goal>& goals) {
   return out.empty() ? "none" : out;
 }
 
-bool has_deadline(const Goal& g) { return std::holds_alternative<planner::GuardGoal>(g.what); }
+bool has_deadline(const Goal& g) { return g.deadline.has_value(); }
 
-// Beyond this many Guards, the sets to keep are not all tried: one is
+// Beyond this many goals with a deadline, the sets to keep are not all tried: one is
 // dropped at a time, the least valuable first.
-constexpr std::size_t kExhaustiveGuards = 6;
+constexpr std::size_t kExhaustiveTimed = 6;
 
-// The sets of Guards to try keeping, best first: the highest sum of
-// priorities, then the most Guards, then the set that frees the robot
-// soonest (its last Guard's end earliest: as in interval scheduling, it
+// The sets of goals with a deadline to try keeping, best first: the highest sum of
+// priorities, then the most goals, then the set that frees the robot
+// soonest (its last deadline earliest: as in interval scheduling, it
 // leaves the most room for what is requested next), then those requested
-// earliest. Each is a bit mask over `guards`; the full set and the empty one
+// earliest. Each is a bit mask over `timed`; the full set and the empty one
 // are left out.
-std::vector<unsigned> keep_orders(const std::vector<Goal>& guards) {
-  const unsigned full = (1U << guards.size()) - 1U;
+std::vector<unsigned> keep_orders(const std::vector<Goal>& timed) {
+  const unsigned full = (1U << timed.size()) - 1U;
   std::vector<unsigned> masks;
   for (unsigned m = 1; m < full; ++m) masks.push_back(m);
   const auto value = [&](unsigned m) {
     double v = 0.0;
-    for (std::size_t i = 0; i < guards.size(); ++i)
-      if ((m >> i & 1U) != 0U) v += guards[i].priority;
+    for (std::size_t i = 0; i < timed.size(); ++i)
+      if ((m >> i & 1U) != 0U) v += timed[i].priority;
     return v;
   };
   const auto frees_at = [&](unsigned m) {
     double end = 0.0;
-    for (std::size_t i = 0; i < guards.size(); ++i)
-      if ((m >> i & 1U) != 0U) end = std::max(end, std::get<planner::GuardGoal>(guards[i].what).latest_end);
+    for (std::size_t i = 0; i < timed.size(); ++i)
+      if ((m >> i & 1U) != 0U) end = std::max(end, *timed[i].deadline);
     return end;
   };
   // Earliest requested first: the mask whose lowest differing bit is set.
@@ -67,13 +67,10 @@ GoalPlan plan_for_goals(const pddl::Domain& domain, planner::Planner& planner, c
                         std::stop_token stop) {
   GoalPlan out;
   const double cpu_start = cpu_now();
-  planner::RobotWorld fast = request.world;
-  if (request.top_speed && *request.top_speed > fast.speed) fast.speed = *request.top_speed;
-  const bool has_fast = fast.speed > request.world.speed;
+  const bool has_fast = !request.at_top_speed && !request.now.at_top_speed.empty();
   // One call; nullopt when the planner itself failed or was cancelled.
-  const auto attempt = [&](const planner::RobotWorld& world,
-                           const std::vector<Goal>& subset) -> std::optional<planner::PlanResult> {
-    const pddl::Problem problem = planner::make_robot_problem(domain, world, request.now, to_robot_goals(subset));
+  const auto attempt = [&](bool fast, const std::vector<Goal>& subset) -> std::optional<planner::PlanResult> {
+    const pddl::Problem problem = make_problem(domain, request.now, subset, fast || request.at_top_speed);
     planner::PlanRequest call{&domain, &problem, request.time_limit, request.anytime, request.max_expansions};
     planner::PlanResult r = planner.plan(call, stop);
     ++out.calls;
@@ -111,28 +108,28 @@ GoalPlan plan_for_goals(const pddl::Domain& domain, planner::Planner& planner, c
       out.summary = "no goal left";
       return true;
     }
-    if (auto r = attempt(request.world, subset); r && r->has_plan()) {
+    if (auto r = attempt(false, subset); r && r->has_plan()) {
       adopt(*r, subset, false);
     } else if (!gave_up() && has_fast) {
-      if (r = attempt(fast, subset); r && r->has_plan()) adopt(*r, subset, true);
+      if (r = attempt(true, subset); r && r->has_plan()) adopt(*r, subset, true);
     }
     return out.found;
   };
   const auto speed_note = has_fast ? std::string{" even at the robot's top speed"} : std::string{};
 
   if (try_both(request.goals) || gave_up()) return finish();
-  std::vector<Goal> deliveries;
-  std::vector<Goal> guards;
-  for (const Goal& g : request.goals) (has_deadline(g) ? guards : deliveries).push_back(g);
-  // Only Guards can be out of reach; without them there must be a plan.
+  std::vector<Goal> patient;
+  std::vector<Goal> timed;
+  for (const Goal& g : request.goals) (has_deadline(g) ? timed : patient).push_back(g);
+  // Only goals with a deadline can be out of reach; without them there must be a plan.
   const auto stuck = [&] {
     out.stuck = true;
     out.summary = fmt::format("no plan for {}, which have no deadline: the state or the planner is at fault",
-                              deliveries.empty() ? "the Guards" : names(deliveries));
+                              patient.empty() ? "the goals with a deadline" : names(patient));
     return finish();
   };
-  if (guards.empty()) return stuck();
-  // The deliveries and `kept`, in the order the goals came.
+  if (timed.empty()) return stuck();
+  // The goals without a deadline and `kept`, in the order the goals came.
   const auto with = [&](const std::vector<Goal>& kept) {
     std::vector<Goal> subset;
     for (const Goal& g : request.goals)
@@ -141,26 +138,26 @@ GoalPlan plan_for_goals(const pddl::Domain& domain, planner::Planner& planner, c
   };
   const auto drop = [&](const Goal& g, std::string reason) { out.dropped.push_back({g, std::move(reason)}); };
   if (request.drop_first) {
-    const auto it = std::ranges::find(guards, *request.drop_first, &Goal::id);
-    if (it != guards.end()) {
+    const auto it = std::ranges::find(timed, *request.drop_first, &Goal::id);
+    if (it != timed.end()) {
       drop(*it, request.drop_reason);
-      guards.erase(it);
-      if (try_both(with(guards)) || gave_up()) return finish();
+      timed.erase(it);
+      if (try_both(with(timed)) || gave_up()) return finish();
     }
   }
-  if (!deliveries.empty()) {
-    const auto r = attempt(fast, deliveries);
+  if (!patient.empty()) {
+    const auto r = attempt(has_fast, patient);
     if (gave_up()) return finish();
     if (!r->has_plan()) {
-      out.dropped.clear();  // the Guards are not what stands in the way
+      out.dropped.clear();  // the goals with a deadline are not what stands in the way
       return stuck();
     }
   }
-  if (guards.size() <= kExhaustiveGuards) {
-    for (const unsigned mask : keep_orders(guards)) {
+  if (timed.size() <= kExhaustiveTimed) {
+    for (const unsigned mask : keep_orders(timed)) {
       std::vector<Goal> kept;
       std::vector<Goal> left;
-      for (std::size_t i = 0; i < guards.size(); ++i) ((mask >> i & 1U) != 0U ? kept : left).push_back(guards[i]);
+      for (std::size_t i = 0; i < timed.size(); ++i) ((mask >> i & 1U) != 0U ? kept : left).push_back(timed[i]);
       const std::vector<Goal> subset = with(kept);
       if (!try_both(subset)) {
         if (gave_up()) return finish();
@@ -171,19 +168,19 @@ GoalPlan plan_for_goals(const pddl::Domain& domain, planner::Planner& planner, c
     }
   } else {
     // The least valuable first; among equals, the latest requested.
-    while (guards.size() > 1) {
-      std::size_t least = guards.size() - 1;
-      for (std::size_t i = guards.size(); i-- > 0;)
-        if (guards[i].priority < guards[least].priority) least = i;
-      const Goal g = guards[least];
-      guards.erase(guards.begin() + static_cast<std::ptrdiff_t>(least));
+    while (timed.size() > 1) {
+      std::size_t least = timed.size() - 1;
+      for (std::size_t i = timed.size(); i-- > 0;)
+        if (timed[i].priority < timed[least].priority) least = i;
+      const Goal g = timed[least];
+      timed.erase(timed.begin() + static_cast<std::ptrdiff_t>(least));
       drop(g, fmt::format("it is among the least valuable and no plan meets the others with it{}", speed_note));
-      if (try_both(with(guards)) || gave_up()) return finish();
+      if (try_both(with(timed)) || gave_up()) return finish();
     }
   }
-  // No Guard can be kept with the deliveries.
-  for (const Goal& g : guards) drop(g, fmt::format("no plan reaches it{}", speed_note));
-  if (try_both(deliveries) && deliveries.empty()) out.summary = "no goal can be met";
+  // No goal with a deadline can be kept with the others.
+  for (const Goal& g : timed) drop(g, fmt::format("no plan reaches it{}", speed_note));
+  if (try_both(patient) && patient.empty()) out.summary = "no goal can be met";
   return finish();
 }
 

@@ -8,7 +8,6 @@
 #include "pddl/model.hpp"
 #include "pddl/plan.hpp"
 #include "planner/planner.hpp"
-#include "planner/robot_problem.hpp"
 #include "reactive/goal.hpp"
 
 namespace mba::reactive {
@@ -24,8 +23,8 @@ struct GoalPlan {
   bool found = false;
   bool planner_failed = false;  // it could not run or answer: nothing is dropped then
   bool cancelled = false;
-  // No plan even for the deliveries alone, which have no deadline: the state
-  // or the planner is at fault, not the goals, and nothing is dropped.
+  // No plan even for the goals without a deadline alone: the state or the
+  // planner is at fault, not the goals, and nothing is dropped.
   bool stuck = false;
   bool at_top_speed = false;  // the plan holds only if the robot goes at its top speed
   pddl::Plan plan;
@@ -39,11 +38,9 @@ struct GoalPlan {
 };
 
 struct GoalPlanningRequest {
-  planner::RobotWorld world;  // at the robot's average speed: what plans are made with
-  // The robot's top speed: a Guard is given up only when not even that
-  // reaches it (empty: the world's speed).
-  std::optional<double> top_speed;
-  planner::RobotNow now;
+  State now;  // at the robot's average speed: what plans are made with
+  // Plan at the top speed only (the improvement of a plan that holds only there).
+  bool at_top_speed = false;
   std::vector<Goal> goals;
   // Algorithm 1: when the plan cannot be mended after an action failed or
   // timed out, the goal that action served goes first.
@@ -55,14 +52,14 @@ struct GoalPlanningRequest {
 };
 
 // Plans for all the goals at the average speed, then at the top speed. If
-// neither gives a plan, some Guards cannot be met: `drop_first` (the goal of
-// an action that failed) goes first if it is a Guard, then the most valuable
-// set of the others that a plan meets is kept (the highest sum of
-// priorities, then the most Guards, then the set whose last Guard ends
-// first, then the earliest requested), and the
-// rest are dropped, each with its reason. A delivery has no deadline: it is
-// never dropped, only planned after the rest; when not even the deliveries
-// alone can be planned, nothing is dropped and the result is `stuck`.
+// neither gives a plan, some goals with a deadline cannot be met:
+// `drop_first` (the goal of an action that failed) goes first if it has a
+// deadline, then the most valuable set of the others that a plan meets is
+// kept (the highest sum of priorities, then the most goals, then the set
+// whose last deadline comes first, then the earliest requested), and the
+// rest are dropped, each with its reason. A goal without a deadline is
+// never dropped, only planned after the rest; when not even those alone
+// can be planned, nothing is dropped and the result is `stuck`.
 GoalPlan plan_for_goals(const pddl::Domain& domain, planner::Planner& planner, const GoalPlanningRequest& request,
                         std::stop_token stop);
 

@@ -42,25 +42,14 @@ GoalPlanningRequest improvement_of(GoalPlanningRequest job, const GoalPlan& quic
   job.drop_first.reset();
   job.anytime = true;
   // A first plan that holds only at the top speed is improved at it.
-  if (quick.at_top_speed && job.top_speed) job.world.speed = *job.top_speed;
+  if (quick.at_top_speed) job.at_top_speed = true;
   return job;
-}
-
-// Each Guard action's goals: the Guards it stands for, merged in the problem.
-void name_merged_guards(std::vector<PlannedAction>& plan, const std::vector<Goal>& goals) {
-  const auto merged = planner::merge_overlapping_guards(to_robot_goals(goals).guards);
-  for (PlannedAction& a : plan) {
-    if (a.kind != ActionKind::Guard) continue;
-    const auto it = std::ranges::find_if(merged, [&](const auto& m) { return m.guard.name == a.goal; });
-    a.guards = it != merged.end() ? it->members : std::vector<std::string>{a.goal};
-  }
 }
 
 }  // namespace
 
-ReactiveEngine::ReactiveEngine(const pddl::Domain& domain, planner::Planner& planner, planner::RobotWorld world,
-                               EngineOptions options)
-    : domain_(domain), planner_(planner), world_(std::move(world)), options_(options) {}
+ReactiveEngine::ReactiveEngine(const pddl::Domain& domain, planner::Planner& planner, EngineOptions options)
+    : domain_(domain), planner_(planner), options_(options) {}
 
 ReactiveEngine::~ReactiveEngine() { cancel_call(); }
 
@@ -86,7 +75,7 @@ void ReactiveEngine::clear() {
   stalled_ = false;
 }
 
-void ReactiveEngine::replan(const std::string& reason, const planner::RobotNow& now) {
+void ReactiveEngine::replan(const std::string& reason, const State& now) {
   progress();
   request(reason, now);
 }
@@ -105,8 +94,8 @@ bool ReactiveEngine::missed(const PlannedAction& a, double now, const std::strin
   return true;
 }
 
-void ReactiveEngine::request(const std::string& reason, const planner::RobotNow& now,
-                             std::optional<std::string> drop_first, std::string drop_reason) {
+void ReactiveEngine::request(const std::string& reason, const State& now, std::optional<std::string> drop_first,
+                             std::string drop_reason) {
   cancel_call();  // a newer event: the call still running is superseded
   stalled_ = false;
   if (goals_.empty()) {
@@ -117,15 +106,9 @@ void ReactiveEngine::request(const std::string& reason, const planner::RobotNow&
   auto call = std::make_unique<Call>();
   call->reason = reason;
   call->requested_at = now.time;
-  GoalPlanningRequest job{world_,
-                          options_.top_speed,
-                          now,
-                          goals_,
-                          std::move(drop_first),
-                          std::move(drop_reason),
-                          options_.time_limit,
-                          options_.max_expansions,
-                          false};
+  GoalPlanningRequest job{
+      now,  false, goals_, std::move(drop_first), std::move(drop_reason), options_.time_limit, options_.max_expansions,
+      false};
   const bool improve = options_.anytime;
   if (options_.threaded) {
     Call* target = call.get();
@@ -185,14 +168,13 @@ void ReactiveEngine::adopt(const GoalPlan& r, const std::string& reason, double 
   }
   // The plan's times are those of the state it was made from; the robot is
   // behind it by the latency, which the projection and timeouts allow for.
-  plan_ = to_actions(r.plan, origin);
+  plan_ = to_actions(r.plan, origin, goals_);
   plan_at_top_speed_ = r.at_top_speed;
-  name_merged_guards(plan_, goals_);
   index_ = 0;
   current_since_ = now;
 }
 
-void ReactiveEngine::new_goal(Goal goal, const planner::RobotNow& now) {
+void ReactiveEngine::new_goal(Goal goal, const State& now) {
   const std::string id = goal.id;
   std::erase_if(goals_, [&](const Goal& g) { return g.id == id; });
   goals_.push_back(std::move(goal));
@@ -200,36 +182,41 @@ void ReactiveEngine::new_goal(Goal goal, const planner::RobotNow& now) {
   request(fmt::format("new goal {}", id), now);
 }
 
-void ReactiveEngine::cancelled_goal(const std::string& id, const planner::RobotNow& now, const std::string& why) {
+void ReactiveEngine::update_goal(Goal goal) {
+  const auto it = std::ranges::find(goals_, goal.id, &Goal::id);
+  if (it != goals_.end()) *it = std::move(goal);
+}
+
+void ReactiveEngine::cancelled_goal(const std::string& id, const State& now, const std::string& why) {
   if (std::erase_if(goals_, [&](const Goal& g) { return g.id == id; }) == 0) return;
   progress();
   request(fmt::format("goal {} {}", id, why), now);
 }
 
-void ReactiveEngine::action_completed(const planner::RobotNow& now) {
+void ReactiveEngine::action_completed(const State& now) {
   if (index_ >= plan_.size()) return;
   ++index_;
   current_since_ = now.time;
   progress();
 }
 
-void ReactiveEngine::action_failed(const planner::RobotNow& now) {
+void ReactiveEngine::action_failed(const State& now) {
   const PlannedAction* a = current();
   if (a == nullptr || missed(*a, now.time, "failed")) return;
   request(fmt::format("action {} failed", a->describe()), now, a->goal);
 }
 
-void ReactiveEngine::sensed(const planner::RobotNow& now, double eta) {
+void ReactiveEngine::sensed(const State& now, const State& projected) {
   // A plan that holds only at the top speed is tight by design: projecting
   // it at the average speed would call it late at every step. Its actions'
   // timeouts watch it instead.
   if (call_ || current() == nullptr || plan_at_top_speed_) return;
-  if (projection_valid(now, eta)) return;
+  if (projection_valid(projected)) return;
   notices_.push_back({now.time, "plan_invalid", "", "the rest of the plan, projected from the sensed state, fails"});
   request("sensed data", now);
 }
 
-void ReactiveEngine::tick(const planner::RobotNow& now) {
+void ReactiveEngine::tick(const State& now) {
   if (call_) {
     std::optional<GoalPlan> quick;
     std::optional<GoalPlan> improved;
@@ -278,53 +265,28 @@ void ReactiveEngine::tick(const planner::RobotNow& now) {
             now, a->goal, "its action timed out and no plan reaches it any more");
 }
 
-bool ReactiveEngine::projection_valid(const planner::RobotNow& now, double eta) const {
-  const PlannedAction* a = current();
-  // The state at the end of the current action, when it is a Goto under way;
-  // other actions are short or held by a window, and end as planned.
-  if (a == nullptr || a->kind != ActionKind::Goto) return true;
-  planner::RobotNow projected{a->place, now.time + std::max(0.0, eta), now.carrying};
-  pddl::Problem problem;
-  try {
-    problem = planner::make_robot_problem(domain_, world_, projected, to_robot_goals(goals_));
-  } catch (const std::invalid_argument&) {
-    return false;
-  }
+bool ReactiveEngine::projection_valid(const State& projected) const {
+  if (current() == nullptr) return true;
+  const pddl::Problem problem = make_problem(domain_, projected, goals_);
   // The rest of the plan, each step no earlier than planned and after the
   // one before it.
   pddl::Plan rest;
   double t = 0.0;
-  std::string at = projected.at;
   constexpr double kSeparation = 0.02;
   for (std::size_t i = index_ + 1; i < plan_.size(); ++i) {
     const PlannedAction& s = plan_[i];
+    pddl::PlanStep step = s.step;
     const double start = std::max(t + (i == index_ + 1 ? 0.0 : kSeparation), s.start - projected.time);
-    pddl::PlanStep step;
     step.time = std::max(0.0, start);
     step.duration = s.duration;
-    switch (s.kind) {
-      case ActionKind::Goto:
-        step.action = "goto";
-        step.args = {"r", at, s.place};
-        at = s.place;
-        break;
-      case ActionKind::GetMessage:
-        step.action = "get-message";
-        step.args = {"r", s.goal, s.place};
-        break;
-      case ActionKind::GiveMessage:
-        step.action = "give-message";
-        step.args = {"r", s.goal, s.place};
-        break;
-      case ActionKind::Guard:
-        step.action = "guard";
-        step.args = {"r", s.goal, s.place};
-        break;
-    }
     t = step.time + s.duration;
     rest.steps.push_back(std::move(step));
   }
-  return pddl::validate(pddl::ground(domain_, problem), rest).valid;
+  try {
+    return pddl::validate(pddl::ground(domain_, problem), rest).valid;
+  } catch (const std::exception&) {
+    return false;  // the projected state names what the domain does not have
+  }
 }
 
 }  // namespace mba::reactive

@@ -12,7 +12,6 @@
 
 #include "pddl/model.hpp"
 #include "planner/planner.hpp"
-#include "planner/robot_problem.hpp"
 #include "reactive/goal.hpp"
 #include "reactive/goal_planning.hpp"
 #include "reactive/planned_action.hpp"
@@ -32,9 +31,6 @@ struct EngineOptions {
   std::chrono::milliseconds time_limit{5000};
   std::size_t max_expansions = 100'000;  // built-in planner: determinism over speed
   bool anytime = true;
-  // The robot's top speed (m/s): a Guard is given up only when not even
-  // that reaches it. Empty: the world model's speed.
-  std::optional<double> top_speed;
   // The same action failing or timing out this many times in a row, with no
   // goal added, removed or reached in between, stalls the plan.
   int misses_to_stall = 2;
@@ -57,26 +53,30 @@ struct EngineNotice {
 // Until a result arrives the previous plan stands.
 class ReactiveEngine {
  public:
-  ReactiveEngine(const pddl::Domain& domain, planner::Planner& planner, planner::RobotWorld world,
-                 EngineOptions options = {});
+  ReactiveEngine(const pddl::Domain& domain, planner::Planner& planner, EngineOptions options = {});
   ~ReactiveEngine();
   ReactiveEngine(const ReactiveEngine&) = delete;
   ReactiveEngine& operator=(const ReactiveEngine&) = delete;
 
-  void new_goal(Goal goal, const planner::RobotNow& now);
+  // A new goal, or one given again (the same id): plans again.
+  void new_goal(Goal goal, const State& now);
+  // What a goal adds to the problem moved on (a stage of it done, the robot
+  // holding it): the plan stands, and the next call plans with the new part.
+  void update_goal(Goal goal);
   // A goal withdrawn, or achieved (the DTW says which); `why` goes in the log.
-  void cancelled_goal(const std::string& id, const planner::RobotNow& now, const std::string& why = "cancelled");
-  void action_completed(const planner::RobotNow& now);
-  void action_failed(const planner::RobotNow& now);
-  // SensedData: replans only when the rest of the plan, projected from the
-  // new state, is invalid. `eta`: seconds until a Goto under way arrives.
-  void sensed(const planner::RobotNow& now, double eta);
+  void cancelled_goal(const std::string& id, const State& now, const std::string& why = "cancelled");
+  void action_completed(const State& now);
+  void action_failed(const State& now);
+  // SensedData: replans only when the rest of the plan, from `projected`
+  // (the state at the end of the current action, as the robot's progress
+  // now says it will be), is invalid.
+  void sensed(const State& now, const State& projected);
   // Time passes: delivers a planner result that is due, and raises
   // ActionTimedOut for an action running too long.
-  void tick(const planner::RobotNow& now);
+  void tick(const State& now);
   // Operating conditions changed (the robot was away charging): plan again
   // from `now` for the same goals.
-  void replan(const std::string& reason, const planner::RobotNow& now);
+  void replan(const std::string& reason, const State& now);
   // The plan makes no progress (`why`): it is dropped, and the engine plans
   // again only at the next event that gives it reason to (a goal added,
   // removed or reached, replan()). Its goals stay.
@@ -96,18 +96,17 @@ class ReactiveEngine {
  private:
   struct Call;
 
-  void request(const std::string& reason, const planner::RobotNow& now, std::optional<std::string> drop_first = {},
+  void request(const std::string& reason, const State& now, std::optional<std::string> drop_first = {},
                std::string drop_reason = "its action failed and no plan reaches it any more");
   void cancel_call();
   void adopt(const GoalPlan& result, const std::string& reason, double origin, double now);
-  bool projection_valid(const planner::RobotNow& now, double eta) const;
+  bool projection_valid(const State& projected) const;
   // An action failed or timed out: true when that stalls the plan.
   bool missed(const PlannedAction& a, double now, const std::string& how);
   void progress() { misses_.clear(); }
 
   const pddl::Domain& domain_;
   planner::Planner& planner_;
-  planner::RobotWorld world_;
   EngineOptions options_;
   std::vector<Goal> goals_;
   std::vector<PlannedAction> plan_;

@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 #include <set>
 
+#include "application/application_file.hpp"
+#include "application/paper_application.hpp"
 #include "io/yaml_file.hpp"
 #include "nav/waypoints.hpp"
 
@@ -51,8 +53,8 @@ class ScenarioReader {
     const YAML::Node& root = file_.root();
     file_.require_map(root, "scenario");
     file_.reject_unknown_keys(root,
-                              {"name", "waypoints", "seed", "duration", "end_when_idle", "robot", "planner", "requests",
-                               "people", "doors", "sensors", "behaviors", "motivations"},
+                              {"name", "application", "waypoints", "seed", "duration", "end_when_idle", "robot",
+                               "planner", "requests", "people", "doors", "sensors", "behaviors", "motivations"},
                               "scenario");
     ScenarioSpec s;
     s.file = file_.path();
@@ -62,6 +64,14 @@ class ScenarioReader {
       places_ = nav::load_waypoints(s.waypoints);
     } catch (const FileError& e) {
       file_.fail(root["waypoints"], fmt::format("waypoints: {}", e.what()));
+    }
+    if (root["application"]) {
+      s.application = file_.resolve(file_.get<std::string>(root, "application", "an application file"));
+      try {
+        application_ = app::load_application(s.application);
+      } catch (const FileError& e) {
+        file_.fail(root["application"], fmt::format("application: {}", e.what()));
+      }
     }
     s.seed = file_.get_or<std::uint64_t>(root, "seed", 1, "a whole number");
     if (root["duration"]) s.duration = time(root["duration"], "duration");
@@ -174,7 +184,8 @@ class ScenarioReader {
     int anonymous = 0;
     for (const auto& r : list) {
       file_.require_map(r, "request");
-      file_.reject_unknown_keys(r, {"at", "id", "guard", "deliver", "cancel", "planner"}, "request");
+      file_.reject_unknown_keys(r, {"at", "id", "guard", "deliver", "type", "params", "priority", "cancel", "planner"},
+                                "request");
       if (!r["at"]) file_.fail(r, "request: missing field 'at' (when it is made)");
       const TimePoint at = time(r["at"], "at");
       if (at < last) {
@@ -182,9 +193,11 @@ class ScenarioReader {
                                         format_mm_ss(last)));
       }
       last = at;
-      const int actions =
-          (r["guard"] ? 1 : 0) + (r["deliver"] ? 1 : 0) + (r["cancel"] ? 1 : 0) + (r["planner"] ? 1 : 0);
-      if (actions != 1) file_.fail(r, "request: expected exactly one of guard, deliver, cancel or planner");
+      const int actions = (r["guard"] ? 1 : 0) + (r["deliver"] ? 1 : 0) + (r["type"] ? 1 : 0) + (r["cancel"] ? 1 : 0) +
+                          (r["planner"] ? 1 : 0);
+      if (actions != 1) file_.fail(r, "request: expected exactly one of type, guard, deliver, cancel or planner");
+      if (!r["type"] && r["params"]) file_.fail(r["params"], "params: only a request with a type has them");
+      if (!r["type"] && r["priority"]) file_.fail(r["priority"], "priority: give it inside guard or deliver");
       if (r["planner"]) {
         const auto v = file_.as<std::string>(r["planner"], "planner", "on or off");
         if (v != "on" && v != "off" && v != "true" && v != "false") {
@@ -197,7 +210,9 @@ class ScenarioReader {
       u.at = at;
       u.id = r["id"] ? file_.as<std::string>(r["id"], "id", "a name") : fmt::format("request{}", ++anonymous);
       if (!ids.insert(u.id).second) file_.fail(r["id"], fmt::format("id: '{}' is used twice", u.id));
-      if (const auto g = r["guard"]) {
+      if (const auto t = r["type"]) {
+        u.what = task_request(r);
+      } else if (const auto g = r["guard"]) {
         file_.require_map(g, "guard");
         file_.reject_unknown_keys(g, {"area", "start", "duration", "priority"}, "guard");
         if (!g["area"] || !g["start"] || !g["duration"]) {
@@ -220,6 +235,48 @@ class ScenarioReader {
       }
       s.requests.push_back(std::move(u));
     }
+  }
+
+  // {type: Guard, params: {area: p6, start: "8:00", duration: 200}}: a
+  // task of a type the application declares, each parameter of its kind.
+  TaskRequest task_request(const YAML::Node& r) const {
+    TaskRequest t;
+    t.type = file_.as<std::string>(r["type"], "type", "a task type of the application");
+    const app::TaskType* type = application_.find(t.type);
+    if (type == nullptr) {
+      std::string known;
+      for (const auto& k : application_.types) known += (known.empty() ? "" : ", ") + k.info.name;
+      file_.fail(r["type"], fmt::format("type: the application {} has no task type '{}' (it has: {})",
+                                        application_.name, t.type, known));
+    }
+    const YAML::Node params = r["params"];
+    if (params) file_.require_map(params, "params");
+    for (const ParamSpec& p : type->info.params) {
+      if (p.name == "stage" || p.name == "request" || p.name == "priority") continue;
+      const YAML::Node v = params ? params[p.name] : YAML::Node{};
+      if (!v) {
+        if (p.required)
+          file_.fail(params ? params : r,
+                     fmt::format("params: {} needs '{}' (a {})", t.type, p.name, to_string(p.kind)));
+        continue;
+      }
+      const std::string what = fmt::format("{} {}", t.type, p.name);
+      switch (p.kind) {
+        case ParamKind::Waypoint: t.params.set(p.name, WaypointRef{place(v, what)}); break;
+        case ParamKind::Point: t.params.set(p.name, point(v, what)); break;
+        case ParamKind::Time: t.params.set(p.name, time(v, what)); break;
+        case ParamKind::Interval: t.params.set(p.name, seconds_of(v, what)); break;
+        case ParamKind::Number: t.params.set(p.name, file_.as<double>(v, what, "a number")); break;
+        case ParamKind::Text: t.params.set(p.name, file_.as<std::string>(v, what, "a text")); break;
+      }
+    }
+    if (params)
+      for (const auto& e : params)
+        if (type->info.params.end() == std::ranges::find(type->info.params, e.first.Scalar(), &ParamSpec::name) ||
+            e.first.Scalar() == "stage" || e.first.Scalar() == "request" || e.first.Scalar() == "priority")
+          file_.fail(e.first, fmt::format("params: {} has no parameter '{}'", t.type, e.first.Scalar()));
+    t.priority = priority_of(r);
+    return t;
   }
 
   void read_people(const YAML::Node& list, ScenarioSpec& s) const {
@@ -301,6 +358,7 @@ class ScenarioReader {
 
   YamlFile file_;
   nav::WaypointMap places_;
+  app::Application application_ = app::paper_application();
 };
 
 }  // namespace

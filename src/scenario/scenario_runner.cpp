@@ -6,12 +6,13 @@
 #include <memory>
 #include <thread>
 
+#include "application/paper_application.hpp"
 #include "behaviors/standard_behaviors.hpp"
 #include "core/behavior_layer.hpp"
 #include "core/motivation_host.hpp"
 #include "core/simulated_scheduler.hpp"
 #include "io/file_error.hpp"
-#include "motivations/paper_tasks.hpp"
+#include "motivations/framework_tasks.hpp"
 #include "motivations/plan_motivation.hpp"
 #include "motivations/standard_motivations.hpp"
 #include "net/remote_planner.hpp"
@@ -41,22 +42,26 @@ nlohmann::json settings_for(const nlohmann::json& all, const std::string& name) 
   return it != all.end() && it->is_object() ? *it : nlohmann::json::object();
 }
 
-// Watches the robot at each Guard's area during its period: a Guard is on
-// time when the robot is there from its start to its end.
-class GuardWatch {
+// Watches the robot during the period of each task that has one (a
+// Guard): it is on time when the robot is at its place from the period's
+// start to its end.
+class PeriodWatch {
  public:
-  GuardWatch(const TaskWorkspace& workspace, const WorldModel& world) : workspace_(workspace), world_(world) {}
+  PeriodWatch(const TaskWorkspace& workspace, const WorldModel& world) : workspace_(workspace), world_(world) {}
 
   void check(TimePoint now, Vec2 robot) {
-    for (const Task& g : workspace_.query({.type = std::string{tasks::kGuard}})) {
-      const TimePoint start = *g.params.get<TimePoint>("start");
-      const TimePoint end = start + *g.params.get<Duration>("duration");
-      if (now < start || now > end) continue;
-      const std::string& area = g.params.get<WaypointRef>("area")->name;
-      // At the area, with slack for a robot jostled by Avoid.
-      const bool there = world_.is_near(area, robot);
-      auto& verdict = verdicts_[g.id];
-      verdict = verdict.value_or(true) && there;
+    for (const app::TaskType& type : world_.application.types) {
+      if (!type.period) continue;
+      for (const Task& g : workspace_.query({.type = type.info.name})) {
+        const TimePoint start = *g.params.get<TimePoint>(type.period->start);
+        const TimePoint end = start + *g.params.get<Duration>(type.period->duration);
+        if (now < start || now > end) continue;
+        const auto place = world_.next_location(g);
+        // At the place, with slack for a robot jostled by Avoid.
+        const bool there = place && world_.is_near(*place, robot);
+        auto& verdict = verdicts_[g.id];
+        verdict = verdict.value_or(true) && there;
+      }
     }
   }
   [[nodiscard]] bool on_time(TaskId guard) const {
@@ -83,7 +88,8 @@ RunResult run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
   // The world.
   const nav::WaypointMap places = nav::load_waypoints(spec.waypoints);
   const nav::CostMap costs{places.map.grid, {.robot_radius = kPlanningRadius}};
-  const WorldModel world{places, costs};
+  const app::Application application = app::application_or_paper(spec.application);
+  const WorldModel world{places, costs, application};
   // The robot: simulated here, or on the network.
   NetworkRobot* const network = options.network_robot;
   std::optional<sim::Simulator> simulator;
@@ -91,7 +97,7 @@ RunResult run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
 
   // The architecture.
   TaskTypeRegistry types;
-  tasks::register_paper_tasks(types);
+  tasks::register_tasks(types, application);
   SourceRegistry sources;
   ManualClock clock;
   TaskWorkspace workspace{types, sources, clock};
@@ -151,7 +157,7 @@ RunResult run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
   if (options.participant != nullptr) broadcast.emplace(workspace, *options.participant, options.topic_names);
   layer.add_observer(log);
   TaskLedger ledger{workspace};
-  GuardWatch guards{workspace, world};
+  PeriodWatch guards{workspace, world};
   StandstillWatch standstill{workspace, world};
   TraceRecorder trace{workspace, [&](const std::string& row) {
                         trace_file << row << '\n';
@@ -289,7 +295,7 @@ RunResult run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
   }
 
   for (const auto& e : ledger.entries()) {
-    if (e.type == tasks::kGuard)
+    if (const app::TaskType* type = application.find(e.type); type != nullptr && type->period)
       ledger.set_on_time(e.task, e.status == TaskStatus::Succeeded && guards.on_time(e.task));
   }
   const Pose2 final_pose = simulator ? simulator->true_pose() : percepts.latest().pose();

@@ -21,7 +21,8 @@ struct PlannerSwitch {
 struct ScenarioSpec {
   std::filesystem::path file;
   std::string name;
-  std::filesystem::path waypoints;  // resolved against the scenario's folder
+  std::filesystem::path application;  // resolved against the scenario's folder; empty: the paper's, built in
+  std::filesystem::path waypoints;    // resolved against the scenario's folder
   std::uint64_t seed = 1;
   TimePoint duration = at_seconds(30 * 60);
   bool end_when_idle = true;

@@ -1,7 +1,5 @@
 #include "scenario/standstill_watch.hpp"
 
-#include "motivations/paper_tasks.hpp"
-
 namespace mba {
 
 StandstillWatch::StandstillWatch(const TaskWorkspace& workspace, const WorldModel& world, double radius)
@@ -10,9 +8,9 @@ StandstillWatch::StandstillWatch(const TaskWorkspace& workspace, const WorldMode
 bool StandstillWatch::idle_with_work(Vec2 robot) const {
   bool work = false;
   for (const Task& task : workspace_.query({.open_only = true})) {
-    if (!tasks::is_high_level(task.type)) continue;
+    if (!world_.is_high_level(task.type)) continue;
     work = true;
-    const auto place = next_location(task);
+    const auto place = world_.next_location(task);
     if (place && world_.is_near(*place, robot)) return false;
   }
   return work;

@@ -64,6 +64,16 @@ set_tests_properties(cli.run_bad_scenario_message PROPERTIES PASS_REGULAR_EXPRES
                      "bad_scenario.yaml:5:32: guard area: unknown waypoint 'p42'")
 add_test(NAME cli.run_bad_planner_flag COMMAND ${_mba} run ${PROJECT_SOURCE_DIR}/scenarios/aaai/trial1.yaml --planner maybe)
 set_tests_properties(cli.run_bad_planner_flag PROPERTIES WILL_FAIL TRUE)
+add_test(NAME cli.app_check COMMAND ${_mba} app check ${PROJECT_SOURCE_DIR}/applications/paper.yaml)
+set_tests_properties(cli.app_check PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION
+                     "Deliver-Message \\(D\\): get: go to from, stay.*get-message: at \\?p, the task \\?m does its stage get.*paper.yaml: sound")
+add_test(NAME cli.app_check_bad_file COMMAND ${_mba} app check ${CMAKE_CURRENT_SOURCE_DIR}/bad_application.yaml)
+set_tests_properties(cli.app_check_bad_file PROPERTIES LABELS cli WILL_FAIL TRUE)
+add_test(NAME cli.app_check_bad_file_message COMMAND ${_mba} app check ${CMAKE_CURRENT_SOURCE_DIR}/bad_application.yaml)
+set_tests_properties(cli.app_check_bad_file_message PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION
+                     "bad_application.yaml:10:[0-9]+: 'until' is not a waypoint parameter of Wait")
+add_test(NAME cli.tasks_app COMMAND ${_mba} tasks --app ${PROJECT_SOURCE_DIR}/applications/paper.yaml)
+set_tests_properties(cli.tasks_app PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION "G +Guard +area:waypoint\\*")
 add_test(NAME cli.tasks COMMAND ${_mba} tasks)
 set_tests_properties(cli.tasks PROPERTIES PASS_REGULAR_EXPRESSION "D +Deliver-Message +from:waypoint\\*, to:waypoint\\*")
 set_tests_properties(cli.run_trial1 cli.run_quiet_seed cli.run_bad_scenario cli.run_bad_scenario_message

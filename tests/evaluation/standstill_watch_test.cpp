@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
-#include "motivations/paper_tasks.hpp"
+#include "application/paper_application.hpp"
+#include "motivations/framework_tasks.hpp"
 #include "scenario/standstill_watch.hpp"
 
 namespace mba {
@@ -10,14 +11,14 @@ namespace {
 // workspace to open and close tasks in.
 class Standstill : public ::testing::Test {
  protected:
-  Standstill() { tasks::register_paper_tasks(types); }
+  Standstill() { tasks::register_tasks(types, application); }
 
   TaskId deliver(const std::string& from, const std::string& to) {
-    return dtw.add(obey, {std::string{tasks::kDeliver},
+    return dtw.add(obey, {std::string{"Deliver-Message"},
                           {{"from", WaypointRef{from}}, {"to", WaypointRef{to}}, {"stage", std::string{"get"}}}});
   }
   TaskId guard(const std::string& area, double start) {
-    return dtw.add(obey, {std::string{tasks::kGuard},
+    return dtw.add(obey, {std::string{"Guard"},
                           {{"area", WaypointRef{area}}, {"start", at_seconds(start)}, {"duration", seconds(60)}}});
   }
   // Checks once a second over [from, to) with the robot at `at`.
@@ -27,7 +28,8 @@ class Standstill : public ::testing::Test {
 
   nav::WaypointMap places = nav::load_waypoints(MBA_SOURCE_DIR "/maps/office.waypoints.yaml");
   nav::CostMap costs{places.map.grid, {.robot_radius = 0.32}};
-  WorldModel world{places, costs};
+  app::Application application = app::paper_application();
+  WorldModel world{places, costs, application};
   TaskTypeRegistry types;
   SourceRegistry sources;
   SourceId obey = sources.add({"Obey", "O", SourceKind::Instinctual});

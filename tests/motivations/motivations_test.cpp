@@ -1,9 +1,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "application/paper_application.hpp"
 #include "motivations/explore.hpp"
+#include "motivations/framework_tasks.hpp"
 #include "motivations/obey.hpp"
-#include "motivations/paper_tasks.hpp"
 #include "motivations/select_task.hpp"
 #include "motivations/survive.hpp"
 #include "motivations/task_queries.hpp"
@@ -14,7 +15,7 @@ namespace {
 // The office's waypoints and a workspace with the paper's sources.
 class Motivations : public ::testing::Test {
  protected:
-  Motivations() { tasks::register_paper_tasks(types); }
+  Motivations() { tasks::register_tasks(types, application); }
   MotivationContext context(SourceId self, Vec2 robot = {3.25, 4.5}) {
     percepts.odometry = {robot, 0.0};
     return {dtw, self, percepts, clock.now()};
@@ -27,7 +28,8 @@ class Motivations : public ::testing::Test {
 
   nav::WaypointMap places = nav::load_waypoints(MBA_SOURCE_DIR "/maps/office.waypoints.yaml");
   nav::CostMap costs{places.map.grid, {.robot_radius = 0.32}};
-  WorldModel world{places, costs};
+  app::Application application = app::paper_application();
+  WorldModel world{places, costs, application};
   TaskTypeRegistry types;
   SourceRegistry sources;
   SourceId survive = sources.add({"Survive", "S", SourceKind::Instinctual});
@@ -43,7 +45,8 @@ class Motivations : public ::testing::Test {
 TEST_F(Motivations, ObeyMakesTasksAtTheirTimesAndCancelsThem) {
   Obey o{{{at_seconds(10), "g", GuardRequest{"p6", at_seconds(100), seconds(50)}},
           {at_seconds(20), "m", DeliverRequest{"p3", "p8"}},
-          {at_seconds(30), "c", CancelRequest{"m"}}}};
+          {at_seconds(30), "c", CancelRequest{"m"}}},
+         world};
   auto c = context(obey);
   o.tick(c);
   EXPECT_TRUE(dtw.query().empty());
@@ -60,7 +63,8 @@ TEST_F(Motivations, ObeyMakesTasksAtTheirTimesAndCancelsThem) {
 
 TEST_F(Motivations, SelectTaskProceedsToTheNearestNextPlace) {
   Obey o{{{at_seconds(0), "g", GuardRequest{"p6", at_seconds(100), seconds(50)}},
-          {at_seconds(0), "m", DeliverRequest{"p3", "p8"}}}};
+          {at_seconds(0), "m", DeliverRequest{"p3", "p8"}}},
+         world};
   auto oc = context(obey);
   o.tick(oc);
   SelectTask st{world, PluginConfig::object()};
@@ -78,7 +82,7 @@ TEST_F(Motivations, SelectTaskProceedsToTheNearestNextPlace) {
 }
 
 TEST_F(Motivations, SelectTaskStandsBackForARationalJourney) {
-  Obey o{{{at_seconds(0), "m", DeliverRequest{"p3", "p8"}}}};
+  Obey o{{{at_seconds(0), "m", DeliverRequest{"p3", "p8"}}}, world};
   auto oc = context(obey);
   o.tick(oc);
   const TaskId planned = dtw.add(plan, {std::string{tasks::kProceedTo}, {{"destination", WaypointRef{"p3"}}}, {}});
@@ -115,19 +119,26 @@ TEST_F(Motivations, ExploreWandersOnlyWhenThereIsNothingElseToDo) {
   EXPECT_THAT(open_types(), ::testing::ElementsAre("Explore", "Localize", "ProceedTo"));
 }
 
-TEST(WorldModel, KnowsWhereTasksNeedTheRobotNext) {
+TEST_F(Motivations, TheWorldModelKnowsWhereTasksNeedTheRobotNext) {
   Task d;
-  d.type = std::string{tasks::kDeliver};
+  d.type = std::string{"Deliver-Message"};
   d.params = {{"from", WaypointRef{"p3"}}, {"to", WaypointRef{"p8"}}, {"stage", std::string{"get"}}};
-  EXPECT_EQ(next_location(d), "p3");
+  EXPECT_EQ(world.next_location(d), "p3");
   d.params.set("stage", std::string{"give"});
-  EXPECT_EQ(next_location(d), "p8");
+  EXPECT_EQ(world.next_location(d), "p8");
   Task c;
   c.type = std::string{tasks::kRecharge};
-  EXPECT_EQ(next_location(c), "dock");
+  EXPECT_EQ(world.next_location(c), "dock");
   Task w;
   w.type = std::string{tasks::kWander};
-  EXPECT_EQ(next_location(w), std::nullopt);
+  EXPECT_EQ(world.next_location(w), std::nullopt);
+  Task g;
+  g.type = "Guard";
+  g.params = {{"area", WaypointRef{"p6"}}, {"start", at_seconds(10)}, {"duration", seconds(5)}};
+  EXPECT_EQ(world.next_location(g), "p6");
+  EXPECT_TRUE(world.is_high_level("Guard"));
+  EXPECT_TRUE(world.is_high_level("Recharge"));
+  EXPECT_FALSE(world.is_high_level("ProceedTo"));
 }
 
 }  // namespace

@@ -4,8 +4,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "application/paper_application.hpp"
+#include "motivations/framework_tasks.hpp"
 #include "motivations/obey.hpp"
-#include "motivations/paper_tasks.hpp"
 #include "motivations/task_queries.hpp"
 
 namespace mba {
@@ -16,7 +17,7 @@ using ::testing::HasSubstr;
 class ObeyRequests : public ::testing::Test {
  protected:
   ObeyRequests() {
-    tasks::register_paper_tasks(types);
+    tasks::register_tasks(types, application);
     clock.set(at_seconds(60));
   }
   // One tick at `now`; the answers it gave.
@@ -35,7 +36,8 @@ class ObeyRequests : public ::testing::Test {
 
   nav::WaypointMap places = nav::load_waypoints(MBA_SOURCE_DIR "/maps/office.waypoints.yaml");
   nav::CostMap costs{places.map.grid, {.robot_radius = 0.32}};
-  WorldModel world{places, costs};
+  app::Application application = app::paper_application();
+  WorldModel world{places, costs, application};
   TaskTypeRegistry types;
   SourceRegistry sources;
   SourceId self = sources.add({"Obey", "O", SourceKind::Instinctual});
@@ -50,7 +52,7 @@ IncomingRequest guard(std::string id, std::string area, double start, double dur
 }
 
 TEST_F(ObeyRequests, AGuardAndADeliveryBecomeRecommendedTasksWithTheirIds) {
-  Obey obey{{}, world, inbox};
+  Obey obey{{}, world, &inbox};
   inbox.push(guard("g1", "p6", 259, 360));
   inbox.push({"m1", DeliverRequest{"p3", "p8", 20.0}});
   const auto answers = tick(obey);
@@ -61,20 +63,20 @@ TEST_F(ObeyRequests, AGuardAndADeliveryBecomeRecommendedTasksWithTheirIds) {
   EXPECT_TRUE(answers[1].accepted);
   EXPECT_TRUE(answers[1].reason.empty());
   const Task g = *dtw.find(answers[0].task);
-  EXPECT_EQ(g.type, tasks::kGuard);
+  EXPECT_EQ(g.type, "Guard");
   EXPECT_EQ(g.params.get<WaypointRef>("area")->name, "p6");
   EXPECT_EQ(*g.params.get<TimePoint>("start"), at_seconds(259));
   EXPECT_EQ(*g.params.get<Duration>("duration"), seconds(360));
   EXPECT_EQ(*g.params.get<std::string>("request"), "g1");
   EXPECT_TRUE(is_desired(dtw, g.id));
   const Task d = *dtw.find(answers[1].task);
-  EXPECT_EQ(d.type, tasks::kDeliver);
+  EXPECT_EQ(d.type, "Deliver-Message");
   EXPECT_EQ(*d.params.get<double>("priority"), 20.0);
   EXPECT_TRUE(is_desired(dtw, d.id));
 }
 
 TEST_F(ObeyRequests, AnUnknownWaypointIsRefusedWithTheKnownOnesAndChangesNothing) {
-  Obey obey{{}, world, inbox};
+  Obey obey{{}, world, &inbox};
   inbox.push(guard("g1", "p42", 259, 360));
   inbox.push({"m1", DeliverRequest{"p3", "p99", std::nullopt}});
   const auto answers = tick(obey);
@@ -88,7 +90,7 @@ TEST_F(ObeyRequests, AnUnknownWaypointIsRefusedWithTheKnownOnesAndChangesNothing
 }
 
 TEST_F(ObeyRequests, AGuardMustStartNoEarlierThanNowAndLast) {
-  Obey obey{{}, world, inbox};
+  Obey obey{{}, world, &inbox};
   inbox.push(guard("early", "p6", 59.5, 360));
   inbox.push(guard("zero", "p6", 100, 0));
   inbox.push(guard("now", "p6", 60, 10));
@@ -101,7 +103,7 @@ TEST_F(ObeyRequests, AGuardMustStartNoEarlierThanNowAndLast) {
 }
 
 TEST_F(ObeyRequests, AnIdIsUsedOnceIncludingThoseOfScriptedRequestsStillToCome) {
-  Obey obey{{{at_seconds(500), "later", DeliverRequest{"p1", "p2", std::nullopt}}}, world, inbox};
+  Obey obey{{{at_seconds(500), "later", DeliverRequest{"p1", "p2", std::nullopt}}}, world, &inbox};
   inbox.push(guard("g1", "p6", 100, 10));
   inbox.push(guard("g1", "p7", 100, 10));
   inbox.push(guard("later", "p6", 100, 10));
@@ -114,7 +116,7 @@ TEST_F(ObeyRequests, AnIdIsUsedOnceIncludingThoseOfScriptedRequestsStillToCome) 
 }
 
 TEST_F(ObeyRequests, ARefusedRequestLeavesItsIdFree) {
-  Obey obey{{}, world, inbox};
+  Obey obey{{}, world, &inbox};
   inbox.push(guard("g1", "p42", 100, 10));
   EXPECT_FALSE(only_answer(obey).accepted);
   inbox.push(guard("g1", "p6", 100, 10));
@@ -122,7 +124,7 @@ TEST_F(ObeyRequests, ARefusedRequestLeavesItsIdFree) {
 }
 
 TEST_F(ObeyRequests, RequestsWithoutAnIdAreNamedNetOneTwoAndSoOn) {
-  Obey obey{{}, world, inbox};
+  Obey obey{{}, world, &inbox};
   inbox.push(guard("", "p6", 100, 10));
   inbox.push(guard("net-2", "p6", 100, 10));  // a sender's own, taken first
   inbox.push(guard("", "p6", 100, 10));
@@ -136,7 +138,7 @@ TEST_F(ObeyRequests, RequestsWithoutAnIdAreNamedNetOneTwoAndSoOn) {
 }
 
 TEST_F(ObeyRequests, ACancellationNamesAKnownRequestThatIsStillOpen) {
-  Obey obey{{{at_seconds(10), "scripted", DeliverRequest{"p1", "p2", std::nullopt}}}, world, inbox};
+  Obey obey{{{at_seconds(10), "scripted", DeliverRequest{"p1", "p2", std::nullopt}}}, world, &inbox};
   inbox.push({"m1", DeliverRequest{"p3", "p8", std::nullopt}});
   ASSERT_TRUE(only_answer(obey).accepted);
   inbox.push({"c1", CancelRequest{"nobody"}});
@@ -155,7 +157,7 @@ TEST_F(ObeyRequests, ACancellationNamesAKnownRequestThatIsStillOpen) {
 }
 
 TEST_F(ObeyRequests, APlannerSwitchIsAcceptedAndLeftForTheCompositionRoot) {
-  Obey obey{{}, world, inbox};
+  Obey obey{{}, world, &inbox};
   inbox.push({"p", PlannerRequest{true}});
   const RequestAnswer a = only_answer(obey);
   EXPECT_TRUE(a.accepted);
@@ -165,7 +167,7 @@ TEST_F(ObeyRequests, APlannerSwitchIsAcceptedAndLeftForTheCompositionRoot) {
 }
 
 TEST_F(ObeyRequests, ABurstIsTakenAFewRequestsATick) {
-  Obey obey{{}, world, inbox};
+  Obey obey{{}, world, &inbox};
   for (int i = 0; i < 40; ++i) inbox.push({fmt::format("m{}", i), DeliverRequest{"p3", "p8", std::nullopt}});
   EXPECT_EQ(tick(obey).size(), Obey::kTakenPerTick);
   EXPECT_EQ(inbox.size(), 40U - Obey::kTakenPerTick);
@@ -173,7 +175,7 @@ TEST_F(ObeyRequests, ABurstIsTakenAFewRequestsATick) {
 }
 
 TEST_F(ObeyRequests, ScriptedRequestsStillComeAtTheirTimes) {
-  Obey obey{{{at_seconds(100), "g", GuardRequest{"p6", at_seconds(200), seconds(50), std::nullopt}}}, world, inbox};
+  Obey obey{{{at_seconds(100), "g", GuardRequest{"p6", at_seconds(200), seconds(50), std::nullopt}}}, world, &inbox};
   EXPECT_TRUE(tick(obey).empty());
   EXPECT_TRUE(dtw.query().empty());
   EXPECT_TRUE(tick(obey, at_seconds(100)).empty());  // no answer: nobody asked on the network

@@ -1,18 +1,20 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "paper_problems/robot_instances.hpp"
+#include "paper_problems/robot_optimum.hpp"
+#include "paper_problems/robot_problem.hpp"
 #include "pddl/ground_task.hpp"
 #include "pddl/parser.hpp"
 #include "pddl/validator.hpp"
 #include "planner/builtin_planner.hpp"
-#include "planner/robot_instances.hpp"
-#include "planner/robot_optimum.hpp"
-#include "planner/robot_problem.hpp"
 #include "planner/search_phases.hpp"
 #include "robot_test_worlds.hpp"
 
 namespace mba::planner {
 namespace {
+
+using namespace mba::paper;
 
 using namespace std::chrono_literals;
 

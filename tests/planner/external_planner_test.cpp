@@ -7,15 +7,17 @@
 #include <iterator>
 #include <thread>
 
+#include "paper_problems/robot_problem.hpp"
 #include "pddl/parser.hpp"
 #include "pddl/validator.hpp"
 #include "peer_planners.hpp"
 #include "planner/external_planner.hpp"
 #include "planner/planner_factory.hpp"
-#include "planner/robot_problem.hpp"
 
 namespace mba::planner {
 namespace {
+
+using namespace mba::paper;
 
 using namespace std::chrono_literals;
 using ::testing::HasSubstr;

@@ -1,14 +1,16 @@
 #include <gtest/gtest.h>
 
+#include "paper_problems/robot_problem.hpp"
 #include "pddl/ground_task.hpp"
 #include "pddl/parser.hpp"
-#include "planner/robot_problem.hpp"
 #include "planner/sequential_bound.hpp"
 #include "planner/window_tour.hpp"
 #include "robot_test_worlds.hpp"
 
 namespace mba::planner {
 namespace {
+
+using namespace mba::paper;
 
 using testing::robot_domain;
 

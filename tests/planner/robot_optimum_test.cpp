@@ -1,6 +1,6 @@
 // The benchmark's and the tests' optimum must itself be right: against
 // hand-worked cases, and against a brute force over every order of events.
-#include "planner/robot_optimum.hpp"
+#include "paper_problems/robot_optimum.hpp"
 
 #include <gtest/gtest.h>
 
@@ -13,6 +13,8 @@
 
 namespace mba::planner {
 namespace {
+
+using namespace mba::paper;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 

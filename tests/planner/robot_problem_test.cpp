@@ -3,14 +3,16 @@
 
 #include <algorithm>
 
+#include "paper_problems/robot_problem.hpp"
 #include "pddl/ground_task.hpp"
 #include "pddl/validator.hpp"
 #include "planner/builtin_planner.hpp"
-#include "planner/robot_problem.hpp"
 #include "robot_test_worlds.hpp"
 
 namespace mba::planner {
 namespace {
+
+using namespace mba::paper;
 
 using testing::robot_domain;
 

@@ -1,11 +1,11 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "application/paper_application.hpp"
 #include "fake_planner.hpp"
+#include "paper_problems/robot_optimum.hpp"
+#include "paper_problems/robot_problem.hpp"
 #include "pddl/parser.hpp"
-#include "planner/robot_domain.hpp"
-#include "planner/robot_instances.hpp"
-#include "planner/robot_optimum.hpp"
 #include "reactive/reactive_engine.hpp"
 
 namespace mba::reactive {
@@ -17,25 +17,40 @@ using ::testing::HasSubstr;
 
 // A line of three places, 10 m apart, and a robot at 1 m/s:
 // p1 -10- p2 -10- p3 (p1 to p3: 20 m).
-planner::RobotWorld line_world() { return {{"p1", "p2", "p3"}, {{0, 10, 20}, {10, 0, 10}, {20, 10, 0}}, 1.0, 2.0}; }
+paper::RobotWorld line_world() { return {{"p1", "p2", "p3"}, {{0, 10, 20}, {10, 0, 10}, {20, 10, 0}}, 1.0, 2.0}; }
 
 Goal delivery(const std::string& id, const std::string& from, const std::string& to, double priority = 1) {
-  return Goal{id, priority, planner::DeliveryGoal{id, from, to}};
+  Goal g = paper::goals_of(line_world(), {"p1", 0.0}, {{paper::DeliveryGoal{id, from, to}}, {}}).front();
+  g.priority = priority;
+  return g;
 }
 
 // Guarding from `start` for `duration`; the robot may take up position 5 s early.
 Goal guard(const std::string& id, const std::string& place, double start, double duration, double priority = 10) {
-  return Goal{id, priority, planner::GuardGoal{id, place, start - 5, duration, start + duration}};
+  Goal g = paper::goals_of(line_world(), {"p1", 0.0},
+                           {{}, {paper::GuardGoal{id, place, start - 5, duration, start + duration}}})
+               .front();
+  g.priority = priority;
+  return g;
 }
 
-planner::RobotNow at(const std::string& place, double time) { return planner::RobotNow{place, time}; }
+State at(const std::string& place, double time, std::optional<double> top_speed = {}) {
+  return paper::state_of(line_world(), paper::RobotNow{place, time}, top_speed);
+}
+
+// An action as the tests name it: "goto p2", "get-message m1 at p2".
+std::string short_name(const PlannedAction& a) {
+  const auto& s = a.step;
+  if (s.action == "goto") return "goto " + s.args.back();
+  return s.action + " " + s.args[1] + " at " + s.args.back();
+}
 
 class EngineTest : public ::testing::Test {
  protected:
   // Event by event, one planner call each: no anytime improvement (tested apart).
-  explicit EngineTest(EngineOptions options = {.anytime = false}) : engine_(domain_, fake_, line_world(), options) {}
+  explicit EngineTest(EngineOptions options = {.anytime = false}) : engine_(domain_, fake_, options) {}
 
-  std::string current() const { return engine_.current() == nullptr ? "none" : engine_.current()->describe(); }
+  std::string current() const { return engine_.current() == nullptr ? "none" : short_name(*engine_.current()); }
   std::vector<std::string> notices_of(const std::string& kind) {
     std::vector<std::string> out;
     for (const auto& n : engine_.take_notices())
@@ -43,7 +58,7 @@ class EngineTest : public ::testing::Test {
     return out;
   }
 
-  pddl::Domain domain_ = pddl::parse_domain(planner::robot_domain_text(), "domain.pddl");
+  pddl::Domain domain_ = pddl::parse_domain(app::paper_domain_text(), "domain.pddl");
   FakePlanner fake_;
   ReactiveEngine engine_;
 };
@@ -147,15 +162,15 @@ TEST_F(EngineTest, ADeliveryIsNeverDroppedAndNoPlanForOneIsReportedNotCancelled)
 TEST_F(EngineTest, AGuardIsGivenUpOnlyWhenNotEvenTheTopSpeedReachesIt) {
   // 20 m to p3 at 1 m/s is 20 s: a Guard at 15 s is out of reach at the
   // average speed, within it at 2 m/s (10 s); one at 8 s is not.
-  ReactiveEngine engine(domain_, fake_, line_world(), {.anytime = false, .top_speed = 2.0});
-  engine.new_goal(guard("g1", "p3", 15, 20), at("p1", 0));  // must begin by 15 s
-  engine.new_goal(guard("g2", "p3", 200, 20), at("p1", 0));
-  engine.tick(at("p1", 1));
+  ReactiveEngine engine(domain_, fake_, {.anytime = false});
+  engine.new_goal(guard("g1", "p3", 15, 20), at("p1", 0, 2.0));  // must begin by 15 s
+  engine.new_goal(guard("g2", "p3", 200, 20), at("p1", 0, 2.0));
+  engine.tick(at("p1", 1, 2.0));
   ASSERT_NE(engine.current(), nullptr);
   EXPECT_EQ(engine.goals().size(), 2U);
-  ReactiveEngine late(domain_, fake_, line_world(), {.anytime = false, .top_speed = 2.0});
-  late.new_goal(guard("g3", "p3", 8, 20), at("p1", 0));  // must begin by 8 s: 10 s away at best
-  late.tick(at("p1", 1));
+  ReactiveEngine late(domain_, fake_, {.anytime = false});
+  late.new_goal(guard("g3", "p3", 8, 20), at("p1", 0, 2.0));  // must begin by 8 s: 10 s away at best
+  late.tick(at("p1", 1, 2.0));
   std::vector<std::string> cancelled;
   for (const auto& n : late.take_notices())
     if (n.kind == "goal_cancelled") cancelled.push_back(n.text);
@@ -174,28 +189,13 @@ TEST_F(EngineTest, TheSameActionMissedTwiceStallsThePlanUntilTheNextEvent) {
   engine_.action_failed(at("p1", 9));
   EXPECT_TRUE(engine_.stalled());
   EXPECT_EQ(current(), "none");
-  EXPECT_THAT(notices_of("plan_stalled"), ::testing::ElementsAre(HasSubstr("goto p2 failed 2 times in a row")));
+  EXPECT_THAT(notices_of("plan_stalled"), ::testing::ElementsAre(HasSubstr("(goto r p1 p2) failed 2 times in a row")));
   const int calls = fake_.calls;
   engine_.tick(at("p1", 200));
   EXPECT_EQ(fake_.calls, calls) << "stalled, it does not plan by itself";
   engine_.replan("a message changed hands", at("p1", 201));
   engine_.tick(at("p1", 202));
   EXPECT_EQ(current(), "goto p2");
-}
-
-TEST_F(EngineTest, GuardsOverlappingAtOnePlaceAreKeptTogether) {
-  // Two Guards at p2, the second beginning before the first ends: the
-  // robot does one thing at a time, yet standing there keeps both.
-  engine_.new_goal(guard("g1", "p2", 30, 60), at("p1", 0));
-  engine_.new_goal(guard("g2", "p2", 60, 60), at("p1", 0));
-  engine_.tick(at("p1", 1));
-  EXPECT_TRUE(engine_.take_notices().size() == 1U) << "one planner call, nothing cancelled";
-  ASSERT_EQ(engine_.goals().size(), 2U);
-  ASSERT_EQ(engine_.plan().size(), 2U);
-  const PlannedAction& g = engine_.plan()[1];
-  EXPECT_EQ(g.describe(), "guard g1 at p2");
-  EXPECT_THAT(g.guards, ::testing::ElementsAre("g1", "g2"));
-  EXPECT_GE(g.end(), 120.0 - 5.0 - 1e-6) << "it lasts to the second one's end, less the early start";
 }
 
 TEST_F(EngineTest, ActionFailedReplansAndKeepsItsGoalWhenAPlanExists) {
@@ -213,11 +213,11 @@ TEST_F(EngineTest, SensedDataReplansOnlyWhenTheProjectionFails) {
   engine_.new_goal(guard("g1", "p3", 30, 20), at("p1", 0));
   engine_.tick(at("p1", 1));
   ASSERT_EQ(current(), "goto p3");
-  engine_.sensed(at("p1", 5), 16.0);  // arrives at 21 s: fine
+  engine_.sensed(at("p1", 5), at("p3", 21));  // arrives at 21 s: fine
   EXPECT_EQ(fake_.calls, 1);
-  engine_.sensed(at("p2", 20), 8.0);  // arrives at 28 s: still fine
+  engine_.sensed(at("p2", 20), at("p3", 28));  // arrives at 28 s: still fine
   EXPECT_EQ(fake_.calls, 1);
-  engine_.sensed(at("p2", 25), 10.0);  // arrives at 35 s, after the Guard must begin
+  engine_.sensed(at("p2", 25), at("p3", 35));  // arrives at 35 s, after the Guard must begin
   EXPECT_EQ(fake_.calls, 2);
   EXPECT_THAT(notices_of("plan_invalid"), ::testing::SizeIs(1));
 }
@@ -240,7 +240,7 @@ TEST_F(EngineTest, ActionTimedOutReplansAndDropsItsGoalWhenNoPlanExists) {
   engine_.tick(at("p1", first.start + 50));
   EXPECT_EQ(fake_.calls, 4) << "all goals, then without the timed-out action's goal";
   engine_.tick(at("p1", first.start + 51));
-  EXPECT_THAT(notices_of("planner_call"), ::testing::ElementsAre(HasSubstr("action goto p3 timed out (")));
+  EXPECT_THAT(notices_of("planner_call"), ::testing::ElementsAre(HasSubstr("action (goto r p1 p3) timed out (")));
   ASSERT_EQ(engine_.goals().size(), 1U);
   EXPECT_EQ(engine_.goals()[0].id, "m1");
   EXPECT_EQ(current(), "goto p2");
@@ -317,9 +317,11 @@ TEST_F(Anytime, AFirstPlanThenABetterOneForTheSameGoals) {
   double makespan = 0;
   for (const auto& a : engine_.plan()) makespan = std::max(makespan, a.end());
   // The optimum, by the dynamic programme over task orders.
-  planner::RobotInstance inst{line_world(), at("p2", 0), {}};
-  for (const auto& g : engine_.goals()) inst.goals.deliveries.push_back(std::get<planner::DeliveryGoal>(g.what));
-  const double optimum = planner::optimal_makespan(inst);
+  paper::RobotInstance inst{line_world(), {"p2", 0.0}, {}};
+  for (const auto& [id, from, to] : std::vector<std::tuple<std::string, std::string, std::string>>{
+           {"m1", "p3", "p1"}, {"m2", "p1", "p3"}, {"m3", "p2", "p1"}, {"m4", "p3", "p2"}})
+    inst.goals.deliveries.push_back({id, from, to});
+  const double optimum = paper::optimal_makespan(inst);
   EXPECT_GE(makespan, optimum - 1e-9);
   EXPECT_LE(makespan, optimum + 0.02 * static_cast<double>(engine_.plan().size()) + 1e-9);
   EXPECT_EQ(engine_.calls(), 2) << "the first plan, and its improvement";

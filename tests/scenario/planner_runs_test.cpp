@@ -80,7 +80,7 @@ TEST(BlockedCorridor, AnActionTimesOutAndThePlanChanges) {
   bool timed_out = false;
   double when = 0.0;
   for (const auto& e : events_named(r, "planner_call")) {
-    if (e["summary"].get<std::string>().find("goto p7 timed out") != std::string::npos) {
+    if (e["summary"].get<std::string>().find(" p7) timed out") != std::string::npos) {
       timed_out = true;
       when = e["t"].get<double>();
     }
@@ -176,7 +176,7 @@ TEST(StalledPlan, PlanStandsBackSelectTaskDrivesAndEveryTaskIsDone) {
   const RunFiles r = run("planner/stalled_plan.yaml");
   const auto stalled = events_named(r, "plan_stalled");
   ASSERT_FALSE(stalled.empty());
-  EXPECT_THAT(stalled[0]["summary"].get<std::string>(), HasSubstr("goto p3"));
+  EXPECT_THAT(stalled[0]["summary"].get<std::string>(), HasSubstr(" p3) failed"));
   const double when = stalled[0]["t"].get<double>();
   // Standing back, Plan recommends nothing until the message at p3 is got.
   const double got = message_got_at(r, "msg1");

@@ -20,8 +20,9 @@
 #include <thread>
 #include <utility>
 
+#include "application/paper_application.hpp"
+#include "motivations/framework_tasks.hpp"
 #include "motivations/obey.hpp"
-#include "motivations/paper_tasks.hpp"
 #include "net/fields.hpp"
 #include "net/loopback_config.hpp"
 #include "scenario/request_bridge.hpp"
@@ -215,7 +216,7 @@ TEST(RequestBridge, ABurstOfTenThousandKeepsTheInboxBoundedCountsDropsAndNeverSt
 class RequestBridgeCli : public ::testing::Test {
  protected:
   RequestBridgeCli() {
-    tasks::register_paper_tasks(types);
+    tasks::register_tasks(types, application);
     clock.set(at_seconds(120));
   }
 
@@ -243,7 +244,8 @@ class RequestBridgeCli : public ::testing::Test {
 
   nav::WaypointMap places = nav::load_waypoints(MBA_SOURCE_DIR "/maps/office.waypoints.yaml");
   nav::CostMap costs{places.map.grid, {.robot_radius = 0.32}};
-  WorldModel world{places, costs};
+  app::Application application = app::paper_application();
+  WorldModel world{places, costs, application};
   TaskTypeRegistry types;
   SourceRegistry sources;
   SourceId self = sources.add({"Obey", "O", SourceKind::Instinctual});
@@ -251,7 +253,7 @@ class RequestBridgeCli : public ::testing::Test {
   TaskWorkspace dtw{types, sources, clock};
   Percepts percepts;
   RequestInbox inbox;
-  Obey obey{{}, world, inbox};
+  Obey obey{{}, world, &inbox};
   std::optional<RequestBridge> bridge;
 };
 
@@ -269,7 +271,7 @@ TEST_F(RequestBridgeCli, AGuardAndADeliveryAreAcceptedWithTheirTasks) {
   EXPECT_THAT(out2, StartsWith("accepted: task "));
   EXPECT_THAT(out2, HasSubstr("(deliver-"));  // the id it made
   ASSERT_EQ(obey.tasks_by_request().size(), 2U);
-  EXPECT_EQ(dtw.query({.type = std::string{tasks::kDeliver}}).size(), 1U);
+  EXPECT_EQ(dtw.query({.type = std::string{"Deliver-Message"}}).size(), 1U);
 
   const auto [status3, out3] = mba_request(p, "cancel --id guard1");
   EXPECT_EQ(status3, 0) << out3;

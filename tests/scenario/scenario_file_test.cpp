@@ -95,7 +95,7 @@ TEST_F(ScenarioFiles, RefusesEachKindOfBadFileWithItsLine) {
        "p8}}\n",
        "id: 'a' is used twice"},
       {"requests:\n  - {at: 10, planner: maybe}\n", "planner: expected on or off, got 'maybe'"},
-      {"requests:\n  - {at: 10}\n", "request: expected exactly one of guard, deliver, cancel or planner"},
+      {"requests:\n  - {at: 10}\n", "request: expected exactly one of type, guard, deliver, cancel or planner"},
       {"robot: {battery: 1.5}\n", "battery: expected a state of charge between 0 and 1"},
       {"doors:\n  - {segment: [1, 2, 3], closed: []}\n", "door: expected segment: [x1, y1, x2, y2]"},
       {"doors:\n  - {segment: [1, 2, 3, 4], closed: [[\"5:00\", \"4:00\"]]}\n", "closed: intervals must be in order"},
@@ -128,6 +128,54 @@ TEST_F(ScenarioFiles, RefusesMissingNameOrWaypoints) {
   } catch (const FileError& e) {
     EXPECT_NE(std::string{e.what()}.find(":2:12: waypoints: "), std::string::npos) << e.what();
   }
+}
+
+TEST_F(ScenarioFiles, ARequestOfADeclaredTypeIsTheShorthandsEqual) {
+  const ScenarioSpec s = load_scenario(write(R"(requests:
+  - {at: "1:00", id: a, type: Guard, params: {area: p6, start: "8:00", duration: 200}, priority: 3}
+  - {at: "1:00", id: b, guard: {area: p6, start: "8:00", duration: 200, priority: 3}}
+  - {at: "2:00", id: c, type: Deliver-Message, params: {from: p3, to: p8}}
+)"));
+  ASSERT_EQ(s.requests.size(), 3U);
+  const auto& typed = std::get<TaskRequest>(s.requests[0].what);
+  const TaskRequest shorthand = to_task_request(std::get<GuardRequest>(s.requests[1].what));
+  EXPECT_EQ(typed.type, shorthand.type);
+  EXPECT_EQ(typed.params, shorthand.params);
+  EXPECT_EQ(typed.priority, shorthand.priority);
+  EXPECT_EQ(std::get<TaskRequest>(s.requests[2].what).params.get<WaypointRef>("to")->name, "p8");
+}
+
+TEST_F(ScenarioFiles, ARequestOfADeclaredTypeIsCheckedAgainstItsDeclaration) {
+  const std::string at = "requests:\n  - {at: \"1:00\", ";
+  EXPECT_NE(error_of(at + "type: Patrol}\n")
+                .find(":4:24: type: the application paper has no task type 'Patrol' (it "
+                      "has: Guard, Deliver-Message)"),
+            std::string::npos)
+      << error_of(at + "type: Patrol}\n");
+  EXPECT_NE(error_of(at + "type: Guard, params: {area: p6, start: 10}}\n").find("params: Guard needs 'duration'"),
+            std::string::npos);
+  EXPECT_NE(error_of(at + "type: Guard, params: {area: p6, start: 10, duration: 5, speed: 2}}\n")
+                .find("params: Guard has no parameter 'speed'"),
+            std::string::npos);
+  EXPECT_NE(error_of(at + "type: Guard, params: {area: p66, start: 10, duration: 5}}\n")
+                .find("Guard area: unknown waypoint 'p66'"),
+            std::string::npos);
+  EXPECT_NE(error_of(at + "type: Guard, params: {area: p6, start: soon, duration: 5}}\n")
+                .find("Guard start: expected a time"),
+            std::string::npos);
+  EXPECT_NE(error_of(at + "type: Deliver-Message, params: {from: p1, to: p2, stage: give}}\n")
+                .find("has no parameter 'stage'"),
+            std::string::npos)
+      << "the stage is the recipe's to keep";
+  EXPECT_NE(error_of(at + "guard: {area: p6, start: 10, duration: 5}, params: {x: 1}}\n")
+                .find("params: only a request with a type has them"),
+            std::string::npos);
+}
+
+TEST_F(ScenarioFiles, AnApplicationThatDoesNotReadIsNamedWithTheScenariosLine) {
+  const std::string what = error_of("application: nowhere.yaml\n");
+  EXPECT_NE(what.find(":3:14: application: "), std::string::npos) << what;
+  EXPECT_NE(what.find("nowhere.yaml"), std::string::npos) << what;
 }
 
 }  // namespace

@@ -110,5 +110,35 @@ TEST(LowBattery, ChargingPreemptsAndTheWorkResumes) {
   EXPECT_GT(r.summary["battery"].get<double>(), 0.25);
 }
 
+// The paper's application declared in a file and named by the scenario,
+// its requests of declared types: the same run as the shorthand's with the
+// built-in application.
+TEST(Applications, TrialTwoWithTheApplicationFileAndTypedRequestsRunsAsWithTheShorthand) {
+  const auto dir = std::filesystem::temp_directory_path() / "mba_typed_trial2";
+  std::filesystem::create_directories(dir);
+  std::string text = read(kScenarios / "aaai/trial2.yaml");
+  const auto replace = [&](const std::string& from, const std::string& to) {
+    const auto at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+  };
+  replace("waypoints: ../../maps/office.waypoints.yaml",
+          "application: " MBA_SOURCE_DIR "/applications/paper.yaml\nwaypoints: " MBA_SOURCE_DIR
+          "/maps/office.waypoints.yaml");
+  replace("guard: {area: p6, start: \"4:19\", duration: 360}",
+          "type: Guard, params: {area: p6, start: \"4:19\", duration: 360}");
+  replace("deliver: {from: p3, to: p8}", "type: Deliver-Message, params: {from: p3, to: p8}");
+  std::ofstream(dir / "trial2.yaml") << text;
+
+  RunOptions options;
+  options.out = dir / "run";
+  std::vector<std::string> typed;
+  options.on_row = [&](const std::string& row) { typed.push_back(row); };
+  (void)run_scenario(load_scenario(dir / "trial2.yaml"), options);
+  const RunFiles shorthand = run("aaai/trial2.yaml", "_shorthand");
+  EXPECT_EQ(typed, shorthand.trace);
+  EXPECT_EQ(read(dir / "run" / "trace.txt"), read(shorthand.dir / "trace.txt"));
+}
+
 }  // namespace
 }  // namespace mba

@@ -5,8 +5,9 @@
 #include <vector>
 
 #include "pddl/model.hpp"
+#include "reactive/goal.hpp"
 
-namespace mba::planner {
+namespace mba::paper {
 
 // The planner's world model of the paper: waypoints, the shortest-path
 // distance between every pair (metres), the robot's average speed.
@@ -81,4 +82,12 @@ struct MergedGuard {
 pddl::Problem make_robot_problem(const pddl::Domain& domain, const RobotWorld& world, const RobotNow& now,
                                  const RobotGoals& goals);
 
-}  // namespace mba::planner
+// The same as the reactive engine takes it: the state (with the world's
+// speed, and `top_speed` where faster), and the goals, deliveries first
+// (priority 1) then Guards (priority 10), merged as above. Throws as above.
+[[nodiscard]] reactive::State state_of(const RobotWorld& world, const RobotNow& now,
+                                       std::optional<double> top_speed = {});
+[[nodiscard]] std::vector<reactive::Goal> goals_of(const RobotWorld& world, const RobotNow& now,
+                                                   const RobotGoals& goals);
+
+}  // namespace mba::paper

@@ -2,9 +2,9 @@
 
 #include <cstdint>
 
-#include "planner/robot_problem.hpp"
+#include "paper_problems/robot_problem.hpp"
 
-namespace mba::planner {
+namespace mba::paper {
 
 // A random robot problem of the paper's kind, for benchmarks and tests:
 // waypoints scattered over an office-sized floor (straight-line distances),
@@ -24,4 +24,4 @@ struct RobotInstanceShape {
 
 RobotInstance make_robot_instance(const RobotInstanceShape& shape);
 
-}  // namespace mba::planner
+}  // namespace mba::paper

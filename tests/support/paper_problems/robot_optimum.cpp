@@ -1,4 +1,4 @@
-#include "planner/robot_optimum.hpp"
+#include "paper_problems/robot_optimum.hpp"
 
 #include <algorithm>
 #include <bit>
@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <vector>
 
-namespace mba::planner {
+namespace mba::paper {
 namespace {
 
 constexpr double kUnreached = std::numeric_limits<double>::infinity();
@@ -147,4 +147,4 @@ double optimal_makespan(const RobotInstance& inst) {
   return best;
 }
 
-}  // namespace mba::planner
+}  // namespace mba::paper

@@ -1,8 +1,8 @@
 #pragma once
 
-#include "planner/robot_instances.hpp"
+#include "paper_problems/robot_instances.hpp"
 
-namespace mba::planner {
+namespace mba::paper {
 
 // The optimal makespan, independently of any planner: a dynamic programme
 // over (tasks done, message carried, where the robot is) keeping the earliest
@@ -13,4 +13,4 @@ namespace mba::planner {
 // 7 GB. Throws std::invalid_argument beyond 26 tasks.
 double optimal_makespan(const RobotInstance& instance);
 
-}  // namespace mba::planner
+}  // namespace mba::paper

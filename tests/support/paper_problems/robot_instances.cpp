@@ -1,11 +1,11 @@
-#include "planner/robot_instances.hpp"
+#include "paper_problems/robot_instances.hpp"
 
 #include <fmt/format.h>
 #include <algorithm>
 #include <cmath>
 #include <random>
 
-namespace mba::planner {
+namespace mba::paper {
 
 RobotInstance make_robot_instance(const RobotInstanceShape& shape) {
   std::mt19937 rng(shape.seed);
@@ -48,4 +48,4 @@ RobotInstance make_robot_instance(const RobotInstanceShape& shape) {
   return inst;
 }
 
-}  // namespace mba::planner
+}  // namespace mba::paper

@@ -1,19 +1,14 @@
-#include "motivations/paper_tasks.hpp"
+#include "motivations/framework_tasks.hpp"
+
+#include <fmt/format.h>
+
+#include "io/file_error.hpp"
 
 namespace mba::tasks {
 
-void register_paper_tasks(TaskTypeRegistry& types) {
+void register_framework_tasks(TaskTypeRegistry& types) {
   const auto s = [](std::string_view v) { return std::string{v}; };
   types.add({s(kAvoid), "A", {}, true, "navigate safely, avoiding obstacles (Survive)"});
-  types.add({s(kDeliver),
-             "D",
-             {{"from", ParamKind::Waypoint, true, true},
-              {"to", ParamKind::Waypoint, true, true},
-              {"stage", ParamKind::Text, false, false},
-              {"request", ParamKind::Text, false, false},
-              {"priority", ParamKind::Number, false, false}},
-             false,
-             "get a message at `from` and give it at `to` (Obey)"});
   types.add({s(kExplore), "E", {}, false, "discover the environment (Explore)"});
   types.add({s(kGoto),
              "G2",
@@ -21,15 +16,6 @@ void register_paper_tasks(TaskTypeRegistry& types) {
              true,
              "move to a point of the map (Navigate)",
              false});
-  types.add({s(kGuard),
-             "G",
-             {{"area", ParamKind::Waypoint, true, true},
-              {"start", ParamKind::Time, true, false},
-              {"duration", ParamKind::Interval, true, false},
-              {"request", ParamKind::Text, false, false},
-              {"priority", ParamKind::Number, false, false}},
-             false,
-             "guard an area from a time for a period (Obey)"});
   types.add({s(kLocalize), "L", {}, true, "localize on the map (Explore)"});
   types.add({s(kProceedTo),
              "P",
@@ -42,6 +28,15 @@ void register_paper_tasks(TaskTypeRegistry& types) {
   types.add({s(kRecharge), "C", {}, false, "go to the dock and charge (Survive)"});
 }
 
-bool is_high_level(std::string_view type) { return type == kGuard || type == kDeliver || type == kRecharge; }
+void register_tasks(TaskTypeRegistry& types, const app::Application& application) {
+  register_framework_tasks(types);
+  for (const app::TaskType& t : application.types) {
+    try {
+      types.add(t.info);
+    } catch (const std::invalid_argument& e) {
+      throw FileError(application.file, t.line, 0, fmt::format("task type {}: {}", t.info.name, e.what()));
+    }
+  }
+}
 
 }  // namespace mba::tasks

@@ -1,0 +1,151 @@
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "application/atom_template.hpp"
+#include "application/expression.hpp"
+#include "core/task_types.hpp"
+#include "pddl/model.hpp"
+
+namespace mba::app {
+
+// An application as its file declares it (docs/APPLICATIONS.md): the task
+// types the robot can be asked for, how each is done without the planner,
+// and the planning model that lets the planner do them together.
+
+// How long the robot stays once at a stage's place.
+struct StayRule {
+  enum class Kind {
+    Seconds,  // `seconds` after arriving
+    Period,   // through the task's period: from its start (it may wait) to its end; late is failed
+  };
+  Kind kind = Kind::Seconds;
+  Expression seconds = Expression::parse("0");
+};
+
+// One stage of a recipe: the robot goes to `place` and stays there. The
+// recipe's stages are done in order; a task with more than one has a
+// `stage` parameter naming the one under way.
+struct Stage {
+  std::string name;   // empty for a recipe of one stage
+  std::string place;  // a waypoint parameter of the task
+  StayRule stay;
+};
+
+// The parameters that give a task its period: a time and an interval.
+struct Period {
+  std::string start;
+  std::string duration;
+};
+
+struct FluentTemplate {
+  AtomTemplate fluent;
+  Expression value;
+};
+
+// A timed literal from the task's times: `holds` is true from `opens`
+// until `closes` (absolute mission seconds).
+struct Window {
+  AtomTemplate holds;
+  Expression opens;
+  Expression closes;
+};
+
+// What a stage of the task changes in the problem while it is under way:
+// the robot carrying a message is planned from there, not from its start.
+struct StagePlanning {
+  std::vector<AtomTemplate> facts;      // instead of the first stage's
+  std::vector<AtomTemplate> robot_not;  // the robot's facts that no longer hold
+  bool one_at_a_time = false;           // only one task at a time can be at this stage for the planner
+};
+
+// A task the robot holds (it stays at its place and its window has come):
+// the window is open from now, and the fluents say what remains.
+struct UnderWay {
+  std::optional<Expression> opens;
+  std::vector<FluentTemplate> fluents;
+};
+
+// What a task adds to the planner's problem. Slots: {id} (its object),
+// {robot}, its parameters, the application's constants, {now}.
+struct TaskPlanning {
+  std::string object_type;
+  double priority = 1.0;
+  std::vector<AtomTemplate> facts;
+  std::vector<FluentTemplate> fluents;
+  std::optional<Window> window;
+  std::vector<AtomTemplate> goal;
+  std::vector<AtomTemplate> first_stage_facts;  // the first stage's own facts
+  std::map<std::string, StagePlanning, std::less<>> stages;
+  std::optional<UnderWay> under_way;
+  // Tasks of this type at one place whose periods overlap are planned as
+  // one, over the union of their periods: the robot staying there keeps
+  // them all, which one at a time could not.
+  bool combine_overlapping = false;
+};
+
+struct TaskType {
+  TaskTypeInfo info;
+  std::optional<Period> period;
+  std::vector<Stage> recipe;
+  std::optional<TaskPlanning> planning;
+  int line = 0;  // where the file declares it
+
+  [[nodiscard]] const Stage* stage(std::string_view name) const;
+};
+
+// What a plan's action means for the robot.
+struct ActionMeaning {
+  enum class Role {
+    Move,    // go to the place (the argument `place`)
+    AtTask,  // at the place, the task's recipe does the work: done when its stage `until` (or the task) is
+  };
+  std::string action;
+  Role role = Role::Move;
+  std::size_t place = 0;             // argument index
+  std::optional<std::size_t> task;   // argument index of the task's object
+  std::optional<std::string> until;  // AtTask: the stage whose end completes the action
+  bool hold = false;                 // AtTask: Plan keeps the robot there with a Rest of its own
+};
+
+struct PlanningModel {
+  std::filesystem::path domain_file;
+  pddl::Domain domain;
+  std::string robot_object;
+  std::string robot_type;
+  std::string place_type;
+  std::string distance;  // the function (distance ?from ?to), in metres
+  AtomTemplate at;       // the robot at {place}
+  std::vector<AtomTemplate> facts;
+  std::vector<FluentTemplate> fluents;  // slots: constants, {speed}, {battery}
+  std::optional<pddl::Metric> metric;
+  std::vector<ActionMeaning> actions;
+
+  [[nodiscard]] const ActionMeaning* meaning_of(std::string_view action) const;
+};
+
+struct Application {
+  std::string name;
+  std::filesystem::path file;
+  std::string description;
+  std::map<std::string, double, std::less<>> constants;
+  std::vector<TaskType> types;  // in the file's order
+  std::optional<PlanningModel> planning;
+
+  [[nodiscard]] const TaskType* find(std::string_view type) const;
+};
+
+// The application's constants, with the values `settings` (a motivation's)
+// give: by a constant's name (message_seconds: 8), or under `constants`.
+// Throws std::invalid_argument for a value that is not a number.
+[[nodiscard]] std::map<std::string, double, std::less<>> constants_with(const Application& app,
+                                                                        const nlohmann::json& settings);
+
+}  // namespace mba::app

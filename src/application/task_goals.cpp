@@ -1,0 +1,187 @@
+#include "application/task_goals.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cctype>
+
+#include "application/recipe.hpp"
+
+namespace mba::app {
+namespace {
+
+// A task as the templates see it: its parameters by name, as the names and
+// numbers they fill, with its period possibly widened by combining.
+struct Member {
+  const Task* task = nullptr;
+  const TaskType* type = nullptr;
+  const Stage* stage = nullptr;
+  std::map<std::string, std::string, std::less<>> names;
+  std::map<std::string, double, std::less<>> numbers;
+};
+
+Member member_of(const Task& task, const TaskType& type) {
+  Member m{&task, &type, current_stage(type, task), {}, {}};
+  for (const auto& [name, value] : task.params) {
+    if (const auto* w = std::get_if<WaypointRef>(&value)) m.names[name] = w->name;
+    if (const auto* s = std::get_if<std::string>(&value)) m.names[name] = *s;
+    if (const auto* t = std::get_if<TimePoint>(&value)) m.numbers[name] = to_seconds(*t);
+    if (const auto* d = std::get_if<Duration>(&value)) m.numbers[name] = to_seconds(*d);
+    if (const auto* n = std::get_if<double>(&value)) m.numbers[name] = *n;
+  }
+  return m;
+}
+
+double period_start(const Member& m) { return m.numbers.at(m.type->period->start); }
+double period_end(const Member& m) { return period_start(m) + m.numbers.at(m.type->period->duration); }
+
+bool plain_name(const std::string& s) {
+  return !s.empty() && std::isalpha(static_cast<unsigned char>(s[0])) != 0 && std::ranges::all_of(s, [](char c) {
+    return std::islower(static_cast<unsigned char>(c)) != 0 || std::isdigit(static_cast<unsigned char>(c)) != 0 ||
+           c == '-' || c == '_';
+  });
+}
+
+}  // namespace
+
+GoalMaker::GoalMaker(const Application& app, std::map<std::string, double, std::less<>> constants,
+                     std::map<std::string, double, std::less<>> priorities)
+    : app_(app), constants_(std::move(constants)), priorities_(std::move(priorities)) {}
+
+std::string GoalMaker::object_name(const Task& task, const TaskType& type, const Taken& taken) const {
+  const auto* request = task.params.get<std::string>("request");
+  const std::string& robot = app_.planning->robot_object;
+  if (request != nullptr && plain_name(*request) && *request != robot && !taken(*request)) return *request;
+  return fmt::format("{}{}", type.planning->object_type.substr(0, 1), task.id.value);
+}
+
+std::vector<TaskGoal> GoalMaker::goals(const std::vector<Task>& open, double now, const Held& held,
+                                       const Taken& taken) const {
+  // Tasks combined with an earlier one: at its place, their periods
+  // overlapping the union so far (a chain of overlaps joins tasks that do
+  // not overlap each other directly).
+  std::vector<Member> members;
+  for (const Task& t : open) {
+    const TaskType* type = app_.find(t.type);
+    if (type != nullptr && type->planning && current_stage(*type, t) != nullptr) members.push_back(member_of(t, *type));
+  }
+  std::vector<std::vector<std::size_t>> groups;
+  std::vector<bool> taken_member(members.size(), false);
+  for (std::size_t i = 0; i < members.size(); ++i) {
+    if (taken_member[i]) continue;
+    taken_member[i] = true;
+    std::vector<std::size_t> group{i};
+    const Member& first = members[i];
+    if (first.type->planning->combine_overlapping) {
+      const std::string& place_param = first.stage->place;
+      double from = period_start(first);
+      double to = period_end(first);
+      for (bool grew = true; grew;) {
+        grew = false;
+        for (std::size_t j = 0; j < members.size(); ++j) {
+          const Member& m = members[j];
+          if (taken_member[j] || m.type != first.type || m.names.at(place_param) != first.names.at(place_param))
+            continue;
+          if (!(period_start(m) < to && from < period_end(m))) continue;
+          taken_member[j] = true;
+          grew = true;
+          group.push_back(j);
+          from = std::min(from, period_start(m));
+          to = std::max(to, period_end(m));
+        }
+      }
+    }
+    groups.push_back(std::move(group));
+  }
+
+  std::vector<TaskGoal> out;
+  std::map<std::string, bool, std::less<>> stage_taken;  // one_at_a_time stages, by type and stage
+  for (const auto& group : groups) {
+    Member m = members[group.front()];
+    const TaskType& type = *m.type;
+    const TaskPlanning& planning = *type.planning;
+    const auto number_of = [&](const Member& of) {
+      return [&](std::string_view name) -> std::optional<double> {
+        if (name == "now") return now;
+        if (const auto it = of.numbers.find(name); it != of.numbers.end()) return it->second;
+        if (const auto it = constants_.find(name); it != constants_.end()) return it->second;
+        return std::nullopt;
+      };
+    };
+    // Under way when the robot keeps any of them and its window has come.
+    bool under_way = false;
+    for (const std::size_t i : group) {
+      const Member& each = members[i];
+      const auto place = place_of(*each.stage, *each.task);
+      const bool opened = !planning.window || now >= planning.window->opens.evaluate(number_of(each));
+      if (place && held(*each.task, *place) && opened) under_way = true;
+    }
+    if (group.size() > 1) {
+      double from = period_start(m);
+      double to = period_end(m);
+      for (const std::size_t i : group) {
+        from = std::min(from, period_start(members[i]));
+        to = std::max(to, period_end(members[i]));
+      }
+      m.numbers[type.period->start] = from;
+      m.numbers[type.period->duration] = to - from;
+    }
+    TaskGoal tg;
+    reactive::Goal& g = tg.goal;
+    g.id = object_name(*m.task, type, taken);
+    for (const std::size_t i : group) tg.tasks.push_back(members[i].task->id);
+    const auto* priority = m.task->params.get<double>("priority");
+    const auto declared = priorities_.find(type.info.name);
+    g.priority = priority != nullptr ? *priority : declared != priorities_.end() ? declared->second : planning.priority;
+    const auto slot = [&](std::string_view name) -> std::string {
+      if (name == "id") return g.id;
+      if (name == "robot") return app_.planning->robot_object;
+      return m.names.find(name)->second;  // the file was checked: every slot is a parameter
+    };
+    const auto numbers = number_of(m);
+    reactive::ProblemPart& part = g.part;
+    part.objects.push_back({g.id, planning.object_type});
+    for (const auto& f : planning.facts) part.facts.push_back(f.fill(slot));
+    const StagePlanning* stage = nullptr;
+    if (const auto it = planning.stages.find(m.stage->name); it != planning.stages.end()) stage = &it->second;
+    if (stage != nullptr && stage->one_at_a_time) {
+      bool& busy = stage_taken[type.info.name + "/" + m.stage->name];
+      if (busy) {
+        // Another task holds this stage for the planner: this one is
+        // planned from its first stage.
+        const auto first = planning.stages.find(type.recipe.front().name);
+        stage = first != planning.stages.end() ? &first->second : nullptr;
+      } else {
+        busy = true;
+      }
+    }
+    if (stage != nullptr) {
+      for (const auto& f : stage->facts) part.facts.push_back(f.fill(slot));
+      for (const auto& f : stage->robot_not) part.retracted.push_back(f.fill(slot));
+    }
+    for (const auto& f : planning.fluents) {
+      double value = f.value.evaluate(numbers);
+      if (under_way && planning.under_way) {
+        const pddl::Atom atom = f.fluent.fill(slot);
+        for (const auto& u : planning.under_way->fluents)
+          if (u.fluent.fill(slot) == atom) value = u.value.evaluate(numbers);
+      }
+      part.fluents.push_back({f.fluent.fill(slot), value});
+    }
+    if (planning.window) {
+      const pddl::Atom holds = planning.window->holds.fill(slot);
+      const double opens = under_way && planning.under_way && planning.under_way->opens
+                               ? planning.under_way->opens->evaluate(numbers)
+                               : planning.window->opens.evaluate(numbers);
+      const double closes = planning.window->closes.evaluate(numbers);
+      part.timed.push_back({opens, holds, true});
+      part.timed.push_back({closes, holds, false});
+      g.deadline = closes;
+    }
+    for (const auto& a : planning.goal) part.goal.push_back(a.fill(slot));
+    out.push_back(std::move(tg));
+  }
+  return out;
+}
+
+}  // namespace mba::app

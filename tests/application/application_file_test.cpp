@@ -1,0 +1,151 @@
+// Application files: the paper's as it is built in, and every kind of
+// mistake refused with the file, the line and what was expected.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <regex>
+
+#include "application/application_file.hpp"
+#include "application/paper_application.hpp"
+#include "io/file_error.hpp"
+
+namespace mba::app {
+namespace {
+
+using ::testing::HasSubstr;
+
+TEST(PaperApplication, DeclaresTheGuardAndTheDeliveryWithTheirRecipesAndPlanningModel) {
+  const Application a = paper_application();
+  EXPECT_EQ(a.name, "paper");
+  ASSERT_EQ(a.types.size(), 2U);
+  const TaskType* guard = a.find("Guard");
+  ASSERT_NE(guard, nullptr);
+  EXPECT_EQ(guard->info.letter, "G");
+  std::vector<std::string> params;
+  for (const auto& p : guard->info.params) params.push_back(p.name);
+  EXPECT_THAT(params, ::testing::ElementsAre("area", "start", "duration", "request", "priority"));
+  ASSERT_EQ(guard->recipe.size(), 1U);
+  EXPECT_EQ(guard->recipe[0].stay.kind, StayRule::Kind::Period);
+  ASSERT_TRUE(guard->planning);
+  EXPECT_TRUE(guard->planning->combine_overlapping);
+  EXPECT_EQ(guard->planning->priority, 10.0);
+
+  const TaskType* deliver = a.find("Deliver-Message");
+  ASSERT_NE(deliver, nullptr);
+  params.clear();
+  for (const auto& p : deliver->info.params) params.push_back(p.name);
+  EXPECT_THAT(params, ::testing::ElementsAre("from", "to", "stage", "request", "priority"))
+      << "a recipe of two stages gives the task a stage parameter";
+  ASSERT_EQ(deliver->recipe.size(), 2U);
+  EXPECT_EQ(deliver->recipe[1].name, "give");
+  EXPECT_EQ(deliver->recipe[1].stay.seconds.evaluate([](std::string_view n) -> std::optional<double> {
+    return n == "message_seconds" ? std::optional{5.0} : std::nullopt;
+  }),
+            5.0);
+
+  ASSERT_TRUE(a.planning);
+  EXPECT_EQ(a.planning->domain.name, "mba");
+  EXPECT_EQ(a.constants.at("guard_early"), 10.0);
+  const ActionMeaning* get = a.planning->meaning_of("get-message");
+  ASSERT_NE(get, nullptr);
+  EXPECT_EQ(get->role, ActionMeaning::Role::AtTask);
+  EXPECT_EQ(get->until, "get");
+  EXPECT_EQ(get->place, 2U);
+  EXPECT_EQ(a.planning->meaning_of("goto")->role, ActionMeaning::Role::Move);
+  EXPECT_TRUE(a.planning->meaning_of("guard")->hold);
+}
+
+TEST(PaperApplication, TheShippedFileIsTheOneBuiltIn) {
+  const Application file = load_application(MBA_SOURCE_DIR "/applications/paper.yaml");
+  const Application built_in = paper_application();
+  EXPECT_EQ(file.types.size(), built_in.types.size());
+  EXPECT_EQ(file.planning->domain.actions.size(), built_in.planning->domain.actions.size());
+}
+
+// The paper's file with one line replaced: the error names that line.
+class BrokenApplication : public ::testing::Test {
+ protected:
+  std::string error_of(const std::string& from, const std::string& to) {
+    std::string text{paper_application_text()};
+    const auto at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at == std::string::npos) return {};
+    text.replace(at, from.size(), to);
+    const std::filesystem::path file = std::filesystem::path{MBA_SOURCE_DIR} / "applications" / "broken.yaml";
+    try {
+      (void)load_application(file, text, [](const std::filesystem::path& p) {
+        if (p.filename() == "domain.pddl") return std::string{paper_domain_text()};
+        throw FileError(p, "cannot open the file");
+      });
+    } catch (const FileError& e) {
+      return e.what();
+    }
+    ADD_FAILURE() << "accepted: " << to;
+    return {};
+  }
+
+  static int line_of(const std::string& what) {
+    std::smatch m;
+    const std::regex line{R"(broken\.yaml:(\d+):)"};
+    return std::regex_search(what, m, line) ? std::stoi(m[1]) : 0;
+  }
+  static int line_in_paper(const std::string& text) {
+    const std::string whole{paper_application_text()};
+    const auto at = whole.find(text);
+    return 1 + static_cast<int>(std::count(whole.begin(), whole.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
+  }
+};
+
+TEST_F(BrokenApplication, EachMistakeIsRefusedWithItsLineAndWhatWasExpected) {
+  struct Case {
+    std::string from, to, expected;
+  };
+  const std::vector<Case> cases{
+      {"letter: G\n", "leter: G\n", "unknown key 'leter'"},
+      {"{kind: waypoint, shown: true}", "{kind: place, shown: true}", "unknown kind 'place'"},
+      {"{at: area, stay: period}", "{at: start, stay: period}", "'start' is not a waypoint parameter of Guard"},
+      {"\"(guard-at {id} {area})\"", "\"(guard-near {id} {area})\"", "has no predicate 'guard-near'"},
+      {"\"(guard-at {id} {area})\"", "\"(guard-at {id})\"", "'guard-at' takes 2 arguments in the domain, not 1"},
+      {"\"(guard-at {id} {area})\"", "\"(guard-at {id} {place})\"", "unknown slot {place}"},
+      {"\"{start} - {guard_early}\"", "\"{start} - {early}\"", "unknown number {early}"},
+      {"\"{start} - {guard_early}\"", "\"{start} -\"", "expected a number"},
+      {"    guard: {at: \"?p\", task: \"?g\", hold: true}\n", "",
+       "the domain's action 'guard' has no meaning for the robot"},
+      {"goto: {move: \"?to\"}", "goto: {move: \"?there\"}", "'?there' is not a parameter of goto"},
+      {"until: get}", "until: fetch}", "Deliver-Message has no stage 'fetch'"},
+      {"domain: ../domains/mba/domain.pddl", "domain: ../domains/mba/nowhere.pddl", "cannot open the file"},
+      {"      - {at: area, stay: period}\n", "      - {at: area, stay: soon}\n", "expected a number"},
+      {"    period: {start: start, duration: duration}\n", "", "Guard declares no period"},
+      {"object: guard\n", "object: sentry\n", "has no type 'sentry'"},
+      {"guard: {at: \"?p\", task: \"?g\", hold: true}", "guard: {at: \"?p\"}", "guard: at needs a task"},
+      {"goto: {move: \"?to\"}", "goto: {move: \"?to\", hold: true}", "goto: a move takes no 'hold'"},
+      {"application: paper\n", "application: [paper]\n", "application: expected"},
+  };
+  for (const Case& c : cases) {
+    const std::string what = error_of(c.from, c.to);
+    EXPECT_THAT(what, HasSubstr(c.expected)) << c.to;
+    EXPECT_THAT(what, HasSubstr("broken.yaml:")) << "names the file: " << what;
+    EXPECT_GT(line_of(what), 0) << "names a line: " << what;
+  }
+  // The line is the mistake's own.
+  EXPECT_EQ(line_of(error_of("letter: G\n", "leter: G\n")), line_in_paper("letter: G\n"));
+  EXPECT_EQ(line_of(error_of("until: get}", "until: fetch}")), line_in_paper("until: get}"));
+}
+
+TEST_F(BrokenApplication, ADomainThatDoesNotParseIsNamedWithItsOwnLine) {
+  std::string text{paper_application_text()};
+  const std::filesystem::path file = std::filesystem::path{MBA_SOURCE_DIR} / "applications" / "broken.yaml";
+  try {
+    (void)load_application(file, text, [](const std::filesystem::path&) { return std::string{"(define (domain"}; });
+    FAIL() << "accepted a broken domain";
+  } catch (const FileError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("broken.yaml:"));
+    EXPECT_THAT(e.what(), HasSubstr("domain.pddl"));
+  }
+}
+
+TEST(ApplicationFile, AMissingFileIsNamed) { EXPECT_THROW((void)load_application("/nowhere/app.yaml"), FileError); }
+
+}  // namespace
+}  // namespace mba::app

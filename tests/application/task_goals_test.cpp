@@ -1,0 +1,161 @@
+// The planner's goals and state from the DTW's tasks, as the paper's
+// application file declares them: the same problems the paper's domain
+// fixtures write by hand.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "application/paper_application.hpp"
+#include "application/planning_state.hpp"
+#include "application/task_goals.hpp"
+#include "nav/distance_table.hpp"
+#include "paper_problems/robot_problem.hpp"
+
+namespace mba::app {
+namespace {
+
+Task guard_task(std::uint64_t id, const std::string& area, double start, double duration, const std::string& request) {
+  Task t;
+  t.id = TaskId{id};
+  t.type = "Guard";
+  t.params = {
+      {"area", WaypointRef{area}}, {"start", at_seconds(start)}, {"duration", seconds(duration)}, {"request", request}};
+  return t;
+}
+
+Task delivery_task(std::uint64_t id, const std::string& from, const std::string& to, const std::string& stage,
+                   const std::string& request) {
+  Task t;
+  t.id = TaskId{id};
+  t.type = "Deliver-Message";
+  t.params = {{"from", WaypointRef{from}}, {"to", WaypointRef{to}}, {"stage", stage}, {"request", request}};
+  return t;
+}
+
+class TaskGoals : public ::testing::Test {
+ protected:
+  std::vector<TaskGoal> goals(const std::vector<Task>& open, double now, bool held = false) const {
+    return maker.goals(
+        open, now, [&](const Task&, const std::string&) { return held; },
+        [](std::string_view name) { return name.size() == 2 && name[0] == 'p'; });
+  }
+  template <class T>
+  static std::vector<T> sorted(std::vector<T> v) {
+    std::ranges::sort(v, [](const T& a, const T& b) { return fmt(a) < fmt(b); });
+    return v;
+  }
+  static std::string fmt(const pddl::Atom& a) {
+    std::string s = a.name;
+    for (const auto& x : a.args) s += " " + x;
+    return s;
+  }
+  static std::string fmt(const pddl::FluentValue& v) { return fmt(v.fluent) + " = " + std::to_string(v.value); }
+  static std::string fmt(const pddl::TimedLiteral& l) {
+    return std::to_string(l.time) + (l.positive ? " " : " not ") + fmt(l.atom);
+  }
+  static std::string fmt(const pddl::TypedName& n) { return n.name + " - " + n.type; }
+
+  Application app = paper_application();
+  GoalMaker maker{app, app.constants};
+};
+
+TEST_F(TaskGoals, AGuardOpensItsWindowEarlyAndClosesItAtItsEnd) {
+  const auto g = goals({guard_task(4, "p6", 300, 200, "guard1")}, 100);
+  ASSERT_EQ(g.size(), 1U);
+  const reactive::Goal& goal = g[0].goal;
+  EXPECT_EQ(goal.id, "guard1");
+  EXPECT_EQ(goal.priority, 10.0);
+  EXPECT_EQ(goal.deadline, 500.0);
+  ASSERT_EQ(goal.part.timed.size(), 2U);
+  EXPECT_EQ(goal.part.timed[0].at, 290.0) << "guard_early: 10 s";
+  EXPECT_EQ(goal.part.timed[1].at, 500.0);
+  ASSERT_EQ(goal.part.fluents.size(), 1U);
+  EXPECT_EQ(goal.part.fluents[0].value, 200.0);
+}
+
+TEST_F(TaskGoals, AGuardTheRobotHoldsLastsWhatRemainsOfItsPeriod) {
+  const auto g = goals({guard_task(4, "p6", 300, 200, "guard1")}, 350, true);
+  ASSERT_EQ(g.size(), 1U);
+  EXPECT_EQ(g[0].goal.part.timed[0].at, 350.0) << "open from now";
+  EXPECT_NEAR(g[0].goal.part.fluents[0].value, 149.95, 1e-9);
+  const auto early = goals({guard_task(4, "p6", 300, 200, "guard1")}, 200, true);
+  EXPECT_EQ(early[0].goal.part.timed[0].at, 290.0) << "before its window opens, the robot there holds nothing yet";
+}
+
+TEST_F(TaskGoals, GuardsOverlappingAtOnePlaceArePlannedAsOne) {
+  const auto g = goals({guard_task(4, "p2", 30, 60, "g1"), guard_task(5, "p2", 60, 60, "g2"),
+                        guard_task(6, "p3", 60, 60, "g3"), guard_task(7, "p2", 500, 60, "g4")},
+                       0);
+  ASSERT_EQ(g.size(), 3U);
+  EXPECT_EQ(g[0].goal.id, "g1");
+  EXPECT_THAT(g[0].tasks, ::testing::ElementsAre(TaskId{4}, TaskId{5}));
+  EXPECT_EQ(g[0].goal.part.fluents[0].value, 90.0) << "from 30 s to 120 s";
+  EXPECT_EQ(g[0].goal.deadline, 120.0);
+  EXPECT_EQ(g[1].goal.id, "g3") << "at another place";
+  EXPECT_EQ(g[2].goal.id, "g4") << "later: no overlap";
+}
+
+TEST_F(TaskGoals, AMessageOnBoardIsCarriedAndTheRobotIsNotFree) {
+  const auto g = goals({delivery_task(3, "p3", "p8", "give", "msg1"), delivery_task(4, "p1", "p2", "give", "msg2")}, 0);
+  ASSERT_EQ(g.size(), 2U);
+  EXPECT_THAT(g[0].goal.part.facts, ::testing::Contains(pddl::Atom{"carrying", {"r", "msg1"}}));
+  EXPECT_THAT(g[0].goal.part.retracted, ::testing::ElementsAre(pddl::Atom{"free", {"r"}}));
+  EXPECT_FALSE(g[0].goal.deadline) << "a delivery can always wait";
+  EXPECT_THAT(g[1].goal.part.facts, ::testing::Contains(pddl::Atom{"message-at", {"msg2", "p1"}}))
+      << "one message at a time on board for the planner: the second is planned from its start";
+}
+
+TEST_F(TaskGoals, ARequestIdThatIsNoPlainNameOrIsTakenGivesAnObjectNameOfItsOwn) {
+  const auto g = goals({delivery_task(3, "p3", "p8", "get", "Msg 1"), delivery_task(4, "p3", "p8", "get", "p5"),
+                        delivery_task(5, "p3", "p8", "get", "r")},
+                       0);
+  EXPECT_EQ(g[0].goal.id, "m3");
+  EXPECT_EQ(g[1].goal.id, "m4") << "a waypoint's name";
+  EXPECT_EQ(g[2].goal.id, "m5") << "the robot's name";
+}
+
+// The problem from the application file, against the one the paper's
+// fixtures write directly, for the same robot, world and tasks.
+TEST_F(TaskGoals, TheFileMakesTheProblemThePaperDomainFixturesWrite) {
+  const nav::WaypointMap places = nav::load_waypoints(MBA_SOURCE_DIR "/maps/office.waypoints.yaml");
+  const nav::CostMap costs{places.map.grid, {.robot_radius = 0.32}};
+  const PlanningSpeeds speeds{0.4, 0.5, 1.0};
+  const PlanningStateMaker states{app, costs, places, speeds, app.constants};
+  const reactive::State state = states.now(100, places.at("p1").position, 1.0);
+  const std::vector<Task> open{guard_task(4, "p6", 300, 200, "guard1"), delivery_task(5, "p3", "p8", "give", "msg1")};
+  const auto made = goals(open, 100);
+  std::vector<reactive::Goal> from_file;
+  for (const auto& g : made) from_file.push_back(g.goal);
+  const pddl::Problem p = reactive::make_problem(app.planning->domain, state, from_file);
+
+  const nav::DistanceTable table(costs, places.waypoints);
+  paper::RobotWorld world{table.names(), {}, 0.4, 5.0};
+  for (std::size_t i = 0; i < table.size(); ++i) {
+    world.distances.emplace_back();
+    for (std::size_t j = 0; j < table.size(); ++j)
+      world.distances[i].push_back(i == j ? 0.0 : *table.between(i, j) + 1.0);
+  }
+  paper::RobotNow now{"p1", 100};
+  now.carrying = "msg1";
+  const pddl::Problem q = paper::make_robot_problem(
+      app.planning->domain, world, now,
+      {{paper::DeliveryGoal{"msg1", "p3", "p8"}}, {paper::GuardGoal{"guard1", "p6", 290, 200, 500}}});
+
+  const auto names = [](const auto& v) {
+    std::vector<std::string> out;
+    for (const auto& x : v) out.push_back(fmt(x));
+    std::ranges::sort(out);
+    return out;
+  };
+  EXPECT_EQ(names(p.objects), names(q.objects));
+  EXPECT_EQ(names(p.init), names(q.init));
+  EXPECT_EQ(names(p.init_values), names(q.init_values));
+  EXPECT_EQ(names(p.timed_literals), names(q.timed_literals));
+  EXPECT_EQ(p.metric, q.metric);
+  ASSERT_EQ(state.at_top_speed.size(), 1U);
+  EXPECT_EQ(state.at_top_speed[0].value, 0.5) << "the speed fluent at the top speed";
+}
+
+}  // namespace
+}  // namespace mba::app
