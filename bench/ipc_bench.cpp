@@ -404,7 +404,13 @@ int main(int argc, char** argv) {
       const Contender& c = *runs[k].second;
       const auto it = saved.find(Key{c.name, i.set, i.number, limit});
       const bool again = it == saved.end() || std::ranges::find(rerun, c.name) != rerun.end();
-      const Outcome o = again ? run(c, i, limit, val) : it->second;
+      Outcome o = again ? run(c, i, limit, val) : it->second;
+      // VAL is the competitions' judge: a plan it refuses counts for no one,
+      // whatever mba validate says (the refusal is printed).
+      if (o.solved && o.val == false) {
+        o.solved = false;
+        o.verdict = "refused by VAL (mba validate took it)";
+      }
       const std::scoped_lock hold{lock};
       ++done;
       fmt::print(stderr, "[{}/{}] {} {} {}: {}{}{}{}\n", done, runs.size(), i.set, i.number, c.name, o.verdict,

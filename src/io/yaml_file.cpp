@@ -35,11 +35,16 @@ void YamlFile::require_map(const YAML::Node& map, std::string_view what) const {
 
 void YamlFile::reject_unknown_keys(const YAML::Node& map, std::initializer_list<std::string_view> known,
                                    std::string_view where) const {
+  reject_unknown_keys(map, std::vector<std::string>(known.begin(), known.end()), where);
+}
+
+void YamlFile::reject_unknown_keys(const YAML::Node& map, const std::vector<std::string>& known,
+                                   std::string_view where) const {
   for (const auto& entry : map) {
     const std::string key = entry.first.Scalar();
     if (std::find(known.begin(), known.end(), key) == known.end()) {
       std::string list;
-      for (auto k : known) list += (list.empty() ? "" : ", ") + std::string{k};
+      for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
       fail(entry.first, fmt::format("{}: unknown key '{}' (expected one of: {})", where, key, list));
     }
   }

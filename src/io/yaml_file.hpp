@@ -7,6 +7,7 @@
 #include <initializer_list>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "io/file_error.hpp"
 
@@ -34,6 +35,7 @@ class YamlFile {
   // Throws for the first key of `map` not in `known`.
   void reject_unknown_keys(const YAML::Node& map, std::initializer_list<std::string_view> known,
                            std::string_view where) const;
+  void reject_unknown_keys(const YAML::Node& map, const std::vector<std::string>& known, std::string_view where) const;
 
   // A required field of `map`, converted to T; `expected` says what it
   // should be ("a positive number").

@@ -38,10 +38,20 @@ reactive::EngineOptions engine_options(const PluginConfig& c) {
   return o;
 }
 
-std::map<std::string, double, std::less<>> priorities_of(const PluginConfig& c) {
+// The goals' values by task type; `guard` and `delivery` name the paper's
+// two types, as before applications were files.
+std::map<std::string, double, std::less<>> priorities_of(const app::Application& app, const PluginConfig& c) {
   std::map<std::string, double, std::less<>> out;
-  if (c.contains("priorities"))
-    for (const auto& [type, value] : c.at("priorities").items()) out[type] = value.get<double>();
+  if (!c.contains("priorities")) return out;
+  for (const auto& [key, value] : c.at("priorities").items()) {
+    const std::string type = key == "guard" ? "Guard" : key == "delivery" ? "Deliver-Message" : key;
+    if (app.find(type) == nullptr || !value.is_number())
+      throw std::invalid_argument(
+          fmt::format("Plan priorities: '{}': expected a task type of the application {} "
+                      "and a number",
+                      key, app.name));
+    out[type] = value.get<double>();
+  }
   return out;
 }
 
@@ -63,7 +73,7 @@ PlanMotivation::PlanMotivation(const WorldModel& world, const PluginConfig& c, c
   states_ = std::make_unique<app::PlanningStateMaker>(
       app_, world.costs, world.places,
       app::PlanningSpeeds{speed_, c.value("top_speed", 0.5), c.value("leg_overhead", 1.0)}, constants_);
-  goal_maker_ = std::make_unique<app::GoalMaker>(app_, constants_, priorities_of(c));
+  goal_maker_ = std::make_unique<app::GoalMaker>(app_, constants_, priorities_of(app_, c));
   planner_ = planner::make_planner(
       {c.value("engine", std::string{"builtin"}), c.value("command", std::string{}),
        c.contains("separation") ? std::optional<double>{c.at("separation").get<double>()} : std::nullopt},

@@ -145,16 +145,40 @@ class ScenarioReader {
   void read_planner(const YAML::Node& node, ScenarioSpec& s) const {
     if (!node) return;
     file_.require_map(node, "planner");
-    file_.reject_unknown_keys(
-        node,
-        {"enabled", "engine", "command", "speed", "message_seconds", "guard_early", "leg_overhead", "latency",
-         "time_limit", "max_expansions", "anytime", "timeout_margin", "top_speed", "stand_still", "timeout_slack",
-         "priorities", "threaded", "period", "separation"},
-        "planner");
+    // The Plan motivation's own settings, and the application's constants
+    // by name (the paper's message_seconds, guard_early).
+    std::vector<std::string> known{"enabled",   "engine",      "command",        "speed",      "leg_overhead",
+                                   "latency",   "time_limit",  "max_expansions", "anytime",    "timeout_margin",
+                                   "top_speed", "stand_still", "timeout_slack",  "priorities", "threaded",
+                                   "period",    "separation",  "constants"};
+    for (const auto& [name, value] : application_.constants) known.push_back(name);
+    file_.reject_unknown_keys(node, known, "planner");
+    for (const auto& [name, value] : application_.constants)
+      if (node[name]) (void)file_.as<double>(node[name], name, "a number");
+    if (const YAML::Node constants = node["constants"]) {
+      file_.require_map(constants, "constants");
+      for (const auto& e : constants) {
+        if (!application_.constants.contains(e.first.Scalar()))
+          file_.fail(e.first, fmt::format("constants: the application {} has no constant '{}'", application_.name,
+                                          e.first.Scalar()));
+        (void)file_.as<double>(e.second, e.first.Scalar(), "a number");
+      }
+    }
     if (node["separation"]) {
       const double separation = file_.get_or<double>(node, "separation", 0.01, "seconds, from 0.001 to 0.01");
       if (!(separation >= 0.001 && separation <= 0.01))
         file_.fail(node["separation"], "planner separation: expected seconds from 0.001 to 0.01");
+    }
+    if (const YAML::Node priorities = node["priorities"]) {
+      file_.require_map(priorities, "priorities");
+      for (const auto& e : priorities) {
+        const std::string key = e.first.Scalar();
+        const std::string type = key == "guard" ? "Guard" : key == "delivery" ? "Deliver-Message" : key;
+        if (application_.find(type) == nullptr)
+          file_.fail(e.first,
+                     fmt::format("priorities: the application {} has no task type '{}'", application_.name, key));
+        (void)file_.as<double>(e.second, key, "a number (higher is kept first)");
+      }
     }
     s.planner = to_json(node);
     s.planner_enabled = file_.get_or<bool>(node, "enabled", false, "true or false");

@@ -107,6 +107,10 @@ TEST_F(ScenarioFiles, RefusesEachKindOfBadFileWithItsLine) {
       {"planner: {latency: soon}\n", "latency: expected seconds or measured, got 'soon'"},
       {"planner: {engine: optic, separation: 0.1}\n", "planner separation: expected seconds from 0.001 to 0.01"},
       {"planner: {colour: red}\n", "planner: unknown key 'colour'"},
+      {"planner: {priorities: {Patrol: 3}}\n", ":3:24: priorities: the application paper has no task type 'Patrol'"},
+      {"planner: {priorities: {guard: high}}\n", "guard: expected a number"},
+      {"planner: {constants: {nope: 1}}\n", "constants: the application paper has no constant 'nope'"},
+      {"planner: {guard_early: soon}\n", "guard_early: expected a number"},
       {"requests:\n  - {at: 10, deliver: {from: p3, to: p8, priority: high}}\n", "priority: expected a number"},
   };
   for (const auto& [body, message] : cases) {
@@ -170,6 +174,14 @@ TEST_F(ScenarioFiles, ARequestOfADeclaredTypeIsCheckedAgainstItsDeclaration) {
   EXPECT_NE(error_of(at + "guard: {area: p6, start: 10, duration: 5}, params: {x: 1}}\n")
                 .find("params: only a request with a type has them"),
             std::string::npos);
+}
+
+TEST_F(ScenarioFiles, ThePlannerTakesTheApplicationsConstantsAndPrioritiesByType) {
+  const ScenarioSpec s = load_scenario(write("planner: {guard_early: 5, priorities: {Guard: 4, delivery: 2}, "
+                                             "constants: {message_seconds: 3}}\n"));
+  EXPECT_EQ(s.planner["guard_early"], 5);
+  EXPECT_EQ(s.planner["priorities"]["Guard"], 4);
+  EXPECT_EQ(s.planner["constants"]["message_seconds"], 3);
 }
 
 TEST_F(ScenarioFiles, AnApplicationThatDoesNotReadIsNamedWithTheScenariosLine) {
