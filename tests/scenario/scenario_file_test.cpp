@@ -177,8 +177,9 @@ TEST_F(ScenarioFiles, ARequestOfADeclaredTypeIsCheckedAgainstItsDeclaration) {
 }
 
 TEST_F(ScenarioFiles, ThePlannerTakesTheApplicationsConstantsAndPrioritiesByType) {
-  const ScenarioSpec s = load_scenario(write("planner: {guard_early: 5, priorities: {Guard: 4, delivery: 2}, "
-                                             "constants: {message_seconds: 3}}\n"));
+  const ScenarioSpec s =
+      load_scenario(write("planner: {guard_early: 5, priorities: {Guard: 4, delivery: 2}, "
+                          "constants: {message_seconds: 3}}\n"));
   EXPECT_EQ(s.planner["guard_early"], 5);
   EXPECT_EQ(s.planner["priorities"]["Guard"], 4);
   EXPECT_EQ(s.planner["constants"]["message_seconds"], 3);
