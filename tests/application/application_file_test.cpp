@@ -3,8 +3,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <fstream>
-#include <regex>
 
 #include "application/application_file.hpp"
 #include "application/paper_application.hpp"
@@ -86,9 +86,14 @@ class BrokenApplication : public ::testing::Test {
   }
 
   static int line_of(const std::string& what) {
-    std::smatch m;
-    const std::regex line{R"(broken\.yaml:(\d+):)"};
-    return std::regex_search(what, m, line) ? std::stoi(m[1]) : 0;
+    const std::string file = "broken.yaml:";
+    const auto at = what.find(file);
+    if (at == std::string::npos) return 0;
+    int line = 0;
+    for (std::size_t i = at + file.size(); i < what.size() && std::isdigit(static_cast<unsigned char>(what[i])) != 0;
+         ++i)
+      line = line * 10 + (what[i] - '0');
+    return line;
   }
   static int line_in_paper(const std::string& text) {
     const std::string whole{paper_application_text()};
