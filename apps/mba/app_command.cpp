@@ -33,7 +33,10 @@ std::string stay_of(const app::Stage& s) {
     case app::StayRule::Kind::Period: return "through its period";
     case app::StayRule::Kind::Seconds: break;
   }
-  return fmt::format("{} s", s.stay.seconds.text());
+  std::string out = fmt::format("{} s", s.stay.seconds.text());
+  if (s.opens) out += fmt::format(" from {}", *s.opens);
+  if (s.closes) out += fmt::format(", over by {}", *s.closes);
+  return out;
 }
 
 void print_application(const app::Application& a) {
@@ -63,6 +66,9 @@ void print_application(const app::Application& a) {
         fmt::print("    {}: at {}, the task {} does {}{}\n", m.action, place, params[*m.task].name,
                    m.until ? "its stage " + *m.until : std::string{"the rest"},
                    m.hold ? " (Plan holds the robot there)" : "");
+        break;
+      case app::ActionMeaning::Role::Stay:
+        fmt::print("    {}: at {}, the robot stands still for the planned duration\n", m.action, place);
         break;
     }
   }

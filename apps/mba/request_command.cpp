@@ -1,5 +1,6 @@
 // `mba request ...`: sends one request to a running MBA (guard, deliver,
-// cancel, planner on|off) and prints its answer (docs/ROS2.md).
+// a task of any declared type, cancel, planner on|off) and prints its
+// answer (docs/ROS2.md).
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -33,7 +34,9 @@ struct RequestCommandOptions {
   std::string to;
   std::optional<double> priority;
   std::string id;
-  std::string planner;  // on or off
+  std::string planner;              // on or off
+  std::string type;                 // task
+  std::vector<std::string> params;  // task: name=value
   double timeout = 5.0;
   NetworkOptions network;
 };
@@ -72,17 +75,24 @@ std::unique_ptr<CLI::App> make_parser(RequestCommandOptions& o) {
   deliver->add_option("--to", o.to, "Where it is given")->required();
   priority(deliver);
   id(deliver);
+  CLI::App* task = app->add_subcommand("task", "A task of any type the robot's application declares");
+  task->add_option("--type", o.type, "The task type, e.g. Register (`mba tasks --app FILE` lists them)")->required();
+  task->add_option("--param", o.params, "A parameter as name=value, e.g. opens=2:00; once for each")
+      ->type_name("NAME=VALUE");
+  priority(task);
+  id(task);
   CLI::App* cancel = app->add_subcommand("cancel", "Cancel an earlier request");
   cancel->add_option("--id", o.id, "The id of the request to cancel")->required();
   CLI::App* planner = app->add_subcommand("planner", "Switch the planner (the Plan motivation) on or off");
   planner->add_option("SWITCH", o.planner, "on or off")->required()->check(CLI::IsMember({"on", "off"}));
-  for (CLI::App* kind : {guard, deliver, cancel, planner}) {
+  for (CLI::App* kind : {guard, deliver, task, cancel, planner}) {
     kind->callback([&o, kind] { o.kind = kind->get_name(); });
   }
   app->footer(
       "Examples:\n"
       "  mba request guard --area p6 --start 4:19 --duration 360 --id guard1\n"
       "  mba request deliver --from p3 --to p8\n"
+      "  mba request task --type Register --param desk=desk --param opens=2:00 --param closes=28:00\n"
       "  mba request cancel --id guard1\n"
       "  mba request planner on\n"
       "Prints `accepted: task 12 (guard1)` or `refused: REASON`. Exit 0 when accepted, 1 when refused or when no MBA "
@@ -113,6 +123,15 @@ IncomingRequest request_of(const RequestCommandOptions& o) {
     r.what = GuardRequest{o.area, *start, seconds(duration), priority};
   } else if (o.kind == "deliver") {
     r.what = DeliverRequest{o.from, o.to, priority};
+  } else if (o.kind == "task") {
+    NamedTaskRequest t{o.type, {}, priority};
+    for (const std::string& p : o.params) {
+      const auto equals = p.find('=');
+      if (equals == std::string::npos || equals == 0)
+        throw BadArgument(fmt::format("--param: expected NAME=VALUE, got '{}'", p));
+      t.params.emplace_back(p.substr(0, equals), p.substr(equals + 1));
+    }
+    r.what = std::move(t);
   } else if (o.kind == "cancel") {
     r.what = CancelRequest{o.id};
   } else {
@@ -173,7 +192,7 @@ int run_request(const std::vector<std::string>& args) {
     std::string why = e.what();
     if (!extras.empty()) why = fmt::format("unexpected argument '{}'", extras.front());
     if (!extras.empty() && parser->get_subcommands().empty() && !extras.front().starts_with('-'))
-      why = fmt::format("unknown kind '{}' (expected guard, deliver, cancel or planner)", extras.front());
+      why = fmt::format("unknown kind '{}' (expected guard, deliver, task, cancel or planner)", extras.front());
     fmt::print(stderr, "mba request: {}\nRun `mba request --help` for the options.\n", why);
     return 2;
   }
@@ -195,7 +214,7 @@ int run_request(const std::vector<std::string>& args) {
 
 void add_request_command(CLI::App& app, int& exit_status) {
   CLI::App* cmd = app.add_subcommand(
-      "request", "Send a request (guard, deliver, cancel, planner on|off) to a running MBA and print its answer");
+      "request", "Send a request (guard, deliver, task, cancel, planner on|off) to a running MBA and print its answer");
   // Everything after `request` goes to its own parser (make_parser), --help included.
   cmd->prefix_command();
   cmd->set_help_flag();

@@ -37,6 +37,11 @@ struct Stage {
   std::string name;   // empty for a recipe of one stage
   std::string place;  // a waypoint parameter of the task
   StayRule stay;
+  // Time parameters of the task: a stay of seconds begins no sooner than
+  // `opens` (the robot waits there) and must be over by `closes` (else the
+  // task has failed). A registration desk's opening hours.
+  std::optional<std::string> opens;
+  std::optional<std::string> closes;
 };
 
 // The parameters that give a task its period: a time and an interval.
@@ -106,13 +111,15 @@ struct ActionMeaning {
   enum class Role {
     Move,    // go to the place (the argument `place`)
     AtTask,  // at the place, the task's recipe does the work: done when its stage `until` (or the task) is
+    Stay,    // at the place, with no task behind it, the robot stands still for the action's planned
+             // duration: charging at the dock
   };
   std::string action;
   Role role = Role::Move;
   std::size_t place = 0;             // argument index
   std::optional<std::size_t> task;   // argument index of the task's object
   std::optional<std::string> until;  // AtTask: the stage whose end completes the action
-  bool hold = false;                 // AtTask: Plan keeps the robot there with a Rest of its own
+  bool hold = false;                 // Plan keeps the robot there with a Rest of its own (always for Stay)
 };
 
 struct PlanningModel {
@@ -121,8 +128,9 @@ struct PlanningModel {
   std::string robot_object;
   std::string robot_type;
   std::string place_type;
-  std::string distance;  // the function (distance ?from ?to), in metres
-  AtomTemplate at;       // the robot at {place}
+  std::string distance;        // the function (distance ?from ?to), in metres
+  bool dock_is_place = false;  // the dock is a place of the problem too, named `dock`
+  AtomTemplate at;             // the robot at {place}
   std::vector<AtomTemplate> facts;
   std::vector<FluentTemplate> fluents;  // slots: constants, {speed}, {battery}
   std::optional<pddl::Metric> metric;

@@ -166,7 +166,7 @@ class ApplicationReader {
     const YAML::Node places = p["places"];
     if (!places) file_.fail(p, "planning: missing field 'places' ({type: waypoint, distance: distance})");
     file_.require_map(places, "places");
-    file_.reject_unknown_keys(places, {"type", "distance"}, "places");
+    file_.reject_unknown_keys(places, {"type", "distance", "dock"}, "places");
     model.place_type = file_.get<std::string>(places, "type", "the places' PDDL type");
     check_type_exists(places["type"], model.place_type, "places");
     model.distance = file_.get<std::string>(places, "distance", "the function of the distance between two places");
@@ -175,6 +175,7 @@ class ApplicationReader {
     if (distance == functions.end() || distance->parameters.size() != 2)
       file_.fail(places["distance"], fmt::format("places: the domain {} has no function '{}' of two places",
                                                  model.domain.name, model.distance));
+    model.dock_is_place = file_.get_or<bool>(places, "dock", false, "true or false (the dock a place, named dock)");
 
     Slots robot_slots = constant_slots();
     robot_slots.names = {"robot", "place"};
@@ -285,7 +286,7 @@ class ApplicationReader {
                  fmt::format("{}: recipe: expected a list of stages, as - {{at: area, stay: period}}", t.info.name));
     for (const auto& s : recipe) {
       file_.require_map(s, "stage");
-      file_.reject_unknown_keys(s, {"stage", "at", "stay"}, "stage");
+      file_.reject_unknown_keys(s, {"stage", "at", "stay", "opens", "closes"}, "stage");
       Stage stage;
       stage.name = file_.get_or<std::string>(s, "stage", "", "the stage's name");
       if (recipe.size() > 1 && stage.name.empty())
@@ -303,6 +304,14 @@ class ApplicationReader {
       } else {
         stage.stay.seconds = expression(stay, "stay");
         check_expression(stay, stage.stay.seconds, constant_slots());
+      }
+      for (const char* key : {"opens", "closes"}) {
+        if (!s[key]) continue;
+        if (stage.stay.kind == StayRule::Kind::Period)
+          file_.fail(s[key], fmt::format("{}: a stay through the period takes its times from the period", key));
+        const auto time = file_.as<std::string>(s[key], key, "a time parameter of the task");
+        param_of_kind(s[key], time, ParamKind::Time);
+        (std::string_view{key} == "opens" ? stage.opens : stage.closes) = time;
       }
       t.recipe.push_back(std::move(stage));
     }
@@ -419,31 +428,36 @@ class ApplicationReader {
         meaning.place = argument("move");
         for (const char* key : {"at", "task", "until", "hold"})
           if (e.second[key]) file_.fail(e.second[key], fmt::format("{}: a move takes no '{}'", name, key));
+      } else if (e.second["at"] && !e.second["task"]) {
+        // The robot on its own: it stands still there for the planned time.
+        meaning.place = argument("at");
+        meaning.role = ActionMeaning::Role::Stay;
+        meaning.hold = true;
+        for (const char* key : {"until", "hold"})
+          if (e.second[key])
+            file_.fail(e.second[key], fmt::format("{}: '{}' needs a task (task: ?object); without one the robot "
+                                                  "stays for the action's planned duration",
+                                                  name, key));
       } else if (e.second["at"]) {
         meaning.place = argument("at");
         meaning.role = ActionMeaning::Role::AtTask;
-        if (!e.second["task"])
-          file_.fail(e.second, fmt::format("{}: at needs a task (task: ?object); an action the robot does on its own, "
-                                           "with no task behind it, is not supported yet",
-                                           name));
-        {
-          meaning.task = argument("task");
-          const std::string& object_type = action->parameters[*meaning.task].type;
-          const auto type = std::ranges::find_if(
-              app_.types, [&](const TaskType& t) { return t.planning && t.planning->object_type == object_type; });
-          if (type == app_.types.end())
-            file_.fail(e.second["task"],
-                       fmt::format("{}: task: no task type plans with objects of type '{}'", name, object_type));
-          if (e.second["until"]) {
-            meaning.until = file_.as<std::string>(e.second["until"], "until", "a stage of the task's recipe");
-            if (type->stage(*meaning.until) == nullptr || meaning.until->empty())
-              file_.fail(e.second["until"],
-                         fmt::format("until: {} has no stage '{}' in its recipe", type->info.name, *meaning.until));
-          }
+        meaning.task = argument("task");
+        const std::string& object_type = action->parameters[*meaning.task].type;
+        const auto type = std::ranges::find_if(
+            app_.types, [&](const TaskType& t) { return t.planning && t.planning->object_type == object_type; });
+        if (type == app_.types.end())
+          file_.fail(e.second["task"],
+                     fmt::format("{}: task: no task type plans with objects of type '{}'", name, object_type));
+        if (e.second["until"]) {
+          meaning.until = file_.as<std::string>(e.second["until"], "until", "a stage of the task's recipe");
+          if (type->stage(*meaning.until) == nullptr || meaning.until->empty())
+            file_.fail(e.second["until"],
+                       fmt::format("until: {} has no stage '{}' in its recipe", type->info.name, *meaning.until));
         }
         meaning.hold = file_.get_or<bool>(e.second, "hold", false, "true or false");
       } else {
-        file_.fail(e.second, fmt::format("{}: expected move: ?place, or at: ?place with task: ?object", name));
+        file_.fail(e.second,
+                   fmt::format("{}: expected move: ?place, or at: ?place with or without task: ?object", name));
       }
       m.actions.push_back(std::move(meaning));
     }

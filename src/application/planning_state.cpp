@@ -1,5 +1,7 @@
 #include "application/planning_state.hpp"
 
+#include <algorithm>
+
 #include "nav/distance_table.hpp"
 
 namespace mba::app {
@@ -7,17 +9,23 @@ namespace {
 
 constexpr double kUnreachable = 1e6;  // metres: beyond any window
 
+std::vector<nav::Waypoint> places_of(const PlanningModel& model, const nav::WaypointMap& map) {
+  std::vector<nav::Waypoint> out = map.waypoints;
+  if (model.dock_is_place && map.find(nav::kDockName) == nullptr) out.push_back(map.dock_place());
+  return out;
+}
+
 }  // namespace
 
 PlanningStateMaker::PlanningStateMaker(const Application& app, const nav::CostMap& costs,
                                        const nav::WaypointMap& places, PlanningSpeeds speeds,
                                        std::map<std::string, double, std::less<>> constants)
     : model_(*app.planning),
-      places_(places),
-      to_places_(costs, places.waypoints),
+      places_(places_of(*app.planning, places)),
+      to_places_(costs, places_),
       speeds_(speeds),
       constants_(std::move(constants)) {
-  const nav::DistanceTable table(costs, places.waypoints);
+  const nav::DistanceTable table(costs, places_);
   names_ = table.names();
   distances_.assign(table.size(), std::vector<double>(table.size(), 0.0));
   for (std::size_t i = 0; i < table.size(); ++i)
@@ -25,12 +33,12 @@ PlanningStateMaker::PlanningStateMaker(const Application& app, const nav::CostMa
       const auto d = table.between(i, j);
       distances_[i][j] = i == j ? 0.0 : d ? *d + speeds_.leg_overhead : kUnreachable;
     }
-  while (places.find(pose_name_) != nullptr) pose_name_ += "_";
+  while (std::ranges::any_of(places_, [&](const nav::Waypoint& w) { return w.name == pose_name_; })) pose_name_ += "_";
 }
 
 reactive::State PlanningStateMaker::now(double time, Vec2 robot, double battery) const {
   std::string at;
-  for (const auto& w : places_.waypoints)
+  for (const auto& w : places_)
     if (distance(w.position, robot) <= w.radius) at = w.name;
   if (!at.empty()) return make(time, at, battery, nullptr);
   std::vector<double> pose;
@@ -60,11 +68,13 @@ reactive::State PlanningStateMaker::make(double time, const std::string& at, dou
     for (std::size_t j = 0; j < names_.size(); ++j)
       if (i != j) w.fluents.push_back({{model_.distance, {names_[i], names_[j]}}, distances_[i][j]});
   if (pose != nullptr) {
-    // Both ways, so that every move has its duration; going back to where
-    // the robot stood never pays, and the planner finds that out.
+    // Both ways, so that every move has its duration; but the robot cannot
+    // be sent back to where it stood, which is no place: a move there is
+    // out of reach. (Through it, a trip can look a little shorter than the
+    // waypoints' distances, which come from another path search.)
     for (std::size_t i = 0; i < names_.size(); ++i) {
       w.fluents.push_back({{model_.distance, {pose_name_, names_[i]}}, (*pose)[i]});
-      w.fluents.push_back({{model_.distance, {names_[i], pose_name_}}, (*pose)[i]});
+      w.fluents.push_back({{model_.distance, {names_[i], pose_name_}}, kUnreachable});
     }
   }
   const auto number = [&](double speed) {

@@ -23,12 +23,13 @@ struct PlanningSpeeds {
 };
 
 // The state S from what the robot senses, in the terms of the
-// application's planning model: the waypoints as places with the
+// application's planning model: the waypoints (and the dock, if the model
+// says so) as places with the
 // shortest-path distance between every pair, the robot at the one it is at
 // or at its pose as a place of its own, the robot's facts and fluents.
 class PlanningStateMaker {
  public:
-  // `app` and `places` must outlive it; `app` must have a planning model.
+  // `app` must outlive it and have a planning model.
   PlanningStateMaker(const Application& app, const nav::CostMap& costs, const nav::WaypointMap& places,
                      PlanningSpeeds speeds, std::map<std::string, double, std::less<>> constants);
 
@@ -44,7 +45,7 @@ class PlanningStateMaker {
   reactive::State make(double time, const std::string& at, double battery, const std::vector<double>* pose) const;
 
   const PlanningModel& model_;
-  const nav::WaypointMap& places_;
+  std::vector<nav::Waypoint> places_;  // the waypoints, and the dock when the model plans with it
   nav::DistancesToPlaces to_places_;
   PlanningSpeeds speeds_;
   std::map<std::string, double, std::less<>> constants_;

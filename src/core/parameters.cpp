@@ -1,7 +1,10 @@
 #include "core/parameters.hpp"
 
 #include <fmt/format.h>
+
 #include <algorithm>
+#include <charconv>
+#include <cmath>
 
 namespace mba {
 
@@ -33,6 +36,62 @@ struct ValueFormatter {
 }  // namespace
 
 std::string format_value(const ParamValue& value) { return std::visit(ValueFormatter{}, value); }
+
+namespace {
+
+std::optional<double> number_in(std::string_view text) {
+  double value = 0.0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (error != std::errc{} || end != text.data() + text.size() || !std::isfinite(value)) return std::nullopt;
+  return value;
+}
+
+}  // namespace
+
+std::optional<ParamValue> parse_value(ParamKind kind, std::string_view text) {
+  switch (kind) {
+    case ParamKind::Waypoint:
+      if (text.empty()) return std::nullopt;
+      return WaypointRef{std::string{text}};
+    case ParamKind::Point: {
+      const auto comma = text.find(',');
+      if (comma == std::string_view::npos) return std::nullopt;
+      const auto x = number_in(text.substr(0, comma));
+      const auto y = number_in(text.substr(comma + 1));
+      if (!x || !y) return std::nullopt;
+      return Vec2{*x, *y};
+    }
+    case ParamKind::Time: {
+      const auto t = parse_mission_time(text);
+      if (!t) return std::nullopt;
+      return *t;
+    }
+    case ParamKind::Interval: {
+      const auto t = parse_mission_time(text);
+      if (!t) return std::nullopt;
+      return t->time_since_epoch();
+    }
+    case ParamKind::Number: {
+      const auto n = number_in(text);
+      if (!n) return std::nullopt;
+      return *n;
+    }
+    case ParamKind::Text: return std::string{text};
+  }
+  return std::nullopt;
+}
+
+std::string_view expected_text(ParamKind kind) {
+  switch (kind) {
+    case ParamKind::Waypoint: return "a waypoint's name";
+    case ParamKind::Point: return "x,y in metres";
+    case ParamKind::Time: return "mm:ss or seconds of mission time";
+    case ParamKind::Interval: return "seconds, or mm:ss";
+    case ParamKind::Number: return "a number";
+    case ParamKind::Text: return "a text";
+  }
+  return "a value";
+}
 
 Parameters::Parameters(std::initializer_list<Entry> entries) {
   for (const auto& [name, value] : entries) set(name, value);

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -26,6 +27,12 @@ enum class ParamKind { Waypoint, Point, Time, Interval, Number, Text };  // Inte
 [[nodiscard]] std::string_view to_string(ParamKind kind);
 // The short text of a value, as the trace prints it: "p6", "(1.5,2)", "08:00", "200s".
 [[nodiscard]] std::string format_value(const ParamValue& value);
+// A value of `kind` from the text a user types: a waypoint's name, "x,y",
+// a time as mm:ss or seconds of mission time, a duration in seconds (or
+// mm:ss), a number, any text. Nothing when the text is not of that kind.
+[[nodiscard]] std::optional<ParamValue> parse_value(ParamKind kind, std::string_view text);
+// What parse_value expects of a kind, for an error message.
+[[nodiscard]] std::string_view expected_text(ParamKind kind);
 
 // Named, typed parameters of a task or a behavior, in the order they were
 // given (the trace prints them in that order).

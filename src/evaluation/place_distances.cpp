@@ -7,18 +7,11 @@
 
 namespace mba::evaluation {
 
-namespace {
-
-// The dock by the name requests give it (tasks::kDock).
-constexpr const char* kDockName = "dock";
-
-}  // namespace
-
 PlaceDistances::PlaceDistances(const std::filesystem::path& waypoints_file)
     : file_(waypoints_file), places_(nav::load_waypoints(waypoints_file)) {
   std::vector<nav::Waypoint> all = places_.waypoints;
   for (const auto& w : all) waypoints_.push_back(w.name);
-  all.push_back({kDockName, places_.dock.position, std::nullopt, 0.5});
+  all.push_back(places_.dock_place());
   const nav::CostMap costs{places_.map.grid, {.robot_radius = kPlanningRadius}};
   table_.emplace(costs, all);
   for (std::size_t i = 0; i < table_->size(); ++i) {

@@ -4,6 +4,7 @@
 
 #include "application/application.hpp"
 #include "core/task_types.hpp"
+#include "nav/waypoints.hpp"
 
 namespace mba::tasks {
 
@@ -21,7 +22,7 @@ inline constexpr std::string_view kWander = "Wander";
 inline constexpr std::string_view kRecharge = "Recharge";
 
 // The dock, as a place name in task parameters.
-inline constexpr std::string_view kDock = "dock";
+inline constexpr std::string_view kDock = nav::kDockName;
 
 void register_framework_tasks(TaskTypeRegistry& types);
 

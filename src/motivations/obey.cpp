@@ -60,6 +60,11 @@ RequestAnswer Obey::answer(MotivationContext& c, IncomingRequest r) {
   } else if (used_ids_.contains(r.id)) {
     return {r.id, false, {}, fmt::format("request id '{}' is used already", r.id)};
   }
+  if (const auto* named = std::get_if<NamedTaskRequest>(&r.what)) {
+    auto read = typed(*named);
+    if (auto* why = std::get_if<std::string>(&read)) return {r.id, false, {}, std::move(*why)};
+    r.what = std::get<TaskRequest>(std::move(read));
+  }
   if (auto why = refusal(c, r)) return {r.id, false, {}, std::move(*why)};
   used_ids_.insert(r.id);
   TaskId task;
@@ -117,6 +122,26 @@ std::optional<std::string> Obey::refusal(const MotivationContext& c, const TaskR
                          format_mm_ss(c.now()));
   }
   return std::nullopt;
+}
+
+std::variant<TaskRequest, std::string> Obey::typed(const NamedTaskRequest& r) const {
+  TaskRequest out{r.type, {}, r.priority};
+  const app::TaskType* type = world_->application.find(r.type);
+  if (type == nullptr) return out;  // refusal() names the known types
+  for (const auto& [name, text] : r.params) {
+    const auto spec = std::ranges::find(type->info.params, name, &ParamSpec::name);
+    if (spec == type->info.params.end() || name == "stage" || name == "request" || name == "priority") {
+      std::string known;
+      for (const auto& p : type->info.params)
+        if (p.name != "stage" && p.name != "request" && p.name != "priority")
+          known += fmt::format("{}{}", known.empty() ? "" : ", ", p.name);
+      return fmt::format("{}: no parameter '{}' (its parameters: {})", r.type, name, known);
+    }
+    const auto value = parse_value(spec->kind, text);
+    if (!value) return fmt::format("{} {}: expected {}, got '{}'", r.type, name, expected_text(spec->kind), text);
+    out.params.set(name, *value);
+  }
+  return out;
 }
 
 std::optional<std::string> Obey::unknown_place(const std::string& name) const {

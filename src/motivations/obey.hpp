@@ -5,6 +5,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "core/motivation.hpp"
@@ -54,6 +55,8 @@ class Obey final : public Motivation {
   // Why the request cannot be done, or nothing when it can.
   [[nodiscard]] std::optional<std::string> refusal(const MotivationContext& c, const IncomingRequest& request) const;
   [[nodiscard]] std::optional<std::string> refusal(const MotivationContext& c, const TaskRequest& request) const;
+  // The task with its parameters read by the kinds its type declares, or why not.
+  [[nodiscard]] std::variant<TaskRequest, std::string> typed(const NamedTaskRequest& request) const;
   [[nodiscard]] std::optional<std::string> unknown_place(const std::string& name) const;
   [[nodiscard]] std::string fresh_id();
 

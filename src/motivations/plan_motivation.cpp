@@ -160,6 +160,13 @@ void PlanMotivation::follow_progress(MotivationContext& c, const reactive::State
     }
     return;
   }
+  if (a->meaning->role == app::ActionMeaning::Role::Stay) {
+    // Stood still for its planned duration, counted from the robot's
+    // arrival when it came late (a replanned stay ends when its plan says).
+    const reactive::PlannedAction& planned = *engine_->current();
+    if (rest_ && now.time >= std::max(planned.end(), rest_since_ + planned.duration)) engine_->action_completed(now);
+    return;
+  }
   const std::string& goal = engine_->current()->goal;
   const auto members = tasks_of_goal_.find(goal);
   if (members == tasks_of_goal_.end()) return;
@@ -276,6 +283,7 @@ void PlanMotivation::express(MotivationContext& c) {
   // The task the action's primitive task goes under: the first still open
   // of those its goal stands for (a closed task takes no children).
   const auto parent = [&] {
+    if (a->meaning->role == app::ActionMeaning::Role::Stay) return TaskId{};  // the robot's own
     const auto t = open_task_of(dtw, goal);
     return t ? t->id : TaskId{};
   };
@@ -307,6 +315,7 @@ void PlanMotivation::express(MotivationContext& c) {
     proceed_ = {};
     if (a->meaning->hold && !still_open(rest_)) {
       rest_ = c.submit(std::string{tasks::kRest}, {{"area", WaypointRef{a->place}}}, parent());
+      rest_since_ = to_seconds(c.now());
       c.recommend(rest_, Recommendation::Recommend);
     }
   }

@@ -23,7 +23,7 @@ namespace mba {
 // place and the time into the state, as the application's planning model
 // says, and the events of the DTW into Algorithm 1's; the plan's current
 // action becomes a ProceedTo (source P) or, for an action that holds the
-// robot (a Guard), a Rest, and it discourages Select Task's choices that
+// robot (a Guard, charging at the dock), a Rest, and it discourages Select Task's choices that
 // contradict the plan. Switched off, failing or waiting for the planner, it
 // recommends nothing and Select Task leads. While a Recharge is open it
 // stands back: charging beats everything.
@@ -92,6 +92,7 @@ class PlanMotivation final : public Motivation {
   std::vector<reactive::EngineNotice> notices_;
   TaskId proceed_{};
   TaskId rest_{};
+  double rest_since_ = 0.0;  // mission seconds
   std::set<TaskId> discouraged_;
   bool suspended_ = false;
   double stand_still_limit_ = 30.0;

@@ -31,6 +31,15 @@ struct TaskRequest {
   std::optional<double> priority;  // for the planner; its default by type when absent
 };
 
+// A task as a user over the network types it: each parameter as text, to
+// be read by the kind its type declares (Obey does, and refuses what does
+// not read).
+struct NamedTaskRequest {
+  std::string type;
+  std::vector<std::pair<std::string, std::string>> params;
+  std::optional<double> priority;
+};
+
 // The paper's shorthand requests as what they ask for.
 [[nodiscard]] TaskRequest to_task_request(const GuardRequest& guard);
 [[nodiscard]] TaskRequest to_task_request(const DeliverRequest& delivery);

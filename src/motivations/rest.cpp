@@ -7,22 +7,33 @@
 namespace mba {
 namespace {
 
-// The time a task's period ends; nothing for a task without one.
-std::optional<TimePoint> period_end(const app::TaskType* type, const Task& task) {
-  if (type == nullptr || !type->period) return std::nullopt;
-  const auto* start = task.params.get<TimePoint>(type->period->start);
-  const auto* duration = task.params.get<Duration>(type->period->duration);
-  if (start == nullptr || duration == nullptr) return std::nullopt;
-  return *start + *duration;
-}
-
-std::optional<TimePoint> period_start(const app::TaskType* type, const Task& task) {
-  if (type == nullptr || !type->period) return std::nullopt;
-  const auto* start = task.params.get<TimePoint>(type->period->start);
-  return start != nullptr ? std::optional{*start} : std::nullopt;
+std::optional<TimePoint> time_param(const Task& task, const std::optional<std::string>& name) {
+  if (!name) return std::nullopt;
+  const auto* t = task.params.get<TimePoint>(*name);
+  return t != nullptr ? std::optional{*t} : std::nullopt;
 }
 
 }  // namespace
+
+RestMotivation::StayTimes RestMotivation::stay_times(const Task& task) const {
+  const app::TaskType* type = world_.type_of(task);
+  const app::Stage* stage = stage_of(task);
+  if (type == nullptr || stage == nullptr) return {};
+  if (stage->stay.kind == app::StayRule::Kind::Seconds)
+    return {time_param(task, stage->opens), time_param(task, stage->closes)};
+  if (!type->period) return {};
+  const auto start = time_param(task, type->period->start);
+  const auto* duration = task.params.get<Duration>(type->period->duration);
+  if (!start || duration == nullptr) return {start, std::nullopt};
+  return {start, *start + *duration};
+}
+
+Duration RestMotivation::stay_seconds(const app::Stage& stage) const {
+  return seconds(stage.stay.seconds.evaluate([&](std::string_view name) -> std::optional<double> {
+    const auto it = constants_.find(name);
+    return it != constants_.end() ? std::optional{it->second} : std::nullopt;
+  }));
+}
 
 RestMotivation::RestMotivation(const WorldModel& world, const PluginConfig& c)
     : world_(world),
@@ -39,15 +50,21 @@ bool RestMotivation::stay_done(MotivationContext& c, const Task& task, TimePoint
   if (task.type == tasks::kRecharge) return c.percepts().battery >= full_battery_;
   const app::Stage* stage = stage_of(task);
   if (stage == nullptr) return true;
+  const StayTimes times = stay_times(task);
   switch (stage->stay.kind) {
-    case app::StayRule::Kind::Period: return c.now() >= period_end(world_.type_of(task), task).value_or(c.now());
+    case app::StayRule::Kind::Period: return c.now() >= times.closes.value_or(c.now());
     case app::StayRule::Kind::Seconds: break;
   }
-  const double wait = stage->stay.seconds.evaluate([&](std::string_view name) -> std::optional<double> {
-    const auto it = constants_.find(name);
-    return it != constants_.end() ? std::optional{it->second} : std::nullopt;
-  });
-  return c.now() - since >= seconds(wait);
+  // A wait for the window to open does not count.
+  return c.now() - std::max(since, times.opens.value_or(since)) >= stay_seconds(*stage);
+}
+
+std::optional<TimePoint> RestMotivation::latest_start(const Task& task) const {
+  const app::Stage* stage = stage_of(task);
+  const auto closes = stay_times(task).closes;
+  if (stage == nullptr || !closes) return std::nullopt;
+  if (stage->stay.kind == app::StayRule::Kind::Period) return closes;
+  return *closes - stay_seconds(*stage);
 }
 
 void RestMotivation::end_stay(MotivationContext& c, TaskId task, TaskStatus rest_status) {
@@ -96,15 +113,16 @@ void RestMotivation::tick(MotivationContext& c) {
         end_stay(c, task.id, TaskStatus::Cancelled);  // charging first
         continue;
       }
-      const app::TaskType* type = world_.type_of(task);
-      const app::Stage* stage = stage_of(task);
-      const bool in_period = stage != nullptr && stage->stay.kind == app::StayRule::Kind::Period;
-      if (in_period && c.now() >= period_end(type, task).value_or(TimePoint::max()) && !stays_.contains(task.id)) {
-        finish(dtw, task.id, TaskStatus::Failed);  // its period passed without the robot there
+      const StayTimes times = stay_times(task);
+      const auto stay = stays_.find(task.id);
+      const auto latest = latest_start(task);
+      // Its period passed without the robot there, or its desk closes
+      // before a stay begun now could be over. A stay begun in time ends in time.
+      if (stay == stays_.end() && latest && c.now() >= *latest) {
+        finish(dtw, task.id, TaskStatus::Failed);
         continue;
       }
       const auto place = world_.next_location(task);
-      const auto stay = stays_.find(task.id);
       if (stay == stays_.end()) {
         // Stays at the place the robot is at run side by side: two Guards
         // whose periods overlap, or a message given while a Guard waits
@@ -116,10 +134,10 @@ void RestMotivation::tick(MotivationContext& c) {
         if (task.status == TaskStatus::Pending) dtw.set_status(task.id, TaskStatus::Active);
         continue;
       }
-      // Waiting for a period to begin, the robot may be sent elsewhere first
-      // (the planner does so): the stay ends, and starts again on return.
-      if (in_period && c.now() < period_start(type, task).value_or(TimePoint::min()) && place &&
-          !world_.is_at(*place, robot)) {
+      // Waiting for a period or a window to begin, the robot may be sent
+      // elsewhere first (the planner does so): the stay ends, and starts
+      // again on return.
+      if (times.opens && c.now() < *times.opens && place && !world_.is_at(*place, robot)) {
         end_stay(c, task.id, TaskStatus::Cancelled);
         continue;
       }

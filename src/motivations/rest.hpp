@@ -1,6 +1,7 @@
 #pragma once
 
 #include <map>
+#include <optional>
 
 #include "core/motivation.hpp"
 #include "motivations/world_model.hpp"
@@ -10,7 +11,8 @@ namespace mba {
 // Rest (instinctual): keeps the robot where a task needs it to stay, as the
 // stage of its recipe it is at says: through a period (a Guard's: it fails
 // the task once its period has passed without the robot there), for some
-// seconds (a Deliver-Message's stops to get and to give the message), or,
+// seconds (a Deliver-Message's stops to get and to give the message; a
+// registration's, once its desk opens and before it closes), or,
 // during a Recharge at the dock, until the battery is full. It moves the
 // task on to its next stage, and completes it after the last. Stays for
 // several tasks at one place run side by side.
@@ -30,6 +32,16 @@ class RestMotivation final : public Motivation {
     TimePoint since;
   };
 
+  // When the stay at the task's current stage may begin and when it must
+  // be over: its period, or the stage's opening times.
+  struct StayTimes {
+    std::optional<TimePoint> opens;
+    std::optional<TimePoint> closes;
+  };
+  [[nodiscard]] StayTimes stay_times(const Task& task) const;
+  [[nodiscard]] Duration stay_seconds(const app::Stage& stage) const;
+  // The last moment a stay can begin and still be over in time.
+  [[nodiscard]] std::optional<TimePoint> latest_start(const Task& task) const;
   // Whether the stay for `task` is over; `since` is when it began.
   bool stay_done(MotivationContext& c, const Task& task, TimePoint since);
   [[nodiscard]] const app::Stage* stage_of(const Task& task) const;

@@ -12,6 +12,7 @@ std::optional<Vec2> WorldModel::position_of(const std::string& name) const {
 }
 
 double WorldModel::radius_of(const std::string& name) const {
+  if (name == tasks::kDock) return places.dock_place().radius;
   if (const nav::Waypoint* w = places.find(name)) return w->radius;
   return 0.5;
 }

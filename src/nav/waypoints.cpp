@@ -14,6 +14,11 @@ const Waypoint* WaypointMap::find(std::string_view name) const {
   return nullptr;
 }
 
+Waypoint WaypointMap::dock_place() const {
+  const Waypoint* named = find(kDockName);
+  return {std::string{kDockName}, dock.position, std::nullopt, named != nullptr ? named->radius : 0.5};
+}
+
 const Waypoint& WaypointMap::at(std::string_view name) const {
   if (const Waypoint* w = find(name)) return *w;
   std::string known;

@@ -24,6 +24,9 @@ struct Waypoint {
 //     p1: [2.0, 3.5]
 //     p2: {x: 10.0, y: 3.5, yaw: 1.57, radius: 0.8}
 //   dock: [1.0, 1.0, 0.0]       # the charging station
+// The dock's name as a place: in requests, and in problems that plan with it.
+inline constexpr std::string_view kDockName = "dock";
+
 struct WaypointMap {
   std::filesystem::path map_file;
   LoadedMap map;
@@ -31,6 +34,9 @@ struct WaypointMap {
   Pose2 dock;
 
   [[nodiscard]] const Waypoint* find(std::string_view name) const;
+  // The dock as a place: at the dock's position, with the radius of a
+  // waypoint named dock if the file has one, else 0.5 m.
+  [[nodiscard]] Waypoint dock_place() const;
   // Throws std::out_of_range naming the known waypoints.
   [[nodiscard]] const Waypoint& at(std::string_view name) const;
 };

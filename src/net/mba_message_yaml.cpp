@@ -30,6 +30,8 @@ std::string to_yaml(const msgs::UserRequest& msg) {
   y.text("to_place", text(msg.to_place));
   y.text("target_id", text(msg.target_id));
   y.boolean("planner_on", msg.planner_on);
+  y.text("task_type", text(msg.task_type));
+  y.text("params_json", text(msg.params_json));
   return y.str();
 }
 

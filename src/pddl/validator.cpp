@@ -189,6 +189,7 @@ class Validator {
         if (std::abs(expected - *s.duration) > options_.duration_tolerance) {
           fail(i, fmt::format("{} at {:.6f}: its duration is {:.6f}, but the plan gives {:.6f}", s.signature(), s.time,
                               expected, *s.duration));
+          result_.violation->expected_duration = expected;
           return false;
         }
       }
@@ -219,7 +220,9 @@ class Validator {
 
   ValidationResult fail(std::size_t step, const std::string& message) {
     result_.valid = false;
-    result_.violation = Violation{step < plan_.steps.size() ? plan_.steps[step].line : 0, message};
+    const bool of_a_step = step < plan_.steps.size();
+    result_.violation = Violation{of_a_step ? plan_.steps[step].line : 0, message,
+                                  of_a_step ? std::optional{step} : std::nullopt, std::nullopt};
     return result_;
   }
 

@@ -23,6 +23,10 @@ struct ValidationOptions {
 struct Violation {
   int plan_line = 0;  // of the step at fault; 0 for the goal or a timed literal
   std::string message;
+  std::optional<std::size_t> step;  // the index of the step at fault
+  // A step whose duration is not the one the domain fixes in the state it
+  // starts in: that one (a plan re-timed from another state is mended with it).
+  std::optional<double> expected_duration;
 };
 
 struct ValidationResult {

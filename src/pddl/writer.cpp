@@ -124,9 +124,10 @@ std::string requirements(const std::vector<std::string>& flags) {
 }  // namespace
 
 std::string write_number(double value) {
-  // Shortest text that reads back to the same double.
-  std::array<char, 64> buffer{};
-  const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
+  // The shortest text that reads back to the same double, without an
+  // exponent: PDDL has none, and VAL's reader (OPTIC's, POPF's) refuses 1e-04.
+  std::array<char, 400> buffer{};  // the longest fixed form of a double (4.9e-324) fits
+  const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value, std::chars_format::fixed);
   return std::string(buffer.data(), result.ptr);
 }
 

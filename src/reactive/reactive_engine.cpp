@@ -269,21 +269,37 @@ bool ReactiveEngine::projection_valid(const State& projected) const {
   if (current() == nullptr) return true;
   const pddl::Problem problem = make_problem(domain_, projected, goals_);
   // The rest of the plan, each step no earlier than planned and after the
-  // one before it.
-  pddl::Plan rest;
-  double t = 0.0;
-  constexpr double kSeparation = 0.02;
-  for (std::size_t i = index_ + 1; i < plan_.size(); ++i) {
-    const PlannedAction& s = plan_[i];
-    pddl::PlanStep step = s.step;
-    const double start = std::max(t + (i == index_ + 1 ? 0.0 : kSeparation), s.start - projected.time);
-    step.time = std::max(0.0, start);
-    step.duration = s.duration;
-    t = step.time + s.duration;
-    rest.steps.push_back(std::move(step));
-  }
+  // one before it, and as long as the domain makes it from there: a charge
+  // from more battery than planned is shorter.
+  std::vector<double> durations;
+  for (std::size_t i = index_ + 1; i < plan_.size(); ++i) durations.push_back(plan_[i].duration);
+  const auto retimed = [&] {
+    pddl::Plan rest;
+    double t = 0.0;
+    constexpr double kSeparation = 0.02;
+    for (std::size_t i = index_ + 1; i < plan_.size(); ++i) {
+      const PlannedAction& s = plan_[i];
+      pddl::PlanStep step = s.step;
+      const double start = std::max(t + (i == index_ + 1 ? 0.0 : kSeparation), s.start - projected.time);
+      step.time = std::max(0.0, start);
+      step.duration = durations[i - index_ - 1];
+      t = step.time + *step.duration;
+      rest.steps.push_back(std::move(step));
+    }
+    return rest;
+  };
   try {
-    return pddl::validate(pddl::ground(domain_, problem), rest).valid;
+    const pddl::GroundTask task = pddl::ground(domain_, problem);
+    // Each mended duration is a step further on: at most one pass per step.
+    for (std::size_t pass = 0; pass <= durations.size(); ++pass) {
+      const pddl::ValidationResult r = pddl::validate(task, retimed());
+      if (r.valid) return true;
+      if (!r.violation || !r.violation->expected_duration || !r.violation->step) return false;
+      const std::size_t at = *r.violation->step;
+      if (at >= durations.size() || durations[at] == *r.violation->expected_duration) return false;
+      durations[at] = *r.violation->expected_duration;
+    }
+    return false;
   } catch (const std::exception&) {
     return false;  // the projected state names what the domain does not have
   }

@@ -4,7 +4,10 @@
 
 #include <cmath>
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <string_view>
+#include <variant>
+#include <vector>
 
 #include "net/fields.hpp"
 
@@ -36,18 +39,42 @@ std::optional<std::string> missing(const char* field, std::string_view name, std
   return fmt::format("{}: missing field '{}' ({})", kind, name, what);
 }
 
+// A task's parameters as text, from a JSON object of strings and numbers.
+std::variant<std::vector<std::pair<std::string, std::string>>, std::string> read_params_json(std::string_view text) {
+  if (text.size() > kMaxRequestText * 16)
+    return fmt::format("params_json: longer than {} characters", kMaxRequestText * 16);
+  nlohmann::json json;
+  try {
+    json = nlohmann::json::parse(text.empty() ? std::string_view{"{}"} : text);
+  } catch (const nlohmann::json::parse_error& e) {
+    return fmt::format("params_json: expected a JSON object of the task's parameters: {}", e.what());
+  }
+  if (!json.is_object()) return std::string{"params_json: expected a JSON object of the task's parameters"};
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const auto& [name, value] : json.items()) {
+    if (value.is_string()) {
+      out.emplace_back(name, value.get<std::string>());
+    } else if (value.is_number()) {
+      out.emplace_back(name, fmt::format("{}", value.get<double>()));
+    } else {
+      return fmt::format("params_json {}: expected a text or a number", name);
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 ReadRequest read_request(const net::msgs::UserRequest& m) {
   const std::pair<const char*, std::string_view> texts[] = {
-      {m.request_id, "request_id"}, {m.kind, "kind"},         {m.area, "area"},
-      {m.from_place, "from_place"}, {m.to_place, "to_place"}, {m.target_id, "target_id"}};
+      {m.request_id, "request_id"}, {m.kind, "kind"},           {m.area, "area"},          {m.from_place, "from_place"},
+      {m.to_place, "to_place"},     {m.target_id, "target_id"}, {m.task_type, "task_type"}};
   for (const auto& [field, name] : texts) {
     if (net::text(field).size() > kMaxRequestText)
       return refused(fmt::format("{}: longer than {} characters", name, kMaxRequestText));
   }
   const std::string_view kind = net::text(m.kind);
-  if (kind.empty()) return refused("missing field 'kind' (guard, deliver, cancel or planner)");
+  if (kind.empty()) return refused("missing field 'kind' (guard, deliver, cancel, planner or task)");
   if (!std::isnan(m.priority) && !std::isfinite(m.priority))
     return refused(fmt::format("priority: expected a number, or NaN for the default, got {}", m.priority));
   const std::optional<double> priority = given(m.priority);
@@ -68,8 +95,15 @@ ReadRequest read_request(const net::msgs::UserRequest& m) {
     r.what = CancelRequest{std::string{net::text(m.target_id)}};
   } else if (kind == "planner") {
     r.what = PlannerRequest{m.planner_on};
+  } else if (kind == "task") {
+    if (auto why = missing(m.task_type, "task_type", kind, "a task type of the application"))
+      return refused(std::move(*why));
+    auto params = read_params_json(net::text(m.params_json));
+    if (auto* why = std::get_if<std::string>(&params)) return refused(std::move(*why));
+    r.what = NamedTaskRequest{std::string{net::text(m.task_type)},
+                              std::get<std::vector<std::pair<std::string, std::string>>>(std::move(params)), priority};
   } else {
-    return refused(fmt::format("unknown kind '{}' (expected guard, deliver, cancel or planner)", kind));
+    return refused(fmt::format("unknown kind '{}' (expected guard, deliver, cancel, planner or task)", kind));
   }
   return {std::move(r), {}};
 }
@@ -95,9 +129,17 @@ net::Sample<net::msgs::UserRequest> request_message(const IncomingRequest& r) {
   } else if (const auto* p = std::get_if<PlannerRequest>(&r.what)) {
     net::assign(m->kind, "planner");
     m->planner_on = p->on;
+  } else if (const auto* t = std::get_if<NamedTaskRequest>(&r.what)) {
+    net::assign(m->kind, "task");
+    net::assign(m->task_type, t->type);
+    nlohmann::json params = nlohmann::json::object();
+    for (const auto& [name, value] : t->params) params[name] = value;
+    net::assign(m->params_json, params.dump());
+    m->priority = t->priority.value_or(kNaN);
   }
   // Every string filled, as a ROS 2 sender's are: empty, never null.
-  for (char** field : {&m->request_id, &m->area, &m->from_place, &m->to_place, &m->target_id})
+  for (char** field :
+       {&m->request_id, &m->area, &m->from_place, &m->to_place, &m->target_id, &m->task_type, &m->params_json})
     if (*field == nullptr) net::assign(*field, "");
   return m;
 }

@@ -129,7 +129,8 @@ class ScenarioReader {
   void read_robot(const YAML::Node& node, ScenarioSpec& s) const {
     if (!node) return;
     file_.require_map(node, "robot");
-    file_.reject_unknown_keys(node, {"start", "yaw", "max_speed", "battery", "battery_wh"}, "robot");
+    file_.reject_unknown_keys(
+        node, {"start", "yaw", "max_speed", "battery", "battery_wh", "standing_w", "driving_w", "charging_w"}, "robot");
     if (node["start"]) s.start = place(node["start"], "robot start");
     s.start_yaw = file_.get_or<double>(node, "yaw", 0.0, "a heading in radians");
     s.max_speed = file_.get_or<double>(node, "max_speed", 0.5, "a positive speed in m/s");
@@ -140,6 +141,13 @@ class ScenarioReader {
     }
     s.battery_wh = file_.get_or<double>(node, "battery_wh", s.battery_wh, "a positive capacity in watt-hours");
     if (!(s.battery_wh > 0.0)) file_.fail(node["battery_wh"], "battery_wh: expected a positive capacity in watt-hours");
+    const auto watts = [&](const char* key, double& value) {
+      value = file_.get_or<double>(node, key, value, "a power in watts, 0 or more");
+      if (!(value >= 0.0)) file_.fail(node[key], fmt::format("{}: expected a power in watts, 0 or more", key));
+    };
+    watts("standing_w", s.standing_w);
+    watts("driving_w", s.driving_w);
+    watts("charging_w", s.charging_w);
   }
 
   void read_planner(const YAML::Node& node, ScenarioSpec& s) const {

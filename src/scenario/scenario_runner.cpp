@@ -197,10 +197,16 @@ RunResult run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
   // decision layer's reaction (everything due at that instant).
   LatencyRecord reaction;
   std::optional<std::chrono::steady_clock::time_point> sensed_at;
+  double lowest_battery = 1.0;
+  TimePoint lowest_battery_at{};
   scheduler.add({"sensors", kSensePeriod, [&](TimePoint now) {
                    sensed_at = std::chrono::steady_clock::now();
                    std::optional<Percepts> p = simulator ? sense(*simulator, now) : network->percepts(now);
                    if (!p) return;  // nothing heard from the robot yet
+                   if (p->battery < lowest_battery) {
+                     lowest_battery = p->battery;
+                     lowest_battery_at = now;
+                   }
                    p->localization = estimate;
                    percepts.publish(std::move(*p));
                  }});
@@ -309,6 +315,8 @@ RunResult run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
       {"distance_m", simulator ? simulator->robot().distance_travelled() : network->distance()},
       {"collisions", simulator ? simulator->robot().collisions() : 0},  // a network robot's are its own
       {"battery", simulator ? simulator->battery() : percepts.latest().battery},
+      {"lowest_battery", lowest_battery},
+      {"lowest_battery_at_s", to_seconds(lowest_battery_at)},
       {"final_pose", {{"x", final_pose.position.x}, {"y", final_pose.position.y}, {"theta", final_pose.theta}}},
       {"planner",
        {{"enabled", plan != nullptr && plan->enabled()},

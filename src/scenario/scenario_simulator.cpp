@@ -9,7 +9,7 @@ LaserScan to_scan(const sim::LaserReading& r) {
 }
 
 Vec2 start_of(const ScenarioSpec& spec, const nav::WaypointMap& places) {
-  if (spec.start == "dock") return places.dock.position;
+  if (spec.start == nav::kDockName) return places.dock.position;
   return places.at(spec.start).position;
 }
 
@@ -26,10 +26,11 @@ sim::Simulator make_simulator(const ScenarioSpec& spec, const nav::WaypointMap& 
   c.odometry = {spec.odometry_noise, spec.odometry_noise, 0.0};
   c.battery.initial = spec.battery;
   c.battery.capacity_wh = spec.battery_wh;
+  c.battery.idle_w = spec.standing_w;
+  c.battery.motion_w = spec.driving_w;
+  c.battery.charge_w = spec.charging_w;
   c.dock = places.dock;
-  // As the world model has it: a waypoint's radius, 0.5 m for the dock.
-  const nav::Waypoint* named_dock = places.find("dock");
-  c.battery.dock_radius = named_dock != nullptr ? named_dock->radius : 0.5;
+  c.battery.dock_radius = places.dock_place().radius;  // as the world model has it
   return sim::Simulator{
       sim::World{places.map.grid, spec.people, spec.doors}, c, {start_of(spec, places), spec.start_yaw}};
 }

@@ -32,6 +32,9 @@ struct ScenarioSpec {
   double max_speed = 0.5;
   double battery = 1.0;       // state of charge at the start
   double battery_wh = 100.0;  // capacity
+  double standing_w = 5.0;    // the electronics, always
+  double driving_w = 20.0;    // more, at full speed
+  double charging_w = 60.0;   // into the battery, standing at the dock
 
   bool planner_enabled = false;
   nlohmann::json planner = nlohmann::json::object();  // the planner's own settings

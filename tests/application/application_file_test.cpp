@@ -123,7 +123,14 @@ TEST_F(BrokenApplication, EachMistakeIsRefusedWithItsLineAndWhatWasExpected) {
       {"      - {at: area, stay: period}\n", "      - {at: area, stay: soon}\n", "expected a number"},
       {"    period: {start: start, duration: duration}\n", "", "Guard declares no period"},
       {"object: guard\n", "object: sentry\n", "has no type 'sentry'"},
-      {"guard: {at: \"?p\", task: \"?g\", hold: true}", "guard: {at: \"?p\"}", "guard: at needs a task"},
+      {"guard: {at: \"?p\", task: \"?g\", hold: true}", "guard: {at: \"?p\", hold: true}",
+       "guard: 'hold' needs a task"},
+      {"stay: \"{message_seconds}\"}\n      - {stage: give",
+       "stay: \"{message_seconds}\", opens: to}\n      - {stage: give",
+       "'to' is not a time parameter of Deliver-Message"},
+      {"{at: area, stay: period}", "{at: area, stay: period, closes: start}",
+       "closes: a stay through the period takes its times from the period"},
+      {"distance: distance}", "distance: distance, dock: maybe}", "expected true or false"},
       {"goto: {move: \"?to\"}", "goto: {move: \"?to\", hold: true}", "goto: a move takes no 'hold'"},
       {"application: paper\n", "application: [paper]\n", "application: expected"},
   };
@@ -148,6 +155,26 @@ TEST_F(BrokenApplication, ADomainThatDoesNotParseIsNamedWithItsOwnLine) {
     EXPECT_THAT(e.what(), HasSubstr("broken.yaml:"));
     EXPECT_THAT(e.what(), HasSubstr("domain.pddl"));
   }
+}
+
+// The second application: an action of the robot's own (charging), the
+// dock as a place, a stay within opening times.
+TEST(ChallengeApplication, DeclaresChargingAsTheRobotsOwnActionAndTheDeskHours) {
+  const Application app = load_application(std::filesystem::path{MBA_SOURCE_DIR} / "applications" / "challenge.yaml");
+  ASSERT_TRUE(app.planning);
+  EXPECT_TRUE(app.planning->dock_is_place);
+  const ActionMeaning* charge = app.planning->meaning_of("charge");
+  ASSERT_NE(charge, nullptr);
+  EXPECT_EQ(charge->role, ActionMeaning::Role::Stay);
+  EXPECT_TRUE(charge->hold);
+  EXPECT_FALSE(charge->task);
+  const TaskType* registration = app.find("Register");
+  ASSERT_NE(registration, nullptr);
+  ASSERT_EQ(registration->recipe.size(), 1U);
+  EXPECT_EQ(registration->recipe.front().opens, "opens");
+  EXPECT_EQ(registration->recipe.front().closes, "closes");
+  EXPECT_DOUBLE_EQ(app.constants.at("reserve"), 0.3);
+  for (const char* type : {"Give-Talk", "Guard", "Deliver-Message"}) EXPECT_NE(app.find(type), nullptr) << type;
 }
 
 TEST(ApplicationFile, AMissingFileIsNamed) { EXPECT_THROW((void)load_application("/nowhere/app.yaml"), FileError); }

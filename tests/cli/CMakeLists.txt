@@ -163,7 +163,7 @@ set_tests_properties(cli.request_no_kind PROPERTIES PASS_REGULAR_EXPRESSION "A s
 add_test(NAME cli.request_unknown_kind COMMAND ${CMAKE_COMMAND} -DCOMMAND=${_mba} -DEXPECT=2 -DARGS=request\;patrol
                                             -P ${CMAKE_CURRENT_SOURCE_DIR}/exit_status.cmake)
 set_tests_properties(cli.request_unknown_kind PROPERTIES PASS_REGULAR_EXPRESSION
-                     "unknown kind 'patrol' \\(expected guard, deliver, cancel or planner\\)")
+                     "unknown kind 'patrol' \\(expected guard, deliver, task, cancel or planner\\)")
 add_test(NAME cli.request_missing_field COMMAND ${CMAKE_COMMAND} -DCOMMAND=${_mba} -DEXPECT=2
                                              -DARGS=request\;guard\;--area\;p6\;--duration\;360
                                              -P ${CMAKE_CURRENT_SOURCE_DIR}/exit_status.cmake)

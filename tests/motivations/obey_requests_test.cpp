@@ -89,6 +89,41 @@ TEST_F(ObeyRequests, AnUnknownWaypointIsRefusedWithTheKnownOnesAndChangesNothing
   EXPECT_TRUE(obey.tasks_by_request().empty());
 }
 
+// A task of any declared type, as the network carries it: each parameter
+// as text, read by the kind its type declares.
+TEST_F(ObeyRequests, ATaskTypedAsTextIsReadByItsDeclaredKinds) {
+  Obey obey{{}, world, &inbox};
+  inbox.push({"g1", NamedTaskRequest{"Guard", {{"area", "p6"}, {"start", "4:19"}, {"duration", "360"}}, 3.0}});
+  const RequestAnswer a = only_answer(obey);
+  ASSERT_TRUE(a.accepted) << a.reason;
+  const Task g = *dtw.find(a.task);
+  EXPECT_EQ(g.type, "Guard");
+  EXPECT_EQ(g.params.get<WaypointRef>("area")->name, "p6");
+  EXPECT_EQ(*g.params.get<TimePoint>("start"), at_seconds(259));
+  EXPECT_EQ(*g.params.get<Duration>("duration"), seconds(360));
+  EXPECT_EQ(*g.params.get<double>("priority"), 3.0);
+}
+
+TEST_F(ObeyRequests, ATaskTypedAsTextIsRefusedForEachMistakeWithItsReason) {
+  Obey obey{{}, world, &inbox};
+  const std::vector<std::pair<NamedTaskRequest, std::string>> cases{
+      {{"Guard", {{"area", "p6"}, {"start", "soon"}, {"duration", "360"}}, std::nullopt},
+       "Guard start: expected mm:ss or seconds of mission time, got 'soon'"},
+      {{"Guard", {{"area", "p6"}, {"start", "4:19"}, {"duration", "360"}, {"colour", "red"}}, std::nullopt},
+       "Guard: no parameter 'colour' (its parameters: area, start, duration)"},
+      {{"Guard", {{"area", "p6"}, {"start", "4:19"}}, std::nullopt}, "duration"},
+      {{"Guard", {{"area", "p42"}, {"start", "4:19"}, {"duration", "360"}}, std::nullopt}, "unknown waypoint 'p42'"},
+      {{"Dance", {}, std::nullopt}, "unknown task type 'Dance'"},
+  };
+  for (const auto& [request, reason] : cases) {
+    inbox.push({"", request});
+    const RequestAnswer a = only_answer(obey);
+    EXPECT_FALSE(a.accepted);
+    EXPECT_THAT(a.reason, HasSubstr(reason));
+  }
+  EXPECT_TRUE(dtw.query().empty());
+}
+
 TEST_F(ObeyRequests, AGuardMustStartNoEarlierThanNowAndLast) {
   Obey obey{{}, world, &inbox};
   inbox.push(guard("early", "p6", 59.5, 360));

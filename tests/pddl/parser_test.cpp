@@ -192,6 +192,19 @@ TEST(PddlParser, NumbersReadBackExactly) {
   EXPECT_EQ(parse_problem(write_problem(p), "x.pddl", robot), p);
 }
 
+// PDDL has no exponents, and VAL's reader (OPTIC's, POPF's) refuses them.
+TEST(PddlWriter, NumbersHaveNoExponent) {
+  EXPECT_EQ(write_number(0.0001), "0.0001");
+  EXPECT_EQ(write_number(1e6), "1000000");
+  EXPECT_EQ(write_number(-2.5e-7), "-0.00000025");
+  const Domain robot = testing::robot_domain();
+  Problem p = testing::small_problem(robot);
+  p.init_values[0].value = 1e-4;
+  const std::string text = write_problem(p);
+  EXPECT_NE(text.find(" 0.0001)"), std::string::npos) << text;
+  EXPECT_EQ(parse_problem(text, "x.pddl", robot), p);
+}
+
 // Each malformed text, the line:column the error must name, and what it must say.
 struct BadText {
   const char* text;

@@ -49,7 +49,8 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // sender that fills only what it means would send it.
 net::Sample<net::msgs::UserRequest> blank(const std::string& id, const std::string& kind) {
   net::Sample<net::msgs::UserRequest> m;
-  for (char** field : {&m->request_id, &m->kind, &m->area, &m->from_place, &m->to_place, &m->target_id})
+  for (char** field : {&m->request_id, &m->kind, &m->area, &m->from_place, &m->to_place, &m->target_id, &m->task_type,
+                       &m->params_json})
     net::assign(*field, "");
   net::assign(m->request_id, id);
   net::assign(m->kind, kind);
@@ -79,12 +80,14 @@ TEST(RequestBridge, ConvertsEachKindIntoTheInbox) {
   EXPECT_TRUE(writer.write(request_message({"", DeliverRequest{"p3", "p8", std::nullopt}})));
   EXPECT_TRUE(writer.write(request_message({"c1", CancelRequest{"g1"}})));
   EXPECT_TRUE(writer.write(request_message({"s1", PlannerRequest{true}})));
+  EXPECT_TRUE(writer.write(
+      request_message({"k1", NamedTaskRequest{"Register", {{"desk", "desk"}, {"opens", "2:00"}}, std::nullopt}})));
   std::vector<IncomingRequest> got;
   poll_until(bridge, inbox, [&] {
     for (auto& r : inbox.take(10)) got.push_back(std::move(r));
-    return got.size() >= 4;
+    return got.size() >= 5;
   });
-  ASSERT_EQ(got.size(), 4U);
+  ASSERT_EQ(got.size(), 5U);
   EXPECT_EQ(got[0].id, "g1");
   const auto& g = std::get<GuardRequest>(got[0].what);
   EXPECT_EQ(g.area, "p6");
@@ -98,7 +101,11 @@ TEST(RequestBridge, ConvertsEachKindIntoTheInbox) {
   EXPECT_FALSE(d.priority);  // NaN: the default
   EXPECT_EQ(std::get<CancelRequest>(got[2].what).id, "g1");
   EXPECT_TRUE(std::get<PlannerRequest>(got[3].what).on);
-  EXPECT_EQ(bridge.counts().received, 4U);
+  const auto& k = std::get<NamedTaskRequest>(got[4].what);
+  EXPECT_EQ(k.type, "Register");
+  const std::vector<std::pair<std::string, std::string>> params{{"desk", "desk"}, {"opens", "2:00"}};
+  EXPECT_EQ(k.params, params);
+  EXPECT_EQ(bridge.counts().received, 5U);
   EXPECT_EQ(bridge.counts().unreadable, 0U);
 }
 
@@ -116,8 +123,17 @@ TEST(RequestBridge, RefusesMissingFieldsAndBadValuesWithTheReasonAndForwardsNoth
   const auto add = [&](net::Sample<net::msgs::UserRequest> m, std::string reason) {
     cases.emplace_back(std::move(m), std::move(reason));
   };
-  add(blank("r0", ""), "missing field 'kind' (guard, deliver, cancel or planner)");
-  add(blank("r1", "patrol"), "unknown kind 'patrol' (expected guard, deliver, cancel or planner)");
+  add(blank("r0", ""), "missing field 'kind' (guard, deliver, cancel, planner or task)");
+  add(blank("r1", "patrol"), "unknown kind 'patrol' (expected guard, deliver, cancel, planner or task)");
+  add(blank("r11", "task"), "task: missing field 'task_type' (a task type of the application)");
+  auto task = blank("r12", "task");
+  net::assign(task->task_type, "Register");
+  net::assign(task->params_json, "[1, 2]");
+  add(std::move(task), "params_json: expected a JSON object of the task's parameters");
+  auto nested = blank("r13", "task");
+  net::assign(nested->task_type, "Register");
+  net::assign(nested->params_json, R"({"desk": {"x": 1}})");
+  add(std::move(nested), "params_json desk: expected a text or a number");
   auto guard = [&](const std::string& id, const char* area, double start, double duration) {
     auto m = blank(id, "guard");
     net::assign(m->area, area);
@@ -277,6 +293,18 @@ TEST_F(RequestBridgeCli, AGuardAndADeliveryAreAcceptedWithTheirTasks) {
   EXPECT_EQ(status3, 0) << out3;
   EXPECT_THAT(out3, StartsWith("accepted: guard1 cancelled (cancel-"));
   EXPECT_EQ(dtw.find(guard)->status, TaskStatus::Cancelled);
+
+  // Any declared type, its parameters as text.
+  const auto [status5, out5] =
+      mba_request(p, "task --type Guard --param area=p7 --param start=9:00 --param duration=120 --id guard2");
+  EXPECT_EQ(status5, 0) << out5;
+  const TaskId typed = obey.tasks_by_request().at("guard2");
+  EXPECT_EQ(dtw.find(typed)->params.get<WaypointRef>("area")->name, "p7");
+  EXPECT_EQ(*dtw.find(typed)->params.get<TimePoint>("start"), at_seconds(540));
+  const auto [status6, out6] =
+      mba_request(p, "task --type Guard --param area=p7 --param start=later --param duration=1");
+  EXPECT_EQ(status6, 1) << out6;
+  EXPECT_EQ(out6, "refused: Guard start: expected mm:ss or seconds of mission time, got 'later'\n");
 
   const auto [status4, out4] = mba_request(p, "planner on");
   EXPECT_EQ(status4, 0) << out4;

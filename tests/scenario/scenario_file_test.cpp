@@ -35,7 +35,7 @@ TEST_F(ScenarioFiles, ReadsEveryKey) {
   const ScenarioSpec s = load_scenario(write(R"(seed: 7
 duration: "20:00"
 end_when_idle: false
-robot: {start: p4, yaw: 1.5, max_speed: 0.4, battery: 0.8, battery_wh: 50}
+robot: {start: p4, yaw: 1.5, max_speed: 0.4, battery: 0.8, battery_wh: 50, driving_w: 24, standing_w: 0.3}
 planner: {enabled: true, engine: builtin}
 requests:
   - {at: "3:20", id: guard1, guard: {area: p6, start: "8:00", duration: 200}}
@@ -56,6 +56,9 @@ motivations: {Survive: {abbreviation: Sur, low_battery: 0.3}}
   EXPECT_EQ(s.start, "p4");
   EXPECT_DOUBLE_EQ(s.max_speed, 0.4);
   EXPECT_DOUBLE_EQ(s.battery_wh, 50.0);
+  EXPECT_DOUBLE_EQ(s.driving_w, 24.0);
+  EXPECT_DOUBLE_EQ(s.standing_w, 0.3);
+  EXPECT_DOUBLE_EQ(s.charging_w, 60.0);  // the default
   EXPECT_TRUE(s.planner_enabled);
   EXPECT_EQ(s.planner["engine"], "builtin");
   ASSERT_EQ(s.requests.size(), 3U);
@@ -97,6 +100,8 @@ TEST_F(ScenarioFiles, RefusesEachKindOfBadFileWithItsLine) {
       {"requests:\n  - {at: 10, planner: maybe}\n", "planner: expected on or off, got 'maybe'"},
       {"requests:\n  - {at: 10}\n", "request: expected exactly one of type, guard, deliver, cancel or planner"},
       {"robot: {battery: 1.5}\n", "battery: expected a state of charge between 0 and 1"},
+      {"robot: {driving_w: -1}\n", "driving_w: expected a power in watts, 0 or more"},
+      {"robot: {charging_w: lots}\n", "charging_w: expected a power in watts, 0 or more"},
       {"doors:\n  - {segment: [1, 2, 3], closed: []}\n", "door: expected segment: [x1, y1, x2, y2]"},
       {"doors:\n  - {segment: [1, 2, 3, 4], closed: [[\"5:00\", \"4:00\"]]}\n", "closed: intervals must be in order"},
       {"people:\n  - {speed: 1}\n", "person: expected a route"},

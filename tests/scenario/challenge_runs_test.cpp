@@ -1,0 +1,68 @@
+// The second application, the AAAI Challenge day (applications/challenge.yaml),
+// end to end on the conference floor: with the planner, the charging is
+// planned and the battery stays above the reserve; without it, Survive's
+// low-battery Recharge preempts and the tasks still get done.
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "run_helpers.hpp"
+
+namespace mba {
+namespace {
+
+constexpr const char* kDay = "challenge/day.yaml";
+constexpr double kReserve = 0.3;  // the application's constant
+const std::vector<std::string> kTasks{"register", "talk", "msg1", "msg2", "guard1", "msg3", "msg4"};
+
+// The state of charge the day drew, by the simulated robot's own power
+// (scenarios/challenge/day.yaml: 24 W to drive at 0.5 m/s, 0.3 W standing,
+// a 2 Wh battery): more than one full charge is the premise of the test.
+double charge_drawn(const RunFiles& r) {
+  const double joules =
+      24.0 * r.summary["distance_m"].get<double>() / 0.5 + 0.3 * r.summary["sim_time_s"].get<double>();
+  return joules / 3600.0 / 2.0;
+}
+
+// Plan's Rest tasks at the dock: the charges the plan made.
+std::set<int> planned_charges(const RunFiles& r) {
+  std::set<int> out;
+  for (const auto& e : events_named(r, "task_added"))
+    if (e["type"] == "Rest" && e["source"] == "Plan" && e["params"]["area"]["waypoint"] == "dock")
+      out.insert(e["task"].get<int>());
+  return out;
+}
+
+int recharges(const RunFiles& r) {
+  int n = 0;
+  for (const auto& e : events_named(r, "task_added")) n += e["type"] == "Recharge" ? 1 : 0;
+  return n;
+}
+
+TEST(ChallengeDay, ThePlannerChargesInsideTheDayAndEveryTaskIsOnTime) {
+  const RunFiles r = run(kDay, "_on");
+  EXPECT_GT(charge_drawn(r), 1.0) << "a day that needs more than one charge";
+  for (const auto& id : kTasks) EXPECT_EQ(task(r, id)["status"], "completed") << id;
+  EXPECT_EQ(task(r, "talk")["on_time"], true);
+  EXPECT_EQ(task(r, "guard1")["on_time"], true);
+  // Registered once the desk opened (2:00), 20 s at it.
+  EXPECT_GE(task(r, "register")["completed_at_s"].get<double>(), 120.0 + 20.0);
+  EXPECT_GE(r.summary["lowest_battery"].get<double>(), kReserve);
+  EXPECT_GE(planned_charges(r).size(), 2U);
+  EXPECT_EQ(recharges(r), 0) << "Survive never had to step in";
+  EXPECT_EQ(r.summary["planner"]["failures"], 0);
+  // A charge from more battery than planned is only shorter: the rest of
+  // the plan, projected from the sensed state, still holds.
+  EXPECT_LE(events_named(r, "plan_invalid").size(), 2U);
+}
+
+TEST(ChallengeDay, WithoutThePlannerSurviveRechargesAndTheTasksGetDone) {
+  const RunFiles r = run(kDay, "_off", false);
+  for (const auto& id : kTasks) EXPECT_EQ(task(r, id)["status"], "completed") << id;
+  EXPECT_GE(recharges(r), 1);
+  EXPECT_TRUE(planned_charges(r).empty());
+  EXPECT_LT(r.summary["lowest_battery"].get<double>(), 0.25) << "below Survive's threshold before the dock";
+}
+
+}  // namespace
+}  // namespace mba
