@@ -6,8 +6,8 @@
 #
 # Its planning model differs from the paper's in one resource: the battery
 # is a fluent of the domain (domains/challenge/domain.pddl) that travel
-# drains by the distance and staying by the time, the dock refills at a
-# rate, and no action may start below the reserve. The planner therefore
+# drains by the distance, the dock refills at a rate, and no move may leave
+# less than the reserve. The planner therefore
 # plans the charging, at the dock, as an action of the robot's own.
 application: challenge
 description: registers, gives a talk, carries messages and guards on a conference floor, charging as planned
@@ -21,9 +21,8 @@ constants:
   register_seconds: 20   # at the desk
   guard_early: 10        # seconds before a Guard's start the robot may take up its position
   talk_early: 30         # seconds before a talk the robot may be in the room
-  reserve: 0.3           # state of charge no action may leave less than (Survive's low battery is 0.25)
+  reserve: 0.3           # state of charge no move may leave less than (Survive's low battery is 0.25)
   drain_per_metre: 0.008
-  drain_per_second: 0.0001
   charge_per_second: 0.005
 
 task_types:
@@ -116,7 +115,6 @@ planning:
     "(battery {robot})": "{battery}"
     "(reserve)": "{reserve}"
     "(drain-per-metre)": "{drain_per_metre}"
-    "(drain-per-second)": "{drain_per_second}"
     "(charge-rate)": "{charge_per_second}"
     "(message-time)": "{message_seconds}"
     "(register-time)": "{register_seconds}"

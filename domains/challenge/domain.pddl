@@ -4,10 +4,11 @@
 ; recharges inside the plan.
 ;
 ; The battery is a fluent, its state of charge between 0 and 1. Travel
-; drains it by the distance, staying by the time; the dock refills it at a
-; rate, to full. No action starts unless what it drains leaves the reserve,
-; so the planner schedules charging where it costs the least instead of the
-; robot running low and Survive preempting it at the last moment.
+; drains it by the distance; the dock refills it at a rate, to full. No move
+; starts unless it leaves the reserve, so the planner schedules charging
+; where it costs the least instead of the robot running low and Survive
+; preempting it at the last moment. What the robot draws standing (at a
+; task, or waiting) is left to the reserve: the model counts travel only.
 ;
 ; As in the paper's domain, time zero is now; windows are timed initial
 ; literals; the robot does one thing at a time (idle) and carries one
@@ -39,7 +40,6 @@
     (battery ?r - robot)
     (reserve)
     (drain-per-metre)
-    (drain-per-second)
     (charge-rate)
     (message-time)
     (register-time)
@@ -82,11 +82,9 @@
                     (at start (desk-at ?k ?p))
                     (at start (desk-open ?k))
                     (at start (not (registered ?k)))
-                    (at start (>= (battery ?r) (+ (reserve) (* (drain-per-second) (register-time)))))
                     (over all (desk-open ?k))
                     (over all (at ?r ?p)))
     :effect (and (at start (not (idle ?r)))
-                 (at start (decrease (battery ?r) (* (drain-per-second) (register-time))))
                  (at end (registered ?k))
                  (at end (idle ?r))))
 
@@ -98,11 +96,9 @@
                     (at start (talk-in ?t ?p))
                     (at start (talk-open ?t))
                     (at start (not (talk-given ?t)))
-                    (at start (>= (battery ?r) (+ (reserve) (* (drain-per-second) (talk-duration ?t)))))
                     (over all (talk-open ?t))
                     (over all (at ?r ?p)))
     :effect (and (at start (not (idle ?r)))
-                 (at start (decrease (battery ?r) (* (drain-per-second) (talk-duration ?t))))
                  (at end (talk-given ?t))
                  (at end (idle ?r))))
 
@@ -114,11 +110,9 @@
                     (at start (guard-at ?g ?p))
                     (at start (guard-open ?g))
                     (at start (not (guarded ?g)))
-                    (at start (>= (battery ?r) (+ (reserve) (* (drain-per-second) (guard-duration ?g)))))
                     (over all (guard-open ?g))
                     (over all (at ?r ?p)))
     :effect (and (at start (not (idle ?r)))
-                 (at start (decrease (battery ?r) (* (drain-per-second) (guard-duration ?g))))
                  (at end (guarded ?g))
                  (at end (idle ?r))))
 
@@ -129,12 +123,10 @@
                     (at start (idle ?r))
                     (at start (free ?r))
                     (at start (message-at ?m ?p))
-                    (at start (>= (battery ?r) (+ (reserve) (* (drain-per-second) (message-time)))))
                     (over all (at ?r ?p)))
     :effect (and (at start (not (idle ?r)))
                  (at start (not (free ?r)))
                  (at start (not (message-at ?m ?p)))
-                 (at start (decrease (battery ?r) (* (drain-per-second) (message-time))))
                  (at end (carrying ?r ?m))
                  (at end (idle ?r))))
 
@@ -145,11 +137,9 @@
                     (at start (idle ?r))
                     (at start (carrying ?r ?m))
                     (at start (message-for ?m ?p))
-                    (at start (>= (battery ?r) (+ (reserve) (* (drain-per-second) (message-time)))))
                     (over all (at ?r ?p)))
     :effect (and (at start (not (idle ?r)))
                  (at start (not (carrying ?r ?m)))
-                 (at start (decrease (battery ?r) (* (drain-per-second) (message-time))))
                  (at end (delivered ?m))
                  (at end (free ?r))
                  (at end (idle ?r)))))

@@ -6,6 +6,7 @@
 
 #include <set>
 
+#include "peer_planners.hpp"
 #include "run_helpers.hpp"
 
 namespace mba {
@@ -63,6 +64,32 @@ TEST(ChallengeDay, WithoutThePlannerSurviveRechargesAndTheTasksGetDone) {
   EXPECT_TRUE(planned_charges(r).empty());
   EXPECT_LT(r.summary["lowest_battery"].get<double>(), 0.25) << "below Survive's threshold before the dock";
 }
+
+// OPTIC and POPF, where installed, as the day's planner through their
+// presets. Both drive every task to done and on time. OPTIC's plans are all
+// valid and keep the reserve; POPF's are at times refused (it puts the end
+// of a charge and the next move at one instant, with no separation), and
+// the robot then goes on without a plan, so only the tasks are asserted.
+class PeerPlannerDay : public ::testing::TestWithParam<test::PeerPlanner> {};
+
+TEST_P(PeerPlannerDay, DrivesTheDayToEveryTaskDoneOnTime) {
+  const test::PeerPlanner peer = GetParam();
+  const auto binary = test::find_peer(peer);
+  if (!binary) GTEST_SKIP() << test::peer_missing(peer);
+  const RunFiles r = run_with_planner(kDay, std::string{"challenge_"} + peer.preset,
+                                      {{"engine", peer.preset}, {"command", test::peer_command(peer, *binary)}});
+  for (const auto& id : kTasks) EXPECT_EQ(task(r, id)["status"], "completed") << id;
+  EXPECT_EQ(task(r, "talk")["on_time"], true);
+  EXPECT_EQ(task(r, "guard1")["on_time"], true);
+  EXPECT_GT(r.summary["planner"]["calls"].get<int>(), 0);
+  if (std::string_view{peer.preset} == "optic") {
+    EXPECT_EQ(r.summary["planner"]["failures"], 0);
+    EXPECT_GE(r.summary["lowest_battery"].get<double>(), kReserve);
+    EXPECT_EQ(recharges(r), 0);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Installed, PeerPlannerDay, ::testing::Values(test::kOptic, test::kPopf), test::PeerName{});
 
 }  // namespace
 }  // namespace mba

@@ -187,19 +187,6 @@ TEST(StalledPlan, PlanStandsBackSelectTaskDrivesAndEveryTaskIsDone) {
   EXPECT_TRUE(events_named(r, "goal_cancelled").empty());
 }
 
-RunFiles run_with_planner(const std::string& scenario, const std::string& tag, const nlohmann::json& planner) {
-  RunFiles r;
-  r.dir = std::filesystem::temp_directory_path() / ("mba_run_" + tag);
-  std::filesystem::remove_all(r.dir);
-  ScenarioSpec spec = load_scenario(kScenarios / scenario);
-  for (const auto& [key, value] : planner.items()) spec.planner[key] = value;
-  RunOptions options;
-  options.out = r.dir;
-  options.on_row = [&](const std::string& row) { r.trace.push_back(row); };
-  r.summary = run_scenario(spec, options).summary;
-  return r;
-}
-
 // The same interface, an external process: MBA's own `mba plan`, called as
 // any PDDL planner would be.
 TEST(ExternalPlanner, DrivesTrial2AsTheBuiltinOneDoes) {

@@ -46,6 +46,20 @@ inline RunFiles run(const std::string& scenario, const std::string& tag = "", st
   return r;
 }
 
+// A shipped scenario with its planner settings changed (an engine, a command).
+inline RunFiles run_with_planner(const std::string& scenario, const std::string& tag, const nlohmann::json& planner) {
+  RunFiles r;
+  r.dir = std::filesystem::temp_directory_path() / ("mba_run_" + tag);
+  std::filesystem::remove_all(r.dir);
+  ScenarioSpec spec = load_scenario(kScenarios / scenario);
+  for (const auto& [key, value] : planner.items()) spec.planner[key] = value;
+  RunOptions options;
+  options.out = r.dir;
+  options.on_row = [&](const std::string& row) { r.trace.push_back(row); };
+  r.summary = run_scenario(spec, options).summary;
+  return r;
+}
+
 inline const nlohmann::json& task(const RunFiles& r, const std::string& id) {
   for (const auto& t : r.summary["tasks"]) {
     if (t["id"] == id) return t;

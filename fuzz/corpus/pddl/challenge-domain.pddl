@@ -1,0 +1,155 @@
+; The AAAI Robot Challenge day (applications/challenge.yaml): a robot at a
+; conference registers at the desk while it is open, gives a talk in a room
+; at a set time, carries messages and guards areas, on a battery that it
+; recharges inside the plan.
+;
+; The battery is a fluent, its state of charge between 0 and 1. Travel
+; drains it by the distance, staying by the time; the dock refills it at a
+; rate, to full. No action starts unless what it drains leaves the reserve,
+; so the planner schedules charging where it costs the least instead of the
+; robot running low and Survive preempting it at the last moment.
+;
+; As in the paper's domain, time zero is now; windows are timed initial
+; literals; the robot does one thing at a time (idle) and carries one
+; message at a time (free).
+(define (domain challenge)
+  (:requirements :typing :negative-preconditions :durative-actions :numeric-fluents :timed-initial-literals)
+  (:types robot waypoint message guard talk registration)
+  (:predicates
+    (at ?r - robot ?p - waypoint)
+    (idle ?r - robot)
+    (free ?r - robot)
+    (dock ?p - waypoint)
+    (carrying ?r - robot ?m - message)
+    (message-at ?m - message ?p - waypoint)
+    (message-for ?m - message ?p - waypoint)
+    (delivered ?m - message)
+    (guard-at ?g - guard ?p - waypoint)
+    (guard-open ?g - guard)
+    (guarded ?g - guard)
+    (talk-in ?t - talk ?p - waypoint)
+    (talk-open ?t - talk)
+    (talk-given ?t - talk)
+    (desk-at ?k - registration ?p - waypoint)
+    (desk-open ?k - registration)
+    (registered ?k - registration))
+  (:functions
+    (distance ?from ?to - waypoint)
+    (speed ?r - robot)
+    (battery ?r - robot)
+    (reserve)
+    (drain-per-metre)
+    (drain-per-second)
+    (charge-rate)
+    (message-time)
+    (register-time)
+    (guard-duration ?g - guard)
+    (talk-duration ?t - talk)
+    (travelled))
+
+  (:durative-action goto
+    :parameters (?r - robot ?from ?to - waypoint)
+    :duration (= ?duration (/ (distance ?from ?to) (speed ?r)))
+    :condition (and (at start (at ?r ?from))
+                    (at start (idle ?r))
+                    (at start (not (= ?from ?to)))
+                    (at start (>= (battery ?r) (+ (reserve) (* (drain-per-metre) (distance ?from ?to))))))
+    :effect (and (at start (not (at ?r ?from)))
+                 (at start (not (idle ?r)))
+                 (at start (decrease (battery ?r) (* (drain-per-metre) (distance ?from ?to))))
+                 (at end (at ?r ?to))
+                 (at end (idle ?r))
+                 (at end (increase (travelled) (distance ?from ?to)))))
+
+  ; To full, from whatever is left; only worth it below 90 %.
+  (:durative-action charge
+    :parameters (?r - robot ?p - waypoint)
+    :duration (= ?duration (/ (- 1 (battery ?r)) (charge-rate)))
+    :condition (and (at start (at ?r ?p))
+                    (at start (dock ?p))
+                    (at start (idle ?r))
+                    (at start (<= (battery ?r) 0.9))
+                    (over all (at ?r ?p)))
+    :effect (and (at start (not (idle ?r)))
+                 (at end (assign (battery ?r) 1))
+                 (at end (idle ?r))))
+
+  (:durative-action register
+    :parameters (?r - robot ?k - registration ?p - waypoint)
+    :duration (= ?duration (register-time))
+    :condition (and (at start (at ?r ?p))
+                    (at start (idle ?r))
+                    (at start (desk-at ?k ?p))
+                    (at start (desk-open ?k))
+                    (at start (not (registered ?k)))
+                    (at start (>= (battery ?r) (+ (reserve) (* (drain-per-second) (register-time)))))
+                    (over all (desk-open ?k))
+                    (over all (at ?r ?p)))
+    :effect (and (at start (not (idle ?r)))
+                 (at start (decrease (battery ?r) (* (drain-per-second) (register-time))))
+                 (at end (registered ?k))
+                 (at end (idle ?r))))
+
+  (:durative-action give-talk
+    :parameters (?r - robot ?t - talk ?p - waypoint)
+    :duration (= ?duration (talk-duration ?t))
+    :condition (and (at start (at ?r ?p))
+                    (at start (idle ?r))
+                    (at start (talk-in ?t ?p))
+                    (at start (talk-open ?t))
+                    (at start (not (talk-given ?t)))
+                    (at start (>= (battery ?r) (+ (reserve) (* (drain-per-second) (talk-duration ?t)))))
+                    (over all (talk-open ?t))
+                    (over all (at ?r ?p)))
+    :effect (and (at start (not (idle ?r)))
+                 (at start (decrease (battery ?r) (* (drain-per-second) (talk-duration ?t))))
+                 (at end (talk-given ?t))
+                 (at end (idle ?r))))
+
+  (:durative-action guard
+    :parameters (?r - robot ?g - guard ?p - waypoint)
+    :duration (= ?duration (guard-duration ?g))
+    :condition (and (at start (at ?r ?p))
+                    (at start (idle ?r))
+                    (at start (guard-at ?g ?p))
+                    (at start (guard-open ?g))
+                    (at start (not (guarded ?g)))
+                    (at start (>= (battery ?r) (+ (reserve) (* (drain-per-second) (guard-duration ?g)))))
+                    (over all (guard-open ?g))
+                    (over all (at ?r ?p)))
+    :effect (and (at start (not (idle ?r)))
+                 (at start (decrease (battery ?r) (* (drain-per-second) (guard-duration ?g))))
+                 (at end (guarded ?g))
+                 (at end (idle ?r))))
+
+  (:durative-action get-message
+    :parameters (?r - robot ?m - message ?p - waypoint)
+    :duration (= ?duration (message-time))
+    :condition (and (at start (at ?r ?p))
+                    (at start (idle ?r))
+                    (at start (free ?r))
+                    (at start (message-at ?m ?p))
+                    (at start (>= (battery ?r) (+ (reserve) (* (drain-per-second) (message-time)))))
+                    (over all (at ?r ?p)))
+    :effect (and (at start (not (idle ?r)))
+                 (at start (not (free ?r)))
+                 (at start (not (message-at ?m ?p)))
+                 (at start (decrease (battery ?r) (* (drain-per-second) (message-time))))
+                 (at end (carrying ?r ?m))
+                 (at end (idle ?r))))
+
+  (:durative-action give-message
+    :parameters (?r - robot ?m - message ?p - waypoint)
+    :duration (= ?duration (message-time))
+    :condition (and (at start (at ?r ?p))
+                    (at start (idle ?r))
+                    (at start (carrying ?r ?m))
+                    (at start (message-for ?m ?p))
+                    (at start (>= (battery ?r) (+ (reserve) (* (drain-per-second) (message-time)))))
+                    (over all (at ?r ?p)))
+    :effect (and (at start (not (idle ?r)))
+                 (at start (not (carrying ?r ?m)))
+                 (at start (decrease (battery ?r) (* (drain-per-second) (message-time))))
+                 (at end (delivered ?m))
+                 (at end (free ?r))
+                 (at end (idle ?r)))))
