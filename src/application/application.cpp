@@ -33,4 +33,10 @@ std::map<std::string, double, std::less<>> constants_with(const Application& app
   return out;
 }
 
+std::string type_named(std::string_view key) {
+  if (key == "guard") return "Guard";
+  if (key == "delivery") return "Deliver-Message";
+  return std::string{key};
+}
+
 }  // namespace mba::app

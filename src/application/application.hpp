@@ -156,4 +156,9 @@ struct Application {
 [[nodiscard]] std::map<std::string, double, std::less<>> constants_with(const Application& app,
                                                                         const nlohmann::json& settings);
 
+// The task type a setting names by key (planner priorities): the type's
+// own name, or `guard` and `delivery` for the paper's two, as before
+// applications were files.
+[[nodiscard]] std::string type_named(std::string_view key);
+
 }  // namespace mba::app

@@ -38,13 +38,12 @@ reactive::EngineOptions engine_options(const PluginConfig& c) {
   return o;
 }
 
-// The goals' values by task type; `guard` and `delivery` name the paper's
-// two types, as before applications were files.
+// The goals' values by task type.
 std::map<std::string, double, std::less<>> priorities_of(const app::Application& app, const PluginConfig& c) {
   std::map<std::string, double, std::less<>> out;
   if (!c.contains("priorities")) return out;
   for (const auto& [key, value] : c.at("priorities").items()) {
-    const std::string type = key == "guard" ? "Guard" : key == "delivery" ? "Deliver-Message" : key;
+    const std::string type = app::type_named(key);
     if (app.find(type) == nullptr || !value.is_number())
       throw std::invalid_argument(
           fmt::format("Plan priorities: '{}': expected a task type of the application {} "

@@ -181,8 +181,7 @@ class ScenarioReader {
       file_.require_map(priorities, "priorities");
       for (const auto& e : priorities) {
         const std::string key = e.first.Scalar();
-        const std::string type = key == "guard" ? "Guard" : key == "delivery" ? "Deliver-Message" : key;
-        if (application_.find(type) == nullptr)
+        if (application_.find(app::type_named(key)) == nullptr)
           file_.fail(e.first,
                      fmt::format("priorities: the application {} has no task type '{}'", application_.name, key));
         (void)file_.as<double>(e.second, key, "a number (higher is kept first)");

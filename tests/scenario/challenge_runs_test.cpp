@@ -65,6 +65,19 @@ TEST(ChallengeDay, WithoutThePlannerSurviveRechargesAndTheTasksGetDone) {
   EXPECT_LT(r.summary["lowest_battery"].get<double>(), 0.25) << "below Survive's threshold before the dock";
 }
 
+// The same application on the paper's office, a map it was not drawn for:
+// the dock in office S2, the desk in the corridor.
+TEST(ChallengeOfficeDay, ThePlannerKeepsTheReserveOnAnotherMapToo) {
+  const RunFiles r = run("challenge/office_day.yaml", "_on");
+  for (const char* id : {"register", "talk", "msg1", "msg2", "guard1", "msg3"})
+    EXPECT_EQ(task(r, id)["status"], "completed") << id;
+  EXPECT_EQ(task(r, "talk")["on_time"], true);
+  EXPECT_EQ(task(r, "guard1")["on_time"], true);
+  EXPECT_GE(r.summary["lowest_battery"].get<double>(), kReserve);
+  EXPECT_GE(planned_charges(r).size(), 2U);
+  EXPECT_EQ(recharges(r), 0);
+}
+
 // OPTIC and POPF, where installed, as the day's planner through their
 // presets. Both drive every task to done and on time. OPTIC's plans are all
 // valid and keep the reserve; POPF's are at times refused (it puts the end
