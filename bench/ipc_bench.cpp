@@ -316,6 +316,7 @@ int main(int argc, char** argv) {
   std::string mba_options = "--anytime";
   std::string results_file;
   std::vector<std::string> rerun;
+  std::vector<std::string> only = {"mba", "optic", "popf"};
   int jobs = 1;
   app.add_option("DIR", root, "A folder in the layout of potassco/pddl-instances (default: $MBA_IPC_DIR)");
   app.add_option("--time-limit", limit, "Seconds per planner and instance")->capture_default_str();
@@ -335,6 +336,11 @@ int main(int argc, char** argv) {
   app.add_option("--rerun", rerun,
                  "Planners whose outcomes in --results are run again (comma-separated: mba,optic,popf)")
       ->delimiter(',');
+  app.add_option("--planners", only,
+                 "The planners to run (comma-separated); the others' outcomes already in --results still count")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"mba", "optic", "popf"}))
+      ->capture_default_str();
   app.add_option("--jobs", jobs, "Runs at once, each a planner on an instance (each planner uses one core)")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
@@ -390,7 +396,9 @@ int main(int argc, char** argv) {
   // stopped half-way has covered every set alike.
   std::vector<std::pair<const Instance*, const Contender*>> runs;
   for (const Instance& i : instances)
-    for (const Contender& c : contenders) runs.emplace_back(&i, &c);
+    for (const Contender& c : contenders)
+      if (std::ranges::find(only, c.name) != only.end() || saved.contains(Key{c.name, i.set, i.number, limit}))
+        runs.emplace_back(&i, &c);
   std::ranges::stable_sort(runs, [](const auto& a, const auto& b) { return a.first->number < b.first->number; });
 
   // outcomes[set][instance][contender]

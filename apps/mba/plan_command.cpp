@@ -129,10 +129,11 @@ void add_plan_command(CLI::App& app, int& exit_status) {
       ->check(CLI::Range(0.001, 0.01));
   cmd->add_flag("--anytime", o->anytime, "keep improving the plan until the timeout");
   cmd->add_option("--search", o->search,
-                  "the built-in planner's phases, in order: beam:WIDTH, greedy:WEIGHT and concurrent:WEIGHT (by "
-                  "actions, until no better plan), first:WEIGHT (by time, until a first plan), complete:WEIGHT (to "
-                  "the end of the space); where several agents act, the leading greedy, concurrent and first phases "
-                  "take turns until a first plan; default, where one agent does every action one at a time: " +
+                  "the built-in planner's phases, in order: hill (enforced hill climbing over helpful actions, "
+                  "until a first plan), beam:WIDTH, greedy:WEIGHT and concurrent:WEIGHT (by actions, until no better "
+                  "plan), first:WEIGHT (by time, until a first plan), complete:WEIGHT (to the end of the space); "
+                  "where several agents act, the leading hill, greedy, concurrent and first phases take turns until "
+                  "a first plan; default, where one agent does every action one at a time: " +
                       planner::to_string(planner::one_agent_phases()) +
                       "; else: " + planner::to_string(planner::general_phases()));
   cmd->add_flag("--no-polish", o->no_polish,

@@ -53,13 +53,9 @@ bool TemporalSearch::run_beam(std::size_t width, std::stop_token stop, SearchOut
   SeenCosts seen;
   const auto improves = [&](double bound) { return bound < out.best_objective - 1e-9; };
 
-  Node root;
-  root.state = task_.initial;
-  root.cost = objective(root, 0.0);
-  if (is_goal(root)) {
-    if (improves(root.cost)) record_plan(nodes, root, out);
-    return true;
-  }
+  std::optional<Node> start = root_to_search(nodes, out);
+  if (!start) return true;
+  Node& root = *start;
   if (!evaluate(root)) return true;
   std::vector<Kept> layer{{0, key(root, false)}};
   nodes.push_back(std::move(root));

@@ -74,9 +74,7 @@ void TemporalSearch::polish(std::stop_token stop, SearchOutcome& out) {
     if (!a) return;
     if (!sequential_.locations()->is_move(*a)) order.push_back(*a);
   }
-  Node root;
-  root.state = task_.initial;
-  root.cost = objective(root, 0.0);
+  const Node root = initial_node();
   // trail[k]: the state after the first k actions of `order`, where a
   // changed order starts to differ.
   std::vector<Node> trail{root};

@@ -10,9 +10,10 @@ namespace mba::planner {
 namespace {
 
 constexpr std::string_view kExpected =
-    "expected beam:WIDTH, greedy:WEIGHT, concurrent:WEIGHT, first:WEIGHT or complete:WEIGHT";
+    "expected hill, beam:WIDTH, greedy:WEIGHT, concurrent:WEIGHT, first:WEIGHT or complete:WEIGHT";
 
 SearchPhase parse_phase(std::string_view text) {
+  if (text == "hill") return SearchPhase{SearchPhase::HillClimb, 0.0};
   const auto colon = text.find(':');
   if (colon == std::string_view::npos)
     throw std::invalid_argument(fmt::format("search phase '{}': {}", text, kExpected));
@@ -57,6 +58,10 @@ std::string to_string(const std::vector<SearchPhase>& phases) {
   std::string out;
   for (const auto& p : phases) {
     if (!out.empty()) out += ',';
+    if (p.kind == SearchPhase::HillClimb) {
+      out += "hill";
+      continue;
+    }
     const char* kind = p.kind == SearchPhase::Beam         ? "beam"
                        : p.kind == SearchPhase::FirstPlan  ? "first"
                        : p.kind == SearchPhase::Greedy     ? "greedy"

@@ -1,5 +1,7 @@
 #include "planner/temporal_relaxation.hpp"
 
+#include "planner/numeric_direction.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -9,24 +11,24 @@ namespace mba::planner {
 // Derived rules are nodes of the graph after the actions: a rule "starts"
 // once the positive literals of its body hold and gives its head at once.
 TemporalRelaxation::TemporalRelaxation(const pddl::GroundTask& task)
-    : task_(task),
-      needed_by_(task.atom_names.size()),
-      precondition_count_(task.actions.size() + task.derived_rules.size(), 0) {
+    : task_(task), precondition_count_(task.actions.size() + task.derived_rules.size(), 0) {
+  index_numeric_conditions();
+  needed_by_.resize(task.atom_names.size() + numeric_.size());
   for (std::size_t a = 0; a < task.actions.size(); ++a) {
     const auto& action = task.actions[a];
     const double d = action.duration.is_constant() ? action.duration.value : std::nan("");
     constant_duration_.push_back(action.durative ? d : 0.0);
-    const auto need = [&](const pddl::GroundCondition& c, bool at_end) {
-      for (const auto& l : c.literals) {
-        if (!l.positive) continue;  // relaxed: negative conditions are assumed reachable
-        needed_by_[static_cast<std::size_t>(l.atom)].push_back(
+    // Relaxed: negative conditions are assumed reachable.
+    const auto need = [&](const pddl::GroundCondition& c, std::size_t first_numeric, bool at_end) {
+      for_each_needed_fact(c, first_numeric, [&](int fact) {
+        needed_by_[static_cast<std::size_t>(fact)].push_back(
             Precondition{static_cast<int>(a), at_end ? std::max(0.0, constant_duration_.back()) : 0.0});
         ++precondition_count_[a];
-      }
+      });
     };
-    need(action.at_start, false);
-    need(action.over_all, false);
-    need(action.at_end, !std::isnan(constant_duration_.back()));
+    need(action.at_start, first_numeric_[a][0], false);
+    need(action.over_all, first_numeric_[a][1], false);
+    need(action.at_end, first_numeric_[a][2], !std::isnan(constant_duration_.back()));
   }
   for (std::size_t r = 0; r < task.derived_rules.size(); ++r) {
     const std::size_t node = task.actions.size() + r;
@@ -37,6 +39,22 @@ TemporalRelaxation::TemporalRelaxation(const pddl::GroundTask& task)
       ++precondition_count_[node];
     }
   }
+  // A start effect can come before the fact that let its action start (an
+  // at-end condition lets the start be a duration earlier): only without
+  // such actions is each fact's time final when it leaves the queue.
+  settled_in_time_order_ = true;
+  for (std::size_t a = 0; a < task.actions.size(); ++a) {
+    const auto& action = task.actions[a];
+    const bool early_start = !action.at_end.literals.empty() || !action.at_end.numeric.empty();
+    const bool start_adds = !action.start_effects.add.empty() || !helps_at_start_[a].empty() ||
+                            std::ranges::any_of(action.start_effects.conditional,
+                                                [](const pddl::ConditionalEffect& c) { return !c.add.empty(); });
+    if (early_start && start_adds && constant_duration_[a] > 0.0) settled_in_time_order_ = false;
+  }
+  for_each_needed_fact(task.goal, goal_numeric_, [&](int fact) { goal_facts_.push_back(fact); });
+  std::ranges::sort(goal_facts_);
+  goal_facts_.erase(std::unique(goal_facts_.begin(), goal_facts_.end()), goal_facts_.end());
+  goal_left_.assign(needed_by_.size(), 0);
   window_only_ = task.clock_atoms();
   window_needs_.resize(precondition_count_.size());
   for (std::size_t a = 0; a < task.actions.size(); ++a) {
@@ -47,6 +65,44 @@ TemporalRelaxation::TemporalRelaxation(const pddl::GroundTask& task)
     for (const auto& l : action.over_all.literals)
       if (l.positive && window_only_[static_cast<std::size_t>(l.atom)] != 0)
         window_needs_[a].emplace_back(l.atom, true);
+  }
+}
+
+void TemporalRelaxation::index_numeric_conditions() {
+  for (std::size_t a = 0; a < task_.actions.size(); ++a) {
+    const auto& action = task_.actions[a];
+    auto& first = first_numeric_.emplace_back();
+    const std::array<const pddl::GroundCondition*, 3> conditions{&action.at_start, &action.over_all, &action.at_end};
+    for (std::size_t i = 0; i < conditions.size(); ++i) {
+      first[i] = numeric_.size();
+      for (const auto& n : conditions[i]->numeric) numeric_.push_back(NumericFact{&n, static_cast<int>(a)});
+    }
+  }
+  goal_numeric_ = numeric_.size();
+  for (const auto& n : task_.goal.numeric) numeric_.push_back(NumericFact{&n, -1});
+
+  std::vector<std::vector<int>> readers(task_.fluent_names.size());
+  for (std::size_t k = 0; k < numeric_.size(); ++k) {
+    std::vector<int> fluents;
+    numeric_[k].condition->left.collect_fluents(fluents);
+    numeric_[k].condition->right.collect_fluents(fluents);
+    std::ranges::sort(fluents);
+    fluents.erase(std::unique(fluents.begin(), fluents.end()), fluents.end());
+    for (const int f : fluents) readers[static_cast<std::size_t>(f)].push_back(static_cast<int>(k));
+  }
+  helps_at_start_.resize(task_.actions.size());
+  helps_at_end_.resize(task_.actions.size());
+  for (std::size_t a = 0; a < task_.actions.size(); ++a) {
+    const auto& action = task_.actions[a];
+    for (auto [effects, helps] :
+         {std::pair{&action.start_effects, &helps_at_start_[a]}, std::pair{&action.end_effects, &helps_at_end_[a]}}) {
+      effects->for_each_numeric([&](const pddl::NumericEffect& e) {
+        for (const int k : readers[static_cast<std::size_t>(e.fluent)])
+          if (may_make_true(e, *numeric_[static_cast<std::size_t>(k)].condition)) helps->push_back(k);
+      });
+      std::ranges::sort(*helps);
+      helps->erase(std::unique(helps->begin(), helps->end()), helps->end());
+    }
   }
 }
 
@@ -113,8 +169,8 @@ RelaxedEstimate TemporalRelaxation::estimate(const pddl::State& state, double no
   const std::size_t atoms = task_.atom_names.size();
   const std::size_t actions = task_.actions.size();
   const std::size_t nodes = precondition_count_.size();  // the actions, then the derived rules
-  fact_time_.assign(atoms, kUnreachable);
-  supporter_.assign(atoms, Supporter{});
+  fact_time_.assign(atoms + numeric_.size(), kUnreachable);
+  supporter_.assign(atoms + numeric_.size(), Supporter{});
   unmet_ = precondition_count_;
   earliest_start_.assign(nodes, 0.0);
   relaxed_start_.assign(nodes, kUnreachable);
@@ -127,12 +183,19 @@ RelaxedEstimate TemporalRelaxation::estimate(const pddl::State& state, double no
   }
   for (std::size_t i = 0; i < atoms; ++i)
     if (state.atoms[i]) achieve(static_cast<int>(i), 0.0, -1);
+  for (std::size_t k = 0; k < numeric_.size(); ++k) {
+    const NumericFact& n = numeric_[k];
+    const double d = n.node >= 0 ? duration_[static_cast<std::size_t>(n.node)] : pddl::kUndefined;
+    if (n.condition->holds(state.values, d)) achieve(numeric_fact(k), 0.0, -1);
+  }
   double last_pending = 0.0;
   for (const auto& p : pending) {
     last_pending = std::max(last_pending, p.time - now);
+    const double at = std::max(0.0, p.time - now);
     // A (when ...) is taken as met: the relaxation stays optimistic.
-    task_.actions[static_cast<std::size_t>(p.action)].end_effects.for_each_add(
-        [&](int add) { achieve(add, std::max(0.0, p.time - now), -1); });
+    task_.actions[static_cast<std::size_t>(p.action)].end_effects.for_each_add([&](int add) { achieve(add, at, -1); });
+    for (const int k : helps_at_end_[static_cast<std::size_t>(p.action)])
+      achieve(numeric_fact(static_cast<std::size_t>(k)), at, -1);
   }
   for (std::size_t i = next_timed_literal; i < task_.timed_literals.size(); ++i) {
     const auto& til = task_.timed_literals[i];
@@ -154,14 +217,28 @@ RelaxedEstimate TemporalRelaxation::estimate(const pddl::State& state, double no
     const auto& action = task_.actions[a];
     action.start_effects.for_each_add([&](int add) { achieve(add, start, static_cast<int>(a)); });
     action.end_effects.for_each_add([&](int add) { achieve(add, start + d, static_cast<int>(a)); });
+    for (const int k : helps_at_start_[a])
+      achieve(numeric_fact(static_cast<std::size_t>(k)), start, static_cast<int>(a));
+    for (const int k : helps_at_end_[a])
+      achieve(numeric_fact(static_cast<std::size_t>(k)), start + d, static_cast<int>(a));
   };
   for (std::size_t a = 0; a < nodes; ++a)
     if (unmet_[a] == 0) fire(a);
+  // Where facts are settled in the order of their times, the graph is
+  // done once the last goal fact is: what comes later cannot change the
+  // goal's time or its relaxed plan (POPF stops there too).
+  goal_left_.assign(goal_left_.size(), 0);
+  std::size_t goals_left = goal_facts_.size();
+  for (const int g : goal_facts_) goal_left_[static_cast<std::size_t>(g)] = 1;
   while (!heap_.empty()) {
     std::ranges::pop_heap(heap_, std::greater<>{});
     const auto [time, atom] = heap_.back();
     heap_.pop_back();
     if (time > fact_time_[static_cast<std::size_t>(atom)]) continue;  // a stale entry
+    if (goal_left_[static_cast<std::size_t>(atom)] != 0) {
+      goal_left_[static_cast<std::size_t>(atom)] = 0;
+      if (--goals_left == 0 && settled_in_time_order_) break;
+    }
     for (const auto& need : needed_by_[static_cast<std::size_t>(atom)]) {
       const auto a = static_cast<std::size_t>(need.action);
       if (unmet_[a] <= 0) continue;
@@ -173,17 +250,15 @@ RelaxedEstimate TemporalRelaxation::estimate(const pddl::State& state, double no
   RelaxedEstimate estimate;
   in_plan_.assign(nodes, 0);
   double goal_time = last_pending;
-  for (const auto& l : task_.goal.literals) {
-    if (!l.positive) continue;
-    goal_time = std::max(goal_time, fact_time_[static_cast<std::size_t>(l.atom)]);
-  }
+  std::vector<int> open;
+  for_each_needed_fact(task_.goal, goal_numeric_, [&](int fact) {
+    goal_time = std::max(goal_time, fact_time_[static_cast<std::size_t>(fact)]);
+    open.push_back(fact);
+  });
   if (task_.goal.never || goal_time == kUnreachable) return estimate;
   estimate.earliest_goal = goal_time;
 
   // The relaxed plan: the earliest supporter of each goal, recursively.
-  std::vector<int> open;
-  for (const auto& l : task_.goal.literals)
-    if (l.positive) open.push_back(l.atom);
   double total = 0.0;
   while (!open.empty()) {
     const int atom = open.back();
@@ -199,9 +274,10 @@ RelaxedEstimate TemporalRelaxation::estimate(const pddl::State& state, double no
     ++estimate.relaxed_actions;
     total += duration_[static_cast<std::size_t>(a)];
     const auto& action = task_.actions[static_cast<std::size_t>(a)];
-    for (const auto* c : {&action.at_start, &action.over_all, &action.at_end})
-      for (const auto& l : c->literals)
-        if (l.positive) open.push_back(l.atom);
+    const auto& first = first_numeric_[static_cast<std::size_t>(a)];
+    for_each_needed_fact(action.at_start, first[0], [&](int fact) { open.push_back(fact); });
+    for_each_needed_fact(action.over_all, first[1], [&](int fact) { open.push_back(fact); });
+    for_each_needed_fact(action.at_end, first[2], [&](int fact) { open.push_back(fact); });
   }
   estimate.relaxed_plan = std::max(total, last_pending);
   return estimate;

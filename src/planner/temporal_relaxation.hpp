@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <limits>
 #include <span>
 #include <vector>
@@ -26,9 +27,12 @@ struct RelaxedEstimate {
   [[nodiscard]] bool dead_end() const { return earliest_goal == kUnreachable; }
 };
 
-// The temporal relaxed planning graph of Sapa and POPF: ignoring deletions
-// and numeric conditions, the earliest time each fact can hold, with action
-// ends at start + duration and timed literals at their times. Its goal time
+// The temporal relaxed planning graph of Sapa and POPF: ignoring deletions,
+// the earliest time each fact can hold, with action ends at start +
+// duration and timed literals at their times. A numeric condition counts as
+// a fact of its own: it holds from the start where it holds in the state,
+// else from the first effect that may move it its way (a plane's fuel by a
+// refuel, not by a flight); how much any effect changes is not followed. Its goal time
 // is admissible for makespan; the relaxed plan extracted from it adds up
 // durations, which is what guides a one-robot-does-everything domain best.
 class TemporalRelaxation {
@@ -64,6 +68,20 @@ class TemporalRelaxation {
   };
 
   void achieve(int atom, double time, int action);
+  void index_numeric_conditions();
+  // Each fact of the graph: the atoms, then the numeric conditions.
+  [[nodiscard]] int numeric_fact(std::size_t condition) const {
+    return static_cast<int>(task_.atom_names.size() + condition);
+  }
+  // Calls f(fact) for each fact the condition needs: its positive literals
+  // and its numeric comparisons (`first_numeric` is the first comparison's
+  // index among the numeric conditions).
+  template <typename F>
+  void for_each_needed_fact(const pddl::GroundCondition& c, std::size_t first_numeric, F&& f) const {
+    for (const auto& l : c.literals)
+      if (l.positive) f(l.atom);
+    for (std::size_t k = 0; k < c.numeric.size(); ++k) f(numeric_fact(first_numeric + k));
+  }
   void open_windows(const pddl::State& state, double now, std::size_t next_timed_literal);
 
   struct Window {
@@ -71,8 +89,23 @@ class TemporalRelaxation {
     double close;
   };
 
+  struct NumericFact {
+    const pddl::NumericCondition* condition;
+    int node;  // the action (for ?duration) or -1: the goal's
+  };
+
   const pddl::GroundTask& task_;
-  std::vector<std::vector<Precondition>> needed_by_;  // atom -> actions
+  std::vector<NumericFact> numeric_;
+  // Per action, the index of the first numeric condition of its at-start,
+  // over-all and at-end conditions (each a run); then the goal's.
+  std::vector<std::array<std::size_t, 3>> first_numeric_;
+  std::size_t goal_numeric_ = 0;
+  // Per action, the numeric conditions its start and its end may make true.
+  std::vector<std::vector<int>> helps_at_start_;
+  std::vector<std::vector<int>> helps_at_end_;
+  std::vector<std::vector<Precondition>> needed_by_;  // fact -> actions
+  std::vector<int> goal_facts_;                       // each once
+  bool settled_in_time_order_ = true;                 // see estimate()
   std::vector<int> precondition_count_;
   std::vector<double> constant_duration_;  // NaN when it depends on the state
   // Facts only timed literals change (a Guard's window): an action that needs
@@ -90,6 +123,7 @@ class TemporalRelaxation {
   std::vector<double> duration_;
   std::vector<char> in_plan_;
   std::vector<std::pair<double, int>> heap_;
+  std::vector<char> goal_left_;  // per fact: a goal fact not yet settled
 };
 
 }  // namespace mba::planner

@@ -21,7 +21,8 @@ constexpr double kShareOfAGreedyPhase = 0.5;
 constexpr std::size_t kFirstRaceBudget = 1000;
 
 bool finds_first_plans(const SearchPhase& p) {
-  return p.kind == SearchPhase::Greedy || p.kind == SearchPhase::Concurrent || p.kind == SearchPhase::FirstPlan;
+  return p.kind == SearchPhase::Greedy || p.kind == SearchPhase::Concurrent || p.kind == SearchPhase::FirstPlan ||
+         p.kind == SearchPhase::HillClimb;
 }
 
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
@@ -72,9 +73,9 @@ std::vector<SearchPhase> one_agent_phases() {
 
 std::vector<SearchPhase> general_phases() {
   return {
-      {SearchPhase::Greedy, 3},  {SearchPhase::Concurrent, 3}, {SearchPhase::FirstPlan, 5}, {SearchPhase::Beam, 8},
-      {SearchPhase::Beam, 16},   {SearchPhase::Beam, 64},      {SearchPhase::Beam, 256},    {SearchPhase::Beam, 1024},
-      {SearchPhase::Beam, 4096}, {SearchPhase::Beam, 16384},   {SearchPhase::Complete, 1},
+      {SearchPhase::HillClimb, 0}, {SearchPhase::Greedy, 3},  {SearchPhase::Concurrent, 3}, {SearchPhase::FirstPlan, 5},
+      {SearchPhase::Beam, 8},      {SearchPhase::Beam, 16},   {SearchPhase::Beam, 64},      {SearchPhase::Beam, 256},
+      {SearchPhase::Beam, 1024},   {SearchPhase::Beam, 4096}, {SearchPhase::Beam, 16384},   {SearchPhase::Complete, 1},
   };
 }
 
@@ -175,7 +176,7 @@ double TemporalSearch::objective(const Node& node, double total_time) const {
   return task_.metric->minimize ? v : -v;
 }
 
-std::string TemporalSearch::key(const Node& node, bool with_clock) const {
+std::string TemporalSearch::key(const Node& node, bool with_clock, bool timeless) const {
   std::string k;
   k.reserve(key_atoms_.size() / 8 + 16 + 16 * node.pending.size());
   // With nothing pending, a state differs from the same state later only by
@@ -205,7 +206,7 @@ std::string TemporalSearch::key(const Node& node, bool with_clock) const {
   if (!at_rest) append(node.next_til);
   for (const auto& p : node.pending) {
     append(p.action);
-    append(static_cast<std::int64_t>(std::llround((p.end - node.time) * 1e6)));
+    if (!timeless) append(static_cast<std::int64_t>(std::llround((p.end - node.time) * 1e6)));
   }
   return k;
 }
@@ -463,6 +464,20 @@ double TemporalSearch::heuristic(const Node& node, Guidance guidance) {
   return node.h;
 }
 
+TemporalSearch::Node TemporalSearch::initial_node() const {
+  Node root;
+  root.state = task_.initial;
+  root.cost = objective(root, 0.0);
+  return root;
+}
+
+std::optional<TemporalSearch::Node> TemporalSearch::root_to_search(std::vector<Node>& nodes, SearchOutcome& out) const {
+  Node start = initial_node();
+  if (!is_goal(start)) return start;
+  if (start.cost < out.best_objective - 1e-9) record_plan(nodes, start, out);
+  return std::nullopt;
+}
+
 void TemporalSearch::record_plan(std::vector<Node>& nodes, const Node& goal, SearchOutcome& out) const {
   nodes.push_back(goal);
   publish(extract(nodes, static_cast<int>(nodes.size()) - 1), objective(goal, goal.makespan), out);
@@ -523,8 +538,8 @@ pddl::Plan TemporalSearch::extract(const std::vector<Node>& nodes, int index) co
   return plan;
 }
 
-bool TemporalSearch::run_phase(double weight, bool last_phase, Guidance guidance, std::stop_token stop,
-                               SearchOutcome& out) {
+TemporalSearch::PhaseEnd TemporalSearch::run_phase(double weight, bool last_phase, Guidance guidance,
+                                                   std::stop_token stop, SearchOutcome& out) {
   struct Entry {
     double f;
     double g;
@@ -540,15 +555,20 @@ bool TemporalSearch::run_phase(double weight, bool last_phase, Guidance guidance
   Queue all;
   const auto improves = [&](double bound) { return bound < out.best_objective - 1e-9; };
   const auto record = [&](const Node& goal_node) { record_plan(nodes, goal_node, out); };
+  // A search by actions looks for any plan, not a quick one: as POPF, it
+  // takes states with the same facts and the same actions under way, in
+  // the same order, for one, whenever those actions end. Where durations
+  // are real numbers, every interleaving of two agents' actions is
+  // otherwise a state of its own (IPC 2002 satellite, rovers and
+  // driverlog in their time versions), and the search drowns in them. The
+  // earliest such state is kept. That makes the phase incomplete: its
+  // queue running dry proves nothing.
+  const bool timeless = guidance != Guidance::Makespan;
 
-  Node root;
-  root.state = task_.initial;
-  if (is_goal(root)) {
-    record(root);
-    return true;
-  }
-  root.cost = objective(root, 0.0);
-  seen.keep_cheapest(false, key(root, false), root.cost);
+  const std::optional<Node> start = root_to_search(nodes, out);
+  if (!start) return PhaseEnd::Exhausted;
+  const Node& root = *start;
+  seen.keep_cheapest(false, key(root, false, timeless), root.cost);
   nodes.push_back(root);
   all.push(Entry{0.0, 0.0, 0});
   std::vector<Node> successors;
@@ -556,7 +576,7 @@ bool TemporalSearch::run_phase(double weight, bool last_phase, Guidance guidance
   double best_h = kUnreachable;
   int boost = 0;
   while (!preferred.empty() || !all.empty()) {
-    if (++pops % 64 == 0 && (must_stop(stop, out) || past_phase_share(out))) return false;
+    if (++pops % 64 == 0 && (must_stop(stop, out) || past_phase_share(out))) return PhaseEnd::Stopped;
     // Progress (a state better than any seen) earns the helpful queue a
     // run of pops of its own, as Fast Downward's preferred-operator boost.
     const bool take_preferred = !preferred.empty() && (boost > 0 || pops % 2 == 0 || all.empty());
@@ -567,7 +587,7 @@ bool TemporalSearch::run_phase(double weight, bool last_phase, Guidance guidance
     Node& stored = nodes[static_cast<std::size_t>(entry.index)];
     if (stored.closed) continue;
     stored.closed = true;
-    if (seen.beaten(stored.waited, key(stored, stored.waited), stored.cost)) continue;
+    if (seen.beaten(stored.waited, key(stored, stored.waited, timeless), stored.cost)) continue;
     if (!evaluate(stored) || !improves(stored.bound)) continue;
     const double h = heuristic(stored, guidance);
     if (h < best_h) {
@@ -575,16 +595,16 @@ bool TemporalSearch::run_phase(double weight, bool last_phase, Guidance guidance
       boost = 1000;
     }
     const Node node = stored;
-    if (out_of_budget(out) || past_phase_share(out)) return false;
+    if (out_of_budget(out) || past_phase_share(out)) return PhaseEnd::Stopped;
     expand_from(node, entry.index, successors, out);
     for (auto& s : successors) {
       if (is_goal(s)) {
         if (!improves(objective(s, s.makespan))) continue;
         record(s);
-        if (!options_.anytime || !last_phase) return false;  // done, or restart with the next weight
+        if (!options_.anytime || !last_phase) return PhaseEnd::Stopped;  // done, or restart with the next weight
         continue;
       }
-      std::string k = key(s, s.waited);
+      std::string k = key(s, s.waited, timeless);
       if (!seen.improved_by(s.waited, k, s.cost)) continue;
       seen.of(s.waited)[std::move(k)] = s.cost;
       s.preferred = s.action < 0 || relaxation_.in_relaxed_plan(s.action);
@@ -597,7 +617,7 @@ bool TemporalSearch::run_phase(double weight, bool last_phase, Guidance guidance
       if (added.preferred) preferred.push(e);
     }
   }
-  return true;
+  return timeless ? PhaseEnd::RanDry : PhaseEnd::Exhausted;
 }
 
 std::size_t TemporalSearch::width_that_fits(std::size_t wanted, const BeamCost& last, const SearchOutcome& out) const {
@@ -625,8 +645,8 @@ TemporalSearch::Guidance TemporalSearch::guidance_of(const SearchPhase& p) {
                                              : Guidance::Makespan;
 }
 
-// Until a first plan, the schedule's leading greedy, concurrent and
-// first-plan phases take turns, each with an expansion budget that doubles
+// Until a first plan, the schedule's leading hill-climbing, greedy,
+// concurrent and first-plan phases take turns, each with an expansion budget that doubles
 // every round: one stuck on a plateau (greedy by actions on satellite with
 // time windows) keeps the time from another that finds a plan at once (by
 // makespan, there) for no longer than that one needs. Where one agent does
@@ -638,16 +658,28 @@ void TemporalSearch::race_to_a_first_plan(std::stop_token stop, SearchOutcome& o
     lead.push_back(p);
   }
   if (lead.size() < 2 || everything_one_at_a_time_) return;
+  // A phase that ran dry would again with more: the race goes on while
+  // one of them was cut short.
+  std::vector<char> dry(lead.size(), 0);
   // A phase cut off by its share returns without a word on the clock: ask it.
   for (std::size_t budget = kFirstRaceBudget;
        !out.best && !out.exhausted && !must_stop(stop, out) && !out_of_budget(out); budget *= 2) {
-    for (const auto& phase : lead) {
+    bool cut_short = false;
+    for (std::size_t i = 0; i < lead.size() && !out.best && !out.exhausted; ++i) {
+      if (dry[i] != 0) continue;
       phase_deadline_ = options_.deadline;
       phase_expansions_ = out.statistics.expanded + budget;
       if (options_.max_expansions > 0) phase_expansions_ = std::min(phase_expansions_, options_.max_expansions);
-      out.exhausted = run_phase(phase.parameter, false, guidance_of(phase), stop, out);
-      if (out.best || out.exhausted || out.cancelled || out.timed_out) break;
+      const PhaseEnd end = lead[i].kind == SearchPhase::HillClimb
+                               ? run_hill_climb(stop, out)
+                               : run_phase(lead[i].parameter, false, guidance_of(lead[i]), stop, out);
+      out.exhausted = end == PhaseEnd::Exhausted;
+      if (end == PhaseEnd::RanDry) dry[i] = 1;
+      if (lead[i].kind == SearchPhase::HillClimb) climb_stuck_ = dry[i] != 0;
+      cut_short = cut_short || end == PhaseEnd::Stopped;
+      if (out.cancelled || out.timed_out) break;
     }
+    if (!cut_short) break;
   }
   share_what_is_left(1.0, out);
 }
@@ -673,7 +705,11 @@ SearchOutcome TemporalSearch::run(std::stop_token stop) {
         break;
       }
       case SearchPhase::FirstPlan:
-        if (!out.best) out.exhausted = run_phase(phase.parameter, false, Guidance::Makespan, stop, out);
+        if (!out.best)
+          out.exhausted = run_phase(phase.parameter, false, Guidance::Makespan, stop, out) == PhaseEnd::Exhausted;
+        break;
+      case SearchPhase::HillClimb:
+        if (!out.best && !climb_stuck_) climb_stuck_ = run_hill_climb(stop, out) == PhaseEnd::RanDry;
         break;
       case SearchPhase::Greedy:
       case SearchPhase::Concurrent: {
@@ -684,15 +720,18 @@ SearchOutcome TemporalSearch::run(std::stop_token stop) {
         share_what_is_left(&phase == &options_.phases.back() ? 1.0 : kShareOfAGreedyPhase, out);
         for (;;) {
           const std::size_t before = out.statistics.plans_found;
-          out.exhausted = run_phase(phase.parameter, false, guidance, stop, out);
-          if (out.exhausted || out.statistics.plans_found == before || done() || past_phase_share(out)) break;
+          const PhaseEnd end = run_phase(phase.parameter, false, guidance, stop, out);
+          out.exhausted = end == PhaseEnd::Exhausted;
+          if (out.exhausted || end == PhaseEnd::RanDry || out.statistics.plans_found == before || done() ||
+              past_phase_share(out))
+            break;
           if (!everything_one_at_a_time_) compress(stop, out);
         }
         share_what_is_left(1.0, out);
         break;
       }
       case SearchPhase::Complete:
-        out.exhausted = run_phase(phase.parameter, true, Guidance::Makespan, stop, out);
+        out.exhausted = run_phase(phase.parameter, true, Guidance::Makespan, stop, out) == PhaseEnd::Exhausted;
         break;
     }
     // A new plan is worth polishing before the next phase: a better one

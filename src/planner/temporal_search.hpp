@@ -39,6 +39,10 @@ struct SearchPhase {
     Greedy,
     Concurrent,
     Complete,  // weighted A* (weight `parameter`) until the space is exhausted: proves optimality
+    // Enforced hill climbing by the count of the relaxed plan's actions, over
+    // helpful actions only (FF, POPF), until a first plan; skipped once there
+    // is one, or once it has met a plateau it cannot leave. No parameter.
+    HillClimb,
   };
   Kind kind = Complete;
   double parameter = 1.0;
@@ -157,7 +161,16 @@ class TemporalSearch {
 
   // What a best-first phase orders its states by: time, or actions.
   enum class Guidance { Makespan, ActionsWithPending, ActionsToStart };
-  bool run_phase(double weight, bool last_phase, Guidance guidance, std::stop_token stop, SearchOutcome& out);
+  // How a phase ended: it searched its whole space (a proof), it ran out
+  // of states it may search (which proves nothing: hill climbing, the
+  // searches by actions), or it stopped (a plan, its share, the clock).
+  enum class PhaseEnd { Exhausted, RanDry, Stopped };
+  PhaseEnd run_phase(double weight, bool last_phase, Guidance guidance, std::stop_token stop, SearchOutcome& out);
+  PhaseEnd run_hill_climb(std::stop_token stop, SearchOutcome& out);  // hill_climb.cpp
+  Node initial_node() const;                                          // the initial state, at time 0
+  // The initial state, for a phase to search from; none when it is a goal
+  // already, and then the empty plan is recorded (when it is an improvement).
+  std::optional<Node> root_to_search(std::vector<Node>& nodes, SearchOutcome& out) const;
   void race_to_a_first_plan(std::stop_token stop, SearchOutcome& out);
   static Guidance guidance_of(const SearchPhase& phase);
   static double heuristic(const Node& node, Guidance guidance);
@@ -180,7 +193,9 @@ class TemporalSearch {
   bool invariants_hold(const Node& node) const;
   bool is_goal(const Node& node) const;
   const pddl::Footprint& footprint(int happening) const;
-  std::string key(const Node& node, bool with_clock) const;
+  // With `timeless`, the pending ends count by action and order only, not
+  // by when they come (see run_phase).
+  std::string key(const Node& node, bool with_clock, bool timeless = false) const;
   double objective(const Node& node, double total_time) const;
   pddl::Plan extract(const std::vector<Node>& nodes, int index) const;
   void record_plan(std::vector<Node>& nodes, const Node& goal, SearchOutcome& out) const;
@@ -239,6 +254,7 @@ class TemporalSearch {
   std::chrono::steady_clock::time_point phase_deadline_ = std::chrono::steady_clock::time_point::max();
   std::size_t phase_expansions_ = 0;  // 0: no share of expansions
   std::size_t compressed_plans_ = 0;  // plans_found when the best plan was last compressed
+  bool climb_stuck_ = false;          // hill climbing ran dry (a plateau it could not leave): it would again
 };
 
 }  // namespace mba::planner

@@ -59,18 +59,23 @@ std::string haul_problem(int trucks) {
   return fmt::format("(define (problem h) (:domain haul) (:objects{}) (:init{}) (:goal (and{})))", objects, init, goal);
 }
 
-// Each truck loads (1 s), drives once the load has ended (it may not leave
-// while loading: 1 + epsilon), and unloads on arrival (11 + 2 epsilon to
-// 12 + 2 epsilon). The trucks do not depend on each other, so the best plan
-// runs them side by side: 12 + 2 epsilon, however many there are. Doing
-// one truck at a time would take 12 per truck.
+// Each truck loads (1 s), drives once the load has ended, and unloads on
+// arrival. The drive may start at the very instant the load ends (the
+// load's end reads nothing the drive's start deletes, and its over-all
+// condition holds on the open interval), or epsilon after, as the search
+// starts it; the unload must come epsilon after the arrival whose fact its
+// over-all condition reads. So a truck takes 12 + epsilon at best and 12 +
+// 2 epsilon as searched. The trucks do not depend on each other, so the
+// best plan runs them side by side: within those bounds, however many
+// there are. Doing one truck at a time would take 12 per truck.
 TEST(GeneralSearch, AgentsThatDoNotDependOnEachOtherWorkAtOnce) {
   const auto domain = pddl::parse_domain(kHaulDomain, "haul.pddl");
   const auto problem = pddl::parse_problem(haul_problem(4), "h.pddl", domain);
   const auto r = solve(domain, problem);
   ASSERT_TRUE(r.has_plan()) << r.message;
   EXPECT_EQ(r.plan->steps.size(), 12U);
-  EXPECT_NEAR(r.makespan, 12.0 + 2 * kEpsilon, 1e-6);
+  EXPECT_GE(r.makespan, 12.0 + kEpsilon - 1e-6);
+  EXPECT_LE(r.makespan, 12.0 + 2 * kEpsilon + 1e-6);
   const auto check = pddl::validate(pddl::ground(domain, problem), *r.plan);
   EXPECT_TRUE(check.valid) << check.describe();
 }
@@ -94,7 +99,10 @@ const char* kBridgeDomain = R"(
 // no plan. Ignoring deletions it looks possible (burn, then cross), so
 // the root is expanded; but once the bridge burns, nothing can cross, which
 // the relaxation sees in that very state. Without that, the search would go
-// on through the 2^8 ways of waving the flags before giving up.
+// on through the 2^8 ways of waving the flags before giving up. Each phase
+// of the race to a first plan expands the root and nothing else (hill
+// climbing twice: by helpful actions, then by all); the search by time
+// then has searched its whole space.
 TEST(GeneralSearch, ADeadEndIsSeenAtOnce) {
   const auto domain = pddl::parse_domain(kBridgeDomain, "bridge.pddl");
   const auto problem = pddl::parse_problem(
@@ -103,7 +111,7 @@ TEST(GeneralSearch, ADeadEndIsSeenAtOnce) {
       "b.pddl", domain);
   const auto r = solve(domain, problem);
   EXPECT_EQ(r.status, PlanStatus::Unsolvable) << r.message;
-  EXPECT_EQ(r.statistics.expanded, 1U);
+  EXPECT_EQ(r.statistics.expanded, 5U);
 }
 
 const char* kTokenDomain = R"(
