@@ -94,14 +94,16 @@ void TemporalRelaxation::index_numeric_conditions() {
   helps_at_end_.resize(task_.actions.size());
   for (std::size_t a = 0; a < task_.actions.size(); ++a) {
     const auto& action = task_.actions[a];
-    for (auto [effects, helps] :
+    for (const auto& [effects, helps] :
          {std::pair{&action.start_effects, &helps_at_start_[a]}, std::pair{&action.end_effects, &helps_at_end_[a]}}) {
+      // Clang before 16 lets no lambda capture a structured binding.
+      std::vector<int>& out = *helps;
       effects->for_each_numeric([&](const pddl::NumericEffect& e) {
         for (const int k : readers[static_cast<std::size_t>(e.fluent)])
-          if (may_make_true(e, *numeric_[static_cast<std::size_t>(k)].condition)) helps->push_back(k);
+          if (may_make_true(e, *numeric_[static_cast<std::size_t>(k)].condition)) out.push_back(k);
       });
-      std::ranges::sort(*helps);
-      helps->erase(std::unique(helps->begin(), helps->end()), helps->end());
+      std::ranges::sort(out);
+      out.erase(std::unique(out.begin(), out.end()), out.end());
     }
   }
 }
