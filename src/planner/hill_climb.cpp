@@ -76,7 +76,7 @@ TemporalSearch::PhaseEnd TemporalSearch::run_hill_climb(std::stop_token stop, Se
         record_plan(nodes, s, out);
         return PhaseEnd::Stopped;
       }
-      if (!every_action && s.action >= 0 && !relaxation_.in_relaxed_plan(s.action)) continue;
+      if (!every_action && !is_helpful(s)) continue;
       k = key(s, s.waited, true);
       if (!expanded.improved_by(s.waited, k, s.cost) || !queued.improved_by(s.waited, k, s.cost)) continue;
       queued.keep_cheapest(s.waited, k, s.cost);

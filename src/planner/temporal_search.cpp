@@ -607,7 +607,7 @@ TemporalSearch::PhaseEnd TemporalSearch::run_phase(double weight, bool last_phas
       std::string k = key(s, s.waited, timeless);
       if (!seen.improved_by(s.waited, k, s.cost)) continue;
       seen.of(s.waited)[std::move(k)] = s.cost;
-      s.preferred = s.action < 0 || relaxation_.in_relaxed_plan(s.action);
+      s.preferred = is_helpful(s);
       nodes.push_back(std::move(s));
       const Node& added = nodes.back();
       const double g = guidance == Guidance::Makespan ? added.time : added.steps;

@@ -167,7 +167,12 @@ class TemporalSearch {
   enum class PhaseEnd { Exhausted, RanDry, Stopped };
   PhaseEnd run_phase(double weight, bool last_phase, Guidance guidance, std::stop_token stop, SearchOutcome& out);
   PhaseEnd run_hill_climb(std::stop_token stop, SearchOutcome& out);  // hill_climb.cpp
-  Node initial_node() const;                                          // the initial state, at time 0
+  // After evaluating a node's parent: the node waits, or starts an action
+  // of the parent's relaxed plan (a helpful action, FF's).
+  [[nodiscard]] bool is_helpful(const Node& node) const {
+    return node.action < 0 || relaxation_.in_relaxed_plan(node.action);
+  }
+  Node initial_node() const;  // the initial state, at time 0
   // The initial state, for a phase to search from; none when it is a goal
   // already, and then the empty plan is recorded (when it is an improvement).
   std::optional<Node> root_to_search(std::vector<Node>& nodes, SearchOutcome& out) const;
