@@ -34,4 +34,44 @@ bool deadlines_can_be_met(std::vector<DeadlineJob> jobs, double available) {
   return true;
 }
 
+namespace {
+
+// How long the intervals are open between `from` and `to`.
+double open_between(std::span<const OpenInterval> intervals, double from, double to) {
+  double total = 0.0;
+  for (const auto& i : intervals) {
+    const double a = std::max(i.open, from);
+    const double b = std::min(i.close, to);
+    if (b > a) total += b - a;
+  }
+  return total;
+}
+
+}  // namespace
+
+bool work_fits_in_windows(std::vector<ResourceJob> jobs, std::span<const std::vector<OpenInterval>> open) {
+  constexpr double kSlack = 1e-6;
+  std::ranges::sort(jobs, {}, &ResourceJob::deadline);
+  std::vector<double> releases;
+  releases.reserve(jobs.size());
+  for (const auto& j : jobs) releases.push_back(j.release);
+  std::ranges::sort(releases);
+  releases.erase(std::unique(releases.begin(), releases.end()), releases.end());
+  for (const double from : releases) {
+    double work = 0.0;
+    std::uint64_t resources = 0;
+    for (std::size_t k = 0; k < jobs.size(); ++k) {
+      if (jobs[k].release < from) continue;
+      work += jobs[k].duration;
+      resources |= jobs[k].resources;
+      // The jobs so far are all those released from `from` and due by this deadline.
+      double capacity = 0.0;
+      for (std::size_t r = 0; r < open.size() && r < 64; ++r)
+        if ((resources >> r) & 1U) capacity += open_between(open[r], from, jobs[k].deadline);
+      if (work > capacity + kSlack) return false;
+    }
+  }
+  return true;
+}
+
 }  // namespace mba::planner

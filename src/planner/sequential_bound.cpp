@@ -4,56 +4,12 @@
 #include <deque>
 #include <map>
 
+#include "planner/unit_resources.hpp"
+
 namespace mba::planner {
 namespace {
 
 bool has(const std::vector<int>& v, int x) { return std::ranges::find(v, x) != v.end(); }
-
-bool needs_at_start(const pddl::GroundAction& a, int atom) {
-  return std::ranges::any_of(a.at_start.literals, [&](const pddl::Literal& l) { return l.atom == atom && l.positive; });
-}
-
-// The atoms an action's conditions or effects mention, each once.
-std::vector<int> touched(const pddl::GroundAction& a) {
-  std::vector<int> atoms;
-  for (const auto* c : {&a.at_start, &a.over_all, &a.at_end}) c->collect_atoms(atoms);
-  for (const auto* e : {&a.start_effects, &a.end_effects}) {
-    const auto touch = [&](int x) { atoms.push_back(x); };
-    e->for_each_add(touch);
-    e->for_each_delete(touch);
-    for (const auto& c : e->conditional) c.condition.collect_atoms(atoms);
-  }
-  std::ranges::sort(atoms);
-  atoms.erase(std::unique(atoms.begin(), atoms.end()), atoms.end());
-  return atoms;
-}
-
-// Whether the action holds `atom` exactly for its duration.
-bool holds_for_its_duration(const pddl::GroundAction& a, int atom) {
-  return a.durative && !a.has_conditional_effects() && needs_at_start(a, atom) && has(a.start_effects.del, atom) &&
-         has(a.end_effects.add, atom) && !has(a.start_effects.add, atom) && !has(a.end_effects.del, atom);
-}
-
-// The atom that the largest group of actions all hold for their duration, no
-// timed literal touching it (-1: none): those actions can never overlap.
-int largest_unit_group_atom(const pddl::GroundTask& task) {
-  // One pass over the actions, not one per atom: tasks have thousands of each.
-  std::vector<std::vector<int>> touching(task.atom_names.size());
-  for (std::size_t i = 0; i < task.actions.size(); ++i)
-    for (const int atom : touched(task.actions[i]))
-      touching[static_cast<std::size_t>(atom)].push_back(static_cast<int>(i));
-  for (const auto& t : task.timed_literals) touching[static_cast<std::size_t>(t.atom)].clear();
-  std::size_t best = task.atom_names.size();
-  for (std::size_t atom = 0; atom < touching.size(); ++atom) {
-    const auto& actions = touching[atom];
-    if (actions.empty() || (best < touching.size() && actions.size() <= touching[best].size())) continue;
-    if (std::ranges::all_of(actions, [&](int a) {
-          return holds_for_its_duration(task.actions[static_cast<std::size_t>(a)], static_cast<int>(atom));
-        }))
-      best = atom;
-  }
-  return best == touching.size() ? -1 : static_cast<int>(best);
-}
 
 }  // namespace
 
@@ -61,11 +17,14 @@ SequentialBound::SequentialBound(const pddl::GroundTask& task) : task_(task) {
   // A derived atom has no achiever among the actions: the landmarks below
   // would take it for unreachable. No bound then.
   if (!task.derived_rules.empty()) return;
-  group_atom_ = largest_unit_group_atom(task);
-  if (group_atom_ < 0) return;
+  // The resource the most actions hold: the agent's.
+  const auto resources = find_unit_resources(task);
+  const auto largest = std::ranges::max_element(
+      resources, [](const UnitResource& a, const UnitResource& b) { return a.actions.size() < b.actions.size(); });
+  if (largest == resources.end()) return;
+  group_atom_ = largest->atom;
   in_group_.assign(task.actions.size(), 0);
-  for (std::size_t a = 0; a < task.actions.size(); ++a)
-    if (holds_for_its_duration(task.actions[a], group_atom_)) in_group_[a] = 1;
+  for (const int a : largest->actions) in_group_[static_cast<std::size_t>(a)] = 1;
   locations_ = LocationGraph::find(task, in_group_);
 
   std::vector<std::vector<int>> achievers(task.atom_names.size());

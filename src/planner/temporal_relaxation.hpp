@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "pddl/ground_task.hpp"
+#include "planner/deadline_check.hpp"
 
 namespace mba::planner {
 
@@ -57,6 +58,13 @@ class TemporalRelaxation {
   // `start` at which every window-only fact the action needs holds long
   // enough; infinity when no window fits.
   [[nodiscard]] double fit_in_windows(std::size_t action, double start, double duration) const;
+  // After an estimate, relative to its `now`: when `atom`, a fact that only
+  // timed literals change (see pddl::GroundTask::clock_atoms), holds.
+  [[nodiscard]] std::span<const OpenInterval> windows(int atom) const {
+    return windows_[static_cast<std::size_t>(atom)];
+  }
+  // After an estimate: the action's duration in its state (NaN: undefined there).
+  [[nodiscard]] double duration(int action) const { return duration_[static_cast<std::size_t>(action)]; }
 
  private:
   struct Precondition {
@@ -84,10 +92,7 @@ class TemporalRelaxation {
   }
   void open_windows(const pddl::State& state, double now, std::size_t next_timed_literal);
 
-  struct Window {
-    double open;
-    double close;
-  };
+  using Window = OpenInterval;
 
   struct NumericFact {
     const pddl::NumericCondition* condition;

@@ -95,6 +95,9 @@ TemporalSearch::TemporalSearch(const pddl::GroundTask& task, SearchOptions optio
   const auto group = sequential_.one_at_a_time();
   everything_one_at_a_time_ = !group.empty() && std::ranges::all_of(group, [](char in) { return in != 0; });
   if (options_.phases.empty()) options_.phases = everything_one_at_a_time_ ? one_agent_phases() : general_phases();
+  // One agent's windows are window_work_ahead's, travel included.
+  if (!everything_one_at_a_time_)
+    if (ResourceDeadlines check(task); check.active()) resource_deadlines_.emplace(std::move(check));
 
   // A fluent that no condition, duration or other fluent's effect reads only
   // accumulates (like the distance travelled): it belongs to the objective,
@@ -442,6 +445,8 @@ bool TemporalSearch::evaluate(Node& node) {
   if (move_relevance_) move_relevance_->usable_actions(node.state, node.next_til, pending, usable_);
   const RelaxedEstimate e = relaxation_.estimate(node.state, node.time, pending, node.next_til, usable_);
   if (e.dead_end()) return false;
+  if (resource_deadlines_ && !resource_deadlines_->can_be_met(node.state, node.time, pending, relaxation_))
+    return false;
   std::vector<int> required;
   const double one_at_a_time = sequential_.estimate(node.state, node.time, pending, &required);
   const double windows = window_work_ahead(node, pending, required);

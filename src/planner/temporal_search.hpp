@@ -18,6 +18,7 @@
 #include "planner/location_graph.hpp"
 #include "planner/move_relevance.hpp"
 #include "planner/planner.hpp"
+#include "planner/resource_deadlines.hpp"
 #include "planner/sequential_bound.hpp"
 #include "planner/temporal_relaxation.hpp"
 
@@ -253,8 +254,9 @@ class TemporalSearch {
   std::vector<char> fluent_in_key_;          // fluents some condition reads; accumulators such as (travelled) are not
   bool everything_one_at_a_time_ = false;    // every action is in the agent's one-at-a-time group
   std::optional<MoveRelevance> move_relevance_;  // when detours can never pay: moves only to places still needed
-  std::vector<char> usable_;                     // scratch for evaluate: the actions the relaxation may use
-  bool metric_monotone_ = true;                  // the bound may prune by the metric
+  std::optional<ResourceDeadlines> resource_deadlines_;  // when goals wait for resources in windows
+  std::vector<char> usable_;                             // scratch for evaluate: the actions the relaxation may use
+  bool metric_monotone_ = true;                          // the bound may prune by the metric
   std::chrono::steady_clock::time_point began_;
   std::chrono::steady_clock::time_point phase_deadline_ = std::chrono::steady_clock::time_point::max();
   std::size_t phase_expansions_ = 0;  // 0: no share of expansions

@@ -140,6 +140,59 @@ TEST(GeneralSearch, UnsolvableOnlyWithAProof) {
   EXPECT_EQ(cut_short.status, PlanStatus::NoPlanInTime) << cut_short.message;
 }
 
+const char* kDownlinkDomain = R"(
+(define (domain downlink) (:requirements :typing :durative-actions :timed-initial-literals)
+  (:types image antenna)
+  (:predicates (taken ?i - image) (sent ?i - image) (free ?a - antenna) (in-view ?a - antenna))
+  (:durative-action take :parameters (?i - image) :duration (= ?duration 5)
+    :condition (and) :effect (at end (taken ?i)))
+  (:durative-action send :parameters (?i - image ?a - antenna) :duration (= ?duration 20)
+    :condition (and (at start (taken ?i)) (at start (free ?a)) (over all (in-view ?a)))
+    :effect (and (at start (not (free ?a))) (at end (free ?a)) (at end (sent ?i)))))
+)";
+
+// Three images to send, 20 s each, through antennas a and b that send one
+// at a time and only while in view (IPC 2004 satellite with time windows).
+pddl::Problem downlink_problem(const pddl::Domain& domain, double a_opens, double a_closes, double b_opens,
+                               double b_closes) {
+  return pddl::parse_problem(
+      fmt::format("(define (problem d) (:domain downlink) (:objects i1 i2 i3 - image a b - antenna) "
+                  "(:init (free a) (free b) (at {} (in-view a)) (at {} (not (in-view a))) (at {} (in-view b)) "
+                  "(at {} (not (in-view b)))) (:goal (and (sent i1) (sent i2) (sent i3))))",
+                  a_opens, a_closes, b_opens, b_closes),
+      "d.pddl", domain);
+}
+
+// In view 10-40 and 15-40, two antennas have 55 s for 60 s of sending.
+// Ignoring that an antenna sends one image at a time, every send fits its
+// window, so the relaxation alone would let the search try its orders of
+// taking and sending first (and with two antennas to choose from, no send
+// is the only way to its image, which the one-agent bound needs); set
+// against the time the antennas are in view, the work is too much in the
+// initial state already.
+TEST(GeneralSearch, WorkThatDoesNotFitTheWindowsIsADeadEndAtOnce) {
+  const auto domain = pddl::parse_domain(kDownlinkDomain, "downlink.pddl");
+  const auto problem = downlink_problem(domain, 10, 40, 15, 40);
+  const auto r = solve(domain, problem);
+  EXPECT_EQ(r.status, PlanStatus::Unsolvable) << r.message;
+  EXPECT_EQ(r.statistics.expanded, 0U);
+}
+
+// In view 10-50 and 30-50.1, two antennas have 60.1 s for 60 s: just
+// enough. The first sends from 10 (epsilon after the window opens, at
+// the latest) and again at once after; the second sends from 30. The last
+// send ends at 50 plus at most three separations.
+TEST(GeneralSearch, WorkThatJustFitsTheWindowsIsDone) {
+  const auto domain = pddl::parse_domain(kDownlinkDomain, "downlink.pddl");
+  const auto problem = downlink_problem(domain, 10, 50.1, 30, 50.1);
+  const auto r = solve(domain, problem);
+  ASSERT_TRUE(r.has_plan()) << r.message;
+  EXPECT_GE(r.makespan, 50.0 - 1e-6);
+  EXPECT_LE(r.makespan, 50.0 + 3 * kEpsilon + 1e-6);
+  const auto check = pddl::validate(pddl::ground(domain, problem), *r.plan);
+  EXPECT_TRUE(check.valid) << check.describe();
+}
+
 // Two ends 0.004 s apart, closer than the tolerance: a start that reads
 // what the first one made true keeps its separation from that one too, not
 // only from the second, which it does not read. a (1 s) gives p, b
