@@ -25,7 +25,7 @@ std::vector<OpenInterval> merged(std::vector<OpenInterval> intervals) {
 
 }  // namespace
 
-ResourceDeadlines::ResourceDeadlines(const pddl::GroundTask& task) {
+ResourceDeadlines::ResourceDeadlines(const pddl::GroundTask& task) : task_(task) {
   auto units = find_unit_resources(task);
   if (units.size() > kMaxResources) units.resize(kMaxResources);
   const std::vector<char> clock = task.clock_atoms();
@@ -54,9 +54,13 @@ ResourceDeadlines::ResourceDeadlines(const pddl::GroundTask& task) {
   for (std::size_t i = 0; i < task.actions.size(); ++i)
     for (const auto* e : {&task.actions[i].start_effects, &task.actions[i].end_effects})
       e->for_each_add([&](int add) { achievers[static_cast<std::size_t>(add)].push_back(static_cast<int>(i)); });
+  // A goal that a timed literal gives may come without any action.
+  std::vector<char> by_til(task.atom_names.size(), 0);
+  for (const auto& t : task.timed_literals)
+    if (t.positive) by_til[static_cast<std::size_t>(t.atom)] = 1;
   std::vector<char> used(task.actions.size(), 0);
   for (const auto& l : task.goal.literals) {
-    if (!l.positive || clock[static_cast<std::size_t>(l.atom)] != 0) continue;
+    if (!l.positive || by_til[static_cast<std::size_t>(l.atom)] != 0) continue;
     auto& by = achievers[static_cast<std::size_t>(l.atom)];
     std::ranges::sort(by);
     by.erase(std::unique(by.begin(), by.end()), by.end());
@@ -91,10 +95,12 @@ bool ResourceDeadlines::can_be_met(const pddl::State& state, double now, std::sp
     // graph did not reach: it may stop at the last goal fact, before the
     // later achievers, and one of them may still be the one that fits.
     for (const int a : job.achievers) {
-      const double d = relaxation.duration(a);
+      // A duration that fluents change may be shorter later: it counts as
+      // none, as an undefined one does, which keeps the check a relaxation.
+      const auto& duration = task_.actions[static_cast<std::size_t>(a)].duration;
+      const double d = duration.is_constant() && !std::isnan(duration.value) ? std::max(0.0, duration.value) : 0.0;
       due.release = std::min(due.release, relaxation.relaxed_start(a));
-      // An undefined duration counts as none, which keeps the check a relaxation.
-      due.duration = std::min(due.duration, std::isnan(d) ? 0.0 : std::max(0.0, d));
+      due.duration = std::min(due.duration, d);
       due.deadline = std::max(due.deadline, relaxation.latest_end(a));
     }
     if (due.release == kUnreachable) continue;  // the relaxation's own dead ends are its to report

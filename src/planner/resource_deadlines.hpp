@@ -42,6 +42,7 @@ class ResourceDeadlines {
     bool always_open = false;       // some action of it needs none
   };
 
+  const pddl::GroundTask& task_;
   std::vector<Resource> resources_;   // at most 64, one bit each
   std::vector<std::uint64_t> holds_;  // per action, the resources it holds
   std::vector<Job> jobs_;

@@ -63,8 +63,6 @@ class TemporalRelaxation {
   [[nodiscard]] std::span<const OpenInterval> windows(int atom) const {
     return windows_[static_cast<std::size_t>(atom)];
   }
-  // After an estimate: the action's duration in its state (NaN: undefined there).
-  [[nodiscard]] double duration(int action) const { return duration_[static_cast<std::size_t>(action)]; }
 
  private:
   struct Precondition {

@@ -154,12 +154,12 @@ const char* kDownlinkDomain = R"(
 // Three images to send, 20 s each, through antennas a and b that send one
 // at a time and only while in view (IPC 2004 satellite with time windows).
 pddl::Problem downlink_problem(const pddl::Domain& domain, double a_opens, double a_closes, double b_opens,
-                               double b_closes) {
+                               double b_closes, const std::string& more = "") {
   return pddl::parse_problem(
       fmt::format("(define (problem d) (:domain downlink) (:objects i1 i2 i3 - image a b - antenna) "
                   "(:init (free a) (free b) (at {} (in-view a)) (at {} (not (in-view a))) (at {} (in-view b)) "
-                  "(at {} (not (in-view b)))) (:goal (and (sent i1) (sent i2) (sent i3))))",
-                  a_opens, a_closes, b_opens, b_closes),
+                  "(at {} (not (in-view b))) {}) (:goal (and (sent i1) (sent i2) (sent i3))))",
+                  a_opens, a_closes, b_opens, b_closes, more),
       "d.pddl", domain);
 }
 
@@ -176,6 +176,21 @@ TEST(GeneralSearch, WorkThatDoesNotFitTheWindowsIsADeadEndAtOnce) {
   const auto r = solve(domain, problem);
   EXPECT_EQ(r.status, PlanStatus::Unsolvable) << r.message;
   EXPECT_EQ(r.statistics.expanded, 0U);
+}
+
+// The same windows, but the third image arrives at 45 by a timed literal:
+// only two are left to send, 40 s of work in 55 s of view. The check must
+// not count work that no action needs to do: two sends, and the plan ends
+// once the third image is there.
+TEST(GeneralSearch, AGoalATimedLiteralGivesIsNoWorkForTheResources) {
+  const auto domain = pddl::parse_domain(kDownlinkDomain, "downlink.pddl");
+  const auto problem = downlink_problem(domain, 10, 40, 15, 40, "(at 45 (sent i3))");
+  const auto r = solve(domain, problem);
+  ASSERT_TRUE(r.has_plan()) << r.message;
+  EXPECT_EQ(std::ranges::count_if(r.plan->steps, [](const pddl::PlanStep& s) { return s.action == "send"; }), 2);
+  EXPECT_GE(r.makespan, 45.0 - 1e-6);
+  const auto check = pddl::validate(pddl::ground(domain, problem), *r.plan);
+  EXPECT_TRUE(check.valid) << check.describe();
 }
 
 // In view 10-50 and 30-50.1, two antennas have 60.1 s for 60 s: just
