@@ -138,9 +138,10 @@ class Validator {
         const Happening& a = happenings_[i];
         const Happening& b = happenings_[j];
         if (b.time - a.time >= options_.tolerance - 1e-9) break;
-        const bool same_step =
-            a.kind != HappeningKind::TimedLiteral && b.kind != HappeningKind::TimedLiteral && a.index == b.index;
-        if (same_step || (a.kind == HappeningKind::TimedLiteral && b.kind == HappeningKind::TimedLiteral)) continue;
+        // A step's own start and end count too, as VAL has it: a flight of
+        // duration 0 from a city to itself deletes its place at start and
+        // adds it at end in one instant.
+        if (a.kind == HappeningKind::TimedLiteral && b.kind == HappeningKind::TimedLiteral) continue;
         if (!interfere(footprints[i], footprints[j])) continue;
         const Happening& later = b.kind == HappeningKind::TimedLiteral ? a : b;
         fail(later.index, fmt::format("{} and {} interfere and are closer than the tolerance {} s", describe(a),

@@ -272,6 +272,10 @@ std::optional<TemporalSearch::Node> TemporalSearch::start(const Node& node, std:
   if (action.duration_bounds && !(action.duration_bounds->first.evaluate(node.state.values) <=
                                   action.duration_bounds->second.evaluate(node.state.values)))
     return std::nullopt;  // no duration fits between the bounds here
+  // Its start and end within the tolerance interfere with each other: no
+  // valid plan has it (see pddl::validate).
+  if (action.durative && d < options_.tolerance && pddl::interfere(start_footprints_[a], end_footprints_[a]))
+    return std::nullopt;
   const int start = static_cast<int>(2 * a);
   const double s = node.time + (conflicts_with_last(node, node.time, start) ? options_.epsilon : 0.0);
   if (s > next_event) return std::nullopt;  // that event must happen first: advance to it

@@ -220,5 +220,31 @@ TEST(ValidatorInstants, AnEndAndAStartPrintedAtOneTimeAreOneInstant) {
   EXPECT_THAT(early.violation->message, HasSubstr("its invariant (there) is false"));
 }
 
+// A flight of duration 0 from a place to itself deletes the place at start
+// and adds it at end, in one instant: its own start and end interfere, and
+// VAL refuses it ("Mutex violation"). A wait of duration 0 that changes
+// nothing is fine.
+const char* kSelfFlightDomain = R"((define (domain hop)
+    (:requirements :durative-actions :typing)
+    (:types place)
+    (:predicates (at ?p - place) (waited))
+    (:durative-action fly :parameters (?a ?b - place) :duration (= ?duration 0)
+      :condition (at start (at ?a)) :effect (and (at start (not (at ?a))) (at end (at ?b))))
+    (:durative-action wait :parameters () :duration (= ?duration 0)
+      :condition () :effect (at end (waited)))))";
+
+TEST(ValidatorInstants, AStepsOwnStartAndEndInOneInstantMayInterfere) {
+  const Domain d = parse_domain(kSelfFlightDomain, "hop.pddl");
+  const Problem p = parse_problem(
+      "(define (problem h) (:domain hop) (:objects c - place) (:init (at c)) (:goal (and (at c) (waited))))", "h.pddl",
+      d);
+  const GroundTask task = ground(d, p);
+  EXPECT_TRUE(validate(task, parse_plan("0: (wait) [0]\n", "wait.txt")).valid);
+  const auto self = validate(task, parse_plan("0: (wait) [0]\n1: (fly c c) [0]\n", "fly.txt"));
+  ASSERT_FALSE(self.valid);
+  EXPECT_THAT(self.violation->message,
+              HasSubstr("the start of (fly c c) (line 2) at 1.000000 and the end of (fly c c)"));
+}
+
 }  // namespace
 }  // namespace mba::pddl

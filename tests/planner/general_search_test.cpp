@@ -208,6 +208,24 @@ TEST(GeneralSearch, WorkThatJustFitsTheWindowsIsDone) {
   EXPECT_TRUE(check.valid) << check.describe();
 }
 
+// Zenotravel's flights from a city to itself take 0 s (distance 0), and
+// their start and end interfere (see the validator's test): the search
+// must never plan one, or its plan fails VAL. Here the only way to the
+// goal would be such a flight, so there is no plan, and a proof of it.
+TEST(GeneralSearch, NeverPlansAStepWhoseStartAndEndInterfereInOneInstant) {
+  const auto domain = pddl::parse_domain(R"((define (domain hop)
+      (:requirements :durative-actions :typing)
+      (:types place)
+      (:predicates (at ?p - place) (flown))
+      (:durative-action fly :parameters (?a ?b - place) :duration (= ?duration 0)
+        :condition (at start (at ?a)) :effect (and (at start (not (at ?a))) (at end (at ?b)) (at end (flown))))))",
+                                         "hop.pddl");
+  const auto problem = pddl::parse_problem(
+      "(define (problem h) (:domain hop) (:objects c - place) (:init (at c)) (:goal (flown)))", "h.pddl", domain);
+  const auto r = solve(domain, problem);
+  EXPECT_EQ(r.status, PlanStatus::Unsolvable) << r.message;
+}
+
 // Two ends 0.004 s apart, closer than the tolerance: a start that reads
 // what the first one made true keeps its separation from that one too, not
 // only from the second, which it does not read. a (1 s) gives p, b
