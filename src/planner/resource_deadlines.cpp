@@ -25,7 +25,7 @@ std::vector<OpenInterval> merged(std::vector<OpenInterval> intervals) {
 
 }  // namespace
 
-ResourceDeadlines::ResourceDeadlines(const pddl::GroundTask& task) : task_(task) {
+ResourceDeadlines::ResourceDeadlines(const pddl::GroundTask& task) {
   auto units = find_unit_resources(task);
   if (units.size() > kMaxResources) units.resize(kMaxResources);
   const std::vector<char> clock = task.clock_atoms();
@@ -70,10 +70,15 @@ ResourceDeadlines::ResourceDeadlines(const pddl::GroundTask& task) : task_(task)
           return holds_[static_cast<std::size_t>(a)] == 0 || used[static_cast<std::size_t>(a)] != 0;
         }))
       continue;
-    Job job{l.atom, by, 0};
+    Job job{l.atom, by, 0, kUnreachable};
     for (const int a : by) {
       used[static_cast<std::size_t>(a)] = 1;
       job.resources |= holds_[static_cast<std::size_t>(a)];
+      // A duration that fluents change may be shorter later: it counts as
+      // none, as an undefined one does, which keeps the check a relaxation.
+      const auto& duration = task.actions[static_cast<std::size_t>(a)].duration;
+      job.duration = std::min(
+          job.duration, duration.is_constant() && !std::isnan(duration.value) ? std::max(0.0, duration.value) : 0.0);
     }
     jobs_.push_back(std::move(job));
   }
@@ -90,17 +95,12 @@ bool ResourceDeadlines::can_be_met(const pddl::State& state, double now, std::sp
     if (std::ranges::any_of(pending,
                             [&](const ScheduledEnd& p) { return std::ranges::binary_search(job.achievers, p.action); }))
       continue;  // under way
-    ResourceJob due{kUnreachable, kUnreachable, -kUnreachable, job.resources};
-    // Every achiever counts for the duration and the deadline, even one the
-    // graph did not reach: it may stop at the last goal fact, before the
-    // later achievers, and one of them may still be the one that fits.
+    ResourceJob due{kUnreachable, job.duration, -kUnreachable, job.resources};
+    // Every achiever counts for the deadline, even one the graph did not
+    // reach: it may stop at the last goal fact, before the later achievers,
+    // and one of them may still be the one that fits.
     for (const int a : job.achievers) {
-      // A duration that fluents change may be shorter later: it counts as
-      // none, as an undefined one does, which keeps the check a relaxation.
-      const auto& duration = task_.actions[static_cast<std::size_t>(a)].duration;
-      const double d = duration.is_constant() && !std::isnan(duration.value) ? std::max(0.0, duration.value) : 0.0;
       due.release = std::min(due.release, relaxation.relaxed_start(a));
-      due.duration = std::min(due.duration, d);
       due.deadline = std::max(due.deadline, relaxation.latest_end(a));
     }
     if (due.release == kUnreachable) continue;  // the relaxation's own dead ends are its to report

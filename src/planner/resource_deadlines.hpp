@@ -36,13 +36,13 @@ class ResourceDeadlines {
     int atom = -1;
     std::vector<int> achievers;
     std::uint64_t resources = 0;
+    double duration = 0.0;  // the shortest of its achievers'
   };
   struct Resource {
     std::vector<int> window_atoms;  // the windows its actions need throughout, each once
     bool always_open = false;       // some action of it needs none
   };
 
-  const pddl::GroundTask& task_;
   std::vector<Resource> resources_;   // at most 64, one bit each
   std::vector<std::uint64_t> holds_;  // per action, the resources it holds
   std::vector<Job> jobs_;
