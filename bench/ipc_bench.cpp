@@ -44,6 +44,8 @@ namespace {
 namespace fs = std::filesystem;
 namespace pddl = mba::pddl;
 using Clock = std::chrono::steady_clock;
+using mba::planner::replace_all;
+using mba::planner::shell_quoted;
 
 struct Contender {
   std::string name;
@@ -75,15 +77,9 @@ std::string read_file(const fs::path& p) {
   return {std::istreambuf_iterator<char>(in), {}};
 }
 
-std::string quoted(const fs::path& p) { return "'" + p.string() + "'"; }
-
-std::string fill(std::string command, const Instance& i) {
-  for (const auto& [key, value] : {std::pair{std::string{"{domain}"}, quoted(i.domain)},
-                                   std::pair{std::string{"{problem}"}, quoted(fs::absolute(i.problem))}}) {
-    for (auto at = command.find(key); at != std::string::npos; at = command.find(key, at + value.size()))
-      command.replace(at, key.size(), value);
-  }
-  return command;
+std::string fill(const std::string& command, const Instance& i) {
+  return replace_all(replace_all(command, "{domain}", shell_quoted(i.domain)), "{problem}",
+                     shell_quoted(fs::absolute(i.problem)));
 }
 
 // The potassco/pddl-instances layout: <set>/domain.pddl with
@@ -146,9 +142,9 @@ std::optional<bool> val_check(const std::string& val, const Instance& i, const p
   if (val.empty()) return std::nullopt;
   const fs::path plan_file = dir / "best.plan";
   std::ofstream(plan_file) << pddl::write_plan(plan, 3);
-  const std::string command =
-      fmt::format("{} -t {} {} {} {}", val, separation, quoted(lower_case_copy(i.domain, dir / "val-domain.pddl")),
-                  quoted(lower_case_copy(i.problem, dir / "val-problem.pddl")), quoted(plan_file));
+  const std::string command = fmt::format(
+      "{} -t {} {} {} {}", val, separation, shell_quoted(lower_case_copy(i.domain, dir / "val-domain.pddl")),
+      shell_quoted(lower_case_copy(i.problem, dir / "val-problem.pddl")), shell_quoted(plan_file));
   (void)mba::planner::run_child_process(command, dir, dir / "val.out", dir / "val.err",
                                         Clock::now() + std::chrono::seconds(60), {});
   return read_file(dir / "val.out").find("Plan valid") != std::string::npos;
@@ -295,6 +291,84 @@ double median(std::vector<double> v) {
   return v.size() % 2 == 1 ? v[v.size() / 2] : (v[v.size() / 2 - 1] + v[v.size() / 2]) / 2.0;
 }
 
+// outcomes[set][instance][planner]
+using Outcomes = std::map<std::string, std::map<int, std::map<std::string, Outcome>>>;
+
+void print_table(const Outcomes& outcomes, const std::vector<Contender>& contenders, double limit,
+                 std::size_t instance_count) {
+  fmt::print("{} s per planner and instance; quality: best makespan found by any over this planner's, summed\n", limit);
+  fmt::print("{:<52} {:>9}", "set", "instances");
+  for (const Contender& c : contenders) fmt::print(" | {:>6} {:>9} {:>7}", c.name, "first[s]", "quality");
+  fmt::print("\n");
+  std::map<std::string, std::vector<double>> all_firsts;
+  std::map<std::string, std::pair<int, double>> totals;
+  for (const auto& [set, by_instance] : outcomes) {
+    std::map<std::string, std::vector<double>> firsts;
+    std::map<std::string, std::pair<int, double>> row;
+    for (const auto& [n, by_planner] : by_instance) {
+      double best = INFINITY;
+      for (const auto& [name, o] : by_planner)
+        if (o.solved) best = std::min(best, o.makespan);
+      for (const auto& [name, o] : by_planner) {
+        if (!o.solved) continue;
+        row[name].first += 1;
+        row[name].second += o.makespan > 0 ? best / o.makespan : 1.0;
+        firsts[name].push_back(o.first_s);
+        all_firsts[name].push_back(o.first_s);
+      }
+    }
+    fmt::print("{:<52} {:>9}", set, by_instance.size());
+    for (const Contender& c : contenders) {
+      fmt::print(" | {:>6} {:>9.3f} {:>7.2f}", row[c.name].first, median(firsts[c.name]), row[c.name].second);
+      totals[c.name].first += row[c.name].first;
+      totals[c.name].second += row[c.name].second;
+    }
+    fmt::print("\n");
+  }
+  fmt::print("{:<52} {:>9}", "all", instance_count);
+  for (const Contender& c : contenders)
+    fmt::print(" | {:>6} {:>9.3f} {:>7.2f}", totals[c.name].first, median(all_firsts[c.name]), totals[c.name].second);
+  fmt::print("\n");
+}
+
+// The table's medians are over each planner's own plans, which favours the
+// planner that solves only the easy instances; a time to a first plan is
+// compared fairly only where both planners found one.
+void print_head_to_head(const Outcomes& outcomes, const std::vector<Contender>& contenders) {
+  for (const Contender& peer : contenders) {
+    if (peer.name == "mba") continue;
+    std::vector<double> ours;
+    std::vector<double> theirs;
+    for (const auto& [set, by_instance] : outcomes)
+      for (const auto& [n, by_planner] : by_instance) {
+        const auto a = by_planner.find("mba");
+        const auto b = by_planner.find(peer.name);
+        if (a == by_planner.end() || b == by_planner.end() || !a->second.solved || !b->second.solved) continue;
+        ours.push_back(a->second.first_s);
+        theirs.push_back(b->second.first_s);
+      }
+    if (ours.empty()) continue;
+    fmt::print("on the {} instances mba and {} both solve, median first plan: mba {:.3f} s, {} {:.3f} s\n", ours.size(),
+               peer.name, median(ours), peer.name, median(theirs));
+  }
+}
+
+void print_warnings(const Outcomes& outcomes) {
+  for (const auto& [set, by_instance] : outcomes)
+    for (const auto& [n, by_planner] : by_instance)
+      for (const auto& [name, o] : by_planner)
+        if (!o.disagreement.empty())
+          fmt::print("VAL takes {}'s plan for {} {}; mba validate: {}\n", name, set, n, o.disagreement);
+  // Where mba said "unsolvable", another planner's valid plan proves it wrong.
+  for (const auto& [set, by_instance] : outcomes)
+    for (const auto& [n, by_planner] : by_instance) {
+      const auto it = by_planner.find("mba");
+      if (it == by_planner.end() || it->second.verdict != "unsolvable") continue;
+      for (const auto& [name, o] : by_planner)
+        if (o.solved) fmt::print("WRONG: mba said unsolvable for {} {}, {} found a plan\n", set, n, name);
+    }
+}
+
 std::string from_env(const char* name) {
   const char* v = std::getenv(name);
   return v != nullptr ? v : "";
@@ -401,8 +475,7 @@ int main(int argc, char** argv) {
         runs.emplace_back(&i, &c);
   std::ranges::stable_sort(runs, [](const auto& a, const auto& b) { return a.first->number < b.first->number; });
 
-  // outcomes[set][instance][contender]
-  std::map<std::string, std::map<int, std::map<std::string, Outcome>>> outcomes;
+  Outcomes outcomes;
   std::mutex lock;  // outcomes, done, stderr and the results file
   std::size_t done = 0;
   std::atomic<std::size_t> next = 0;
@@ -433,51 +506,8 @@ int main(int argc, char** argv) {
   work();
   workers.clear();
 
-  fmt::print("{} s per planner and instance; quality: best makespan found by any over this planner's, summed\n", limit);
-  fmt::print("{:<52} {:>9}", "set", "instances");
-  for (const Contender& c : contenders) fmt::print(" | {:>6} {:>9} {:>7}", c.name, "first[s]", "quality");
-  fmt::print("\n");
-  std::map<std::string, std::vector<double>> all_firsts;
-  std::map<std::string, std::pair<int, double>> totals;
-  for (const auto& [set, by_instance] : outcomes) {
-    std::map<std::string, std::vector<double>> firsts;
-    std::map<std::string, std::pair<int, double>> row;
-    for (const auto& [n, by_planner] : by_instance) {
-      double best = INFINITY;
-      for (const auto& [name, o] : by_planner)
-        if (o.solved) best = std::min(best, o.makespan);
-      for (const auto& [name, o] : by_planner) {
-        if (!o.solved) continue;
-        row[name].first += 1;
-        row[name].second += o.makespan > 0 ? best / o.makespan : 1.0;
-        firsts[name].push_back(o.first_s);
-        all_firsts[name].push_back(o.first_s);
-      }
-    }
-    fmt::print("{:<52} {:>9}", set, by_instance.size());
-    for (const Contender& c : contenders) {
-      fmt::print(" | {:>6} {:>9.3f} {:>7.2f}", row[c.name].first, median(firsts[c.name]), row[c.name].second);
-      totals[c.name].first += row[c.name].first;
-      totals[c.name].second += row[c.name].second;
-    }
-    fmt::print("\n");
-  }
-  fmt::print("{:<52} {:>9}", "all", instances.size());
-  for (const Contender& c : contenders)
-    fmt::print(" | {:>6} {:>9.3f} {:>7.2f}", totals[c.name].first, median(all_firsts[c.name]), totals[c.name].second);
-  fmt::print("\n");
-  for (const auto& [set, by_instance] : outcomes)
-    for (const auto& [n, by_planner] : by_instance)
-      for (const auto& [name, o] : by_planner)
-        if (!o.disagreement.empty())
-          fmt::print("VAL takes {}'s plan for {} {}; mba validate: {}\n", name, set, n, o.disagreement);
-  // Where mba said "unsolvable", another planner's valid plan proves it wrong.
-  for (const auto& [set, by_instance] : outcomes)
-    for (const auto& [n, by_planner] : by_instance) {
-      const auto it = by_planner.find("mba");
-      if (it == by_planner.end() || it->second.verdict != "unsolvable") continue;
-      for (const auto& [name, o] : by_planner)
-        if (o.solved) fmt::print("WRONG: mba said unsolvable for {} {}, {} found a plan\n", set, n, name);
-    }
+  print_table(outcomes, contenders, limit, instances.size());
+  print_head_to_head(outcomes, contenders);
+  print_warnings(outcomes);
   return 0;
 }

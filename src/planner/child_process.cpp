@@ -5,6 +5,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <fmt/format.h>
+
 #include <cerrno>
 #include <cstring>
 #include <thread>
@@ -74,6 +76,16 @@ ProcessOutcome run_child_process(const std::string& command, const std::filesyst
   }
   out.seconds = std::chrono::duration<double>(Clock::now() - began).count();
   return out;
+}
+
+std::string shell_quoted(const std::filesystem::path& path) {
+  return fmt::format("'{}'", replace_all(path.string(), "'", "'\\''"));
+}
+
+std::string replace_all(std::string text, std::string_view from, const std::string& to) {
+  for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size()))
+    text.replace(at, from.size(), to);
+  return text;
 }
 
 }  // namespace mba::planner

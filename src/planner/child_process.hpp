@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <stop_token>
 #include <string>
+#include <string_view>
 
 namespace mba::planner {
 
@@ -25,5 +26,12 @@ ProcessOutcome run_child_process(const std::string& command, const std::filesyst
                                  const std::filesystem::path& stdout_file, const std::filesystem::path& stderr_file,
                                  std::chrono::steady_clock::time_point deadline, std::stop_token stop,
                                  std::chrono::milliseconds grace = std::chrono::milliseconds(500));
+
+// `path` as one word for /bin/sh, whatever characters it holds.
+std::string shell_quoted(const std::filesystem::path& path);
+
+// `text` with every `from` replaced by `to`: how a command template such as
+// "popf {domain} {problem}" is filled in.
+std::string replace_all(std::string text, std::string_view from, const std::string& to);
 
 }  // namespace mba::planner

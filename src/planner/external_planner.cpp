@@ -41,14 +41,6 @@ constexpr std::array<Preset, 4> kPresets = {{
     {"tfd", "plan.py {domain} {problem} {plan}", 0.01},
 }};
 
-std::string replace_all(std::string text, std::string_view from, const std::string& to) {
-  for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size()))
-    text.replace(at, from.size(), to);
-  return text;
-}
-
-std::string quoted(const fs::path& p) { return fmt::format("'{}'", replace_all(p.string(), "'", "'\\''")); }
-
 fs::path make_work_directory() {
   std::string pattern = (fs::temp_directory_path() / "mba-plan-XXXXXX").string();
   if (mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("cannot create a working directory for the planner");
@@ -104,9 +96,9 @@ PlanResult ExternalPlanner::plan(const PlanRequest& request, std::stop_token sto
     std::ofstream(problem_file) << pddl::write_problem(positive.problem);
   }
   std::string command = config_.command;
-  command = replace_all(command, "{domain}", quoted(domain_file));
-  command = replace_all(command, "{problem}", quoted(problem_file));
-  command = replace_all(command, "{plan}", quoted(plan_file));
+  command = replace_all(command, "{domain}", shell_quoted(domain_file));
+  command = replace_all(command, "{problem}", shell_quoted(problem_file));
+  command = replace_all(command, "{plan}", shell_quoted(plan_file));
 
   const ProcessOutcome run =
       run_child_process(command, dir, dir / "stdout.txt", dir / "stderr.txt", began + request.time_limit, stop);

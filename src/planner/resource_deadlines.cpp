@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "planner/achievers.hpp"
 #include "planner/unit_resources.hpp"
 
 namespace mba::planner {
@@ -50,10 +51,7 @@ ResourceDeadlines::ResourceDeadlines(const pddl::GroundTask& task) {
   }
   if (!some_window) return;
 
-  std::vector<std::vector<int>> achievers(task.atom_names.size());
-  for (std::size_t i = 0; i < task.actions.size(); ++i)
-    for (const auto* e : {&task.actions[i].start_effects, &task.actions[i].end_effects})
-      e->for_each_add([&](int add) { achievers[static_cast<std::size_t>(add)].push_back(static_cast<int>(i)); });
+  std::vector<std::vector<int>> achievers = achievers_by_atom(task);
   // A goal that a timed literal gives may come without any action.
   std::vector<char> by_til(task.atom_names.size(), 0);
   for (const auto& t : task.timed_literals)

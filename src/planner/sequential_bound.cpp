@@ -4,6 +4,7 @@
 #include <deque>
 #include <map>
 
+#include "planner/achievers.hpp"
 #include "planner/unit_resources.hpp"
 
 namespace mba::planner {
@@ -27,10 +28,7 @@ SequentialBound::SequentialBound(const pddl::GroundTask& task) : task_(task) {
   for (const int a : largest->actions) in_group_[static_cast<std::size_t>(a)] = 1;
   locations_ = LocationGraph::find(task, in_group_);
 
-  std::vector<std::vector<int>> achievers(task.atom_names.size());
-  for (std::size_t i = 0; i < task.actions.size(); ++i)
-    for (const auto* e : {&task.actions[i].start_effects, &task.actions[i].end_effects})
-      e->for_each_add([&](int add) { achievers[static_cast<std::size_t>(add)].push_back(static_cast<int>(i)); });
+  std::vector<std::vector<int>> achievers = achievers_by_atom(task);
   std::vector<char> by_til(task.atom_names.size(), 0);
   for (const auto& t : task.timed_literals) by_til[static_cast<std::size_t>(t.atom)] = 1;
 

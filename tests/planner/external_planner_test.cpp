@@ -11,6 +11,7 @@
 #include "pddl/parser.hpp"
 #include "pddl/validator.hpp"
 #include "peer_planners.hpp"
+#include "planner/child_process.hpp"
 #include "planner/external_planner.hpp"
 #include "planner/planner_factory.hpp"
 
@@ -152,6 +153,20 @@ TEST_F(ExternalPlannerTest, APlannerWithoutNegativeConditionsGetsThemCompiledAwa
   EXPECT_THAT(text, HasSubstr("(not-guarded ?g)"));
   EXPECT_THAT(text, ::testing::Not(HasSubstr(":negative-preconditions")));
   std::filesystem::remove(seen);
+}
+
+// A file name with a quote or a space in it is one word for the shell.
+TEST(ShellCommand, APathIsOneWordWhateverItHolds) {
+  const auto dir = std::filesystem::temp_directory_path() / "mba shell 'quoted' test";
+  std::filesystem::create_directories(dir);
+  const auto out = dir / "it's here.txt";
+  const std::string command = replace_all("printf '%s' {word} > {out}", "{word}", shell_quoted("a 'b' c"));
+  const ProcessOutcome o = run_child_process(replace_all(command, "{out}", shell_quoted(out)), dir, dir / "stdout",
+                                             dir / "stderr", std::chrono::steady_clock::now() + 5s, std::stop_token{});
+  EXPECT_EQ(o.exit_code, 0);
+  std::ifstream in(out);
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), "a 'b' c");
+  std::filesystem::remove_all(dir);
 }
 
 TEST(PlannerFactory, KnowsTheBuiltinTheExternalAndThePresets) {
