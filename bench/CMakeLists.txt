@@ -34,3 +34,7 @@ add_executable(bench_ipc ipc_bench.cpp)
 target_link_libraries(bench_ipc PRIVATE mba::planner mba::pddl CLI11::CLI11 fmt::fmt mba_compile_options)
 target_compile_definitions(bench_ipc PRIVATE MBA_CLI="$<TARGET_FILE:mba>")
 add_dependencies(bench_ipc mba)
+
+if(MBA_BUILD_TESTS)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/tests/bench ${CMAKE_CURRENT_BINARY_DIR}/tests)
+endif()

@@ -11,6 +11,7 @@
 // takes them from there instead of running them again (--rerun names the
 // planners whose outcomes are run again, as after a change to mba).
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <nlohmann/json.hpp>
 
@@ -49,7 +50,7 @@ using mba::planner::shell_quoted;
 
 struct Contender {
   std::string name;
-  std::string command;  // with {domain} and {problem}
+  std::string command;  // with {domain} and {problem}; empty: not installed, its outcomes come from --results only
   double separation;    // what its plans are validated with
   // Beyond the time limit: mba stops itself at its --timeout and prints its
   // best plan, which takes a moment; the peers are stopped at the limit.
@@ -339,17 +340,24 @@ void print_head_to_head(const Outcomes& outcomes, const std::vector<Contender>& 
     if (peer.name == "mba") continue;
     std::vector<double> ours;
     std::vector<double> theirs;
+    std::vector<std::string> only_theirs;  // where to look first for what mba lacks
     for (const auto& [set, by_instance] : outcomes)
       for (const auto& [n, by_planner] : by_instance) {
         const auto a = by_planner.find("mba");
         const auto b = by_planner.find(peer.name);
-        if (a == by_planner.end() || b == by_planner.end() || !a->second.solved || !b->second.solved) continue;
+        if (a == by_planner.end() || b == by_planner.end() || !b->second.solved) continue;
+        if (!a->second.solved) {
+          only_theirs.push_back(fmt::format("{} {}", set, n));
+          continue;
+        }
         ours.push_back(a->second.first_s);
         theirs.push_back(b->second.first_s);
       }
-    if (ours.empty()) continue;
-    fmt::print("on the {} instances mba and {} both solve, median first plan: mba {:.3f} s, {} {:.3f} s\n", ours.size(),
-               peer.name, median(ours), peer.name, median(theirs));
+    if (!ours.empty())
+      fmt::print("on the {} instances mba and {} both solve, median first plan: mba {:.3f} s, {} {:.3f} s\n",
+                 ours.size(), peer.name, median(ours), peer.name, median(theirs));
+    if (!only_theirs.empty())
+      fmt::print("{} solves {} that mba does not: {}\n", peer.name, only_theirs.size(), fmt::join(only_theirs, ", "));
   }
 }
 
@@ -440,8 +448,10 @@ int main(int argc, char** argv) {
       {"mba", fmt::format("{} plan {{domain}} {{problem}} --timeout {} {}", mba, limit, mba_options), 0.01, 5.0}};
   for (const auto& [name, binary, options] : {std::tuple{"optic", optic, ""}, std::tuple{"popf", popf, ""}}) {
     if (binary.empty() || !fs::exists(binary)) {
-      fmt::print(stderr, "bench_ipc: {} is not installed (--{} or MBA_{}): not run\n", name, name,
-                 name == std::string{"optic"} ? "OPTIC" : "POPF");
+      fmt::print(stderr, "bench_ipc: {} is not installed (--{} or MBA_{}): not run{}\n", name, name,
+                 name == std::string{"optic"} ? "OPTIC" : "POPF",
+                 results_file.empty() ? "" : "; its outcomes in --results still count");
+      contenders.push_back({name, "", 0.001});
       continue;
     }
     // Line-buffered, so that the plans an anytime run printed survive its
@@ -463,6 +473,11 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
+  // A peer that is not installed is shown only where the file has its outcomes.
+  std::erase_if(contenders, [&](const Contender& c) {
+    return c.command.empty() &&
+           std::ranges::none_of(saved, [&](const auto& kv) { return std::get<0>(kv.first) == c.name; });
+  });
   std::ofstream results_out;
   if (!results_file.empty()) results_out.open(results_file, std::ios::app);
 
@@ -470,9 +485,10 @@ int main(int argc, char** argv) {
   // stopped half-way has covered every set alike.
   std::vector<std::pair<const Instance*, const Contender*>> runs;
   for (const Instance& i : instances)
-    for (const Contender& c : contenders)
-      if (std::ranges::find(only, c.name) != only.end() || saved.contains(Key{c.name, i.set, i.number, limit}))
-        runs.emplace_back(&i, &c);
+    for (const Contender& c : contenders) {
+      const bool recorded = saved.contains(Key{c.name, i.set, i.number, limit});
+      if (recorded || (!c.command.empty() && std::ranges::find(only, c.name) != only.end())) runs.emplace_back(&i, &c);
+    }
   std::ranges::stable_sort(runs, [](const auto& a, const auto& b) { return a.first->number < b.first->number; });
 
   Outcomes outcomes;
@@ -484,7 +500,7 @@ int main(int argc, char** argv) {
       const Instance& i = *runs[k].first;
       const Contender& c = *runs[k].second;
       const auto it = saved.find(Key{c.name, i.set, i.number, limit});
-      const bool again = it == saved.end() || std::ranges::find(rerun, c.name) != rerun.end();
+      const bool again = !c.command.empty() && (it == saved.end() || std::ranges::find(rerun, c.name) != rerun.end());
       Outcome o = again ? run(c, i, limit, val) : it->second;
       // VAL is the competitions' judge: a plan it refuses counts for no one,
       // whatever mba validate says (the refusal is printed).
