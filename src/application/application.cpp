@@ -5,6 +5,8 @@
 
 namespace mba::app {
 
+bool is_framework_param(std::string_view name) { return name == "stage" || name == "request" || name == "priority"; }
+
 const Stage* TaskType::stage(std::string_view name) const {
   const auto it = std::ranges::find(recipe, name, &Stage::name);
   return it == recipe.end() ? nullptr : &*it;

@@ -96,6 +96,11 @@ struct TaskPlanning {
   bool combine_overlapping = false;
 };
 
+// The parameters the framework gives every task of a file's types, which a
+// file may neither declare nor set: `stage` (the recipe's stage under way),
+// `request` (the request that made it) and `priority`.
+[[nodiscard]] bool is_framework_param(std::string_view name);
+
 struct TaskType {
   TaskTypeInfo info;
   std::optional<Period> period;

@@ -230,7 +230,7 @@ class ApplicationReader {
       for (const auto& e : params) {
         ParamSpec spec;
         spec.name = e.first.Scalar();
-        if (spec.name == "stage" || spec.name == "request" || spec.name == "priority")
+        if (is_framework_param(spec.name))
           file_.fail(e.first, fmt::format("params: '{}' is the framework's own parameter of every task", spec.name));
         file_.require_map(e.second, spec.name);
         file_.reject_unknown_keys(e.second, {"kind", "shown", "required"}, spec.name);

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <set>
 
+#include "application/application.hpp"
 #include "application/application_file.hpp"
 #include "application/paper_application.hpp"
 #include "io/yaml_file.hpp"
@@ -283,7 +284,7 @@ class ScenarioReader {
     const YAML::Node params = r["params"];
     if (params) file_.require_map(params, "params");
     for (const ParamSpec& p : type->info.params) {
-      if (p.name == "stage" || p.name == "request" || p.name == "priority") continue;
+      if (app::is_framework_param(p.name)) continue;
       const YAML::Node v = params ? params[p.name] : YAML::Node{};
       if (!v) {
         if (p.required)
@@ -304,7 +305,7 @@ class ScenarioReader {
     if (params)
       for (const auto& e : params)
         if (type->info.params.end() == std::ranges::find(type->info.params, e.first.Scalar(), &ParamSpec::name) ||
-            e.first.Scalar() == "stage" || e.first.Scalar() == "request" || e.first.Scalar() == "priority")
+            app::is_framework_param(e.first.Scalar()))
           file_.fail(e.first, fmt::format("params: {} has no parameter '{}'", t.type, e.first.Scalar()));
     t.priority = priority_of(r);
     return t;

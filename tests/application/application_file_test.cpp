@@ -133,6 +133,9 @@ TEST_F(BrokenApplication, EachMistakeIsRefusedWithItsLineAndWhatWasExpected) {
       {"distance: distance}", "distance: distance, dock: maybe}", "expected true or false"},
       {"goto: {move: \"?to\"}", "goto: {move: \"?to\", hold: true}", "goto: a move takes no 'hold'"},
       {"application: paper\n", "application: [paper]\n", "application: expected"},
+      {"      area: {kind: waypoint, shown: true}\n",
+       "      area: {kind: waypoint, shown: true}\n      priority: {kind: number}\n",
+       "params: 'priority' is the framework's own parameter of every task"},
   };
   for (const Case& c : cases) {
     const std::string what = error_of(c.from, c.to);
