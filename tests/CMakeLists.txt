@@ -44,7 +44,7 @@ if(MBA_SANITIZE)
   target_compile_definitions(test_network PRIVATE MBA_SIM_RATE=4.0)
 endif()
 # Threaded code; .ci/run runs this label under ThreadSanitizer too.
-mba_add_test(threaded core reactive paper_problems)
+mba_add_test(threaded core planner reactive paper_problems)
 # The net module on Cyclone DDS: wire types, QoS, loopback publish/subscribe
 # (each test on a DDS domain of its own, 120-160: tests/net/test_domains.hpp),
 # and `mba echo` as a user runs it.

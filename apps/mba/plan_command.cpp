@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 #include <chrono>
+#include <cstdio>
 
 #include "commands.hpp"
 #include "pddl/ground_task.hpp"
@@ -28,6 +29,14 @@ struct PlanOptions {
   bool anytime = false;
   std::string search;  // the built-in planner's phases; empty: its default
   bool no_polish = false;
+};
+
+// Flushes stdout when it goes out of scope, after what was printed before.
+struct ScopedFlush {
+  ScopedFlush() = default;
+  ScopedFlush(const ScopedFlush&) = delete;
+  ScopedFlush& operator=(const ScopedFlush&) = delete;
+  ~ScopedFlush() { std::fflush(stdout); }
 };
 
 struct ValidateOptions {
@@ -78,6 +87,9 @@ int plan(const PlanOptions& o) {
   request.time_limit = std::chrono::milliseconds(static_cast<long>(o.timeout * 1000.0));
   request.anytime = o.anytime;
   const planner::PlanResult result = engine->plan(request, std::stop_token{});
+  // Out before the engine frees its search (seconds, after a long one): a
+  // caller that stops this process at its deadline still reads the plan.
+  const ScopedFlush flush_on_return;
   const auto& s = result.statistics;
   if (!result.has_plan()) {
     fmt::print("; {}: {}\n", planner::to_string(result.status), result.message);

@@ -17,6 +17,7 @@ PlanResult BuiltinPlanner::plan(const PlanRequest& request, std::stop_token stop
   task.remove_unreachable_actions();
   SearchOptions options = options_;
   options.anytime = request.anytime;
+  options.spent_states = spent_states_.get();
   options.deadline = std::chrono::steady_clock::now() + request.time_limit;
   if (request.max_expansions > 0) options.max_expansions = request.max_expansions;
   // Every improvement, in order: the best may fail as printed where an

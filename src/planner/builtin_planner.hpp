@@ -1,5 +1,8 @@
 #pragma once
 
+#include <memory>
+
+#include "planner/deferred_release.hpp"
 #include "planner/planner.hpp"
 #include "planner/temporal_search.hpp"
 
@@ -16,6 +19,8 @@ class BuiltinPlanner : public Planner {
 
  private:
   SearchOptions options_;
+  // The searches' states are freed here, after the plan is returned.
+  std::unique_ptr<DeferredRelease> spent_states_ = std::make_unique<DeferredRelease>();
 };
 
 }  // namespace mba::planner

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <memory>
 #include <queue>
 #include <unordered_map>
 
@@ -556,12 +557,30 @@ TemporalSearch::PhaseEnd TemporalSearch::run_phase(double weight, bool last_phas
     bool operator>(const Entry& o) const { return f != o.f ? f > o.f : g < o.g; }
   };
   using Queue = std::priority_queue<Entry, std::vector<Entry>, std::greater<>>;
-  std::vector<Node> nodes;
-  SeenCosts seen;
-  // Fast Downward's alternation: helpful successors and all successors in
-  // two queues, popped in turn.
-  Queue preferred;
-  Queue all;
+  struct Memory {
+    std::vector<Node> nodes;
+    SeenCosts seen;
+    // Fast Downward's alternation: helpful successors and all successors in
+    // two queues, popped in turn.
+    Queue preferred;
+    Queue all;
+  };
+  // Handed over when the phase ends, however it ends.
+  struct HandOver {
+    DeferredRelease* to;
+    std::unique_ptr<Memory> memory = std::make_unique<Memory>();
+    explicit HandOver(DeferredRelease* release_to) : to(release_to) {}
+    HandOver(const HandOver&) = delete;
+    HandOver& operator=(const HandOver&) = delete;
+    ~HandOver() {
+      if (to != nullptr) to->release(std::move(memory));
+    }
+  };
+  const HandOver phase{options_.spent_states};
+  std::vector<Node>& nodes = phase.memory->nodes;
+  SeenCosts& seen = phase.memory->seen;
+  Queue& preferred = phase.memory->preferred;
+  Queue& all = phase.memory->all;
   const auto improves = [&](double bound) { return bound < out.best_objective - 1e-9; };
   const auto record = [&](const Node& goal_node) { record_plan(nodes, goal_node, out); };
   // A search by actions looks for any plan, not a quick one: as POPF, it

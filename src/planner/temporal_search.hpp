@@ -15,6 +15,7 @@
 #include "pddl/plan.hpp"
 #include "pddl/validator.hpp"
 #include "planner/deadline_check.hpp"
+#include "planner/deferred_release.hpp"
 #include "planner/location_graph.hpp"
 #include "planner/move_relevance.hpp"
 #include "planner/planner.hpp"
@@ -76,6 +77,9 @@ struct SearchOptions {
   std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
   std::size_t max_expansions = 0;  // 0: none; reaching it ends the search as a deadline does
   std::function<void(const pddl::Plan&, double objective)> on_plan;  // each improvement, as it is found
+  // Where each phase's states go when it ends, to be freed away from the
+  // search's caller; none: freed in place, before the search returns.
+  DeferredRelease* spent_states = nullptr;
 };
 
 struct SearchOutcome {
