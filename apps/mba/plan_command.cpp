@@ -31,14 +31,6 @@ struct PlanOptions {
   bool no_polish = false;
 };
 
-// Flushes stdout when it goes out of scope, after what was printed before.
-struct ScopedFlush {
-  ScopedFlush() = default;
-  ScopedFlush(const ScopedFlush&) = delete;
-  ScopedFlush& operator=(const ScopedFlush&) = delete;
-  ~ScopedFlush() { std::fflush(stdout); }
-};
-
 struct ValidateOptions {
   std::string domain;
   std::string problem;
@@ -87,13 +79,13 @@ int plan(const PlanOptions& o) {
   request.time_limit = std::chrono::milliseconds(static_cast<long>(o.timeout * 1000.0));
   request.anytime = o.anytime;
   const planner::PlanResult result = engine->plan(request, std::stop_token{});
-  // Out before the engine frees its search (seconds, after a long one): a
-  // caller that stops this process at its deadline still reads the plan.
-  const ScopedFlush flush_on_return;
+  // Flushed before the engine frees its search (seconds, after a long one):
+  // a caller that stops this process at its deadline still reads the plan.
   const auto& s = result.statistics;
   if (!result.has_plan()) {
     fmt::print("; {}: {}\n", planner::to_string(result.status), result.message);
     fmt::print("; {} states expanded in {:.3f} s\n", s.expanded, s.total_seconds);
+    std::fflush(stdout);
     return result.status == planner::PlanStatus::Failed ? 2 : 1;
   }
   fmt::print("{}", pddl::write_plan(*result.plan));
@@ -104,6 +96,7 @@ int plan(const PlanOptions& o) {
   if (s.first_plan_seconds) fmt::print(", first after {:.3f} s", *s.first_plan_seconds);
   if (s.best_plan_seconds) fmt::print(", best after {:.3f} s", *s.best_plan_seconds);
   fmt::print(", {:.3f} s in all\n", s.total_seconds);
+  std::fflush(stdout);
   return 0;
 }
 
