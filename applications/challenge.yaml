@@ -18,6 +18,9 @@ description: registers, gives a talk, carries messages and guards on a conferenc
 # robots set their own in the planner settings (drain_per_metre: 0.01).
 constants:
   message_seconds: 5     # to get or to give a message, once there
+  # Messages on board at once: no limit but this, as without the planner
+  # (Rest lets the robot take every message it passes).
+  message_capacity: 1000
   register_seconds: 20   # at the desk
   guard_early: 10        # seconds before a Guard's start the robot may take up its position
   talk_early: 30         # seconds before a talk the robot may be in the room
@@ -100,7 +103,8 @@ task_types:
       facts: ["(message-for {id} {to})"]
       stages:
         get: {facts: ["(message-at {id} {from})"]}
-        give: {facts: ["(carrying {robot} {id})"], robot_not: ["(free {robot})"], one_at_a_time: true}
+        # Each message on board adds one to what the robot carries.
+        give: {facts: ["(carrying {robot} {id})"], robot_adds: {"(carried {robot})": "1"}}
       goal: ["(delivered {id})"]
 
 planning:
@@ -109,7 +113,7 @@ planning:
   # The dock is a place of the problem, named dock, with its distances.
   places: {type: waypoint, distance: distance, dock: true}
   at: "(at {robot} {place})"
-  facts: ["(idle {robot})", "(free {robot})", "(dock dock)"]
+  facts: ["(idle {robot})", "(dock dock)"]
   fluents:
     "(speed {robot})": "{speed}"
     "(battery {robot})": "{battery}"
@@ -117,6 +121,8 @@ planning:
     "(drain-per-metre)": "{drain_per_metre}"
     "(charge-rate)": "{charge_per_second}"
     "(message-time)": "{message_seconds}"
+    "(carried {robot})": "0"
+    "(capacity {robot})": "{message_capacity}"
     "(register-time)": "{register_seconds}"
     "(travelled)": "0"
   metric: "minimize (+ (total-time) (* 0.001 (travelled)))"

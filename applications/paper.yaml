@@ -7,6 +7,9 @@ description: guards areas at set times and carries messages between places
 
 constants:
   message_seconds: 5  # to get or to give a message, once there
+  # Messages on board at once: no limit but this, as without the planner
+  # (Rest lets the robot take every message it passes).
+  message_capacity: 1000
   guard_early: 10     # seconds before a Guard's start the robot may take up its position
 
 task_types:
@@ -50,7 +53,8 @@ task_types:
       facts: ["(message-for {id} {to})"]
       stages:
         get: {facts: ["(message-at {id} {from})"]}
-        give: {facts: ["(carrying {robot} {id})"], robot_not: ["(free {robot})"], one_at_a_time: true}
+        # Each message on board adds one to what the robot carries.
+        give: {facts: ["(carrying {robot} {id})"], robot_adds: {"(carried {robot})": "1"}}
       goal: ["(delivered {id})"]
 
 planning:
@@ -58,10 +62,12 @@ planning:
   robot: {object: r, type: robot}
   places: {type: waypoint, distance: distance}
   at: "(at {robot} {place})"
-  facts: ["(idle {robot})", "(free {robot})"]
+  facts: ["(idle {robot})"]
   fluents:
     "(speed {robot})": "{speed}"
     "(message-time)": "{message_seconds}"
+    "(carried {robot})": "0"
+    "(capacity {robot})": "{message_capacity}"
     "(travelled)": "0"
   metric: "minimize (+ (total-time) (* 0.001 (travelled)))"
   actions:

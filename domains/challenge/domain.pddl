@@ -11,15 +11,14 @@
 ; task, or waiting) is left to the reserve: the model counts travel only.
 ;
 ; As in the paper's domain, time zero is now; windows are timed initial
-; literals; the robot does one thing at a time (idle) and carries one
-; message at a time (free).
+; literals; the robot does one thing at a time (idle) and carries up to
+; (capacity ?r) messages at once ((carried ?r) on board).
 (define (domain challenge)
   (:requirements :typing :negative-preconditions :durative-actions :numeric-fluents :timed-initial-literals)
   (:types robot waypoint message guard talk registration)
   (:predicates
     (at ?r - robot ?p - waypoint)
     (idle ?r - robot)
-    (free ?r - robot)
     (dock ?p - waypoint)
     (carrying ?r - robot ?m - message)
     (message-at ?m - message ?p - waypoint)
@@ -38,6 +37,8 @@
     (distance ?from ?to - waypoint)
     (speed ?r - robot)
     (battery ?r - robot)
+    (carried ?r - robot)
+    (capacity ?r - robot)
     (reserve)
     (drain-per-metre)
     (charge-rate)
@@ -121,11 +122,11 @@
     :duration (= ?duration (message-time))
     :condition (and (at start (at ?r ?p))
                     (at start (idle ?r))
-                    (at start (free ?r))
+                    (at start (< (carried ?r) (capacity ?r)))
                     (at start (message-at ?m ?p))
                     (over all (at ?r ?p)))
     :effect (and (at start (not (idle ?r)))
-                 (at start (not (free ?r)))
+                 (at start (increase (carried ?r) 1))
                  (at start (not (message-at ?m ?p)))
                  (at end (carrying ?r ?m))
                  (at end (idle ?r))))
@@ -141,5 +142,5 @@
     :effect (and (at start (not (idle ?r)))
                  (at start (not (carrying ?r ?m)))
                  (at end (delivered ?m))
-                 (at end (free ?r))
+                 (at end (decrease (carried ?r) 1))
                  (at end (idle ?r)))))

@@ -7,9 +7,10 @@
 ; the moment of planning, so the current time is the start of the plan.
 ; A Guard happens inside its time window, which timed initial literals open
 ; (at the requested time) and close (when the robot could no longer finish
-; it in time). The robot does one thing at a time (idle) and carries one
-; message at a time (free). The metric minimises total time, with the
-; distance travelled as a secondary term.
+; it in time). The robot does one thing at a time (idle) and carries up to
+; (capacity ?r) messages at once ((carried ?r) on board): the application
+; says how many. The metric minimises total time, with the distance
+; travelled as a secondary term.
 (define (domain mba)
   (:requirements :typing :negative-preconditions :equality :durative-actions :numeric-fluents
                  :timed-initial-literals)
@@ -17,7 +18,6 @@
   (:predicates
     (at ?r - robot ?p - waypoint)
     (idle ?r - robot)
-    (free ?r - robot)
     (carrying ?r - robot ?m - message)
     (message-at ?m - message ?p - waypoint)
     (message-for ?m - message ?p - waypoint)
@@ -30,6 +30,8 @@
     (speed ?r - robot)
     (message-time)
     (guard-duration ?g - guard)
+    (carried ?r - robot)
+    (capacity ?r - robot)
     (travelled))
 
   (:durative-action goto
@@ -49,11 +51,11 @@
     :duration (= ?duration (message-time))
     :condition (and (at start (at ?r ?p))
                     (at start (idle ?r))
-                    (at start (free ?r))
+                    (at start (< (carried ?r) (capacity ?r)))
                     (at start (message-at ?m ?p))
                     (over all (at ?r ?p)))
     :effect (and (at start (not (idle ?r)))
-                 (at start (not (free ?r)))
+                 (at start (increase (carried ?r) 1))
                  (at start (not (message-at ?m ?p)))
                  (at end (carrying ?r ?m))
                  (at end (idle ?r))))
@@ -69,7 +71,7 @@
     :effect (and (at start (not (idle ?r)))
                  (at start (not (carrying ?r ?m)))
                  (at end (delivered ?m))
-                 (at end (free ?r))
+                 (at end (decrease (carried ?r) 1))
                  (at end (idle ?r))))
 
   (:durative-action guard

@@ -68,7 +68,10 @@ struct Window {
 struct StagePlanning {
   std::vector<AtomTemplate> facts;      // instead of the first stage's
   std::vector<AtomTemplate> robot_not;  // the robot's facts that no longer hold
-  bool one_at_a_time = false;           // only one task at a time can be at this stage for the planner
+  // What each task at this stage adds to the robot's fluents: a message on
+  // board adds one to what it carries, whatever the others add.
+  std::vector<FluentTemplate> robot_adds;
+  bool one_at_a_time = false;  // only one task at a time can be at this stage for the planner
 };
 
 // A task the robot holds (it stays at its place and its window has come):

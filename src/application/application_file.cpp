@@ -369,10 +369,11 @@ class ApplicationReader {
         if (t.stage(name) == nullptr || name.empty())
           file_.fail(e.first, fmt::format("stages: {} has no stage '{}' in its recipe", t.info.name, name));
         file_.require_map(e.second, name);
-        file_.reject_unknown_keys(e.second, {"facts", "robot_not", "one_at_a_time"}, name);
+        file_.reject_unknown_keys(e.second, {"facts", "robot_not", "robot_adds", "one_at_a_time"}, name);
         StagePlanning s;
         s.facts = checked_atoms(e.second["facts"], "facts");
         s.robot_not = checked_atoms(e.second["robot_not"], "robot_not");
+        s.robot_adds = fluents(e.second["robot_adds"], slots);
         s.one_at_a_time = file_.get_or<bool>(e.second, "one_at_a_time", false, "true or false");
         p.stages[name] = std::move(s);
       }

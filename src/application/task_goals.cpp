@@ -1,6 +1,7 @@
 #include "application/task_goals.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <cctype>
@@ -40,6 +41,113 @@ bool plain_name(const std::string& s) {
     return std::islower(static_cast<unsigned char>(c)) != 0 || std::isdigit(static_cast<unsigned char>(c)) != 0 ||
            c == '-' || c == '_';
   });
+}
+
+// What every goal of one call of GoalMaker::goals is made with.
+struct Making {
+  const Application& app;
+  const std::map<std::string, double, std::less<>>& constants;
+  const std::map<std::string, double, std::less<>>& priorities;
+  double now;
+  const GoalMaker::Held& held;
+  const GoalMaker::Taken& taken;
+};
+
+// one_at_a_time stages given to a goal already, by type and stage.
+using StagesTaken = std::map<std::string, bool, std::less<>>;
+
+// The goal of a group of members (one, or several combined into one
+// period over their union), named `id`.
+TaskGoal make_goal(const Making& k, const std::vector<Member>& members, const std::vector<std::size_t>& group,
+                   const std::string& id, StagesTaken& stage_taken) {
+  const double now = k.now;
+  const auto& constants_ = k.constants;
+  const auto& priorities_ = k.priorities;
+  const Application& app_ = k.app;
+  Member m = members[group.front()];
+  const TaskType& type = *m.type;
+  const TaskPlanning& planning = *type.planning;
+  const auto number_of = [&](const Member& of) {
+    return [&](std::string_view name) -> std::optional<double> {
+      if (name == "now") return now;
+      if (const auto it = of.numbers.find(name); it != of.numbers.end()) return it->second;
+      if (const auto it = constants_.find(name); it != constants_.end()) return it->second;
+      return std::nullopt;
+    };
+  };
+  // Under way when the robot keeps any of them and its window has come.
+  bool under_way = false;
+  for (const std::size_t i : group) {
+    const Member& each = members[i];
+    const auto place = place_of(*each.stage, *each.task);
+    const bool opened = !planning.window || now >= planning.window->opens.evaluate(number_of(each));
+    if (place && k.held(*each.task, *place) && opened) under_way = true;
+  }
+  if (group.size() > 1) {
+    double from = period_start(m);
+    double to = period_end(m);
+    for (const std::size_t i : group) {
+      from = std::min(from, period_start(members[i]));
+      to = std::max(to, period_end(members[i]));
+    }
+    m.numbers[type.period->start] = from;
+    m.numbers[type.period->duration] = to - from;
+  }
+  TaskGoal tg;
+  reactive::Goal& g = tg.goal;
+  g.id = id;
+  for (const std::size_t i : group) tg.tasks.push_back(members[i].task->id);
+  const auto* priority = m.task->params.get<double>("priority");
+  const auto declared = priorities_.find(type.info.name);
+  g.priority = priority != nullptr ? *priority : declared != priorities_.end() ? declared->second : planning.priority;
+  const auto slot = [&](std::string_view name) -> std::string {
+    if (name == "id") return g.id;
+    if (name == "robot") return app_.planning->robot_object;
+    return m.names.find(name)->second;  // the file was checked: every slot is a parameter
+  };
+  const auto numbers = number_of(m);
+  reactive::ProblemPart& part = g.part;
+  part.objects.push_back({g.id, planning.object_type});
+  for (const auto& f : planning.facts) part.facts.push_back(f.fill(slot));
+  const StagePlanning* stage = nullptr;
+  if (const auto it = planning.stages.find(m.stage->name); it != planning.stages.end()) stage = &it->second;
+  if (stage != nullptr && stage->one_at_a_time) {
+    bool& busy = stage_taken[type.info.name + "/" + m.stage->name];
+    if (busy) {
+      // Another task holds this stage for the planner: this one is
+      // planned from its first stage.
+      const auto first = planning.stages.find(type.recipe.front().name);
+      stage = first != planning.stages.end() ? &first->second : nullptr;
+    } else {
+      busy = true;
+    }
+  }
+  if (stage != nullptr) {
+    for (const auto& f : stage->facts) part.facts.push_back(f.fill(slot));
+    for (const auto& f : stage->robot_not) part.retracted.push_back(f.fill(slot));
+    for (const auto& f : stage->robot_adds) part.adds.push_back({f.fluent.fill(slot), f.value.evaluate(numbers)});
+  }
+  for (const auto& f : planning.fluents) {
+    double value = f.value.evaluate(numbers);
+    if (under_way && planning.under_way) {
+      const pddl::Atom atom = f.fluent.fill(slot);
+      for (const auto& u : planning.under_way->fluents)
+        if (u.fluent.fill(slot) == atom) value = u.value.evaluate(numbers);
+    }
+    part.fluents.push_back({f.fluent.fill(slot), value});
+  }
+  if (planning.window) {
+    const pddl::Atom holds = planning.window->holds.fill(slot);
+    const double opens = under_way && planning.under_way && planning.under_way->opens
+                             ? planning.under_way->opens->evaluate(numbers)
+                             : planning.window->opens.evaluate(numbers);
+    const double closes = planning.window->closes.evaluate(numbers);
+    part.timed.push_back({opens, holds, true});
+    part.timed.push_back({closes, holds, false});
+    g.deadline = closes;
+  }
+  for (const auto& a : planning.goal) part.goal.push_back(a.fill(slot));
+  return tg;
 }
 
 }  // namespace
@@ -94,91 +202,21 @@ std::vector<TaskGoal> GoalMaker::goals(const std::vector<Task>& open, double now
     groups.push_back(std::move(group));
   }
 
+  const Making making{app_, constants_, priorities_, now, held, taken};
   std::vector<TaskGoal> out;
-  std::map<std::string, bool, std::less<>> stage_taken;  // one_at_a_time stages, by type and stage
+  StagesTaken stage_taken;
   for (const auto& group : groups) {
-    Member m = members[group.front()];
-    const TaskType& type = *m.type;
-    const TaskPlanning& planning = *type.planning;
-    const auto number_of = [&](const Member& of) {
-      return [&](std::string_view name) -> std::optional<double> {
-        if (name == "now") return now;
-        if (const auto it = of.numbers.find(name); it != of.numbers.end()) return it->second;
-        if (const auto it = constants_.find(name); it != constants_.end()) return it->second;
-        return std::nullopt;
-      };
-    };
-    // Under way when the robot keeps any of them and its window has come.
-    bool under_way = false;
-    for (const std::size_t i : group) {
-      const Member& each = members[i];
-      const auto place = place_of(*each.stage, *each.task);
-      const bool opened = !planning.window || now >= planning.window->opens.evaluate(number_of(each));
-      if (place && held(*each.task, *place) && opened) under_way = true;
-    }
+    std::vector<std::string> ids;
+    for (const std::size_t i : group) ids.push_back(object_name(*members[i].task, *members[i].type, taken));
+    // Several combined are named after them all, and each can be kept alone
+    // too, for when the whole cannot.
+    TaskGoal tg = make_goal(making, members, group, fmt::format("{}", fmt::join(ids, "-")), stage_taken);
     if (group.size() > 1) {
-      double from = period_start(m);
-      double to = period_end(m);
-      for (const std::size_t i : group) {
-        from = std::min(from, period_start(members[i]));
-        to = std::max(to, period_end(members[i]));
-      }
-      m.numbers[type.period->start] = from;
-      m.numbers[type.period->duration] = to - from;
-    }
-    TaskGoal tg;
-    reactive::Goal& g = tg.goal;
-    g.id = object_name(*m.task, type, taken);
-    for (const std::size_t i : group) tg.tasks.push_back(members[i].task->id);
-    const auto* priority = m.task->params.get<double>("priority");
-    const auto declared = priorities_.find(type.info.name);
-    g.priority = priority != nullptr ? *priority : declared != priorities_.end() ? declared->second : planning.priority;
-    const auto slot = [&](std::string_view name) -> std::string {
-      if (name == "id") return g.id;
-      if (name == "robot") return app_.planning->robot_object;
-      return m.names.find(name)->second;  // the file was checked: every slot is a parameter
-    };
-    const auto numbers = number_of(m);
-    reactive::ProblemPart& part = g.part;
-    part.objects.push_back({g.id, planning.object_type});
-    for (const auto& f : planning.facts) part.facts.push_back(f.fill(slot));
-    const StagePlanning* stage = nullptr;
-    if (const auto it = planning.stages.find(m.stage->name); it != planning.stages.end()) stage = &it->second;
-    if (stage != nullptr && stage->one_at_a_time) {
-      bool& busy = stage_taken[type.info.name + "/" + m.stage->name];
-      if (busy) {
-        // Another task holds this stage for the planner: this one is
-        // planned from its first stage.
-        const auto first = planning.stages.find(type.recipe.front().name);
-        stage = first != planning.stages.end() ? &first->second : nullptr;
-      } else {
-        busy = true;
+      for (std::size_t k = 0; k < group.size(); ++k) {
+        StagesTaken own;
+        tg.goal.members.push_back(make_goal(making, members, {group[k]}, ids[k], own).goal);
       }
     }
-    if (stage != nullptr) {
-      for (const auto& f : stage->facts) part.facts.push_back(f.fill(slot));
-      for (const auto& f : stage->robot_not) part.retracted.push_back(f.fill(slot));
-    }
-    for (const auto& f : planning.fluents) {
-      double value = f.value.evaluate(numbers);
-      if (under_way && planning.under_way) {
-        const pddl::Atom atom = f.fluent.fill(slot);
-        for (const auto& u : planning.under_way->fluents)
-          if (u.fluent.fill(slot) == atom) value = u.value.evaluate(numbers);
-      }
-      part.fluents.push_back({f.fluent.fill(slot), value});
-    }
-    if (planning.window) {
-      const pddl::Atom holds = planning.window->holds.fill(slot);
-      const double opens = under_way && planning.under_way && planning.under_way->opens
-                               ? planning.under_way->opens->evaluate(numbers)
-                               : planning.window->opens.evaluate(numbers);
-      const double closes = planning.window->closes.evaluate(numbers);
-      part.timed.push_back({opens, holds, true});
-      part.timed.push_back({closes, holds, false});
-      g.deadline = closes;
-    }
-    for (const auto& a : planning.goal) part.goal.push_back(a.fill(slot));
     out.push_back(std::move(tg));
   }
   return out;

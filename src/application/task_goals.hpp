@@ -13,7 +13,8 @@
 namespace mba::app {
 
 // A goal for the planner, and the DTW's tasks it stands for: its own first,
-// then those combined with it.
+// then those combined with it. A combined goal's members (goal.members)
+// stand for those tasks one each, in the same order.
 struct TaskGoal {
   reactive::Goal goal;
   std::vector<TaskId> tasks;
@@ -34,7 +35,8 @@ class GoalMaker {
             std::map<std::string, double, std::less<>> priorities = {});
 
   // One goal per open task of a type that plans (in id order), or per
-  // group of tasks combined; other tasks are left out.
+  // group of tasks combined (named after all of them: g1-g2, each of them
+  // a member too); other tasks are left out.
   [[nodiscard]] std::vector<TaskGoal> goals(const std::vector<Task>& open, double now, const Held& held,
                                             const Taken& taken) const;
 

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 
 #include "core/percepts.hpp"
 #include "core/plugin_registry.hpp"
@@ -28,7 +29,9 @@ class MotivationContext {
     return workspace_.add(self_, {std::move(type), std::move(params), parent});
   }
   // rec, as this source
-  void recommend(TaskId task, Recommendation value) const { workspace_.recommend(self_, task, value); }
+  void recommend(TaskId task, Recommendation value, std::string_view reason = {}) const {
+    workspace_.recommend(self_, task, value, reason);
+  }
 
  private:
   TaskWorkspace& workspace_;

@@ -27,6 +27,7 @@ struct TaskEvent {
   SourceId recommender;                              // RecommendationChanged
   Recommendation recommendation = Recommendation::Neutral;
   Recommendation previous_recommendation = Recommendation::Neutral;
+  std::string reason;  // RecommendationChanged: why, when the source says
 };
 
 // A set of event kinds, as a bit mask.

@@ -143,7 +143,7 @@ void TaskWorkspace::remove(TaskId id) {
   deliver_pending();
 }
 
-void TaskWorkspace::recommend(SourceId source, TaskId task, Recommendation value) {
+void TaskWorkspace::recommend(SourceId source, TaskId task, Recommendation value, std::string_view reason) {
   {
     const std::lock_guard lock(mutex_);
     check_source_locked(source);
@@ -163,6 +163,7 @@ void TaskWorkspace::recommend(SourceId source, TaskId task, Recommendation value
     event.recommender = source;
     event.recommendation = value;
     event.previous_recommendation = previous;
+    event.reason = reason;
   }
   deliver_pending();
 }

@@ -8,6 +8,7 @@
 #include <optional>
 #include <span>
 #include <stdexcept>
+#include <string_view>
 #include <unordered_map>
 #include <vector>
 
@@ -70,7 +71,9 @@ class TaskWorkspace {
   // Removes the task and its subtree (descendants' events first).
   void remove(TaskId id);
   // rec: replaces the source's previous recommendation for the task.
-  void recommend(SourceId source, TaskId task, Recommendation value);
+  // `reason` says why, in the event it publishes (a recommendation
+  // unchanged publishes nothing, whatever its reason).
+  void recommend(SourceId source, TaskId task, Recommendation value, std::string_view reason = {});
 
   // q
   [[nodiscard]] const TaskTypeRegistry& types() const { return types_; }

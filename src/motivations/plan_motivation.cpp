@@ -101,10 +101,16 @@ std::vector<Task> PlanMotivation::planned_tasks(const TaskWorkspace& dtw) const 
   return out;
 }
 
+const std::vector<TaskId>* PlanMotivation::tasks_of(const std::string& goal) const {
+  if (const auto it = tasks_of_goal_.find(goal); it != tasks_of_goal_.end()) return &it->second;
+  if (const auto it = tasks_of_member_.find(goal); it != tasks_of_member_.end()) return &it->second;
+  return nullptr;
+}
+
 std::optional<Task> PlanMotivation::open_task_of(const TaskWorkspace& dtw, const std::string& goal) const {
-  const auto it = tasks_of_goal_.find(goal);
-  if (it == tasks_of_goal_.end()) return std::nullopt;
-  for (const TaskId id : it->second)
+  const std::vector<TaskId>* tasks = tasks_of(goal);
+  if (tasks == nullptr) return std::nullopt;
+  for (const TaskId id : *tasks)
     if (auto t = dtw.find(id); t && t->is_open()) return t;
   return std::nullopt;
 }
@@ -167,9 +173,9 @@ void PlanMotivation::follow_progress(MotivationContext& c, const reactive::State
     return;
   }
   const std::string& goal = engine_->current()->goal;
-  const auto members = tasks_of_goal_.find(goal);
-  if (members == tasks_of_goal_.end()) return;
-  const auto first = dtw.find(members->second.front());
+  const std::vector<TaskId>* members = tasks_of(goal);
+  if (members == nullptr) return;
+  const auto first = dtw.find(members->front());
   if (!first) return;
   if (a->meaning->until) {
     // Done when its task has passed the stage (or ended).
@@ -184,7 +190,7 @@ void PlanMotivation::follow_progress(MotivationContext& c, const reactive::State
   // Done when the tasks it stands for have all ended: kept if any was.
   bool all_closed = true;
   bool any_kept = false;
-  for (const TaskId id : members->second) {
+  for (const TaskId id : *members) {
     const auto t = dtw.find(id);
     if (t && t->is_open()) all_closed = false;
     if (t && t->status == TaskStatus::Succeeded) any_kept = true;
@@ -225,37 +231,47 @@ void PlanMotivation::refresh_goals(std::vector<app::TaskGoal>& wanted) {
 
 void PlanMotivation::sync_goals(MotivationContext& c, std::vector<app::TaskGoal> wanted, const reactive::State& now) {
   const TaskWorkspace& dtw = c.workspace();
-  // Goals whose tasks have all ended, or that another goal now stands for.
+  // Goals whose tasks have all ended, or that another goal now stands for
+  // (a Guard combined with one requested after it): forgotten here first,
+  // and told to the engine after the goals that replace them, so that it
+  // never stands without goals in between.
+  std::vector<std::pair<std::string, bool>> ended;  // with whether achieved
   for (auto it = tasks_of_goal_.begin(); it != tasks_of_goal_.end();) {
     if (std::ranges::any_of(wanted, [&](const app::TaskGoal& g) { return g.goal.id == it->first; })) {
       ++it;
       continue;
     }
-    const std::string id = it->first;
     bool done = false;
     for (const TaskId t : it->second)
       if (const auto task = dtw.find(t); task && task->status == TaskStatus::Succeeded) done = true;
+    ended.emplace_back(it->first, done);
+    if (const auto g = goals_.find(it->first); g != goals_.end())
+      for (const reactive::Goal& m : g->second.members) tasks_of_member_.erase(m.id);
+    goals_.erase(it->first);
     it = tasks_of_goal_.erase(it);
-    goals_.erase(id);
-    engine_->cancelled_goal(id, now, done ? "achieved" : "withdrawn");  // no longer a goal either way
   }
   for (app::TaskGoal& g : wanted) {
     if (goals_.contains(g.goal.id) && tasks_of_goal_[g.goal.id] == g.tasks) continue;
     tasks_of_goal_[g.goal.id] = g.tasks;
+    for (std::size_t k = 0; k < g.goal.members.size() && k < g.tasks.size(); ++k)
+      tasks_of_member_[g.goal.members[k].id] = {g.tasks[k]};
     goals_[g.goal.id] = g.goal;
     engine_->new_goal(std::move(g.goal), now);
   }
+  for (const auto& [id, done] : ended)
+    engine_->cancelled_goal(id, now, done ? "achieved" : "withdrawn");  // no longer a goal either way
 }
 
 void PlanMotivation::apply_cancellations(MotivationContext& c) {
   auto notices = engine_->take_notices();
   for (const auto& n : notices) {
     if (n.kind != "goal_cancelled") continue;
-    const auto it = tasks_of_goal_.find(n.goal);
-    if (it == tasks_of_goal_.end()) continue;
-    for (const TaskId t : it->second) finish(c.workspace(), t, TaskStatus::Cancelled);
-    goals_.erase(it->first);
-    tasks_of_goal_.erase(it);
+    const std::vector<TaskId>* tasks = tasks_of(n.goal);
+    if (tasks == nullptr) continue;
+    for (const TaskId t : *tasks) finish(c.workspace(), t, TaskStatus::Cancelled);
+    // A member ended: its combination is made again, without it, at the next tick.
+    tasks_of_member_.erase(n.goal);
+    if (tasks_of_goal_.erase(n.goal) > 0) goals_.erase(n.goal);
   }
   notices_.insert(notices_.end(), notices.begin(), notices.end());
 }
@@ -269,6 +285,61 @@ void PlanMotivation::withdraw(MotivationContext& c) {
     if (const auto task = c.workspace().find(t); task && task->is_open()) c.recommend(t, Recommendation::Neutral);
   }
   discouraged_.clear();
+  release_set_aside(c);
+}
+
+void PlanMotivation::release_set_aside(MotivationContext& c) {
+  for (const auto& [t, why] : set_aside_) {
+    if (const auto task = c.workspace().find(t); task && task->is_open())
+      c.recommend(t, Recommendation::Neutral, "Plan stands back");
+  }
+  set_aside_.clear();
+}
+
+void PlanMotivation::end_missed_periods(MotivationContext& c, double now) {
+  const Vec2 robot = c.percepts().pose().position;
+  std::vector<std::string> missed;
+  for (const auto& [goal, why] : engine_->suspended()) {
+    const std::vector<TaskId>* tasks = tasks_of(goal);
+    if (tasks == nullptr) continue;
+    for (const TaskId id : *tasks) {
+      const auto t = c.workspace().find(id);
+      const app::TaskType* type = t ? app_.find(t->type) : nullptr;
+      if (type == nullptr || !type->period || !t->is_open()) continue;
+      const auto* start = t->params.get<TimePoint>(type->period->start);
+      const auto place = world_.next_location(*t);
+      if (start == nullptr || now < to_seconds(*start) || (place && world_.is_near(*place, robot))) continue;
+      missed.push_back(goal);
+    }
+  }
+  for (const std::string& goal : missed) {
+    const std::vector<TaskId>* tasks = tasks_of(goal);
+    if (tasks == nullptr) continue;
+    for (const TaskId t : *tasks) finish(c.workspace(), t, TaskStatus::Cancelled);
+    notices_.push_back({now, "goal_cancelled", goal,
+                        fmt::format("goal {} cancelled: it can no longer be met: its period began with the robot "
+                                    "away while it was set aside",
+                                    goal)});
+  }
+}
+
+void PlanMotivation::discourage_set_aside(MotivationContext& c) {
+  std::map<TaskId, std::string> wanted;
+  for (const auto& [goal, why] : engine_->suspended())
+    if (const std::vector<TaskId>* tasks = tasks_of(goal))
+      for (const TaskId t : *tasks) wanted[t] = fmt::format("set aside by the planner: {}", why);
+  TaskWorkspace& dtw = c.workspace();
+  for (const auto& [t, why] : set_aside_) {
+    if (wanted.contains(t)) continue;
+    if (const auto task = dtw.find(t); task && task->is_open())
+      c.recommend(t, Recommendation::Neutral, "taken up again by the planner");
+  }
+  for (const auto& [t, why] : wanted) {
+    const auto task = dtw.find(t);
+    if (!task || !task->is_open()) continue;
+    if (!set_aside_.contains(t)) c.recommend(t, Recommendation::Discourage, why);
+  }
+  set_aside_ = std::move(wanted);
 }
 
 void PlanMotivation::express(MotivationContext& c) {
@@ -278,6 +349,7 @@ void PlanMotivation::express(MotivationContext& c) {
     withdraw(c);
     return;
   }
+  discourage_set_aside(c);
   const std::string& goal = engine_->current()->goal;
   // The task the action's primitive task goes under: the first still open
   // of those its goal stands for (a closed task takes no children).
@@ -348,6 +420,7 @@ void PlanMotivation::tick(MotivationContext& c) {
       withdraw(c);
       if (engine_) engine_->clear();
       tasks_of_goal_.clear();
+      tasks_of_member_.clear();
       goals_.clear();
     }
     return;
@@ -386,6 +459,7 @@ void PlanMotivation::tick(MotivationContext& c) {
   }
   engine_->tick(now);
   apply_cancellations(c);
+  end_missed_periods(c, now.time);
   express(c);
 }
 

@@ -27,6 +27,14 @@ namespace mba {
 // contradict the plan. Switched off, failing or waiting for the planner, it
 // recommends nothing and Select Task leads. While a Recharge is open it
 // stands back: charging beats everything.
+//
+// A goal the planner sets aside (it does not fit with the others now) is
+// not cancelled: Plan discourages its tasks, saying why, so that Select
+// Task and Rest leave them alone while Plan's view stands, and the next
+// call considers it again. Standing back (no plan, stalled, switched off,
+// charging), Plan withdraws those discouragements too: the tasks are the
+// instinctual sources' again. A goal the planner finds can no longer be
+// met ends, cancelled, with the reason in the event log.
 class PlanMotivation final : public Motivation {
  public:
   // Settings (all optional): enabled, engine (builtin | external | a preset),
@@ -76,6 +84,15 @@ class PlanMotivation final : public Motivation {
   [[nodiscard]] std::vector<Task> planned_tasks(const TaskWorkspace& dtw) const;
   // The first still open of the tasks a goal stands for.
   [[nodiscard]] std::optional<Task> open_task_of(const TaskWorkspace& dtw, const std::string& goal) const;
+  // The tasks a goal, or a member of a combined goal, stands for.
+  [[nodiscard]] const std::vector<TaskId>* tasks_of(const std::string& goal) const;
+  // Discourages the tasks of the goals set aside, and no others.
+  void discourage_set_aside(MotivationContext& c);
+  // Ends every discouragement of the goals set aside.
+  void release_set_aside(MotivationContext& c);
+  // Ends the goals set aside whose period began with the robot away: no
+  // plan can meet them any more.
+  void end_missed_periods(MotivationContext& c, double now);
 
   const WorldModel& world_;
   const app::Application& app_;
@@ -88,7 +105,9 @@ class PlanMotivation final : public Motivation {
   std::unique_ptr<planner::Planner> planner_;
   std::unique_ptr<reactive::ReactiveEngine> engine_;
   std::map<std::string, std::vector<TaskId>> tasks_of_goal_;
-  std::map<std::string, reactive::Goal> goals_;  // as last given to the engine
+  std::map<std::string, std::vector<TaskId>> tasks_of_member_;  // members of combined goals, one task each
+  std::map<TaskId, std::string> set_aside_;                     // discouraged, with why
+  std::map<std::string, reactive::Goal> goals_;                 // as last given to the engine
   std::vector<reactive::EngineNotice> notices_;
   TaskId proceed_{};
   TaskId rest_{};

@@ -122,6 +122,12 @@ void RestMotivation::tick(MotivationContext& c) {
         finish(dtw, task.id, TaskStatus::Failed);
         continue;
       }
+      // A task the sources do not select (the planner set it aside) is not
+      // stayed for: the robot goes where the plan says.
+      if (!is_desired(dtw, task.id)) {
+        end_stay(c, task.id, TaskStatus::Cancelled);
+        continue;
+      }
       const auto place = world_.next_location(task);
       if (stay == stays_.end()) {
         // Stays at the place the robot is at run side by side: two Guards

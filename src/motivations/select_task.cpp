@@ -38,7 +38,8 @@ void SelectTask::tick(MotivationContext& c) {
   if (candidates.empty()) {
     for (const app::TaskType& type : world_.application.types) {
       if (type.recipe.empty()) continue;
-      for (Task& t : open_tasks(dtw, type.info.name)) candidates.push_back(std::move(t));
+      for (Task& t : open_tasks(dtw, type.info.name))
+        if (is_desired(dtw, t.id)) candidates.push_back(std::move(t));  // not one the planner set aside
     }
   }
   const Task* best = nullptr;

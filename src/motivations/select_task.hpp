@@ -10,7 +10,8 @@ namespace mba {
 // closest (straight-line distance, walls notwithstanding, which is what gives
 // the paper's Table 1 its oscillations) and submits a ProceedTo there. A
 // Recharge comes before anything else. Time constraints are not its
-// business: that is what the planner adds.
+// business: that is what the planner adds. A task the sources do not select
+// (one the planner set aside, which it discourages) is not pursued.
 //
 // Settings: period (1 s).
 class SelectTask final : public Motivation {

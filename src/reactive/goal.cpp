@@ -33,8 +33,17 @@ pddl::Problem make_problem(const pddl::Domain& domain, const State& state, const
     for (const auto& a : part->goal)
       p.goal.children.push_back(pddl::Condition{.kind = pddl::ConditionKind::Atom, .atom = a});
   }
-  for (const ProblemPart* part : parts)
+  for (const ProblemPart* part : parts) {
     for (const auto& r : part->retracted) std::erase(p.init, r);
+    for (const auto& a : part->adds) {
+      const auto same = std::ranges::find(p.init_values, a.fluent, &pddl::FluentValue::fluent);
+      if (same == p.init_values.end()) {
+        p.init_values.push_back(a);
+      } else {
+        same->value += a.value;
+      }
+    }
+  }
   if (at_top_speed)
     for (const auto& fast : state.at_top_speed)
       for (auto& v : p.init_values)

@@ -25,6 +25,9 @@ struct ProblemPart {
   // robot carrying its message is not free).
   std::vector<pddl::Atom> retracted;
   std::vector<pddl::FluentValue> fluents;
+  // Amounts added to the fluents of the state (and of the other parts):
+  // each message on board adds one to what the robot carries.
+  std::vector<pddl::FluentValue> adds;
   std::vector<TimedFact> timed;
   std::vector<pddl::Atom> goal;  // all of them: what achieved means
 };
@@ -39,6 +42,11 @@ struct Goal {
   // can always wait, and is never given up.
   std::optional<double> deadline;
   ProblemPart part;
+  // A goal that stands for several, met together by one course of action
+  // (Guards at one place whose periods overlap, kept by one stay): the
+  // goals it combines, each of which can be kept alone when the whole
+  // cannot. Empty for a goal of its own.
+  std::vector<Goal> members;
 };
 
 // The state S, as the planner takes it: the world (places, distances), what

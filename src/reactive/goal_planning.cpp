@@ -3,8 +3,10 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <bit>
 #include <ctime>
+#include <map>
+
+#include "reactive/goal_choice.hpp"
 
 namespace mba::reactive {
 namespace {
@@ -17,171 +19,223 @@ std::string names(const std::vector<Goal>& goals) {
   return out.empty() ? "none" : out;
 }
 
-bool has_deadline(const Goal& g) { return g.deadline.has_value(); }
+// A goal with a deadline as the choice sees it: a goal of its own, or one
+// member of a combined goal (`top` its index among the goals with a deadline).
+struct Atom {
+  const Goal* goal = nullptr;
+  std::size_t top = 0;
+};
 
-// Beyond this many goals with a deadline, the sets to keep are not all tried: one is
-// dropped at a time, the least valuable first.
-constexpr std::size_t kExhaustiveTimed = 6;
+// One call of plan_for_goals: its planner calls and what they found.
+class GoalPlanning {
+ public:
+  GoalPlanning(const pddl::Domain& domain, planner::Planner& planner, const GoalPlanningRequest& request,
+               std::stop_token stop)
+      : domain_(domain), planner_(planner), request_(request), stop_(std::move(stop)) {
+    has_fast_ = !request.at_top_speed && !request.now.at_top_speed.empty();
+    if (has_fast_) speed_note_ = " even at the robot's top speed";
+    alone_note_ =
+        has_fast_ ? "no plan reaches it, even alone and at the robot's top speed" : "no plan reaches it, even alone";
+    for (const Goal& g : request.goals) (g.deadline ? timed_ : patient_).push_back(&g);
+  }
 
-// The sets of goals with a deadline to try keeping, best first: the highest sum of
-// priorities, then the most goals, then the set that frees the robot
-// soonest (its last deadline earliest: as in interval scheduling, it
-// leaves the most room for what is requested next), then those requested
-// earliest. Each is a bit mask over `timed`; the full set and the empty one
-// are left out.
-std::vector<unsigned> keep_orders(const std::vector<Goal>& timed) {
-  const unsigned full = (1U << timed.size()) - 1U;
-  std::vector<unsigned> masks;
-  for (unsigned m = 1; m < full; ++m) masks.push_back(m);
-  const auto value = [&](unsigned m) {
-    double v = 0.0;
-    for (std::size_t i = 0; i < timed.size(); ++i)
-      if ((m >> i & 1U) != 0U) v += timed[i].priority;
-    return v;
-  };
-  const auto frees_at = [&](unsigned m) {
-    double end = 0.0;
-    for (std::size_t i = 0; i < timed.size(); ++i)
-      if ((m >> i & 1U) != 0U) end = std::max(end, *timed[i].deadline);
-    return end;
-  };
-  // Earliest requested first: the mask whose lowest differing bit is set.
-  const auto earlier = [](unsigned a, unsigned b) {
-    const unsigned differ = a ^ b;
-    return differ != 0U && (a & (differ & (~differ + 1U))) != 0U;
-  };
-  std::ranges::stable_sort(masks, [&](unsigned a, unsigned b) {
-    const double va = value(a);
-    const double vb = value(b);
-    if (va != vb) return va > vb;
-    if (std::popcount(a) != std::popcount(b)) return std::popcount(a) > std::popcount(b);
-    if (frees_at(a) != frees_at(b)) return frees_at(a) < frees_at(b);
-    return earlier(a, b);
-  });
-  return masks;
-}
+  GoalPlan run() {
+    const bool all_first = !request_.known_conflict || timed_.empty();
+    if (all_first && (plan_with_either_speed(request_.goals, true) || gave_up())) return finish();
+    if (timed_.empty()) return stuck();
+    std::vector<Atom> atoms = atoms_to_choose();
+    std::vector<ChoiceItem> items;
+    for (const Atom& a : atoms)
+      items.push_back({a.goal->priority, *a.goal->deadline, a.goal == timed_[a.top] ? -1 : static_cast<int>(a.top)});
+    const GoalChoice choice = choose_goals(
+        items,
+        [&](ItemSet set) -> std::optional<Fit> {
+          const Fit fit = fit_of(goals_of(atoms, set), false);
+          if (gave_up()) return std::nullopt;
+          return fit;
+        },
+        kExactChoice);
+    if (choice.gave_up) return finish();
+    out_.exact_choice = choice.exact;
+    const std::vector<Goal> kept = goals_of(atoms, choice.keep);
+    for (std::size_t i = 0; i < atoms.size(); ++i) {
+      const ItemSet b = ItemSet{1} << i;
+      if ((choice.unreachable & b) != 0)
+        out_.unreachable.push_back({*atoms[i].goal, alone_note_});
+      else if ((choice.keep & b) == 0)
+        out_.suspended.push_back(
+            {*atoms[i].goal, fmt::format("it cannot be met together with {}{}", names(kept), speed_note_)});
+    }
+    return plan_kept_with_the_patient(kept);
+  }
+
+ private:
+  bool gave_up() const { return out_.planner_failed || out_.cancelled; }
+
+  // One call; nullopt when the planner itself failed or was cancelled.
+  std::optional<planner::PlanResult> attempt(bool fast, const std::vector<Goal>& subset) {
+    const pddl::Problem problem = make_problem(domain_, request_.now, subset, fast || request_.at_top_speed);
+    planner::PlanRequest call{&domain_, &problem, request_.time_limit, request_.anytime, request_.max_expansions};
+    planner::PlanResult r = planner_.plan(call, stop_);
+    ++out_.calls;
+    if (!r.has_plan()) ++out_.failures;
+    if (r.status == planner::PlanStatus::Cancelled) {
+      out_.cancelled = true;
+      return std::nullopt;
+    }
+    if (r.status == planner::PlanStatus::Failed) {
+      out_.planner_failed = true;
+      out_.summary = r.message;
+      return std::nullopt;
+    }
+    return r;
+  }
+
+  void adopt(planner::PlanResult& r, const std::vector<Goal>& subset, bool at_top_speed) {
+    out_.found = true;
+    out_.at_top_speed = at_top_speed;
+    out_.plan = std::move(*r.plan);
+    out_.makespan = r.makespan;
+    out_.kept = subset;
+    out_.summary = fmt::format("{} steps for {}, makespan {:.1f} s ({}{})", out_.plan.steps.size(), names(out_.kept),
+                               out_.makespan, planner::to_string(r.status), at_top_speed ? ", at top speed" : "");
+  }
+
+  bool plan_with_either_speed(const std::vector<Goal>& subset, bool keep) { return fit_of(subset, keep) != Fit::No; }
+
+  // How a plan meets `subset`: at the average speed, else at the top speed;
+  // adopted when `keep` (a check of the choice only looks).
+  Fit fit_of(const std::vector<Goal>& subset, bool keep) {
+    std::vector<std::string> ids;
+    for (const Goal& g : subset) ids.push_back(g.id);
+    std::ranges::sort(ids);
+    if (const auto it = looked_.find(ids); it != looked_.end() && (!keep || it->second == Fit::No)) return it->second;
+    const Fit fit = fit_now(subset, keep);
+    if (!gave_up()) looked_[ids] = fit;
+    return fit;
+  }
+
+  Fit fit_now(const std::vector<Goal>& subset, bool keep) {
+    if (subset.empty()) {
+      if (keep) {
+        out_.found = true;
+        out_.summary = "no goal left";
+      }
+      return Fit::Yes;
+    }
+    for (const bool fast : {false, true}) {
+      if (fast && (!has_fast_ || gave_up())) break;
+      auto r = attempt(fast, subset);
+      if (!r || !r->has_plan()) continue;
+      if (keep) adopt(*r, subset, fast);
+      return fast ? Fit::OnlyAtTopSpeed : Fit::Yes;
+    }
+    return Fit::No;
+  }
+
+  // The goals with a deadline to choose among, as atoms; the goal of a
+  // failed action (its whole combination) is set aside first.
+  std::vector<Atom> atoms_to_choose() {
+    std::vector<Atom> atoms;
+    for (std::size_t t = 0; t < timed_.size(); ++t) {
+      const Goal& g = *timed_[t];
+      const bool failed =
+          request_.drop_first && (g.id == *request_.drop_first ||
+                                  std::ranges::find(g.members, *request_.drop_first, &Goal::id) != g.members.end());
+      if (failed) {
+        out_.suspended.push_back({g, request_.drop_reason});
+        continue;
+      }
+      if (g.members.empty()) atoms.push_back({&g, t});
+      for (const Goal& m : g.members) atoms.push_back({&m, t});
+    }
+    return atoms;
+  }
+
+  // The goals with a deadline a set of atoms makes: a combined goal whole
+  // when all its members are in, the member alone when one is.
+  std::vector<Goal> goals_of(const std::vector<Atom>& atoms, ItemSet set) const {
+    std::vector<Goal> out;
+    for (std::size_t t = 0; t < timed_.size(); ++t) {
+      std::vector<const Goal*> in;
+      std::size_t of = 0;
+      for (std::size_t i = 0; i < atoms.size(); ++i) {
+        if (atoms[i].top != t) continue;
+        ++of;
+        if ((set & (ItemSet{1} << i)) != 0) in.push_back(atoms[i].goal);
+      }
+      if (in.empty()) continue;
+      if (in.size() == of) {
+        out.push_back(*timed_[t]);
+      } else {
+        for (const Goal* g : in) out.push_back(*g);
+      }
+    }
+    return out;
+  }
+
+  // The kept goals with those without a deadline, in the order the goals
+  // came; those wait for a later call when no plan fits them in yet.
+  GoalPlan plan_kept_with_the_patient(const std::vector<Goal>& kept) {
+    std::vector<Goal> subset;
+    for (const Goal& g : request_.goals) {
+      const bool in = !g.deadline || std::ranges::find(kept, g.id, &Goal::id) != kept.end();
+      if (in) subset.push_back(g);
+    }
+    for (const Goal& g : kept)
+      if (std::ranges::find(subset, g.id, &Goal::id) == subset.end()) subset.push_back(g);  // a member alone
+    if (plan_with_either_speed(subset, true) || gave_up()) return finish();
+    std::vector<Goal> patient;
+    for (const Goal* g : patient_) patient.push_back(*g);
+    if (!patient.empty()) {
+      const bool plannable = plan_with_either_speed(patient, false);
+      if (gave_up()) return finish();
+      if (!plannable) return stuck();
+    }
+    if (plan_with_either_speed(kept, true)) {
+      out_.summary += fmt::format("; {} wait: no plan fits them in yet", names(patient));
+    } else if (!gave_up() && kept.empty()) {
+      out_.summary = "no goal can be met";
+    }
+    return finish();
+  }
+
+  GoalPlan stuck() {
+    out_.stuck = true;
+    out_.suspended.clear();  // the goals with a deadline are not what stands in the way
+    out_.unreachable.clear();
+    std::vector<Goal> patient;
+    for (const Goal* g : patient_) patient.push_back(*g);
+    out_.summary = fmt::format("no plan for {}, which have no deadline: the state or the planner is at fault",
+                               patient.empty() ? "the goals with a deadline" : names(patient));
+    return finish();
+  }
+
+  GoalPlan finish() {
+    if (!out_.found && out_.summary.empty()) out_.summary = out_.cancelled ? "cancelled by a newer event" : "no plan";
+    out_.cpu_seconds = cpu_now() - cpu_start_;
+    return std::move(out_);
+  }
+
+  const pddl::Domain& domain_;
+  planner::Planner& planner_;
+  const GoalPlanningRequest& request_;
+  std::stop_token stop_;
+  bool has_fast_ = false;
+  std::string speed_note_;
+  std::string alone_note_;
+  std::map<std::vector<std::string>, Fit> looked_;  // the checks' answers, by the goals' ids
+  std::vector<const Goal*> timed_;
+  std::vector<const Goal*> patient_;
+  GoalPlan out_;
+  double cpu_start_ = cpu_now();
+};
 
 }  // namespace
 
 GoalPlan plan_for_goals(const pddl::Domain& domain, planner::Planner& planner, const GoalPlanningRequest& request,
                         std::stop_token stop) {
-  GoalPlan out;
-  const double cpu_start = cpu_now();
-  const bool has_fast = !request.at_top_speed && !request.now.at_top_speed.empty();
-  // One call; nullopt when the planner itself failed or was cancelled.
-  const auto attempt = [&](bool fast, const std::vector<Goal>& subset) -> std::optional<planner::PlanResult> {
-    const pddl::Problem problem = make_problem(domain, request.now, subset, fast || request.at_top_speed);
-    planner::PlanRequest call{&domain, &problem, request.time_limit, request.anytime, request.max_expansions};
-    planner::PlanResult r = planner.plan(call, stop);
-    ++out.calls;
-    if (!r.has_plan()) ++out.failures;
-    if (r.status == planner::PlanStatus::Cancelled) {
-      out.cancelled = true;
-      return std::nullopt;
-    }
-    if (r.status == planner::PlanStatus::Failed) {
-      out.planner_failed = true;
-      out.summary = r.message;
-      return std::nullopt;
-    }
-    return r;
-  };
-  const auto adopt = [&](planner::PlanResult& r, std::vector<Goal> subset, bool at_top_speed) {
-    out.found = true;
-    out.at_top_speed = at_top_speed;
-    out.plan = std::move(*r.plan);
-    out.makespan = r.makespan;
-    out.kept = std::move(subset);
-    out.summary = fmt::format("{} steps for {}, makespan {:.1f} s ({}{})", out.plan.steps.size(), names(out.kept),
-                              out.makespan, planner::to_string(r.status), at_top_speed ? ", at top speed" : "");
-  };
-  const auto gave_up = [&] { return out.planner_failed || out.cancelled; };
-  const auto finish = [&] {
-    if (!out.found && out.summary.empty()) out.summary = out.cancelled ? "cancelled by a newer event" : "no plan";
-    out.cpu_seconds = cpu_now() - cpu_start;
-    return out;
-  };
-  // The plan for `subset`: at the average speed, else at the top speed.
-  const auto try_both = [&](const std::vector<Goal>& subset) {
-    if (subset.empty()) {
-      out.found = true;
-      out.summary = "no goal left";
-      return true;
-    }
-    if (auto r = attempt(false, subset); r && r->has_plan()) {
-      adopt(*r, subset, false);
-    } else if (!gave_up() && has_fast) {
-      if (r = attempt(true, subset); r && r->has_plan()) adopt(*r, subset, true);
-    }
-    return out.found;
-  };
-  const auto speed_note = has_fast ? std::string{" even at the robot's top speed"} : std::string{};
-
-  if (try_both(request.goals) || gave_up()) return finish();
-  std::vector<Goal> patient;
-  std::vector<Goal> timed;
-  for (const Goal& g : request.goals) (has_deadline(g) ? timed : patient).push_back(g);
-  // Only goals with a deadline can be out of reach; without them there must be a plan.
-  const auto stuck = [&] {
-    out.stuck = true;
-    out.summary = fmt::format("no plan for {}, which have no deadline: the state or the planner is at fault",
-                              patient.empty() ? "the goals with a deadline" : names(patient));
-    return finish();
-  };
-  if (timed.empty()) return stuck();
-  // The goals without a deadline and `kept`, in the order the goals came.
-  const auto with = [&](const std::vector<Goal>& kept) {
-    std::vector<Goal> subset;
-    for (const Goal& g : request.goals)
-      if (!has_deadline(g) || std::ranges::find(kept, g.id, &Goal::id) != kept.end()) subset.push_back(g);
-    return subset;
-  };
-  const auto drop = [&](const Goal& g, std::string reason) { out.dropped.push_back({g, std::move(reason)}); };
-  if (request.drop_first) {
-    const auto it = std::ranges::find(timed, *request.drop_first, &Goal::id);
-    if (it != timed.end()) {
-      drop(*it, request.drop_reason);
-      timed.erase(it);
-      if (try_both(with(timed)) || gave_up()) return finish();
-    }
-  }
-  if (!patient.empty()) {
-    const auto r = attempt(has_fast, patient);
-    if (gave_up()) return finish();
-    if (!r->has_plan()) {
-      out.dropped.clear();  // the goals with a deadline are not what stands in the way
-      return stuck();
-    }
-  }
-  if (timed.size() <= kExhaustiveTimed) {
-    for (const unsigned mask : keep_orders(timed)) {
-      std::vector<Goal> kept;
-      std::vector<Goal> left;
-      for (std::size_t i = 0; i < timed.size(); ++i) ((mask >> i & 1U) != 0U ? kept : left).push_back(timed[i]);
-      const std::vector<Goal> subset = with(kept);
-      if (!try_both(subset)) {
-        if (gave_up()) return finish();
-        continue;
-      }
-      for (const Goal& g : left) drop(g, fmt::format("it cannot be met together with {}{}", names(subset), speed_note));
-      return finish();
-    }
-  } else {
-    // The least valuable first; among equals, the latest requested.
-    while (timed.size() > 1) {
-      std::size_t least = timed.size() - 1;
-      for (std::size_t i = timed.size(); i-- > 0;)
-        if (timed[i].priority < timed[least].priority) least = i;
-      const Goal g = timed[least];
-      timed.erase(timed.begin() + static_cast<std::ptrdiff_t>(least));
-      drop(g, fmt::format("it is among the least valuable and no plan meets the others with it{}", speed_note));
-      if (try_both(with(timed)) || gave_up()) return finish();
-    }
-  }
-  // No goal with a deadline can be kept with the others.
-  for (const Goal& g : timed) drop(g, fmt::format("no plan reaches it{}", speed_note));
-  if (try_both(patient) && patient.empty()) out.summary = "no goal can be met";
-  return finish();
+  return GoalPlanning(domain, planner, request, std::move(stop)).run();
 }
 
 }  // namespace mba::reactive

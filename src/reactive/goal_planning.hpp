@@ -18,19 +18,28 @@ struct DroppedGoal {
 };
 
 // The answer to "plan for these goals from this state", when not every goal
-// can be met: the most valuable set that can, and the others with why.
+// can be met: the most valuable set that can, the others set aside with why,
+// and those that no plan meets even alone.
 struct GoalPlan {
   bool found = false;
-  bool planner_failed = false;  // it could not run or answer: nothing is dropped then
+  bool planner_failed = false;  // it could not run or answer: nothing is set aside then
   bool cancelled = false;
   // No plan even for the goals without a deadline alone: the state or the
-  // planner is at fault, not the goals, and nothing is dropped.
+  // planner is at fault, not the goals, and nothing is set aside.
   bool stuck = false;
   bool at_top_speed = false;  // the plan holds only if the robot goes at its top speed
   pddl::Plan plan;
   double makespan = 0.0;
+  // What the plan is for: goals, or members of a combined goal kept alone.
   std::vector<Goal> kept;
-  std::vector<DroppedGoal> dropped;
+  // Goals (or members) that do not fit with the kept ones now: they stay
+  // goals, and the next call considers them again with the others.
+  std::vector<DroppedGoal> suspended;
+  // Goals (or members) that no plan meets even alone: they can no longer be met.
+  std::vector<DroppedGoal> unreachable;
+  // Whether the kept set was chosen among all the sets (false past
+  // kExactChoice goals with a deadline: a greedy choice).
+  bool exact_choice = true;
   int calls = 0;
   int failures = 0;  // calls that gave no plan
   double cpu_seconds = 0.0;
@@ -43,23 +52,33 @@ struct GoalPlanningRequest {
   bool at_top_speed = false;
   std::vector<Goal> goals;
   // Algorithm 1: when the plan cannot be mended after an action failed or
-  // timed out, the goal that action served goes first.
+  // timed out, the goal that action served is set aside first.
   std::optional<std::string> drop_first;
-  std::string drop_reason = "its action failed and no plan reaches it any more";
+  std::string drop_reason = "its action failed and no plan meets it with the others now";
   std::chrono::milliseconds time_limit{5000};
   std::size_t max_expansions = 0;
   bool anytime = true;
+  // Some goals did not fit at the last call: the choice is made at once,
+  // without first trying every goal together.
+  bool known_conflict = false;
 };
 
+// Up to this many goals with a deadline (members of combined goals each
+// counted), the set to keep is chosen exactly (goal_choice.hpp).
+inline constexpr std::size_t kExactChoice = 10;
+
 // Plans for all the goals at the average speed, then at the top speed. If
-// neither gives a plan, some goals with a deadline cannot be met:
-// `drop_first` (the goal of an action that failed) goes first if it has a
-// deadline, then the most valuable set of the others that a plan meets is
-// kept (the highest sum of priorities, then the most goals, then the set
-// whose last deadline comes first, then the earliest requested), and the
-// rest are dropped, each with its reason. A goal without a deadline is
-// never dropped, only planned after the rest; when not even those alone
-// can be planned, nothing is dropped and the result is `stuck`.
+// neither gives a plan, some goals with a deadline cannot be met together:
+// `drop_first` (the goal of an action that failed) is set aside first, and
+// among the others the set to keep is chosen by choose_goals over the goals
+// with a deadline alone (the goals without one never force one out: they
+// go after, around or between them); the others are set aside, each with
+// its reason, and those no plan meets even alone are unreachable. A
+// combined goal is kept whole or as one of its members. Then the kept ones
+// are planned with the goals without a deadline; when no plan fits those in
+// yet, the plan is for the kept ones and the rest wait for the next call.
+// When not even the goals without a deadline alone can be planned, nothing
+// is set aside and the result is `stuck`.
 GoalPlan plan_for_goals(const pddl::Domain& domain, planner::Planner& planner, const GoalPlanningRequest& request,
                         std::stop_token stop);
 

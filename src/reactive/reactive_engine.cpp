@@ -40,6 +40,7 @@ namespace {
 GoalPlanningRequest improvement_of(GoalPlanningRequest job, const GoalPlan& quick) {
   job.goals = quick.kept;
   job.drop_first.reset();
+  job.known_conflict = false;
   job.anytime = true;
   // A first plan that holds only at the top speed is improved at it.
   if (quick.at_top_speed) job.at_top_speed = true;
@@ -69,6 +70,7 @@ void ReactiveEngine::cancel_call() {
 void ReactiveEngine::clear() {
   cancel_call();
   goals_.clear();
+  suspended_.clear();
   plan_.clear();
   index_ = 0;
   progress();
@@ -106,9 +108,15 @@ void ReactiveEngine::request(const std::string& reason, const State& now, std::o
   auto call = std::make_unique<Call>();
   call->reason = reason;
   call->requested_at = now.time;
-  GoalPlanningRequest job{
-      now,  false, goals_, std::move(drop_first), std::move(drop_reason), options_.time_limit, options_.max_expansions,
-      false};
+  GoalPlanningRequest job{now,
+                          false,
+                          goals_,
+                          std::move(drop_first),
+                          std::move(drop_reason),
+                          options_.time_limit,
+                          options_.max_expansions,
+                          false,
+                          !suspended_.empty()};
   const bool improve = options_.anytime;
   if (options_.threaded) {
     Call* target = call.get();
@@ -140,7 +148,56 @@ void ReactiveEngine::request(const std::string& reason, const State& now, std::o
   call_ = std::move(call);
 }
 
-void ReactiveEngine::adopt(const GoalPlan& r, const std::string& reason, double origin, double now) {
+const Goal* ReactiveEngine::find_goal(const std::string& id) const {
+  for (const Goal& g : goals_) {
+    if (g.id == id) return &g;
+    for (const Goal& m : g.members)
+      if (m.id == id) return &m;
+  }
+  return nullptr;
+}
+
+void ReactiveEngine::take_choice(const GoalPlan& r, double now) {
+  // What the call was asked may have ended meanwhile (its window closed).
+  for (const auto& u : r.unreachable) {
+    if (find_goal(u.goal.id) == nullptr) continue;
+    std::erase_if(goals_, [&](const Goal& g) { return g.id == u.goal.id; });
+    suspended_.erase(u.goal.id);
+    notices_.push_back({now, "goal_cancelled", u.goal.id,
+                        fmt::format("goal {} cancelled: it can no longer be met: {}", u.goal.id, u.reason)});
+  }
+  std::map<std::string, std::string> now_suspended;
+  for (const auto& d : r.suspended) {
+    if (find_goal(d.goal.id) == nullptr) continue;
+    now_suspended[d.goal.id] = d.reason;
+    if (!suspended_.contains(d.goal.id))
+      notices_.push_back({now, "goal_suspended", d.goal.id, fmt::format("goal {} set aside: {}", d.goal.id, d.reason)});
+  }
+  for (const auto& [id, why] : suspended_) {
+    if (now_suspended.contains(id) || find_goal(id) == nullptr) continue;
+    notices_.push_back({now, "goal_resumed", id, fmt::format("goal {} taken up again: a plan meets it now", id)});
+  }
+  suspended_ = std::move(now_suspended);
+}
+
+void ReactiveEngine::end_closed(double now) {
+  for (auto it = suspended_.begin(); it != suspended_.end();) {
+    const Goal* g = find_goal(it->first);
+    if (g == nullptr || !g->deadline || now <= *g->deadline) {
+      ++it;
+      continue;
+    }
+    const std::string id = it->first;
+    it = suspended_.erase(it);
+    std::erase_if(goals_, [&](const Goal& top) { return top.id == id; });
+    notices_.push_back({now, "goal_cancelled", id,
+                        fmt::format("goal {} cancelled: it can no longer be met: its window closed while it was "
+                                    "set aside",
+                                    id)});
+  }
+}
+
+void ReactiveEngine::adopt(const GoalPlan& r, const std::string& reason, double origin, double now, bool improvement) {
   calls_ += r.calls;
   failures_ += r.failures;
   notices_.push_back({now, "planner_call", "", fmt::format("{}: {}", reason, r.summary)});
@@ -157,10 +214,8 @@ void ReactiveEngine::adopt(const GoalPlan& r, const std::string& reason, double 
     stall("no plan for goals that have no deadline", now);
     return;
   }
-  for (const auto& d : r.dropped) {
-    std::erase_if(goals_, [&](const Goal& g) { return g.id == d.goal.id; });
-    notices_.push_back({now, "goal_cancelled", d.goal.id, fmt::format("goal {} cancelled: {}", d.goal.id, d.reason)});
-  }
+  // An improvement plans for the kept goals only: what is set aside stands.
+  if (!improvement) take_choice(r, now);
   if (!r.found) {
     plan_.clear();
     index_ = 0;
@@ -168,7 +223,9 @@ void ReactiveEngine::adopt(const GoalPlan& r, const std::string& reason, double 
   }
   // The plan's times are those of the state it was made from; the robot is
   // behind it by the latency, which the projection and timeouts allow for.
-  plan_ = to_actions(r.plan, origin, goals_);
+  plan_ = to_actions(r.plan, origin, r.kept);
+  planned_for_.clear();
+  for (const Goal& g : r.kept) planned_for_.push_back(g.id);
   plan_at_top_speed_ = r.at_top_speed;
   index_ = 0;
   current_since_ = now;
@@ -188,7 +245,11 @@ void ReactiveEngine::update_goal(Goal goal) {
 }
 
 void ReactiveEngine::cancelled_goal(const std::string& id, const State& now, const std::string& why) {
-  if (std::erase_if(goals_, [&](const Goal& g) { return g.id == id; }) == 0) return;
+  const auto it = std::ranges::find(goals_, id, &Goal::id);
+  if (it == goals_.end()) return;
+  suspended_.erase(id);
+  for (const Goal& m : it->members) suspended_.erase(m.id);
+  goals_.erase(it);
   progress();
   request(fmt::format("goal {} {}", id, why), now);
 }
@@ -217,6 +278,7 @@ void ReactiveEngine::sensed(const State& now, const State& projected) {
 }
 
 void ReactiveEngine::tick(const State& now) {
+  end_closed(now.time);
   if (call_) {
     std::optional<GoalPlan> quick;
     std::optional<GoalPlan> improved;
@@ -241,7 +303,7 @@ void ReactiveEngine::tick(const State& now) {
     double makespan = kNoPlan;
     if (quick) {
       makespan = quick->found ? quick->makespan : kNoPlan;
-      adopt(*quick, reason, origin, now.time);
+      adopt(*quick, reason, origin, now.time, false);
     }
     if (improved) {
       const bool better = improved->found && improved->makespan < makespan - 1e-6 && !plan_.empty();
@@ -250,7 +312,7 @@ void ReactiveEngine::tick(const State& now) {
       if (better || !quick) {
         improved->calls = 0;
         improved->failures = 0;
-        adopt(*improved, reason + " (improved)", origin, now.time);
+        adopt(*improved, reason + " (improved)", origin, now.time, true);
       }
     }
     return;
@@ -262,12 +324,16 @@ void ReactiveEngine::tick(const State& now) {
   if (now.time > deadline && !missed(*a, now.time, "timed out"))
     request(fmt::format("action {} timed out ({:.0f} s, {:.0f} s planned)", a->describe(), now.time - current_since_,
                         a->duration),
-            now, a->goal, "its action timed out and no plan reaches it any more");
+            now, a->goal, "its action timed out and no plan meets it with the others now");
 }
 
 bool ReactiveEngine::projection_valid(const State& projected) const {
   if (current() == nullptr) return true;
-  const pddl::Problem problem = make_problem(domain_, projected, goals_);
+  // The goals the plan is for, as they are now (a stage done moves them on).
+  std::vector<Goal> planned;
+  for (const std::string& id : planned_for_)
+    if (const Goal* g = find_goal(id)) planned.push_back(*g);
+  const pddl::Problem problem = make_problem(domain_, projected, planned);
   // The rest of the plan, each step no earlier than planned and after the
   // one before it, and as long as the domain makes it from there: a charge
   // from more battery than planned is shorter.

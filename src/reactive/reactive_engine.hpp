@@ -39,8 +39,10 @@ struct EngineOptions {
 // What the engine did, for the event log.
 struct EngineNotice {
   double time = 0.0;
-  std::string kind;  // "planner_call", "goal_cancelled", "plan_invalid", "plan_stalled", "planner_stuck"
-  std::string goal;  // for goal_cancelled
+  // "planner_call", "goal_suspended", "goal_resumed", "goal_cancelled",
+  // "plan_invalid", "plan_stalled", "planner_stuck"
+  std::string kind;
+  std::string goal;  // for goal_suspended, goal_resumed, goal_cancelled
   std::string text;
 };
 
@@ -51,6 +53,12 @@ struct EngineNotice {
 // starts a call, whose result arrives later (after the stated latency, or
 // when its thread finishes), and a newer event cancels a call still running.
 // Until a result arrives the previous plan stands.
+//
+// A goal that does not fit with the others is not cancelled: it is
+// suspended (set aside, with why), stays among the goals, and every later
+// call considers it again with the others. A goal ends here only when it
+// can no longer be met: no plan reaches it even alone, or its window
+// closed while it was set aside ("goal_cancelled").
 class ReactiveEngine {
  public:
   ReactiveEngine(const pddl::Domain& domain, planner::Planner& planner, EngineOptions options = {});
@@ -87,6 +95,8 @@ class ReactiveEngine {
   [[nodiscard]] const PlannedAction* current() const;
   [[nodiscard]] const std::vector<PlannedAction>& plan() const { return plan_; }
   [[nodiscard]] const std::vector<Goal>& goals() const { return goals_; }
+  // The goals (or members of combined goals) set aside, by id, with why.
+  [[nodiscard]] const std::map<std::string, std::string>& suspended() const { return suspended_; }
   [[nodiscard]] bool planning() const { return call_ != nullptr; }
   [[nodiscard]] bool stalled() const { return stalled_; }
   [[nodiscard]] int calls() const { return calls_; }
@@ -97,9 +107,15 @@ class ReactiveEngine {
   struct Call;
 
   void request(const std::string& reason, const State& now, std::optional<std::string> drop_first = {},
-               std::string drop_reason = "its action failed and no plan reaches it any more");
+               std::string drop_reason = "its action failed and no plan meets it with the others now");
   void cancel_call();
-  void adopt(const GoalPlan& result, const std::string& reason, double origin, double now);
+  // `improvement`: the anytime plan for a first plan's kept goals.
+  void adopt(const GoalPlan& result, const std::string& reason, double origin, double now, bool improvement);
+  // What a call that chose among the goals set aside, resumed and ended.
+  void take_choice(const GoalPlan& result, double now);
+  // Goals set aside whose window has closed: they can no longer be met.
+  void end_closed(double now);
+  [[nodiscard]] const Goal* find_goal(const std::string& id) const;
   bool projection_valid(const State& projected) const;
   // An action failed or timed out: true when that stalls the plan.
   bool missed(const PlannedAction& a, double now, const std::string& how);
@@ -109,6 +125,8 @@ class ReactiveEngine {
   planner::Planner& planner_;
   EngineOptions options_;
   std::vector<Goal> goals_;
+  std::map<std::string, std::string> suspended_;
+  std::vector<std::string> planned_for_;  // the goals of the plan, by id
   std::vector<PlannedAction> plan_;
   std::size_t index_ = 0;
   double current_since_ = 0.0;

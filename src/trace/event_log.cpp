@@ -65,6 +65,7 @@ void EventLog::on_task_event(const TaskEvent& e) {
       line["by"] = workspace_.sources().info(e.recommender).name;
       line["value"] = value_of(e.recommendation);
       line["previous"] = value_of(e.previous_recommendation);
+      if (!e.reason.empty()) line["reason"] = e.reason;
       break;
   }
   write_line(std::move(line));

@@ -83,27 +83,37 @@ TEST_F(TaskGoals, AGuardTheRobotHoldsLastsWhatRemainsOfItsPeriod) {
   EXPECT_EQ(early[0].goal.part.timed[0].at, 290.0) << "before its window opens, the robot there holds nothing yet";
 }
 
-TEST_F(TaskGoals, GuardsOverlappingAtOnePlaceArePlannedAsOne) {
+TEST_F(TaskGoals, GuardsOverlappingAtOnePlaceArePlannedAsOneAndEachAlone) {
   const auto g = goals({guard_task(4, "p2", 30, 60, "g1"), guard_task(5, "p2", 60, 60, "g2"),
                         guard_task(6, "p3", 60, 60, "g3"), guard_task(7, "p2", 500, 60, "g4")},
                        0);
   ASSERT_EQ(g.size(), 3U);
-  EXPECT_EQ(g[0].goal.id, "g1");
+  EXPECT_EQ(g[0].goal.id, "g1-g2");
   EXPECT_THAT(g[0].tasks, ::testing::ElementsAre(TaskId{4}, TaskId{5}));
   EXPECT_EQ(g[0].goal.part.fluents[0].value, 90.0) << "from 30 s to 120 s";
   EXPECT_EQ(g[0].goal.deadline, 120.0);
+  // Each member as it would be planned alone, for when the whole does not fit.
+  ASSERT_EQ(g[0].goal.members.size(), 2U);
+  EXPECT_EQ(g[0].goal.members[0].id, "g1");
+  EXPECT_EQ(g[0].goal.members[0].part.fluents[0].value, 60.0);
+  EXPECT_EQ(g[0].goal.members[0].deadline, 90.0);
+  EXPECT_EQ(g[0].goal.members[1].id, "g2");
+  EXPECT_EQ(g[0].goal.members[1].deadline, 120.0);
+  EXPECT_TRUE(g[1].goal.members.empty());
   EXPECT_EQ(g[1].goal.id, "g3") << "at another place";
   EXPECT_EQ(g[2].goal.id, "g4") << "later: no overlap";
 }
 
-TEST_F(TaskGoals, AMessageOnBoardIsCarriedAndTheRobotIsNotFree) {
+TEST_F(TaskGoals, MessagesOnBoardAreCarriedEachAddingOneToWhatTheRobotCarries) {
   const auto g = goals({delivery_task(3, "p3", "p8", "give", "msg1"), delivery_task(4, "p1", "p2", "give", "msg2")}, 0);
   ASSERT_EQ(g.size(), 2U);
-  EXPECT_THAT(g[0].goal.part.facts, ::testing::Contains(pddl::Atom{"carrying", {"r", "msg1"}}));
-  EXPECT_THAT(g[0].goal.part.retracted, ::testing::ElementsAre(pddl::Atom{"free", {"r"}}));
   EXPECT_FALSE(g[0].goal.deadline) << "a delivery can always wait";
-  EXPECT_THAT(g[1].goal.part.facts, ::testing::Contains(pddl::Atom{"message-at", {"msg2", "p1"}}))
-      << "one message at a time on board for the planner: the second is planned from its start";
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_THAT(g[i].goal.part.facts, ::testing::Contains(pddl::Atom{"carrying", {"r", i == 0 ? "msg1" : "msg2"}}));
+    ASSERT_EQ(g[i].goal.part.adds.size(), 1U);
+    EXPECT_EQ(g[i].goal.part.adds[0].fluent, (pddl::Atom{"carried", {"r"}}));
+    EXPECT_EQ(g[i].goal.part.adds[0].value, 1.0);
+  }
 }
 
 TEST_F(TaskGoals, ARequestIdThatIsNoPlainNameOrIsTakenGivesAnObjectNameOfItsOwn) {
@@ -131,6 +141,7 @@ TEST_F(TaskGoals, TheFileMakesTheProblemThePaperDomainFixturesWrite) {
 
   const nav::DistanceTable table(costs, places.waypoints);
   paper::RobotWorld world{table.names(), {}, 0.4, 5.0};
+  world.capacity = app.constants.at("message_capacity");
   for (std::size_t i = 0; i < table.size(); ++i) {
     world.distances.emplace_back();
     for (std::size_t j = 0; j < table.size(); ++j)

@@ -100,7 +100,7 @@ set_tests_properties(cli.plan_small PROPERTIES PASS_REGULAR_EXPRESSION
 add_test(NAME cli.plan_bad_input COMMAND ${_mba} plan ${_domain} ${_domain})
 set_tests_properties(cli.plan_bad_input PROPERTIES WILL_FAIL TRUE)
 add_test(NAME cli.plan_bad_input_says_where COMMAND ${_mba} plan ${_domain} ${_domain})
-set_tests_properties(cli.plan_bad_input_says_where PROPERTIES PASS_REGULAR_EXPRESSION "domain.pddl:13:9: expected \\(problem NAME\\)")
+set_tests_properties(cli.plan_bad_input_says_where PROPERTIES PASS_REGULAR_EXPRESSION "domain.pddl:14:9: expected \\(problem NAME\\)")
 add_test(NAME cli.validate_good COMMAND ${_mba} validate ${_domain} ${_examples}/small.pddl ${_examples}/small.plan)
 set_tests_properties(cli.validate_good PROPERTIES PASS_REGULAR_EXPRESSION "^valid: makespan 150.020000, metric 150.080000")
 add_test(NAME cli.validate_wrong COMMAND ${_mba} validate ${_domain} ${_examples}/small.pddl ${_examples}/small-wrong.plan)

@@ -14,7 +14,7 @@ inline Domain robot_domain() { return load_domain(std::string(MBA_SOURCE_DIR) + 
 inline const char* kSmallProblem = R"(
 (define (problem small) (:domain mba)
   (:objects r - robot p1 p2 p3 - waypoint m1 - message g1 - guard)
-  (:init (at r p1) (idle r) (free r)
+  (:init (at r p1) (idle r) (= (carried r) 0) (= (capacity r) 1)
          (message-at m1 p2) (message-for m1 p3) (guard-at g1 p1)
          (= (distance p1 p2) 10) (= (distance p2 p1) 10)
          (= (distance p2 p3) 20) (= (distance p3 p2) 20)

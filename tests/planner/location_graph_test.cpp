@@ -35,7 +35,7 @@ TEST(LocationGraph, FindsTheRobotsPlacesAndTheShortestTravel) {
   const int p3 = place("(at r p3)");
   ASSERT_GE(p1, 0);
   ASSERT_GE(p3, 0);
-  EXPECT_EQ(place("(free r)"), -1);
+  EXPECT_EQ(place("(idle r)"), -1);
   EXPECT_DOUBLE_EQ(graph->travel(p1, p3), 20.0);  // by p2, not the 50 of the direct way
   EXPECT_EQ(graph->where(task.initial, {}), p1);
 }

@@ -93,7 +93,6 @@ TEST(MoveRelevance, OnlyPlacesWhereSomethingIsLeftToDo) {
   EXPECT_TRUE(robot.usable(state, "get-message", {"r", "m1", "p2"}));
   // The message picked up: its pick-up place is done with.
   robot.set(state, "(message-at m1 p2)", false);
-  robot.set(state, "(free r)", false);
   robot.set(state, "(carrying r m1)", true);
   EXPECT_EQ(robot.needed(state), (std::vector<std::string>{"(at r p4)", "(at r p5)"}));
   // The Guard done too: only the delivery's place is left.

@@ -64,15 +64,22 @@ TEST(RobotProblem, APosePlaceThatClashesOrDoesNotMatchIsRefused) {
   EXPECT_THROW((void)make_robot_problem(domain, line(), short_table, {}), std::invalid_argument);
 }
 
+// What the robot carries, as the problem's initial fluent says.
+double carried(const pddl::Problem& p) {
+  for (const auto& v : p.init_values)
+    if (v.fluent == pddl::Atom{"carried", {"r"}}) return v.value;
+  return -1.0;
+}
+
 TEST(RobotProblem, AMessageCarriedThatNoGoalNamesLeavesTheRobotFree) {
   const auto domain = robot_domain();
   RobotNow now{"p1", 0, std::string{"m9"}};
   const auto p = make_robot_problem(domain, line(), now, {{DeliveryGoal{"m1", "p2", "p3"}}, {}});
-  EXPECT_TRUE(has_fact(p, "free", {"r"})) << "m9's delivery was cancelled: it must not block m1";
+  EXPECT_EQ(carried(p), 0.0) << "m9's delivery was cancelled: it must not block m1";
   EXPECT_TRUE(has_fact(p, "message-at", {"m1", "p2"}));
   now.carrying = "m1";
   const auto q = make_robot_problem(domain, line(), now, {{DeliveryGoal{"m1", "p2", "p3"}}, {}});
-  EXPECT_FALSE(has_fact(q, "free", {"r"}));
+  EXPECT_EQ(carried(q), 1.0);
   EXPECT_TRUE(has_fact(q, "carrying", {"r", "m1"}));
 }
 

@@ -126,11 +126,19 @@ TEST_F(EngineTest, ActionFailedReplansAndDropsItsGuardWhenNoPlanExists) {
   engine_.take_notices();
   engine_.action_failed(at("p1", 5));
   engine_.tick(at("p1", 6));
+  EXPECT_THAT(notices_of("goal_suspended"),
+              ::testing::ElementsAre("goal g1 set aside: its action failed and no plan meets it with the others now"));
+  // Set aside, not cancelled: it is still a goal, and the next call looks again.
+  ASSERT_EQ(engine_.goals().size(), 2U);
+  EXPECT_TRUE(engine_.suspended().contains("g1"));
+  EXPECT_EQ(current(), "goto p3");
+  engine_.replan("a look again", at("p1", 7));
+  engine_.tick(at("p1", 8));
   EXPECT_THAT(notices_of("goal_cancelled"),
-              ::testing::ElementsAre("goal g1 cancelled: its action failed and no plan reaches it any more"));
+              ::testing::ElementsAre("goal g1 cancelled: it can no longer be met: no plan reaches it, even alone"));
   ASSERT_EQ(engine_.goals().size(), 1U);
   EXPECT_EQ(engine_.goals()[0].id, "m2");
-  EXPECT_EQ(current(), "goto p3");
+  EXPECT_TRUE(engine_.suspended().empty());
 }
 
 TEST_F(EngineTest, ADeliveryIsNeverDroppedAndNoPlanForOneIsReportedNotCancelled) {
@@ -174,7 +182,8 @@ TEST_F(EngineTest, AGuardIsGivenUpOnlyWhenNotEvenTheTopSpeedReachesIt) {
   std::vector<std::string> cancelled;
   for (const auto& n : late.take_notices())
     if (n.kind == "goal_cancelled") cancelled.push_back(n.text);
-  EXPECT_THAT(cancelled, ::testing::ElementsAre("goal g3 cancelled: no plan reaches it even at the robot's top speed"));
+  EXPECT_THAT(cancelled, ::testing::ElementsAre("goal g3 cancelled: it can no longer be met: no plan reaches it, "
+                                                "even alone and at the robot's top speed"));
 }
 
 TEST_F(EngineTest, TheSameActionMissedTwiceStallsThePlanUntilTheNextEvent) {
@@ -240,9 +249,12 @@ TEST_F(EngineTest, ActionTimedOutReplansAndDropsItsGoalWhenNoPlanExists) {
   engine_.tick(at("p1", first.start + 50));
   EXPECT_EQ(fake_.calls, 4) << "all goals, then without the timed-out action's goal";
   engine_.tick(at("p1", first.start + 51));
-  EXPECT_THAT(notices_of("planner_call"), ::testing::ElementsAre(HasSubstr("action (goto r p1 p3) timed out (")));
-  ASSERT_EQ(engine_.goals().size(), 1U);
-  EXPECT_EQ(engine_.goals()[0].id, "m1");
+  const auto notices = engine_.take_notices();
+  const auto call = std::ranges::find(notices, std::string{"planner_call"}, &EngineNotice::kind);
+  ASSERT_NE(call, notices.end());
+  EXPECT_THAT(call->text, HasSubstr("action (goto r p1 p3) timed out ("));
+  EXPECT_EQ(engine_.suspended().at("g1"), "its action timed out and no plan meets it with the others now");
+  EXPECT_EQ(engine_.goals().size(), 2U);
   EXPECT_EQ(current(), "goto p2");
 }
 
@@ -253,10 +265,15 @@ TEST_F(EngineTest, KeepsTheMostValuableGoalsThatCanBeMet) {
   engine_.new_goal(guard("g2", "p3", 110, 50, 10), at("p2", 0));
   engine_.new_goal(delivery("m1", "p2", "p3"), at("p2", 0));
   engine_.tick(at("p2", 1));
-  const auto cancelled = notices_of("goal_cancelled");
-  ASSERT_EQ(cancelled.size(), 1U);
-  EXPECT_EQ(cancelled[0], "goal g2 cancelled: it cannot be met together with g1, m1");
-  ASSERT_EQ(engine_.goals().size(), 2U);
+  const auto notices = engine_.take_notices();
+  std::vector<std::string> set_aside;
+  for (const auto& n : notices) {
+    EXPECT_NE(n.kind, "goal_cancelled") << n.text;
+    if (n.kind == "goal_suspended") set_aside.push_back(n.text);
+  }
+  // The delivery does not count against the Guards: it goes around them.
+  EXPECT_THAT(set_aside, ::testing::ElementsAre("goal g2 set aside: it cannot be met together with g1"));
+  ASSERT_EQ(engine_.goals().size(), 3U);
   EXPECT_NE(current(), "none");
 }
 
@@ -267,8 +284,87 @@ TEST_F(EngineTest, AmongEqualChoicesTheGuardsThatFreeTheRobotSoonestAreKept) {
   engine_.new_goal(guard("g1", "p1", 100, 200), at("p2", 0));
   engine_.new_goal(guard("g2", "p3", 120, 60), at("p2", 0));
   engine_.tick(at("p2", 1));
+  EXPECT_THAT(notices_of("goal_suspended"),
+              ::testing::ElementsAre("goal g1 set aside: it cannot be met together with g2"));
+}
+
+TEST_F(EngineTest, AGoalSetAsideComesBackWhenALaterRequestMakesItFit) {
+  // g1 came first; g2 clashes with it and is set aside. Then g3 comes,
+  // which clashes with g1 but fits with g2: two Guards beat one, so g1 is
+  // set aside and g2 taken up again. The choice made at one moment is not final.
+  fake_.refuse = [](const std::vector<std::string>& o) {
+    return (has(o, "g1") && has(o, "g2")) || (has(o, "g1") && has(o, "g3"));
+  };
+  engine_.new_goal(guard("g1", "p1", 100, 100), at("p2", 0));  // ends first: kept
+  engine_.new_goal(guard("g2", "p3", 150, 100), at("p2", 0));
+  engine_.tick(at("p2", 1));
+  EXPECT_THAT(notices_of("goal_suspended"), ::testing::ElementsAre(HasSubstr("goal g2 set aside")));
+  engine_.new_goal(guard("g3", "p3", 260, 60), at("p2", 10));
+  engine_.tick(at("p2", 11));
+  const auto notices = engine_.take_notices();
+  std::vector<std::string> changes;
+  for (const auto& n : notices)
+    if (n.kind == "goal_suspended" || n.kind == "goal_resumed" || n.kind == "goal_cancelled") changes.push_back(n.text);
+  EXPECT_THAT(changes, ::testing::ElementsAre("goal g1 set aside: it cannot be met together with g2, g3",
+                                              "goal g2 taken up again: a plan meets it now"));
+  EXPECT_EQ(engine_.goals().size(), 3U);
+  EXPECT_EQ(engine_.suspended().size(), 1U);
+  EXPECT_EQ(engine_.current()->goal, "g2");
+}
+
+TEST_F(EngineTest, ADeliveryNeverForcesAGuardOut) {
+  // No plan meets m1 and the Guard together yet: the Guard is kept, and
+  // the delivery waits for a later call.
+  fake_.refuse = [](const std::vector<std::string>& o) { return has(o, "m1") && has(o, "g1"); };
+  engine_.new_goal(guard("g1", "p3", 100, 50), at("p1", 0));
+  engine_.new_goal(delivery("m1", "p2", "p1"), at("p1", 0));
+  engine_.tick(at("p1", 1));
+  const auto notices = engine_.take_notices();
+  for (const auto& n : notices) {
+    EXPECT_NE(n.kind, "goal_suspended") << n.text;
+    EXPECT_NE(n.kind, "goal_cancelled") << n.text;
+  }
+  EXPECT_TRUE(engine_.suspended().empty());
+  ASSERT_NE(engine_.current(), nullptr);
+  EXPECT_EQ(engine_.current()->goal, "g1");
+  EXPECT_THAT(notices.front().text, HasSubstr("m1 wait: no plan fits them in yet"));
+}
+
+TEST_F(EngineTest, ACombinedGoalIsKeptAsOneOfItsMembersWhenTheWholeDoesNotFit) {
+  // Two Guards at p3 whose periods overlap, combined into one stay over
+  // 100-260 s; a third at p1 from 200 s. The whole clashes with it, the
+  // first member (100-160 s) does not.
+  Goal both = guard("g1-g2", "p3", 100, 160);
+  both.members = {guard("g1", "p3", 100, 60), guard("g2", "p3", 150, 110)};
+  fake_.refuse = [](const std::vector<std::string>& o) { return has(o, "g3") && (has(o, "g1-g2") || has(o, "g2")); };
+  engine_.new_goal(both, at("p2", 0));
+  engine_.new_goal(guard("g3", "p1", 200, 60, 15), at("p2", 0));  // worth more than either member
+  engine_.tick(at("p2", 1));
+  EXPECT_THAT(notices_of("goal_suspended"),
+              ::testing::ElementsAre("goal g2 set aside: it cannot be met together with g1, g3"));
+  ASSERT_NE(engine_.current(), nullptr);
+  EXPECT_EQ(engine_.current()->goal, "g1") << "the member, not the whole, is what the plan serves";
+  // Without the third Guard, the whole is kept: its member set aside comes back.
+  engine_.cancelled_goal("g3", at("p2", 5));
+  engine_.tick(at("p2", 6));
+  EXPECT_THAT(notices_of("goal_resumed"), ::testing::ElementsAre("goal g2 taken up again: a plan meets it now"));
+  EXPECT_EQ(engine_.current()->goal, "g1-g2");
+}
+
+TEST_F(EngineTest, AGoalSetAsideEndsWhenItsWindowCloses) {
+  fake_.refuse = [](const std::vector<std::string>& o) { return has(o, "g1") && has(o, "g2"); };
+  engine_.new_goal(guard("g1", "p1", 100, 200), at("p2", 0));
+  engine_.new_goal(guard("g2", "p3", 120, 60), at("p2", 0));
+  engine_.tick(at("p2", 1));
+  ASSERT_TRUE(engine_.suspended().contains("g1"));
+  engine_.take_notices();
+  engine_.tick(at("p2", 299));
+  EXPECT_TRUE(notices_of("goal_cancelled").empty());
+  engine_.tick(at("p2", 301));
   EXPECT_THAT(notices_of("goal_cancelled"),
-              ::testing::ElementsAre("goal g1 cancelled: it cannot be met together with g2"));
+              ::testing::ElementsAre("goal g1 cancelled: it can no longer be met: its window closed while it was set "
+                                     "aside"));
+  EXPECT_EQ(engine_.goals().size(), 1U);
 }
 
 TEST_F(EngineTest, APlannerThatFailsLeavesNoPlanAndDropsNothing) {

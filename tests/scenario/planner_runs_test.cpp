@@ -104,13 +104,29 @@ TEST(BlockedCorridor, AnActionTimesOutAndThePlanChanges) {
   EXPECT_EQ(r.summary["collisions"], 0);
 }
 
-TEST(TooManyTasks, TheLowerPriorityGuardIsCancelledAndTheRestDoneOnTime) {
+TEST(TooManyTasks, TheLowerPriorityGuardIsSetAsideThenEndsWhenItsPeriodBeginsAway) {
   const RunFiles r = run("planner/too_many_tasks.yaml");
+  const auto set_aside = events_named(r, "goal_suspended");
+  ASSERT_EQ(set_aside.size(), 1U);
+  EXPECT_EQ(set_aside[0]["goal"], "guard2");
+  EXPECT_EQ(set_aside[0]["summary"],
+            "goal guard2 set aside: it cannot be met together with guard1 even at the robot's top speed");
+  EXPECT_EQ(set_aside[0]["t"], 6.0);
+  // Plan discourages it, saying why, so that Select Task leaves it alone.
+  bool discouraged = false;
+  for (const auto& e : events_named(r, "recommendation"))
+    if (e.value("by", "") == "Plan" && e.value("value", 0) == -1 &&
+        e.value("reason", "").starts_with("set aside by the planner: it cannot be met together with guard1"))
+      discouraged = true;
+  EXPECT_TRUE(discouraged);
+  // It stays a goal until its period begins with the robot away (at 3:30).
   const auto cancelled = events_named(r, "goal_cancelled");
   ASSERT_EQ(cancelled.size(), 1U);
   EXPECT_EQ(cancelled[0]["goal"], "guard2");
+  EXPECT_EQ(cancelled[0]["t"], 210.0);
   EXPECT_EQ(cancelled[0]["summary"],
-            "goal guard2 cancelled: it cannot be met together with guard1, msg1 even at the robot's top speed");
+            "goal guard2 cancelled: it can no longer be met: its period began with the robot away while it was set "
+            "aside");
   EXPECT_EQ(task(r, "guard2")["status"], "cancelled");
   EXPECT_EQ(task(r, "guard1")["status"], "completed");
   EXPECT_EQ(task(r, "guard1")["on_time"], true);

@@ -83,7 +83,7 @@ reactive::State state_of(const RobotWorld& world, const RobotNow& now, std::opti
   w.objects.push_back({"r", "robot"});
   for (const auto& p : world.waypoints) w.objects.push_back({p, "waypoint"});
   if (now.pose) w.objects.push_back({now.pose->name, "waypoint"});
-  w.facts = {atom("at", {"r", now.at}), atom("idle", {"r"}), atom("free", {"r"})};
+  w.facts = {atom("at", {"r", now.at}), atom("idle", {"r"})};
   for (std::size_t i = 0; i < world.waypoints.size(); ++i)
     for (std::size_t j = 0; j < world.waypoints.size(); ++j)
       if (i != j)
@@ -99,6 +99,8 @@ reactive::State state_of(const RobotWorld& world, const RobotNow& now, std::opti
   }
   w.fluents.push_back({atom("speed", {"r"}), world.speed});
   w.fluents.push_back({atom("message-time", {}), world.message_time});
+  w.fluents.push_back({atom("carried", {"r"}), 0.0});
+  w.fluents.push_back({atom("capacity", {"r"}), world.capacity});
   w.fluents.push_back({atom("travelled", {}), 0.0});
   if (top_speed && *top_speed > world.speed) s.at_top_speed.push_back({atom("speed", {"r"}), *top_speed});
   s.metric = pddl::Metric{
@@ -123,7 +125,7 @@ std::vector<reactive::Goal> goals_of(const RobotWorld& world, const RobotNow& no
     g.part.objects.push_back({d.name, "message"});
     if (now.carrying == d.name) {
       g.part.facts.push_back(atom("carrying", {"r", d.name}));
-      g.part.retracted.push_back(atom("free", {"r"}));
+      g.part.adds.push_back({atom("carried", {"r"}), 1.0});
     } else {
       g.part.facts.push_back(atom("message-at", {d.name, d.from}));
     }

@@ -17,6 +17,9 @@ struct RobotWorld {
   double speed = 0.5;                          // m/s
   double message_time = 2.0;                   // s to get or give a message once there
   double distance_weight = 0.001;              // the metric's secondary term, per metre
+  // Messages on board at once: one, as robot_optimum.hpp's exact optimum
+  // assumes (the applications carry more).
+  double capacity = 1.0;
 };
 
 // The robot away from every waypoint (on its way, pushed aside, wandering):
