@@ -13,7 +13,10 @@ namespace mba {
 void register_standard_motivations(MotivationRegistry& registry, const WorldModel& world,
                                    std::vector<UserRequest> requests, planner::PlannerMaker planners,
                                    RequestInbox* inbox) {
-  registry.add<Survive>("Survive", {"S"}, "recommends Avoid; recharges when the battery runs low");
+  registry.add(
+      "Survive",
+      [&world](const PluginConfig& c) -> std::unique_ptr<Motivation> { return std::make_unique<Survive>(c, &world); },
+      {"S"}, "recommends Avoid; recharges when the battery runs low or would barely reach the dock");
   registry.add(
       "Obey",
       [requests, &world, inbox](const PluginConfig&) -> std::unique_ptr<Motivation> {

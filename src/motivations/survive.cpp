@@ -5,8 +5,35 @@
 
 namespace mba {
 
-Survive::Survive(const PluginConfig& c)
-    : low_battery_(c.value("low_battery", 0.25)), period_(seconds(c.value("period", 0.5))) {}
+Survive::Survive(const PluginConfig& c, const WorldModel* world)
+    : world_(world),
+      low_battery_(c.value("low_battery", 0.25)),
+      dock_margin_(c.value("dock_margin", 0.5)),
+      dock_reserve_(c.value("dock_reserve", 0.05)),
+      period_(seconds(c.value("period", 0.5))) {}
+
+Survive::~Survive() = default;
+
+std::optional<double> Survive::needed_to_dock(Vec2 robot) {
+  const auto per_metre = drain_.per_metre();
+  if (world_ == nullptr || !per_metre) return std::nullopt;
+  if (!to_dock_)
+    to_dock_ = std::make_unique<nav::DistancesToPlaces>(world_->costs, std::vector{world_->places.dock_place()});
+  const auto metres = to_dock_->from(robot).front();
+  if (!metres) return std::nullopt;
+  return *metres * *per_metre * (1.0 + dock_margin_) + dock_reserve_;
+}
+
+bool Survive::low(const MotivationContext& c) {
+  const double battery = c.percepts().battery;
+  if (battery < low_battery_) return true;
+  // The sweep to the dock is made only once the battery is down to where
+  // the trip could matter: most runs never need it.
+  constexpr double kWorthLooking = 0.6;
+  if (battery > kWorthLooking) return false;
+  const auto needed = needed_to_dock(c.percepts().pose().position);
+  return needed && battery < *needed;
+}
 
 void Survive::start(MotivationContext& c) {
   c.recommend(c.submit(std::string{tasks::kAvoid}), Recommendation::Recommend);
@@ -22,7 +49,8 @@ void Survive::tick(MotivationContext& c) {
     }
     discouraged_.clear();
   }
-  if (!charging && c.percepts().battery < low_battery_) {
+  drain_.update(to_seconds(c.now()), c.percepts().battery, c.percepts().pose().position);
+  if (!charging && low(c)) {
     recharge_ = c.submit(std::string{tasks::kRecharge});
     c.recommend(recharge_, Recommendation::Recommend);
   }

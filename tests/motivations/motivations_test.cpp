@@ -1,6 +1,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <functional>
+
 #include "application/paper_application.hpp"
 #include "motivations/explore.hpp"
 #include "motivations/framework_tasks.hpp"
@@ -106,6 +108,50 @@ TEST_F(Motivations, SurviveRecommendsAvoidAndRechargesWhenLow) {
   s.tick(low);
   EXPECT_EQ(open_tasks(dtw, tasks::kRecharge).size(), 1U);
   EXPECT_FALSE(is_desired(dtw, other)) << "charging preempts other journeys";
+}
+
+// Survive measures its drain over 20 m of corridor, at `per_metre`.
+void drive_twenty_metres(Survive& s, ManualClock& clock, Percepts& percepts,
+                         const std::function<MotivationContext(Vec2)>& context, double per_metre) {
+  const double from = to_seconds(clock.now()) + 1.0;
+  for (int i = 0; i <= 40; ++i) {
+    clock.set(at_seconds(from + 0.5 * i));
+    percepts.battery = 0.60 - per_metre * 0.5 * i;
+    auto drive = context({3.25 + 0.5 * i, 4.5});
+    s.tick(drive);
+  }
+}
+
+TEST_F(Motivations, SurviveTurnsBackSoonerTheFartherTheDock) {
+  const auto at = [&](Vec2 where) { return context(survive, where); };
+  Survive s{PluginConfig::object(), &world};
+  drive_twenty_metres(s, clock, percepts, at, 0.004);
+  EXPECT_TRUE(open_tasks(dtw, tasks::kRecharge).empty()) << "above the floor and near enough";
+  // What the way back takes: the path's length times the drain, half as much
+  // again, and 5 % left on arrival.
+  const auto near = s.needed_to_dock({9.75, 3.0});
+  const auto far = s.needed_to_dock({27.0, 15.5});
+  ASSERT_TRUE(near && far);
+  EXPECT_NEAR(*near, 0.05 + 1.5 * 0.004 * 1.5, 0.01);
+  EXPECT_GT(*far, 0.05 + 1.5 * 0.004 * 25.0) << "p8 is more than 25 m from the dock by the corridors";
+  EXPECT_LT(*far, 0.25) << "p8 is not 35 m from the dock";
+  // At 28 %, above the floor, and what the way back from p8 takes is less:
+  // no Recharge. (The same instant: the jump to p8 is no driving.)
+  percepts.battery = 0.28;
+  auto at_p8 = at({27.0, 15.5});
+  s.tick(at_p8);
+  EXPECT_TRUE(open_tasks(dtw, tasks::kRecharge).empty());
+  // A robot that drains twice as fast: 38 % is plenty a step from the dock,
+  // and too little at p8, though well above the floor.
+  Survive steep{PluginConfig::object(), &world};
+  drive_twenty_metres(steep, clock, percepts, at, 0.008);
+  percepts.battery = 0.38;
+  auto near_dock = at({9.75, 3.0});
+  steep.tick(near_dock);
+  EXPECT_TRUE(open_tasks(dtw, tasks::kRecharge).empty()) << "38 % and the dock a step away";
+  auto far_away = at({27.0, 15.5});
+  steep.tick(far_away);
+  EXPECT_EQ(open_tasks(dtw, tasks::kRecharge).size(), 1U) << "38 % would barely reach the dock from p8";
 }
 
 TEST_F(Motivations, ExploreWandersOnlyWhenThereIsNothingElseToDo) {
