@@ -25,6 +25,7 @@ constants:
   guard_early: 10        # seconds before a Guard's start the robot may take up its position
   talk_early: 30         # seconds before a talk the robot may be in the room
   reserve: 0.3           # state of charge no move may leave less than (Survive's low battery is 0.25)
+  floor: 0.25            # what a plan at the robot's limits may leave: Survive's low battery
   drain_per_metre: 0.008
   charge_per_second: 0.005
 
@@ -113,7 +114,7 @@ planning:
   # The dock is a place of the problem, named dock, with its distances.
   places: {type: waypoint, distance: distance, dock: true}
   at: "(at {robot} {place})"
-  facts: ["(idle {robot})", "(dock dock)"]
+  facts: ["(idle {robot})", "(fresh {robot})", "(dock dock)"]
   fluents:
     "(speed {robot})": "{speed}"
     "(battery {robot})": "{battery}"
@@ -125,9 +126,14 @@ planning:
     "(capacity {robot})": "{message_capacity}"
     "(register-time)": "{register_seconds}"
     "(travelled)": "0"
+  # When no plan keeps the reserve, one that goes down to Survive's floor,
+  # rather than no plan at all: the robot without the planner would.
+  at_limits:
+    "(reserve)": "{floor}"
   metric: "minimize (+ (total-time) (* 0.001 (travelled)))"
   actions:
     goto: {move: "?to"}
+    goto-dock: {move: "?to"}
     charge: {at: "?p"}
     register: {at: "?p", task: "?k"}
     give-talk: {at: "?p", task: "?t", hold: true}

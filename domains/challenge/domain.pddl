@@ -19,6 +19,7 @@
   (:predicates
     (at ?r - robot ?p - waypoint)
     (idle ?r - robot)
+    (fresh ?r - robot)
     (dock ?p - waypoint)
     (carrying ?r - robot ?m - message)
     (message-at ?m - message ?p - waypoint)
@@ -57,6 +58,31 @@
                     (at start (>= (battery ?r) (+ (reserve) (* (drain-per-metre) (distance ?from ?to))))))
     :effect (and (at start (not (at ?r ?from)))
                  (at start (not (idle ?r)))
+                 (at start (not (fresh ?r)))
+                 (at start (decrease (battery ?r) (* (drain-per-metre) (distance ?from ?to))))
+                 (at end (at ?r ?to))
+                 (at end (idle ?r))
+                 (at end (increase (travelled) (distance ?from ?to)))))
+
+  ; To the dock on the reserve: when what is left at the start of the plan
+  ; no longer keeps the reserve on the way, the one move still allowed is
+  ; the plan's first, to charge (with more than the trip takes), so that a
+  ; low battery plans the charge first instead of leaving no plan at all.
+  ; (fresh ?r) holds until the robot first moves: no plan spends the
+  ; reserve on purpose.
+  (:durative-action goto-dock
+    :parameters (?r - robot ?from ?to - waypoint)
+    :duration (= ?duration (/ (distance ?from ?to) (speed ?r)))
+    :condition (and (at start (at ?r ?from))
+                    (at start (idle ?r))
+                    (at start (fresh ?r))
+                    (at start (dock ?to))
+                    (at start (not (= ?from ?to)))
+                    (at start (< (battery ?r) (+ (reserve) (* (drain-per-metre) (distance ?from ?to)))))
+                    (at start (> (battery ?r) (* (drain-per-metre) (distance ?from ?to)))))
+    :effect (and (at start (not (at ?r ?from)))
+                 (at start (not (idle ?r)))
+                 (at start (not (fresh ?r)))
                  (at start (decrease (battery ?r) (* (drain-per-metre) (distance ?from ?to))))
                  (at end (at ?r ?to))
                  (at end (idle ?r))

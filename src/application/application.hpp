@@ -141,6 +141,11 @@ struct PlanningModel {
   AtomTemplate at;             // the robot at {place}
   std::vector<AtomTemplate> facts;
   std::vector<FluentTemplate> fluents;  // slots: constants, {speed}, {battery}
+  // What differs when the robot is pushed to its limits, besides its top
+  // speed: a goal is set aside, or found out of reach, only when not even
+  // the plan at its limits meets it (the battery down to Survive's floor
+  // rather than the planning reserve).
+  std::vector<FluentTemplate> at_limits;
   std::optional<pddl::Metric> metric;
   std::vector<ActionMeaning> actions;
 

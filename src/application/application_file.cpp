@@ -137,8 +137,8 @@ class ApplicationReader {
 
   void read_planning(const YAML::Node& p) {
     file_.require_map(p, "planning");
-    file_.reject_unknown_keys(p, {"domain", "robot", "places", "at", "facts", "fluents", "metric", "actions"},
-                              "planning");
+    file_.reject_unknown_keys(
+        p, {"domain", "robot", "places", "at", "facts", "fluents", "at_limits", "metric", "actions"}, "planning");
     PlanningModel m;
     m.domain_file = file_.resolve(file_.get<std::string>(p, "domain", "the PDDL domain file, relative to this file"));
     std::string text;
@@ -187,6 +187,7 @@ class ApplicationReader {
     for (std::size_t i = 0; i < model.facts.size(); ++i) check_atom(p["facts"][i], model.facts[i], false, robot_slots);
     robot_slots.numbers.insert({"speed", "battery"});
     model.fluents = fluents(p["fluents"], robot_slots);
+    model.at_limits = fluents(p["at_limits"], robot_slots);
     if (const YAML::Node metric = p["metric"]) model.metric = read_metric(metric);
   }
 

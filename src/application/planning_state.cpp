@@ -94,6 +94,12 @@ reactive::State PlanningStateMaker::make(double time, const std::string& at, dou
     const double fast = f.value.evaluate(number(*speeds_.top));
     if (fast != value) s.at_top_speed.push_back({fluent, fast});
   }
+  for (const auto& f : model_.at_limits) {
+    const pddl::Atom fluent = f.fluent.fill(slot);
+    const double value = f.value.evaluate(number(faster ? *speeds_.top : speeds_.average));
+    std::erase_if(s.at_top_speed, [&](const pddl::FluentValue& v) { return v.fluent == fluent; });
+    s.at_top_speed.push_back({fluent, value});
+  }
   s.metric = model_.metric;
   return s;
 }

@@ -55,8 +55,10 @@ struct State {
   double time = 0.0;  // mission seconds: the plan's time zero
   ProblemPart world;
   std::optional<pddl::Metric> metric;
-  // The fluents that differ at the robot's top speed (its speed): a goal is
-  // given up only when not even that reaches it. Empty: no faster speed.
+  // The fluents that differ at the robot's top speed (its speed), and at its
+  // other limits the application declares (the battery down to Survive's
+  // floor): a goal is set aside only when not even that plan reaches it.
+  // Empty: no faster speed, no limit.
   std::vector<pddl::FluentValue> at_top_speed;
 };
 
