@@ -22,7 +22,9 @@ namespace {
 struct EvalCommandOptions {
   std::string count = "20";
   std::string seed = "1";
-  std::string maps = "office,lab";
+  std::string maps = "office,lab,corridors";
+  std::string families = "all";
+  std::string challenge_app = "applications/challenge.yaml";
   std::string maps_dir = "maps";
   std::string jobs = "2";
   std::string out = "runs/eval";
@@ -64,6 +66,25 @@ std::vector<std::filesystem::path> map_files(const EvalCommandOptions& o) {
   return files;
 }
 
+std::vector<evaluation::Family> families_of(const EvalCommandOptions& o) {
+  if (o.families == "all") return evaluation::all_families();
+  std::vector<evaluation::Family> out;
+  std::stringstream list{o.families};
+  for (std::string name; std::getline(list, name, ',');) {
+    if (name.empty()) continue;
+    const auto f = evaluation::family_named(name);
+    if (!f) {
+      std::string known;
+      for (const auto each : evaluation::all_families())
+        known += fmt::format("{}{}", known.empty() ? "" : ", ", to_string(each));
+      throw BadArgument(fmt::format("--families: no family '{}' (known: {}, or all)", name, known));
+    }
+    out.push_back(*f);
+  }
+  if (out.empty()) throw BadArgument("--families: expected family names, e.g. mixed,comes-back");
+  return out;
+}
+
 std::vector<evaluation::EvalCase> cases_for(const EvalCommandOptions& o, const std::filesystem::path& out) {
   if (!o.scenarios.empty()) {
     const auto seeds = whole_number(o.seeds.empty() ? "1" : o.seeds, "--seeds", 1);
@@ -75,7 +96,19 @@ std::vector<evaluation::EvalCase> cases_for(const EvalCommandOptions& o, const s
   const auto seed = whole_number(o.seed, "--seed", 0);
   std::vector<evaluation::PlaceDistances> maps;
   for (const auto& file : map_files(o)) maps.emplace_back(file);
-  return evaluation::generated_cases(static_cast<int>(count), seed, maps, out / "scenarios");
+  const auto families = families_of(o);
+  std::optional<evaluation::PlaceDistances> conference;
+  evaluation::ChallengeWorld challenge{nullptr, o.challenge_app};
+  if (std::ranges::find(families, evaluation::Family::ChallengeDay) != families.end()) {
+    const auto floor = std::filesystem::path{o.maps_dir} / "conference.waypoints.yaml";
+    if (!std::filesystem::is_regular_file(floor))
+      throw BadArgument(fmt::format("--families challenge-day: no conference floor {}", floor.string()));
+    if (!std::filesystem::is_regular_file(o.challenge_app))
+      throw BadArgument(fmt::format("--challenge-app: no application file {}", o.challenge_app));
+    conference.emplace(floor);
+    challenge.conference = &*conference;
+  }
+  return evaluation::generated_cases(static_cast<int>(count), seed, maps, out / "scenarios", families, challenge);
 }
 
 std::string progress_line(const evaluation::RunProgress& p) {
@@ -102,7 +135,8 @@ int evaluate(const EvalCommandOptions& o) {
   const auto results = evaluation::run_evaluation(cases, options);
   const auto totals = evaluation::totals_of(results);
   const auto verdict = evaluation::check_targets(results);
-  fmt::print("{}\n{}", evaluation::results_table(results), evaluation::totals_block(totals, verdict));
+  fmt::print("{}\n{}{}", evaluation::results_table(results), evaluation::totals_block(totals, verdict),
+             evaluation::families_block(evaluation::totals_by_family(results)));
   std::filesystem::create_directories(out);
   std::ofstream json(out / "eval.json");
   json << evaluation::results_json(results, totals, verdict).dump(2) << '\n';
@@ -121,8 +155,17 @@ void add_eval_command(CLI::App& app, int& exit_status) {
   cmd->add_option("--seed", o->seed, "The first scenario's seed; the others follow (default 1)")->type_name("S");
   cmd->add_option("--maps", o->maps,
                   "Maps to take in turn, by name in --maps-dir or as waypoints files (default "
-                  "office,lab)")
+                  "office,lab,corridors)")
       ->type_name("LIST");
+  cmd->add_option("--families", o->families,
+                  "Families of generated scenarios, taken in turn each time round the maps: mixed, "
+                  "overlap-elsewhere, overlap-same-place, short-gaps, short-notice, comes-back, "
+                  "deliveries-before-guard, burst, day-scale, challenge-day (on the conference floor of "
+                  "--maps-dir), or all (default all)")
+      ->type_name("LIST");
+  cmd->add_option("--challenge-app", o->challenge_app,
+                  "The application challenge days run (default applications/challenge.yaml)")
+      ->type_name("FILE");
   cmd->add_option("--maps-dir", o->maps_dir, "Where map names are found (default maps)")->type_name("DIR");
   cmd->add_option("--jobs", o->jobs, "Runs at once (default 2)")->type_name("J");
   cmd->add_option("--out", o->out, "Where scenarios/, runs/ and eval.json go (default runs/eval)")->type_name("DIR");
@@ -136,7 +179,8 @@ void add_eval_command(CLI::App& app, int& exit_status) {
     try {
       if (const auto extras = cmd->remaining(); !extras.empty())
         throw BadArgument(fmt::format("unexpected argument '{}' (see mba eval --help)", extras.front()));
-      const bool generating = cmd->count("--count") + cmd->count("--seed") + cmd->count("--maps") > 0;
+      const bool generating =
+          cmd->count("--count") + cmd->count("--seed") + cmd->count("--maps") + cmd->count("--families") > 0;
       if (!o->scenarios.empty() && generating)
         throw BadArgument("--scenario runs the given files; --count, --seed and --maps are for generated scenarios");
       exit_status = evaluate(*o);

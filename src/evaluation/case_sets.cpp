@@ -2,20 +2,33 @@
 
 #include <fmt/format.h>
 
+#include "evaluation/challenge_day_generator.hpp"
 #include "evaluation/scenario_generator.hpp"
 #include "scenario/scenario_file.hpp"
 
 namespace mba::evaluation {
 
 std::vector<EvalCase> generated_cases(int count, std::uint64_t first_seed, const std::vector<PlaceDistances>& maps,
-                                      const std::filesystem::path& folder) {
+                                      const std::filesystem::path& folder, const std::vector<Family>& families,
+                                      const ChallengeWorld& challenge) {
   std::vector<EvalCase> cases;
-  for (int i = 0; i < count && !maps.empty(); ++i) {
-    const PlaceDistances& map = maps[static_cast<std::size_t>(i) % maps.size()];
+  for (int i = 0; i < count && !maps.empty() && !families.empty(); ++i) {
+    const auto at = static_cast<std::size_t>(i);
+    const PlaceDistances& map = maps[at % maps.size()];
+    const Family family = families[at / maps.size() % families.size()];
     const std::uint64_t seed = first_seed + static_cast<std::uint64_t>(i);
-    const GeneratedScenario s = generate_scenario(map, {.seed = seed});
+    if (family == Family::ChallengeDay) {
+      if (challenge.conference == nullptr) throw std::invalid_argument("challenge days need the conference floor");
+      const auto file = write_challenge_day(*challenge.conference, {seed, challenge.application}, folder);
+      const ScenarioSpec spec = load_scenario(file);
+      cases.push_back(make_case(spec.name, spec, std::nullopt, *challenge.conference));
+      cases.back().family = to_string(family);
+      continue;
+    }
+    const GeneratedScenario s = generate_scenario(map, {.seed = seed, .family = family});
     const auto file = write_scenario(s, map, folder);
     cases.push_back(make_case(s.name, load_scenario(file), std::nullopt, map));
+    cases.back().family = to_string(family);
   }
   return cases;
 }

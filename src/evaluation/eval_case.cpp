@@ -24,13 +24,12 @@ EvalCase make_case(std::string name, ScenarioSpec spec, std::optional<std::uint6
   c.deliveries_total = static_cast<int>(tasks.deliveries.size());
   c.oracle_guards = bound.keepable;
   c.oracle_chain = bound.chain;
+  c.oracle_applies = std::ranges::none_of(
+      spec.requests, [](const UserRequest& r) { return std::holds_alternative<TaskRequest>(r.what); });
   c.deliveries_lower_bound_s = deliveries_lower_bound_s(tasks.deliveries, metres, spec.max_speed);
-  std::set<std::string> counted;
-  for (const auto& g : tasks.guards) counted.insert(g.id);
-  for (const auto& d : tasks.deliveries) counted.insert(d.id);
-  for (const auto& r : spec.requests) {
-    if (!std::holds_alternative<CancelRequest>(r.what) && !counted.contains(r.id)) c.excluded.insert(r.id);
-  }
+  // Only what a later request cancels is not judged.
+  for (const auto& r : spec.requests)
+    if (const auto* cancel = std::get_if<CancelRequest>(&r.what)) c.excluded.insert(cancel->id);
   c.spec = std::move(spec);
   return c;
 }

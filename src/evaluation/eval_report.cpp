@@ -33,18 +33,44 @@ nlohmann::json to_json(const RunTotals& t) {
           {"longest_standstill_s", t.longest_standstill_s},
           {"longest_standstill_in", t.longest_standstill_in},
           {"sim_time_s", t.sim_time_s},
-          {"wall_time_s", t.wall_time_s}};
+          {"wall_time_s", t.wall_time_s},
+          {"distance_m", t.distance_m},
+          {"last_done_s", t.last_done_s},
+          {"tasks_done", t.tasks_done},
+          {"tasks_total", t.tasks_total},
+          {"deadlines_kept", t.deadlines_kept},
+          {"deadlines_total", t.deadlines_total},
+          {"lowest_battery", t.lowest_battery},
+          {"lowest_battery_in", t.lowest_battery_in},
+          {"recharges", t.recharges},
+          {"planner_calls", t.planner_calls},
+          {"planner_cpu_s", t.planner_cpu_s},
+          {"planner_longest_call_s", t.planner_longest_call_s}};
+}
+
+nlohmann::json to_json(const Totals& t) {
+  return {{"scenarios", t.scenarios},
+          {"oracle_guards", t.oracle_guards},
+          {"guards_kept_within_oracle", t.on_guards_bounded},
+          {"deliveries_lower_bound_s", t.deliveries_lower_bound_s},
+          {"worse", t.worse},
+          {"planner_on", to_json(t.on)},
+          {"planner_off", to_json(t.off)}};
+}
+
+std::string percent(int part, int whole) {
+  return whole == 0 ? std::string{"-"} : fmt::format("{:.1f} %", 100.0 * part / whole);
 }
 
 }  // namespace
 
 std::vector<std::string> notes_of(const CaseResult& r) {
   std::vector<std::string> notes;
-  if (r.on.guards_kept < r.off.guards_kept || r.on.deliveries_done < r.off.deliveries_done) notes.emplace_back("worse");
+  if (is_worse(r)) notes.emplace_back(is_later(r) ? "later" : "worse");
   if (r.on.longest_standstill_s > kLongestStandstillS) notes.emplace_back("froze");
   if (r.on.cancelled > 0) notes.emplace_back("cancelled");
   if (r.on.deliveries_done < r.on.deliveries_total) notes.emplace_back("short");
-  if (r.on.guards_kept < r.scenario.oracle_guards) notes.emplace_back("below-oracle");
+  if (r.scenario.oracle_applies && r.on.guards_kept < r.scenario.oracle_guards) notes.emplace_back("below-oracle");
   return notes;
 }
 
@@ -76,7 +102,9 @@ std::string totals_block(const Totals& t, const Verdict& verdict) {
     out += fmt::format("  {:<22} {:<24} {}\n", what, on, off);
   };
   row("", "planner on", "planner off");
-  row("Guards kept", fmt::format("{} of {} (oracle {})", t.on.guards_kept, t.on.guards_total, t.oracle_guards),
+  row("Guards kept",
+      fmt::format("{} of {} (oracle {} of {})", t.on.guards_kept, t.on.guards_total, t.on_guards_bounded,
+                  t.oracle_guards),
       fmt::format("{} of {}", t.off.guards_kept, t.off.guards_total));
   row("deliveries done", fmt::format("{} of {}", t.on.deliveries_done, t.on.deliveries_total),
       fmt::format("{} of {}", t.off.deliveries_done, t.off.deliveries_total));
@@ -92,6 +120,20 @@ std::string totals_block(const Totals& t, const Verdict& verdict) {
   row("collisions", fmt::format("{}", t.on.collisions), fmt::format("{}", t.off.collisions));
   row("sim time", clock_time(t.on.sim_time_s), clock_time(t.off.sim_time_s));
   row("wall time", fmt::format("{:.1f} s", t.on.wall_time_s), fmt::format("{:.1f} s", t.off.wall_time_s));
+  row("distance driven", fmt::format("{:.0f} m", t.on.distance_m), fmt::format("{:.0f} m", t.off.distance_m));
+  row("last tasks done (sum)", clock_time(t.on.last_done_s), clock_time(t.off.last_done_s));
+  row("  deliveries' bound", clock_time(t.deliveries_lower_bound_s), "");
+  row("tasks done", fmt::format("{} of {}", t.on.tasks_done, t.on.tasks_total),
+      fmt::format("{} of {}", t.off.tasks_done, t.off.tasks_total));
+  row("hard deadlines kept", fmt::format("{} of {}", t.on.deadlines_kept, t.on.deadlines_total),
+      fmt::format("{} of {}", t.off.deadlines_kept, t.off.deadlines_total));
+  row("lowest battery", fmt::format("{:.2f}", t.on.lowest_battery), fmt::format("{:.2f}", t.off.lowest_battery));
+  row("Survive's recharges", fmt::format("{}", t.on.recharges), fmt::format("{}", t.off.recharges));
+  row("worse than planner off", fmt::format("{} scenarios", t.worse), "");
+  row("planner calls",
+      fmt::format("{}, {:.1f} s CPU, longest {:.2f} s", t.on.planner_calls, t.on.planner_cpu_s,
+                  t.on.planner_longest_call_s),
+      "");
   out += "targets (planner on)\n";
   for (const auto& target : verdict.targets)
     out += fmt::format("  {:<7} {}: {}\n", target.met ? "met" : "MISSED", target.name, target.detail);
@@ -101,12 +143,30 @@ std::string totals_block(const Totals& t, const Verdict& verdict) {
   return out;
 }
 
+std::string families_block(const std::map<std::string, Totals>& families) {
+  std::string out = "by family (planner on against off)\n";
+  out += fmt::format("  {:<24} {:>4}  {:>17} {:>4}  {:>5}  {:>11}  {:>17}  {:>13}  {}\n", "family", "scen",
+                     "Guards on/orc", "off", "worse", "deadl on/off", "last done on/off", "distance on/off",
+                     "planner CPU a call, longest");
+  for (const auto& [name, t] : families) {
+    const double per_call = t.on.planner_calls == 0 ? 0.0 : t.on.planner_cpu_s / t.on.planner_calls;
+    out += fmt::format(
+        "  {:<24} {:>4}  {:>4}/{:<4} {:>7} {:>4}  {:>5}  {:>5}/{:<5}  {:>8}/{:<8}  {:>6.0f}/{:<6.0f}  {:.3f} s, {:.2f} "
+        "s\n",
+        name, t.scenarios, t.on.guards_kept, t.oracle_guards, percent(t.on_guards_bounded, t.oracle_guards),
+        t.off.guards_kept, t.worse, t.on.deadlines_kept, t.off.deadlines_kept, clock_time(t.on.last_done_s),
+        clock_time(t.off.last_done_s), t.on.distance_m, t.off.distance_m, per_call, t.on.planner_longest_call_s);
+  }
+  return out;
+}
+
 nlohmann::json results_json(const std::vector<CaseResult>& results, const Totals& totals, const Verdict& verdict) {
   auto cases = nlohmann::json::array();
   for (const auto& r : results) {
     const EvalCase& c = r.scenario;
     cases.push_back({{"name", c.name},
                      {"map", c.map},
+                     {"family", c.family},
                      {"scenario", c.spec.file.generic_string()},
                      {"seed", c.seed.value_or(c.spec.seed)},
                      {"oracle",
@@ -124,15 +184,10 @@ nlohmann::json results_json(const std::vector<CaseResult>& results, const Totals
   auto violations = nlohmann::json::array();
   for (const auto& v : verdict.violations)
     violations.push_back({{"scenario", v.scenario}, {"what", v.what}, {"numbers", v.numbers}});
-  return {{"cases", cases},
-          {"totals",
-           {{"scenarios", totals.scenarios},
-            {"oracle_guards", totals.oracle_guards},
-            {"planner_on", to_json(totals.on)},
-            {"planner_off", to_json(totals.off)}}},
-          {"targets", targets},
-          {"violations", violations},
-          {"met", verdict.met()}};
+  auto families = nlohmann::json::object();
+  for (const auto& [name, t] : totals_by_family(results)) families[name] = to_json(t);
+  return {{"cases", cases},     {"totals", to_json(totals)}, {"families", families},
+          {"targets", targets}, {"violations", violations},  {"met", verdict.met()}};
 }
 
 }  // namespace mba::evaluation

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <map>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -20,6 +21,9 @@ namespace mba::evaluation {
 
 // The totals, each target and whether it is met, and the violations.
 [[nodiscard]] std::string totals_block(const Totals& totals, const Verdict& verdict);
+// A row per family: Guards kept against the bound, scenarios worse than
+// planner off, when the last tasks were done, the distance driven.
+[[nodiscard]] std::string families_block(const std::map<std::string, Totals>& families);
 
 // All of it, for eval.json.
 [[nodiscard]] nlohmann::json results_json(const std::vector<CaseResult>& results, const Totals& totals,

@@ -1,5 +1,7 @@
 #include "evaluation/run_tally.hpp"
 
+#include <algorithm>
+
 namespace mba::evaluation {
 
 RunTally tally_run(const nlohmann::json& summary, const std::set<std::string>& excluded) {
@@ -15,6 +17,16 @@ RunTally tally_run(const nlohmann::json& summary, const std::set<std::string>& e
       ++t.deliveries_total;
       t.deliveries_done += status == "completed" ? 1 : 0;
     }
+    // Done means done in time where time counts: a Guard kept late is not done.
+    const bool timed = task.at("on_time").is_boolean();
+    ++t.tasks_total;
+    t.tasks_done += status == "completed" && (!timed || task.at("on_time").get<bool>()) ? 1 : 0;
+    if (timed || type == "Register") {
+      ++t.deadlines_total;
+      t.deadlines_kept += (timed ? task.at("on_time").get<bool>() : status == "completed") ? 1 : 0;
+    }
+    if (status == "completed" && task.at("completed_at_s").is_number())
+      t.last_done_s = std::max(t.last_done_s, task.at("completed_at_s").get<double>());
     t.cancelled += status == "cancelled" ? 1 : 0;
     t.pending += status == "pending" ? 1 : 0;
     t.failed += status == "failed" ? 1 : 0;
@@ -23,7 +35,11 @@ RunTally tally_run(const nlohmann::json& summary, const std::set<std::string>& e
   if (const auto it = summary.find("longest_standstill_at_s"); it != summary.end() && it->is_number())
     t.longest_standstill_at_s = it->get<double>();
   t.collisions = summary.at("collisions").get<int>();
+  t.lowest_battery = summary.value("lowest_battery", 1.0);
+  t.recharges = summary.value("recharges", 0);
   t.planner_calls = summary.at("planner").at("calls").get<int>();
+  t.planner_cpu_s = summary.at("planner").value("cpu_s", 0.0);
+  t.planner_longest_call_s = summary.at("planner").value("longest_call_s", 0.0);
   t.distance_m = summary.at("distance_m").get<double>();
   t.sim_time_s = summary.at("sim_time_s").get<double>();
   t.wall_time_s = summary.at("wall_time_s").get<double>();
@@ -43,6 +59,15 @@ nlohmann::json to_json(const RunTally& t) {
            t.longest_standstill_at_s ? nlohmann::json(*t.longest_standstill_at_s) : nlohmann::json(nullptr)},
           {"collisions", t.collisions},
           {"planner_calls", t.planner_calls},
+          {"planner_cpu_s", t.planner_cpu_s},
+          {"planner_longest_call_s", t.planner_longest_call_s},
+          {"tasks_total", t.tasks_total},
+          {"tasks_done", t.tasks_done},
+          {"deadlines_total", t.deadlines_total},
+          {"deadlines_kept", t.deadlines_kept},
+          {"last_done_s", t.last_done_s},
+          {"lowest_battery", t.lowest_battery},
+          {"recharges", t.recharges},
           {"distance_m", t.distance_m},
           {"sim_time_s", t.sim_time_s},
           {"wall_time_s", t.wall_time_s}};

@@ -20,6 +20,19 @@ struct RunTally {
   std::optional<double> longest_standstill_at_s;
   int collisions = 0;
   int planner_calls = 0;
+  double planner_cpu_s = 0.0;           // in all
+  double planner_longest_call_s = 0.0;  // CPU time of its longest call
+  // Every high-level task, and those with a hard deadline: a period (on
+  // time, as the summary says) or a desk's hours (Register: done at all
+  // means done within them).
+  int tasks_total = 0;
+  int tasks_done = 0;
+  int deadlines_total = 0;
+  int deadlines_kept = 0;
+  // When the last task was done (0 when none was): how long the work took.
+  double last_done_s = 0.0;
+  double lowest_battery = 1.0;
+  int recharges = 0;  // Survive's interventions
   double distance_m = 0.0;
   double sim_time_s = 0.0;
   double wall_time_s = 0.0;

@@ -19,6 +19,8 @@ using Seconds = std::int64_t;  // whole seconds: the file's times are exact
 constexpr double kLeadSpeedFactor = 0.8;  // a late request still leaves time to cross at this share of top speed
 constexpr Seconds kLeadMargin = 30;       // and this much more
 constexpr Seconds kRequestWindow = 600;   // every request in the first ten minutes
+constexpr Seconds kDayWindow = 3600;      // a day-scale scenario's: an hour
+constexpr Seconds kMaxDayDuration = 8 * 60 * 60;  // a cap: the run ends when the work is done
 constexpr Seconds kMinGuard = 60;
 constexpr Seconds kMaxGuard = 300;
 constexpr double kSlackSpeed = 0.3;  // m/s: the duration lets the deliveries be done this slowly
@@ -47,6 +49,10 @@ class Generator {
   Generator(const PlaceDistances& map, const GeneratorOptions& options)
       : map_(map), options_(options), random_(options.seed) {
     lead_ = static_cast<Seconds>(std::ceil(map.diameter() / (kLeadSpeedFactor * options.max_speed))) + kLeadMargin;
+    if (options.family == Family::DayScale) {
+      window_ = kDayWindow;
+      max_duration_ = kMaxDayDuration;
+    }
   }
 
   GeneratedScenario generate() {
@@ -54,24 +60,20 @@ class Generator {
     s.name = options_.name.empty() ? fmt::format("eval-{:04}", options_.seed) : options_.name;
     s.seed = options_.seed;
     s.max_speed = options_.max_speed;
+    s.family = options_.family;
     s.start = any_waypoint();
-    const auto guard_count = random_.integer(1, 4);
-    const auto delivery_count = random_.integer(2, 8);
-    // A third of the scenarios have only Guards that can all be kept.
-    const bool all_keepable = random_.chance(1.0 / 3.0);
-    for (std::int64_t i = 0; i < guard_count; ++i) add_guard(all_keepable);
-    for (std::int64_t i = 0; i < delivery_count; ++i) add_delivery();
+    make_tasks();
 
     const GuardBound bound = guards_upper_bound(oracle_guards(), travel(), options_.max_speed);
     s.keepable_guards = bound.keepable;
     // Every task must be possible: drop the last deliveries while they would
     // not fit in the longest run allowed.
     Seconds duration = duration_for(bound);
-    while (duration > kMaxDuration && deliveries_.size() > 2) {
+    while (duration > max_duration_ && deliveries_.size() > 2) {
       deliveries_.pop_back();
       duration = duration_for(bound);
     }
-    s.duration = at_seconds(static_cast<double>(std::min(duration, kMaxDuration)));
+    s.duration = at_seconds(static_cast<double>(std::min(duration, max_duration_)));
     for (const auto& g : guards_) {
       s.guards.push_back(g.about);
       s.requests.push_back({at_seconds(static_cast<double>(g.requested)), g.about.id,
@@ -115,7 +117,107 @@ class Generator {
     return weights.size() - 1;
   }
 
-  void add_guard(bool all_keepable) {
+  // The Guards and deliveries of the family. Weights are for the relations
+  // of each Guard after the first to an earlier one: keepable after it,
+  // clashing by overlap, clashing by travel, at the same area, independent.
+  void make_tasks() {
+    switch (options_.family) {
+      case Family::Mixed: {
+        const auto guard_count = random_.integer(1, 4);
+        const auto delivery_count = random_.integer(2, 8);
+        // A third of the scenarios have only Guards that can all be kept.
+        const bool all_keepable = random_.chance(1.0 / 3.0);
+        const std::vector<int> w = all_keepable ? std::vector<int>{4, 0, 0, 1, 0} : std::vector<int>{4, 2, 2, 1, 1};
+        for (std::int64_t i = 0; i < guard_count; ++i) add_guard(w);
+        for (std::int64_t i = 0; i < delivery_count; ++i) add_delivery();
+        break;
+      }
+      case Family::OverlapElsewhere: guards_and_deliveries(2, 4, {1, 4, 0, 0, 0}); break;
+      case Family::OverlapSamePlace: guards_and_deliveries(3, 4, {1, 1, 0, 3, 0}); break;
+      case Family::ShortGaps:
+        short_gaps_ = true;
+        guards_and_deliveries(2, 4, {2, 0, 3, 0, 0});
+        break;
+      case Family::ShortNotice:
+        short_notice_ = true;
+        guards_and_deliveries(1, 4, {4, 2, 2, 1, 1});
+        break;
+      case Family::ComesBack: comes_back(); break;
+      case Family::DeliveriesBeforeGuard:
+        guards_and_deliveries(1, 4, {4, 2, 2, 1, 1});
+        for (auto& d : deliveries_) {
+          const DraftGuard& g = guards_[random_.index(guards_.size())];
+          // Just before it begins, be that after the request window.
+          d.requested = std::max<Seconds>(0, g.start - random_.integer(10, 60));
+        }
+        break;
+      case Family::Burst:
+        guards_and_deliveries(2, 4, {4, 2, 2, 1, 1});
+        in_bursts();
+        break;
+      case Family::ChallengeDay:  // made by challenge_day_generator: the paper's tasks only here
+      case Family::DayScale: {
+        const auto guard_count = random_.integer(8, 10);
+        for (std::int64_t i = 0; i < guard_count; ++i) add_guard({4, 1, 1, 1, 2});
+        const auto delivery_count = random_.integer(40, 60);
+        for (std::int64_t i = 0; i < delivery_count; ++i) add_delivery();
+        break;
+      }
+    }
+  }
+
+  void guards_and_deliveries(std::int64_t fewest, std::int64_t most, const std::vector<int>& weights) {
+    const auto guard_count = random_.integer(fewest, most);
+    for (std::int64_t i = 0; i < guard_count; ++i) add_guard(weights);
+    const auto delivery_count = random_.integer(2, 8);
+    for (std::int64_t i = 0; i < delivery_count; ++i) add_delivery();
+  }
+
+  // g1, a long Guard; g2 clashing with it by overlap, elsewhere, requested
+  // just after it; then, minutes later, g3, which clashes with g1 too but
+  // can be kept after g2: two Guards, g2 and g3, can be kept, but only by
+  // taking up again the one set aside for g1.
+  void comes_back() {
+    DraftGuard g1;
+    g1.about = {"guard1", GuardRelation::First, "", false};
+    g1.area = any_waypoint();
+    g1.start = random_.integer(lead_ + 120, lead_ + 300);
+    g1.duration = random_.integer(240, 300);
+    g1.requested = std::max<Seconds>(0, g1.start - lead_ - random_.integer(60, 200));
+    DraftGuard g2;
+    g2.about = {"guard2", GuardRelation::ClashByOverlap, "guard1", false};
+    g2.area = waypoint_other_than(g1.area);
+    g2.start = g1.start + random_.integer(10, 60);
+    g2.duration = random_.integer(60, 90);
+    g2.requested = g1.requested + random_.integer(5, 30);
+    DraftGuard g3;
+    g3.about = {"guard3", GuardRelation::Keepable, "guard2", false};
+    g3.area = waypoint_other_than(g1.area);
+    const double d = metres(g2.area, g3.area);
+    g3.start = g2.end() + static_cast<Seconds>(std::ceil(d / (kLeadSpeedFactor * options_.max_speed))) +
+               random_.integer(20, 60);
+    g3.duration = random_.integer(60, 120);
+    // g1 still under way when g3 begins: they clash.
+    g1.duration = std::max(g1.duration, g3.start - g1.start + random_.integer(20, 60));
+    g3.requested = std::max(g2.requested + random_.integer(60, 240), g3.start - lead_ - random_.integer(0, 60));
+    g3.requested = std::min(g3.requested, g3.start - lead_);
+    for (DraftGuard* g : {&g1, &g2, &g3}) guards_.push_back(std::move(*g));
+    const auto delivery_count = random_.integer(2, 6);
+    for (std::int64_t i = 0; i < delivery_count; ++i) add_delivery();
+  }
+
+  // Every request at one instant or two, each no later than a Guard's
+  // start less the lead (so that its first Guard can still be reached).
+  void in_bursts() {
+    Seconds first = random_.integer(0, 120);
+    for (const auto& g : guards_) first = std::min(first, std::max<Seconds>(0, g.start - lead_));
+    const Seconds second = first + random_.integer(120, 360);
+    const bool two = random_.chance(0.5);
+    for (auto& g : guards_) g.requested = two && random_.chance(0.5) && g.start - second >= lead_ ? second : first;
+    for (auto& d : deliveries_) d.requested = two && random_.chance(0.5) ? second : first;
+  }
+
+  void add_guard(const std::vector<int>& weights) {
     DraftGuard g;
     g.about.id = fmt::format("guard{}", guards_.size() + 1);
     g.duration = random_.integer(kMinGuard, kMaxGuard);
@@ -130,15 +232,20 @@ class Generator {
       static constexpr GuardRelation kRelations[] = {GuardRelation::Keepable, GuardRelation::ClashByOverlap,
                                                      GuardRelation::ClashByTravel, GuardRelation::SameAreaOverlap,
                                                      GuardRelation::Independent};
-      const std::vector<int> weights = all_keepable ? std::vector<int>{4, 0, 0, 1, 0} : std::vector<int>{4, 2, 2, 1, 1};
       g.about.relation = kRelations[weighted(weights)];
       g.about.after = p.about.id;
       switch (g.about.relation) {
         case GuardRelation::Keepable: {
           g.area = waypoint_other_than(p.area);
           const double d = metres(p.area, g.area);
-          g.start = p.end() + static_cast<Seconds>(std::ceil(d / (kLeadSpeedFactor * options_.max_speed))) +
-                    random_.integer(20, 120);
+          if (short_gaps_) {
+            // Only just long enough: the trip at 0.8 to 1 times the top speed, and 5-20 s.
+            g.start = p.end() + static_cast<Seconds>(std::ceil(d / options_.max_speed * random_.real(1.0, 1.25))) +
+                      random_.integer(5, 20);
+          } else {
+            g.start = p.end() + static_cast<Seconds>(std::ceil(d / (kLeadSpeedFactor * options_.max_speed))) +
+                      random_.integer(20, 120);
+          }
           break;
         }
         case GuardRelation::ClashByOverlap:
@@ -160,15 +267,17 @@ class Generator {
         case GuardRelation::First:
           g.about.after.clear();
           g.area = any_waypoint();
-          g.start = random_.integer(lead_ + 20, lead_ + 900);
+          g.start = random_.integer(lead_ + 20, lead_ + std::max<Seconds>(900, window_));
           break;
       }
     }
-    // The request: in the first ten minutes, never less than the lead
-    // before the start; a late one only just so.
-    const Seconds earliest_lead = std::max(lead_, g.start - kRequestWindow);
+    // The request: in the request window, never less than the lead before
+    // the start; a late one only just so. At short notice: 30-100 s before.
+    const Seconds earliest_lead = std::max(lead_, g.start - window_);
     Seconds lead = 0;
-    if (random_.chance(0.3)) {
+    if (short_notice_) {
+      lead = std::min(g.start, random_.integer(30, 100));
+    } else if (random_.chance(0.3)) {
       lead = std::max(earliest_lead, lead_ + random_.integer(0, 20));
     } else {
       lead = random_.integer(earliest_lead, std::max(earliest_lead, std::min(g.start, lead_ + 480)));
@@ -195,7 +304,7 @@ class Generator {
     d.id = fmt::format("msg{}", deliveries_.size() + 1);
     d.from = any_waypoint();
     d.to = waypoint_other_than(d.from);
-    Seconds first_start = kRequestWindow;
+    Seconds first_start = window_;
     for (const auto& g : guards_) first_start = std::min(first_start, g.start);
     // The gaps between the Guards' periods that begin in the request window.
     std::vector<std::pair<Seconds, Seconds>> gaps;
@@ -204,8 +313,8 @@ class Generator {
     std::stable_sort(by_start.begin(), by_start.end(), [](auto* a, auto* b) { return a->start < b->start; });
     Seconds busy_until = 0;
     for (const DraftGuard* g : by_start) {
-      if (busy_until > 0 && g->start > busy_until && busy_until < kRequestWindow)
-        gaps.emplace_back(busy_until, std::min(g->start, kRequestWindow));
+      if (busy_until > 0 && g->start > busy_until && busy_until < window_)
+        gaps.emplace_back(busy_until, std::min(g->start, window_));
       busy_until = std::max(busy_until, g->end());
     }
     switch (random_.integer(0, 2)) {
@@ -217,10 +326,10 @@ class Generator {
           const auto& gap = gaps[random_.index(gaps.size())];
           d.requested = random_.integer(gap.first, gap.second);
         } else {
-          d.requested = random_.integer(std::min(first_start, kRequestWindow), kRequestWindow);
+          d.requested = random_.integer(std::min(first_start, window_), window_);
         }
         break;
-      default: d.requested = random_.integer(0, kRequestWindow); break;
+      default: d.requested = random_.integer(0, window_); break;
     }
     deliveries_.push_back(std::move(d));
   }
@@ -266,11 +375,43 @@ class Generator {
   GeneratorOptions options_;
   SeededRandom random_;
   Seconds lead_ = 0;
+  Seconds window_ = kRequestWindow;
+  Seconds max_duration_ = kMaxDuration;
+  bool short_gaps_ = false;
+  bool short_notice_ = false;
   std::vector<DraftGuard> guards_;
   std::vector<DraftDelivery> deliveries_;
 };
 
 }  // namespace
+
+const char* to_string(Family family) {
+  switch (family) {
+    case Family::Mixed: return "mixed";
+    case Family::OverlapElsewhere: return "overlap-elsewhere";
+    case Family::OverlapSamePlace: return "overlap-same-place";
+    case Family::ShortGaps: return "short-gaps";
+    case Family::ShortNotice: return "short-notice";
+    case Family::ComesBack: return "comes-back";
+    case Family::DeliveriesBeforeGuard: return "deliveries-before-guard";
+    case Family::Burst: return "burst";
+    case Family::DayScale: return "day-scale";
+    case Family::ChallengeDay: return "challenge-day";
+  }
+  return "?";
+}
+
+std::vector<Family> all_families() {
+  return {Family::Mixed,       Family::OverlapElsewhere, Family::OverlapSamePlace,      Family::ShortGaps,
+          Family::ShortNotice, Family::ComesBack,        Family::DeliveriesBeforeGuard, Family::Burst,
+          Family::DayScale,    Family::ChallengeDay};
+}
+
+std::optional<Family> family_named(std::string_view name) {
+  for (const Family f : all_families())
+    if (name == to_string(f)) return f;
+  return std::nullopt;
+}
 
 const char* to_string(GuardRelation relation) {
   switch (relation) {
@@ -297,8 +438,8 @@ std::string scenario_yaml(const GeneratedScenario& s, const std::string& waypoin
   }
   std::string out = fmt::format(
       "# Generated for the decision-quality evaluation (docs/EVALUATION.md) from\n"
-      "# seed {}: {} Guard{} (the oracle keeps at most {} on time), {} deliveries.\n",
-      s.seed, guards, guards == 1 ? "" : "s", s.keepable_guards, deliveries);
+      "# seed {}, family {}: {} Guard{} (the oracle keeps at most {} on time), {} deliveries.\n",
+      s.seed, to_string(s.family), guards, guards == 1 ? "" : "s", s.keepable_guards, deliveries);
   for (const auto& g : s.guards) {
     out += fmt::format("#   {}: {}{}{}\n", g.id, to_string(g.relation), g.after.empty() ? "" : " " + g.after,
                        g.late ? ", requested late" : "");

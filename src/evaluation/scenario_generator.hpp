@@ -2,7 +2,9 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "evaluation/place_distances.hpp"
@@ -10,8 +12,28 @@
 
 namespace mba::evaluation {
 
+// What a generated scenario is made to test: each family makes one kind of
+// situation in which the choice of what to keep matters (docs/EVALUATION.md).
+enum class Family {
+  Mixed,                  // a bit of everything, a third all keepable
+  OverlapElsewhere,       // Guards whose periods overlap at different places
+  OverlapSamePlace,       // Guards at one place that overlap, and others that clash with their union
+  ShortGaps,              // gaps between Guards shorter than the drive, or only just long enough
+  ShortNotice,            // Guards requested only 30-100 s before they start
+  ComesBack,              // a later request makes an earlier-dropped Guard keepable again
+  DeliveriesBeforeGuard,  // deliveries requested just before a Guard begins
+  Burst,                  // every request at one or two instants
+  DayScale,               // 40-60 deliveries and 8-10 Guards over an hour
+  ChallengeDay,           // a random day of the AAAI Challenge application (challenge_day_generator.hpp)
+};
+[[nodiscard]] const char* to_string(Family family);
+[[nodiscard]] std::optional<Family> family_named(std::string_view name);
+// Every family, Mixed first.
+[[nodiscard]] std::vector<Family> all_families();
+
 struct GeneratorOptions {
   std::uint64_t seed = 1;
+  Family family = Family::Mixed;
   std::string name;        // default eval-NNNN, the seed in four digits
   double max_speed = 0.5;  // the robot's top speed, m/s
 };
@@ -42,6 +64,7 @@ struct GeneratedGuard {
 struct GeneratedScenario {
   std::string name;
   std::uint64_t seed = 1;
+  Family family = Family::Mixed;
   std::string start;  // a waypoint
   double max_speed = 0.5;
   TimePoint duration;

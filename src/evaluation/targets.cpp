@@ -21,21 +21,59 @@ void add(RunTotals& sum, const RunTally& t, const std::string& scenario) {
   }
   sum.sim_time_s += t.sim_time_s;
   sum.wall_time_s += t.wall_time_s;
+  sum.distance_m += t.distance_m;
+  sum.last_done_s += t.last_done_s;
+  sum.tasks_done += t.tasks_done;
+  sum.tasks_total += t.tasks_total;
+  sum.deadlines_kept += t.deadlines_kept;
+  sum.deadlines_total += t.deadlines_total;
+  if (t.lowest_battery < sum.lowest_battery) {
+    sum.lowest_battery = t.lowest_battery;
+    sum.lowest_battery_in = scenario;
+  }
+  sum.recharges += t.recharges;
+  sum.planner_calls += t.planner_calls;
+  sum.planner_cpu_s += t.planner_cpu_s;
+  sum.planner_longest_call_s = std::max(sum.planner_longest_call_s, t.planner_longest_call_s);
 }
 
 double share(int part, int whole) { return whole == 0 ? 1.0 : static_cast<double>(part) / whole; }
 
 }  // namespace
 
+bool is_later(const CaseResult& r) {
+  // More done may take longer.
+  return r.on.deadlines_kept == r.off.deadlines_kept && r.on.tasks_done <= r.off.tasks_done &&
+         r.on.last_done_s > kLaterShare * r.off.last_done_s + 1e-6;
+}
+
+bool is_worse(const CaseResult& r) {
+  return r.on.deadlines_kept < r.off.deadlines_kept || r.on.deliveries_done < r.off.deliveries_done ||
+         r.on.tasks_done < r.off.tasks_done || is_later(r);
+}
+
 Totals totals_of(const std::vector<CaseResult>& results) {
   Totals t;
   for (const auto& r : results) {
     ++t.scenarios;
-    t.oracle_guards += r.scenario.oracle_guards;
+    if (r.scenario.oracle_applies) {
+      t.oracle_guards += r.scenario.oracle_guards;
+      t.on_guards_bounded += r.on.guards_kept;
+    }
+    t.deliveries_lower_bound_s += r.scenario.deliveries_lower_bound_s;
+    t.worse += is_worse(r) ? 1 : 0;
     add(t.on, r.on, r.scenario.name);
     add(t.off, r.off, r.scenario.name);
   }
   return t;
+}
+
+std::map<std::string, Totals> totals_by_family(const std::vector<CaseResult>& results) {
+  std::map<std::string, std::vector<CaseResult>> by;
+  for (const auto& r : results) by[r.scenario.family].push_back(r);
+  std::map<std::string, Totals> out;
+  for (const auto& [family, rs] : by) out[family] = totals_of(rs);
+  return out;
 }
 
 Verdict check_targets(const std::vector<CaseResult>& results) {
@@ -46,6 +84,8 @@ Verdict check_targets(const std::vector<CaseResult>& results) {
   int fewer_deliveries = 0;
   int long_stands = 0;
   int collided = 0;
+  int later = 0;
+  int flat = 0;
   for (const auto& r : results) {
     const std::string& name = r.scenario.name;
     if (r.on.deliveries_done < r.on.deliveries_total) {
@@ -53,11 +93,12 @@ Verdict check_targets(const std::vector<CaseResult>& results) {
       v.violations.push_back({name, "not every delivery done with the planner",
                               fmt::format("{} of {}", r.on.deliveries_done, r.on.deliveries_total)});
     }
-    if (r.on.guards_kept < r.off.guards_kept) {
+    if (r.on.deadlines_kept < r.off.deadlines_kept) {
       ++fewer_guards;
       v.violations.push_back(
-          {name, "fewer Guards kept with the planner than without",
-           fmt::format("on {}, off {} (oracle {})", r.on.guards_kept, r.off.guards_kept, r.scenario.oracle_guards)});
+          {name, "fewer hard deadlines (Guards, talks, desks) kept with the planner than without",
+           fmt::format("on {}, off {} (Guards on {}, off {}, oracle {})", r.on.deadlines_kept, r.off.deadlines_kept,
+                       r.on.guards_kept, r.off.guards_kept, r.scenario.oracle_guards)});
     }
     if (r.on.deliveries_done < r.off.deliveries_done) {
       ++fewer_deliveries;
@@ -70,24 +111,41 @@ Verdict check_targets(const std::vector<CaseResult>& results) {
                               fmt::format("{:.0f} s from {:.0f} s (limit {:.0f} s)", r.on.longest_standstill_s,
                                           r.on.longest_standstill_at_s.value_or(0.0), kLongestStandstillS)});
     }
+    if (r.on.lowest_battery < kLowestBattery) {
+      ++flat;
+      v.violations.push_back(
+          {name, "the battery ran down with the planner",
+           fmt::format("lowest {:.2f} (without the planner {:.2f})", r.on.lowest_battery, r.off.lowest_battery)});
+    }
+    if (is_later(r)) {
+      ++later;
+      v.violations.push_back(
+          {name, "as many Guards, but done more than 10 % later with the planner",
+           fmt::format("last task at {:.0f} s, planner off {:.0f} s", r.on.last_done_s, r.off.last_done_s)});
+    }
+    if (r.on.tasks_done < r.off.tasks_done) {
+      v.violations.push_back({name, "fewer tasks done with the planner than without",
+                              fmt::format("on {}, off {}", r.on.tasks_done, r.off.tasks_done)});
+    }
     if (r.on.collisions > 0) {
       ++collided;
       v.violations.push_back({name, "collisions with the planner", fmt::format("{}", r.on.collisions)});
     }
   }
-  const double guard_share = share(totals.on.guards_kept, totals.oracle_guards);
-  const bool guards_met = totals.on.guards_kept >= kGuardShareTarget * totals.oracle_guards;
+  const double guard_share = share(totals.on_guards_bounded, totals.oracle_guards);
+  const bool guards_met = totals.on_guards_bounded >= kGuardShareTarget * totals.oracle_guards;
   const std::string guard_numbers =
-      fmt::format("{} of the oracle's {} ({:.1f} %, target {:.0f} %)", totals.on.guards_kept, totals.oracle_guards,
+      fmt::format("{} of the oracle's {} ({:.1f} %, target {:.0f} %)", totals.on_guards_bounded, totals.oracle_guards,
                   100.0 * guard_share, 100.0 * kGuardShareTarget);
   if (!guards_met) v.violations.insert(v.violations.begin(), {"all", "too few Guards kept on time", guard_numbers});
   const auto in = [](int n) { return n == 0 ? std::string{"in no scenario"} : fmt::format("in {} scenarios", n); };
   v.targets = {
-      {"Guards kept >= 95 % of the oracle's", guards_met, guard_numbers},
+      {"Guards kept >= 97 % of the oracle's", guards_met, guard_numbers},
       {"every delivery done", short_deliveries == 0,
        fmt::format("{} of {}; short {}", totals.on.deliveries_done, totals.on.deliveries_total, in(short_deliveries))},
-      {"never fewer Guards kept than planner off", fewer_guards == 0,
-       fmt::format("on {}, off {}; fewer {}", totals.on.guards_kept, totals.off.guards_kept, in(fewer_guards))},
+      {"never fewer Guards (or other hard deadlines) kept than planner off", fewer_guards == 0,
+       fmt::format("Guards on {}, off {}; hard deadlines on {}, off {}; fewer {}", totals.on.guards_kept,
+                   totals.off.guards_kept, totals.on.deadlines_kept, totals.off.deadlines_kept, in(fewer_guards))},
       {"never fewer deliveries done than planner off", fewer_deliveries == 0,
        fmt::format("on {}, off {}; fewer {}", totals.on.deliveries_done, totals.off.deliveries_done,
                    in(fewer_deliveries))},
@@ -96,6 +154,13 @@ Verdict check_targets(const std::vector<CaseResult>& results) {
                    totals.on.longest_standstill_in.empty() ? "" : " (" + totals.on.longest_standstill_in + ")",
                    in(long_stands))},
       {"no collision", collided == 0, fmt::format("{} collisions; {}", totals.on.collisions, in(collided))},
+      {"never more than 10 % later than planner off with as many Guards kept", later == 0,
+       fmt::format("last tasks at {:.0f} s in all, planner off {:.0f} s; later {}", totals.on.last_done_s,
+                   totals.off.last_done_s, in(later))},
+      {"not one scenario worse than planner off", totals.worse == 0, fmt::format("worse {}", in(totals.worse))},
+      {"the battery never below 5 %", flat == 0,
+       fmt::format("lowest {:.2f}{}; below {}", totals.on.lowest_battery,
+                   totals.on.lowest_battery_in.empty() ? "" : " (" + totals.on.lowest_battery_in + ")", in(flat))},
   };
   return v;
 }

@@ -366,8 +366,14 @@ void PlanMotivation::express(MotivationContext& c) {
     return false;
   };
   const Vec2 robot = c.percepts().pose().position;
-  // An action that holds the robot, begun, holds it though Avoid jostle it off the spot.
-  const auto holding = [&] { return a->meaning->hold && still_open(rest_) && world_.is_near(a->place, robot); };
+  // An action that holds the robot, begun, holds it though Avoid jostle it
+  // off the spot; before it begins (waiting for a Guard's period), the
+  // robot pushed off the spot goes back onto it, or the period would find
+  // it outside the area.
+  const bool begun = to_seconds(c.now()) >= engine_->current()->start;
+  const auto holding = [&] {
+    return a->meaning->hold && still_open(rest_) && begun && world_.is_near(a->place, robot);
+  };
   // A move, or an action at a place the robot is not at (pushed aside, or
   // the plan was made a moment ago from elsewhere): go there, never wait.
   if (a->is_move() || (!world_.is_at(a->place, robot) && !holding())) {

@@ -59,6 +59,9 @@ class PlanMotivation final : public Motivation {
   [[nodiscard]] bool enabled() const { return enabled_; }
   [[nodiscard]] int calls() const;
   [[nodiscard]] int failures() const;
+  // The planner's CPU time, in all and its longest call.
+  [[nodiscard]] double cpu_seconds() const { return engine_ ? engine_->cpu_seconds() : 0.0; }
+  [[nodiscard]] double longest_call_seconds() const { return engine_ ? engine_->longest_call_seconds() : 0.0; }
   // What the planner did since the last call, for the event log.
   std::vector<reactive::EngineNotice> take_notices();
 

@@ -200,6 +200,8 @@ void ReactiveEngine::end_closed(double now) {
 void ReactiveEngine::adopt(const GoalPlan& r, const std::string& reason, double origin, double now, bool improvement) {
   calls_ += r.calls;
   failures_ += r.failures;
+  cpu_seconds_ += r.cpu_seconds;
+  longest_call_ = std::max(longest_call_, r.cpu_seconds);
   notices_.push_back({now, "planner_call", "", fmt::format("{}: {}", reason, r.summary)});
   if (r.cancelled) return;
   if (r.planner_failed) {

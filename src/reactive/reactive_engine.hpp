@@ -101,6 +101,10 @@ class ReactiveEngine {
   [[nodiscard]] bool stalled() const { return stalled_; }
   [[nodiscard]] int calls() const { return calls_; }
   [[nodiscard]] int failures() const { return failures_; }
+  // The CPU time of the answers used (a first plan and its improvement are
+  // each one), in all and the longest.
+  [[nodiscard]] double cpu_seconds() const { return cpu_seconds_; }
+  [[nodiscard]] double longest_call_seconds() const { return longest_call_; }
   std::vector<EngineNotice> take_notices();
 
  private:
@@ -134,6 +138,8 @@ class ReactiveEngine {
   std::vector<EngineNotice> notices_;
   int calls_ = 0;
   int failures_ = 0;
+  double cpu_seconds_ = 0.0;
+  double longest_call_ = 0.0;
   std::map<std::string, int> misses_;  // by action, since the last progress
   bool stalled_ = false;
   bool plan_at_top_speed_ = false;

@@ -1,5 +1,7 @@
 #include "scenario/standstill_watch.hpp"
 
+#include "motivations/framework_tasks.hpp"
+
 namespace mba {
 
 StandstillWatch::StandstillWatch(const TaskWorkspace& workspace, const WorldModel& world, double radius)
@@ -8,6 +10,12 @@ StandstillWatch::StandstillWatch(const TaskWorkspace& workspace, const WorldMode
 bool StandstillWatch::idle_with_work(Vec2 robot) const {
   bool work = false;
   for (const Task& task : workspace_.query({.open_only = true})) {
+    // Charging at the dock as the plan says (a Rest of the Plan's own, with
+    // no task above it) is work too.
+    if (task.type == tasks::kRest && !task.parent) {
+      const auto* area = task.params.get<WaypointRef>("area");
+      if (area != nullptr && world_.is_near(area->name, robot)) return false;
+    }
     if (!world_.is_high_level(task.type)) continue;
     work = true;
     const auto place = world_.next_location(task);

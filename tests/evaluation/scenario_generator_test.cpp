@@ -3,6 +3,7 @@
 #include <fstream>
 #include <set>
 
+#include "evaluation/challenge_day_generator.hpp"
 #include "evaluation/guard_oracle.hpp"
 #include "evaluation/scenario_generator.hpp"
 #include "evaluation/seeded_random.hpp"
@@ -140,6 +141,163 @@ TEST_F(ScenarioGenerator, ScenariosAreValidOnBothMaps) {
   EXPECT_GT(late, 0);
   EXPECT_GT(clashing, 0);
   EXPECT_GT(all_keepable, 0);
+}
+
+}  // namespace
+}  // namespace mba::evaluation
+
+namespace mba::evaluation {
+namespace {
+
+// Each family makes the situation it names, on the three maps, and every
+// scenario reads back as a scenario file.
+class GeneratorFamilies : public ::testing::Test {
+ protected:
+  struct Made {
+    GeneratedScenario generated;
+    ScenarioSpec spec;
+    OracleTasks tasks;
+  };
+  std::vector<Made> made(Family family, std::uint64_t seeds = 8) {
+    const auto dir = std::filesystem::temp_directory_path() / ("mba_families_" + std::string{to_string(family)});
+    std::filesystem::remove_all(dir);
+    std::vector<Made> out;
+    for (const PlaceDistances* map : {&office_, &lab_, &corridors_})
+      for (std::uint64_t seed = 1; seed <= seeds; ++seed) {
+        GeneratedScenario g = generate_scenario(*map, {.seed = 1000 + seed, .family = family});
+        ScenarioSpec spec = load_scenario(write_scenario(g, *map, dir));
+        OracleTasks tasks = oracle_tasks(spec.requests);
+        out.push_back({std::move(g), std::move(spec), std::move(tasks)});
+      }
+    std::filesystem::remove_all(dir);
+    return out;
+  }
+  PlaceDistances office_{kMaps / "office.waypoints.yaml"};
+  PlaceDistances lab_{kMaps / "lab.waypoints.yaml"};
+  PlaceDistances corridors_{kMaps / "corridors.waypoints.yaml"};
+};
+
+TEST_F(GeneratorFamilies, EveryFamilyHasItsNameAndReadsBack) {
+  for (const Family f : all_families()) {
+    EXPECT_EQ(family_named(to_string(f)), f);
+    if (f == Family::ChallengeDay) continue;  // challenge_day_generator's
+    for (const Made& m : made(f, 2)) {
+      EXPECT_EQ(m.generated.family, f);
+      EXPECT_EQ(m.spec.requests.size(), m.generated.requests.size());
+      EXPECT_GE(m.generated.keepable_guards, 1) << to_string(f);
+    }
+  }
+  EXPECT_FALSE(family_named("no-such-family"));
+}
+
+TEST_F(GeneratorFamilies, ShortNoticeGuardsAreRequested30To100SecondsAhead) {
+  int guards = 0;
+  for (const Made& m : made(Family::ShortNotice))
+    for (const auto& g : m.tasks.guards) {
+      EXPECT_LE(g.start_s - g.requested_s, 100.0) << g.id;
+      EXPECT_GE(g.start_s - g.requested_s, std::min(30.0, g.start_s)) << g.id;
+      ++guards;
+    }
+  EXPECT_GE(guards, 24);
+}
+
+TEST_F(GeneratorFamilies, BurstsAreOneOrTwoInstants) {
+  int two = 0;
+  for (const Made& m : made(Family::Burst)) {
+    std::set<double> instants;
+    for (const auto& r : m.spec.requests) instants.insert(to_seconds(r.at));
+    EXPECT_LE(instants.size(), 2U);
+    two += instants.size() == 2 ? 1 : 0;
+  }
+  EXPECT_GT(two, 0);
+}
+
+TEST_F(GeneratorFamilies, AComeBackIsOneGuardSetAsideThatALaterRequestMakesKeepable) {
+  for (const Made& m : made(Family::ComesBack)) {
+    ASSERT_EQ(m.tasks.guards.size(), 3U);
+    const auto& g1 = m.tasks.guards[0];
+    const auto& g2 = m.tasks.guards[1];
+    const auto& g3 = m.tasks.guards[2];
+    // g2 and g3 overlap g1 elsewhere; g3 comes after g2 and is requested later.
+    EXPECT_LT(g2.start_s, g1.end_s());
+    EXPECT_LT(g3.start_s, g1.end_s());
+    EXPECT_GT(g3.start_s, g2.end_s());
+    EXPECT_GT(g3.requested_s, g2.requested_s);
+    EXPECT_EQ(m.generated.keepable_guards, 2) << "g2 and g3";
+  }
+}
+
+TEST_F(GeneratorFamilies, DeliveriesBeforeGuardComeJustBeforeOne) {
+  for (const Made& m : made(Family::DeliveriesBeforeGuard))
+    for (const auto& d : m.tasks.deliveries) {
+      const bool just_before = std::ranges::any_of(m.tasks.guards, [&](const OracleGuard& g) {
+        return d.requested_s <= g.start_s - 10.0 + 1e-9 && d.requested_s >= g.start_s - 60.0 - 1e-9;
+      });
+      EXPECT_TRUE(just_before || d.requested_s == 0.0) << d.id;
+    }
+}
+
+TEST_F(GeneratorFamilies, ADayIsEightToTenGuardsAndFortyToSixtyDeliveriesOverAnHour) {
+  for (const Made& m : made(Family::DayScale, 2)) {
+    EXPECT_GE(m.tasks.guards.size(), 8U);
+    EXPECT_LE(m.tasks.guards.size(), 10U);
+    EXPECT_GE(m.tasks.deliveries.size(), 40U);
+    EXPECT_LE(m.tasks.deliveries.size(), 60U);
+    for (const auto& r : m.spec.requests) EXPECT_LE(to_seconds(r.at), 3600.0);
+  }
+}
+
+TEST_F(GeneratorFamilies, SamePlaceOverlapsAndShortGapsAreThere) {
+  int same_place = 0;
+  for (const Made& m : made(Family::OverlapSamePlace))
+    for (const auto& g : m.generated.guards) same_place += g.relation == GuardRelation::SameAreaOverlap ? 1 : 0;
+  EXPECT_GT(same_place, 8);
+  int tight = 0;
+  for (const Made& m : made(Family::ShortGaps))
+    for (const auto& g : m.generated.guards) tight += g.relation == GuardRelation::ClashByTravel ? 1 : 0;
+  EXPECT_GT(tight, 8);
+}
+
+}  // namespace
+}  // namespace mba::evaluation
+
+namespace mba::evaluation {
+namespace {
+
+TEST(ChallengeDays, AreValidDaysOfTheChallengeApplicationAndTheSameForOneSeed) {
+  const PlaceDistances conference{kMaps / "conference.waypoints.yaml"};
+  const auto dir = std::filesystem::temp_directory_path() / "mba_challenge_days";
+  std::filesystem::remove_all(dir);
+  const ChallengeDayOptions first{7, MBA_SOURCE_DIR "/applications/challenge.yaml"};
+  EXPECT_EQ(challenge_day_yaml(conference, first, "w", "a"), challenge_day_yaml(conference, first, "w", "a"));
+  double lowest = 1.0;
+  double highest = 0.0;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    SCOPED_TRACE(::testing::Message() << "seed " << seed);
+    const ScenarioSpec spec =
+        load_scenario(write_challenge_day(conference, {seed, MBA_SOURCE_DIR "/applications/challenge.yaml"}, dir));
+    std::map<std::string, int> types;
+    for (const auto& r : spec.requests) {
+      EXPECT_LE(to_seconds(r.at), 15 * 60.0);
+      if (const auto* t = std::get_if<TaskRequest>(&r.what)) ++types[t->type];
+      if (std::holds_alternative<GuardRequest>(r.what)) ++types["Guard"];
+      if (std::holds_alternative<DeliverRequest>(r.what)) ++types["Deliver-Message"];
+    }
+    EXPECT_EQ(types["Register"], 1);
+    EXPECT_EQ(types["Give-Talk"], 1);
+    EXPECT_GE(types["Guard"], 1);
+    EXPECT_LE(types["Guard"], 2);
+    EXPECT_GE(types["Deliver-Message"], 3);
+    EXPECT_LE(types["Deliver-Message"], 6);
+    lowest = std::min(lowest, spec.battery);
+    highest = std::max(highest, spec.battery);
+  }
+  // From near the reserve (30 %) to full.
+  EXPECT_GE(lowest, 0.33);
+  EXPECT_LT(lowest, 0.5);
+  EXPECT_GT(highest, 0.8);
+  EXPECT_LE(highest, 1.0);
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
