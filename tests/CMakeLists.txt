@@ -62,6 +62,8 @@ target_compile_definitions(test_decision PRIVATE MBA_SOURCE_DIR="${PROJECT_SOURC
 add_test(NAME DecisionQuality.FixedTwentyScenarios COMMAND test_decision
          --gtest_filter=DecisionQuality.FixedTwentyScenarios)
 set_tests_properties(DecisionQuality.FixedTwentyScenarios PROPERTIES LABELS "evaluation;decision" TIMEOUT 1500)
+add_test(NAME DecisionQuality.TheHardestScenarios COMMAND test_decision --gtest_filter=DecisionQuality.TheHardestScenarios)
+set_tests_properties(DecisionQuality.TheHardestScenarios PROPERTIES LABELS "evaluation;decision" TIMEOUT 1500)
 
 # Whole-project checks.
 add_test(NAME check.format COMMAND ${PROJECT_SOURCE_DIR}/tools/check-format.sh)

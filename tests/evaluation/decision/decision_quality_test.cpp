@@ -10,6 +10,7 @@
 #include "evaluation/eval_report.hpp"
 #include "evaluation/eval_runner.hpp"
 #include "evaluation/targets.hpp"
+#include "scenario/scenario_file.hpp"
 
 namespace mba::evaluation {
 namespace {
@@ -34,6 +35,37 @@ TEST(DecisionQuality, FixedTwentyScenarios) {
       << totals.on.guards_kept << " Guards kept of the oracle's " << totals.oracle_guards;
   EXPECT_EQ(totals.on.deliveries_done, totals.on.deliveries_total);
   EXPECT_EQ(totals.on.collisions, 0);
+}
+
+}  // namespace
+}  // namespace mba::evaluation
+
+namespace mba::evaluation {
+namespace {
+
+// The hardest scenarios of the 300 of docs/PERFORMANCE.md (seeds never used
+// while developing), kept as files: each run on its own seed with the
+// planner on and off, and every target met on each of them.
+TEST(DecisionQuality, TheHardestScenarios) {
+  const std::filesystem::path folder = MBA_SOURCE_DIR "/tests/evaluation/hard";
+  std::vector<std::filesystem::path> files;
+  for (const auto& e : std::filesystem::directory_iterator(folder))
+    if (e.path().extension() == ".yaml") files.push_back(e.path());
+  std::ranges::sort(files);
+  ASSERT_EQ(files.size(), 20U) << "tests/evaluation/hard keeps 20 scenarios";
+  std::vector<EvalCase> cases;
+  for (const auto& file : files) {
+    const ScenarioSpec spec = load_scenario(file);
+    cases.push_back(make_case(spec.name, spec, std::nullopt, PlaceDistances{spec.waypoints}));
+  }
+  const auto dir = std::filesystem::temp_directory_path() / "mba_decision_hardest";
+  std::filesystem::remove_all(dir);
+  const auto results = run_evaluation(cases, {.out = dir, .jobs = 2});
+  const Verdict verdict = check_targets(results);
+  std::cout << results_table(results) << totals_block(totals_of(results), verdict);
+  for (const auto& target : verdict.targets) EXPECT_TRUE(target.met) << target.name << ": " << target.detail;
+  for (const auto& v : verdict.violations) ADD_FAILURE() << v.scenario << ": " << v.what << ": " << v.numbers;
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
