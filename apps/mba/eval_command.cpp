@@ -29,6 +29,7 @@ struct EvalCommandOptions {
   std::string jobs = "2";
   std::string out = "runs/eval";
   bool check = false;
+  bool reuse = false;
   std::vector<std::string> scenarios;
   std::string seeds;
 };
@@ -128,6 +129,7 @@ int evaluate(const EvalCommandOptions& o) {
   evaluation::EvalOptions options;
   options.out = out / "runs";
   options.jobs = static_cast<int>(std::min<std::uint64_t>(jobs, 256));
+  options.reuse = o.reuse;
   options.on_run = [](const evaluation::RunProgress& p) {
     fmt::print(stderr, "{}", progress_line(p));
     std::fflush(stderr);
@@ -170,6 +172,8 @@ void add_eval_command(CLI::App& app, int& exit_status) {
   cmd->add_option("--jobs", o->jobs, "Runs at once (default 2)")->type_name("J");
   cmd->add_option("--out", o->out, "Where scenarios/, runs/ and eval.json go (default runs/eval)")->type_name("DIR");
   cmd->add_flag("--check", o->check, "Exit with status 1 when a target is missed");
+  cmd->add_flag("--reuse", o->reuse,
+                "Take the runs whose summary.json is in --out already from it (an evaluation cut short, resumed)");
   cmd->add_option("--scenario", o->scenarios, "A scenario file to run instead of generated ones (repeatable)")
       ->type_name("FILE");
   cmd->add_option("--seeds", o->seeds, "With --scenario: run each file over seeds 1 to K (default 1)")->type_name("K");

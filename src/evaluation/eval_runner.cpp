@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <exception>
+#include <fstream>
 #include <mutex>
 #include <thread>
 
@@ -31,7 +32,11 @@ std::vector<CaseResult> run_evaluation(const std::vector<EvalCase>& cases, const
         run.out = options.out / c.name / (planner ? "planner-on" : "planner-off");
         run.seed = c.seed;
         run.planner = planner;
-        const RunTally tally = tally_run(run_scenario(c.spec, run).summary, c.excluded);
+        const auto done_before = run.out / "summary.json";
+        const RunTally tally = tally_run(options.reuse && std::filesystem::is_regular_file(done_before)
+                                             ? nlohmann::json::parse(std::ifstream(done_before))
+                                             : run_scenario(c.spec, run).summary,
+                                         c.excluded);
         std::lock_guard lock{mutex};
         (planner ? results[i / 2].on : results[i / 2].off) = tally;
         ++done;

@@ -28,6 +28,9 @@ struct RunProgress {
 struct EvalOptions {
   std::filesystem::path out;  // each run goes to out/<case>/planner-on or planner-off
   int jobs = 2;               // runs at once, each on its own thread
+  // A run whose summary.json is in its folder already (an evaluation cut
+  // short, run again) is taken from it, not run again.
+  bool reuse = false;
   // Called after each run, one call at a time (under a lock), from the
   // thread that ran it.
   std::function<void(const RunProgress&)> on_run;
