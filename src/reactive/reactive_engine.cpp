@@ -157,15 +157,17 @@ const Goal* ReactiveEngine::find_goal(const std::string& id) const {
   return nullptr;
 }
 
+void ReactiveEngine::end_goal(const std::string& id, const std::string& why, double now) {
+  std::erase_if(goals_, [&](const Goal& g) { return g.id == id; });
+  suspended_.erase(id);
+  notices_.push_back(
+      {now, "goal_cancelled", id, fmt::format("goal {} cancelled: it can no longer be met: {}", id, why)});
+}
+
 void ReactiveEngine::take_choice(const GoalPlan& r, double now) {
   // What the call was asked may have ended meanwhile (its window closed).
-  for (const auto& u : r.unreachable) {
-    if (find_goal(u.goal.id) == nullptr) continue;
-    std::erase_if(goals_, [&](const Goal& g) { return g.id == u.goal.id; });
-    suspended_.erase(u.goal.id);
-    notices_.push_back({now, "goal_cancelled", u.goal.id,
-                        fmt::format("goal {} cancelled: it can no longer be met: {}", u.goal.id, u.reason)});
-  }
+  for (const auto& u : r.unreachable)
+    if (find_goal(u.goal.id) != nullptr) end_goal(u.goal.id, u.reason, now);
   std::map<std::string, std::string> now_suspended;
   for (const auto& d : r.suspended) {
     if (find_goal(d.goal.id) == nullptr) continue;
@@ -181,20 +183,10 @@ void ReactiveEngine::take_choice(const GoalPlan& r, double now) {
 }
 
 void ReactiveEngine::end_closed(double now) {
-  for (auto it = suspended_.begin(); it != suspended_.end();) {
-    const Goal* g = find_goal(it->first);
-    if (g == nullptr || !g->deadline || now <= *g->deadline) {
-      ++it;
-      continue;
-    }
-    const std::string id = it->first;
-    it = suspended_.erase(it);
-    std::erase_if(goals_, [&](const Goal& top) { return top.id == id; });
-    notices_.push_back({now, "goal_cancelled", id,
-                        fmt::format("goal {} cancelled: it can no longer be met: its window closed while it was "
-                                    "set aside",
-                                    id)});
-  }
+  std::vector<std::string> closed;
+  for (const auto& [id, why] : suspended_)
+    if (const Goal* g = find_goal(id); g != nullptr && g->deadline && now > *g->deadline) closed.push_back(id);
+  for (const std::string& id : closed) end_goal(id, "its window closed while it was set aside", now);
 }
 
 void ReactiveEngine::adopt(const GoalPlan& r, const std::string& reason, double origin, double now, bool improvement) {

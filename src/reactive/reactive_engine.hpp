@@ -117,6 +117,8 @@ class ReactiveEngine {
   void adopt(const GoalPlan& result, const std::string& reason, double origin, double now, bool improvement);
   // What a call that chose among the goals set aside, resumed and ended.
   void take_choice(const GoalPlan& result, double now);
+  // A goal (or a member) that can no longer be met: gone, with why.
+  void end_goal(const std::string& id, const std::string& why, double now);
   // Goals set aside whose window has closed: they can no longer be met.
   void end_closed(double now);
   [[nodiscard]] const Goal* find_goal(const std::string& id) const;
