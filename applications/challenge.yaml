@@ -25,8 +25,14 @@ constants:
   guard_early: 10        # seconds before a Guard's start the robot may take up its position
   talk_early: 30         # seconds before a talk the robot may be in the room
   reserve: 0.3           # state of charge no move may leave less than (Survive's low battery is 0.25)
-  floor: 0.25            # what a plan at the robot's limits may leave: Survive's low battery
+  floor: 0.27            # what a plan at the robot's limits may leave: a little above Survive's low battery (0.25)
   drain_per_metre: 0.008
+  # Survive asks for a recharge when the battery would barely take the robot
+  # to the dock from where it is: the drain to the dock times 1 + its
+  # dock_margin (0.5), plus its dock_reserve (0.05). No move of a plan leaves
+  # the robot below that, with a little more for what it draws standing.
+  dock_factor: 1.5
+  dock_reserve: 0.08
   charge_per_second: 0.005
 
 task_types:
@@ -112,7 +118,8 @@ planning:
   domain: ../domains/challenge/domain.pddl
   robot: {object: r, type: robot}
   # The dock is a place of the problem, named dock, with its distances.
-  places: {type: waypoint, distance: distance, dock: true}
+  # (to-dock ?p): the metres from each place to the dock.
+  places: {type: waypoint, distance: distance, dock: true, to_dock: to-dock}
   at: "(at {robot} {place})"
   facts: ["(idle {robot})", "(fresh {robot})", "(dock dock)"]
   fluents:
@@ -120,6 +127,8 @@ planning:
     "(battery {robot})": "{battery}"
     "(reserve)": "{reserve}"
     "(drain-per-metre)": "{drain_per_metre}"
+    "(dock-factor)": "{dock_factor}"
+    "(dock-reserve)": "{dock_reserve}"
     "(charge-rate)": "{charge_per_second}"
     "(message-time)": "{message_seconds}"
     "(carried {robot})": "0"

@@ -138,7 +138,10 @@ struct PlanningModel {
   std::string place_type;
   std::string distance;        // the function (distance ?from ?to), in metres
   bool dock_is_place = false;  // the dock is a place of the problem too, named `dock`
-  AtomTemplate at;             // the robot at {place}
+  // The function (to-dock ?place), in metres: what a plan needs to keep the
+  // battery above what Survive asks for wherever it sends the robot.
+  std::optional<std::string> to_dock;
+  AtomTemplate at;  // the robot at {place}
   std::vector<AtomTemplate> facts;
   std::vector<FluentTemplate> fluents;  // slots: constants, {speed}, {battery}
   // What differs when the robot is pushed to its limits, besides its top

@@ -166,7 +166,7 @@ class ApplicationReader {
     const YAML::Node places = p["places"];
     if (!places) file_.fail(p, "planning: missing field 'places' ({type: waypoint, distance: distance})");
     file_.require_map(places, "places");
-    file_.reject_unknown_keys(places, {"type", "distance", "dock"}, "places");
+    file_.reject_unknown_keys(places, {"type", "distance", "dock", "to_dock"}, "places");
     model.place_type = file_.get<std::string>(places, "type", "the places' PDDL type");
     check_type_exists(places["type"], model.place_type, "places");
     model.distance = file_.get<std::string>(places, "distance", "the function of the distance between two places");
@@ -176,6 +176,14 @@ class ApplicationReader {
       file_.fail(places["distance"], fmt::format("places: the domain {} has no function '{}' of two places",
                                                  model.domain.name, model.distance));
     model.dock_is_place = file_.get_or<bool>(places, "dock", false, "true or false (the dock a place, named dock)");
+    if (const YAML::Node to_dock = places["to_dock"]) {
+      model.to_dock = file_.as<std::string>(to_dock, "to_dock", "the function of the metres from a place to the dock");
+      const auto f = std::ranges::find(functions, *model.to_dock, &pddl::Skeleton::name);
+      if (f == functions.end() || f->parameters.size() != 1 || f->parameters[0].type != model.place_type)
+        file_.fail(to_dock, fmt::format("places: the domain {} has no function '{}' of one place", model.domain.name,
+                                        *model.to_dock));
+      if (!model.dock_is_place) file_.fail(to_dock, "places: to_dock needs the dock as a place (dock: true)");
+    }
 
     Slots robot_slots = constant_slots();
     robot_slots.names = {"robot", "place"};

@@ -67,6 +67,13 @@ reactive::State PlanningStateMaker::make(double time, const std::string& at, dou
   for (std::size_t i = 0; i < names_.size(); ++i)
     for (std::size_t j = 0; j < names_.size(); ++j)
       if (i != j) w.fluents.push_back({{model_.distance, {names_[i], names_[j]}}, distances_[i][j]});
+  if (model_.to_dock) {
+    const auto dock = std::ranges::find(names_, nav::kDockName);
+    const auto d = static_cast<std::size_t>(dock - names_.begin());
+    for (std::size_t i = 0; i < names_.size() && dock != names_.end(); ++i)
+      w.fluents.push_back({{*model_.to_dock, {names_[i]}}, distances_[i][d]});
+    if (pose != nullptr && dock != names_.end()) w.fluents.push_back({{*model_.to_dock, {pose_name_}}, (*pose)[d]});
+  }
   if (pose != nullptr) {
     // Both ways, so that every move has its duration; but the robot cannot
     // be sent back to where it stood, which is no place: a move there is

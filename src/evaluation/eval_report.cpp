@@ -43,6 +43,7 @@ nlohmann::json to_json(const RunTotals& t) {
           {"lowest_battery", t.lowest_battery},
           {"lowest_battery_in", t.lowest_battery_in},
           {"recharges", t.recharges},
+          {"preempted", t.preempted},
           {"planner_calls", t.planner_calls},
           {"planner_cpu_s", t.planner_cpu_s},
           {"planner_longest_call_s", t.planner_longest_call_s}};
@@ -129,6 +130,7 @@ std::string totals_block(const Totals& t, const Verdict& verdict) {
       fmt::format("{} of {}", t.off.deadlines_kept, t.off.deadlines_total));
   row("lowest battery", fmt::format("{:.2f}", t.on.lowest_battery), fmt::format("{:.2f}", t.off.lowest_battery));
   row("Survive's recharges", fmt::format("{}", t.on.recharges), fmt::format("{}", t.off.recharges));
+  row("  of a plan under way", fmt::format("{}", t.on.preempted), "");
   row("worse than planner off", fmt::format("{} scenarios", t.worse), "");
   row("planner calls",
       fmt::format("{}, {:.1f} s CPU, longest {:.2f} s", t.on.planner_calls, t.on.planner_cpu_s,

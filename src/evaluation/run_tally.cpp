@@ -37,6 +37,7 @@ RunTally tally_run(const nlohmann::json& summary, const std::set<std::string>& e
   t.collisions = summary.at("collisions").get<int>();
   t.lowest_battery = summary.value("lowest_battery", 1.0);
   t.recharges = summary.value("recharges", 0);
+  t.preempted = summary.at("planner").value("preempted", 0);
   t.planner_calls = summary.at("planner").at("calls").get<int>();
   t.planner_cpu_s = summary.at("planner").value("cpu_s", 0.0);
   t.planner_longest_call_s = summary.at("planner").value("longest_call_s", 0.0);
@@ -68,6 +69,7 @@ nlohmann::json to_json(const RunTally& t) {
           {"last_done_s", t.last_done_s},
           {"lowest_battery", t.lowest_battery},
           {"recharges", t.recharges},
+          {"preempted", t.preempted},
           {"distance_m", t.distance_m},
           {"sim_time_s", t.sim_time_s},
           {"wall_time_s", t.wall_time_s}};

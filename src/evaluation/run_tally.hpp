@@ -33,6 +33,7 @@ struct RunTally {
   double last_done_s = 0.0;
   double lowest_battery = 1.0;
   int recharges = 0;  // Survive's interventions
+  int preempted = 0;  // of them, those that took the robot away from a plan under way
   double distance_m = 0.0;
   double sim_time_s = 0.0;
   double wall_time_s = 0.0;

@@ -32,6 +32,7 @@ void add(RunTotals& sum, const RunTally& t, const std::string& scenario) {
     sum.lowest_battery_in = scenario;
   }
   sum.recharges += t.recharges;
+  sum.preempted += t.preempted;
   sum.planner_calls += t.planner_calls;
   sum.planner_cpu_s += t.planner_cpu_s;
   sum.planner_longest_call_s = std::max(sum.planner_longest_call_s, t.planner_longest_call_s);
@@ -86,6 +87,7 @@ Verdict check_targets(const std::vector<CaseResult>& results) {
   int collided = 0;
   int later = 0;
   int flat = 0;
+  int preempted = 0;
   for (const auto& r : results) {
     const std::string& name = r.scenario.name;
     if (r.on.deliveries_done < r.on.deliveries_total) {
@@ -116,6 +118,11 @@ Verdict check_targets(const std::vector<CaseResult>& results) {
       v.violations.push_back(
           {name, "the battery ran down with the planner",
            fmt::format("lowest {:.2f} (without the planner {:.2f})", r.on.lowest_battery, r.off.lowest_battery)});
+    }
+    if (r.on.preempted > 0) {
+      ++preempted;
+      v.violations.push_back({name, "Survive had to take the robot away from a plan to recharge",
+                              fmt::format("{} times (lowest battery {:.2f})", r.on.preempted, r.on.lowest_battery)});
     }
     if (is_later(r)) {
       ++later;
@@ -161,6 +168,10 @@ Verdict check_targets(const std::vector<CaseResult>& results) {
       {"the battery never below 5 %", flat == 0,
        fmt::format("lowest {:.2f}{}; below {}", totals.on.lowest_battery,
                    totals.on.lowest_battery_in.empty() ? "" : " (" + totals.on.lowest_battery_in + ")", in(flat))},
+      {"no plan lets the battery down to Survive's threshold", preempted == 0,
+       fmt::format("Survive took the robot from a plan {} times; {} (it asked for {} recharges in all, "
+                   "{} without the planner)",
+                   totals.on.preempted, in(preempted), totals.on.recharges, totals.off.recharges)},
   };
   return v;
 }

@@ -42,6 +42,7 @@ struct RunTotals {
   double lowest_battery = 1.0;
   std::string lowest_battery_in;
   int recharges = 0;
+  int preempted = 0;
   int planner_calls = 0;
   double planner_cpu_s = 0.0;
   double planner_longest_call_s = 0.0;

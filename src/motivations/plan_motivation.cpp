@@ -9,6 +9,7 @@
 #include "application/recipe.hpp"
 #include "motivations/framework_tasks.hpp"
 #include "motivations/task_queries.hpp"
+#include "nav/waypoints.hpp"
 #include "planner/planner_factory.hpp"
 
 namespace mba {
@@ -113,6 +114,19 @@ std::optional<Task> PlanMotivation::open_task_of(const TaskWorkspace& dtw, const
   for (const TaskId id : *tasks)
     if (auto t = dtw.find(id); t && t->is_open()) return t;
   return std::nullopt;
+}
+
+void PlanMotivation::note_preemption(const MotivationContext& c, double now) {
+  // A plan that was taking the robot to the dock anyway was not overruled:
+  // Survive only got there first.
+  const reactive::PlannedAction* planned = engine_ ? engine_->current() : nullptr;
+  const auto a = current_action();
+  if (planned == nullptr || !a || a->place == nav::kDockName) return;
+  ++preemptions_;
+  notices_.push_back({now, "plan_preempted", "",
+                      fmt::format("Survive's recharge preempts the plan at {} (battery {:.2f}): the plan let the "
+                                  "battery down to what the trip to the dock needs",
+                                  planned->describe(), c.percepts().battery)});
 }
 
 std::optional<app::RobotAction> PlanMotivation::current_action() const {
@@ -433,6 +447,7 @@ void PlanMotivation::tick(MotivationContext& c) {
   }
   const reactive::State now = state_now(c);
   if (!open_tasks(c.workspace(), tasks::kRecharge).empty()) {
+    if (!suspended_) note_preemption(c, now.time);
     withdraw(c);  // charging beats everything
     suspended_ = true;
     return;

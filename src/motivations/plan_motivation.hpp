@@ -62,11 +62,15 @@ class PlanMotivation final : public Motivation {
   // The planner's CPU time, in all and its longest call.
   [[nodiscard]] double cpu_seconds() const { return engine_ ? engine_->cpu_seconds() : 0.0; }
   [[nodiscard]] double longest_call_seconds() const { return engine_ ? engine_->longest_call_seconds() : 0.0; }
+  // How often Survive's recharge took the robot away from a plan under way
+  // (the plan let the battery down to Survive's threshold).
+  [[nodiscard]] int preemptions() const { return preemptions_; }
   // What the planner did since the last call, for the event log.
   std::vector<reactive::EngineNotice> take_notices();
 
  private:
   reactive::State state_now(const MotivationContext& c) const;
+  void note_preemption(const MotivationContext& c, double now);
   // The robot standing still away from every task while following the plan:
   // the plan makes no progress, and Plan stands back.
   void watch_stand_still(const MotivationContext& c, const reactive::State& now);
@@ -117,6 +121,7 @@ class PlanMotivation final : public Motivation {
   double rest_since_ = 0.0;  // mission seconds
   std::set<TaskId> discouraged_;
   bool suspended_ = false;
+  int preemptions_ = 0;
   double stand_still_limit_ = 30.0;
   Vec2 still_at_{};
   TimePoint still_since_{};

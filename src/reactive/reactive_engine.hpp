@@ -40,7 +40,7 @@ struct EngineOptions {
 struct EngineNotice {
   double time = 0.0;
   // "planner_call", "goal_suspended", "goal_resumed", "goal_cancelled",
-  // "plan_invalid", "plan_stalled", "planner_stuck"
+  // "plan_invalid", "plan_stalled", "planner_stuck", "plan_preempted"
   std::string kind;
   std::string goal;  // for goal_suspended, goal_resumed, goal_cancelled
   std::string text;

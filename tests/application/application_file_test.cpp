@@ -132,6 +132,8 @@ TEST_F(BrokenApplication, EachMistakeIsRefusedWithItsLineAndWhatWasExpected) {
        "closes: a stay through the period takes its times from the period"},
       {"distance: distance}", "distance: distance, dock: maybe}", "expected true or false"},
       {"goto: {move: \"?to\"}", "goto: {move: \"?to\", hold: true}", "goto: a move takes no 'hold'"},
+      {"distance: distance}", "distance: distance, to_dock: to-dock}", "has no function 'to-dock' of one place"},
+      {"distance: distance}", "distance: distance, to_dock: speed}", "has no function 'speed' of one place"},
       {"application: paper\n", "application: [paper]\n", "application: expected"},
       {"      area: {kind: waypoint, shown: true}\n",
        "      area: {kind: waypoint, shown: true}\n      priority: {kind: number}\n",

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 
+#include "application/application_file.hpp"
 #include "application/paper_application.hpp"
 #include "application/planning_state.hpp"
 #include "application/task_goals.hpp"
@@ -166,6 +167,40 @@ TEST_F(TaskGoals, TheFileMakesTheProblemThePaperDomainFixturesWrite) {
   EXPECT_EQ(p.metric, q.metric);
   ASSERT_EQ(state.at_top_speed.size(), 1U);
   EXPECT_EQ(state.at_top_speed[0].value, 0.5) << "the speed fluent at the top speed";
+}
+
+}  // namespace
+}  // namespace mba::app
+
+namespace mba::app {
+namespace {
+
+double fluent_of(const reactive::State& s, const pddl::Atom& a) {
+  for (const auto& f : s.world.fluents)
+    if (f.fluent == a) return f.value;
+  ADD_FAILURE() << "no fluent " << a.name;
+  return -1.0;
+}
+
+// The Challenge's plans keep the battery above what Survive asks for at
+// each place: the state says how far each place is from the dock.
+TEST(ChallengePlanningState, SaysHowFarEachPlaceAndTheRobotAreFromTheDock) {
+  const Application app = load_application(MBA_SOURCE_DIR "/applications/challenge.yaml");
+  const nav::WaypointMap places = nav::load_waypoints(MBA_SOURCE_DIR "/maps/conference.waypoints.yaml");
+  const nav::CostMap costs{places.map.grid, {.robot_radius = 0.32}};
+  const PlanningStateMaker states{app, costs, places, PlanningSpeeds{0.4, 0.5, 1.0}, app.constants};
+  const reactive::State at_desk = states.at("desk", 0.0, 0.8);
+  EXPECT_DOUBLE_EQ(fluent_of(at_desk, {"to-dock", {"dock"}}), 0.0);
+  const double desk = fluent_of(at_desk, {"to-dock", {"desk"}});
+  EXPECT_DOUBLE_EQ(desk, fluent_of(at_desk, {"distance", {"desk", "dock"}}));
+  EXPECT_GT(desk, 5.0) << "the desk is across the floor from the dock";
+  const double lounge = fluent_of(at_desk, {"to-dock", {"lounge"}});
+  EXPECT_GT(lounge, desk) << "the lounge is at the far end";
+  // Between places the robot stands at no waypoint: its own place has one too.
+  const Vec2 between = (places.at("desk").position + places.at("hall").position) * 0.5;
+  const reactive::State moving = states.now(0.0, between, 0.8);
+  EXPECT_DOUBLE_EQ(fluent_of(moving, {"to-dock", {"here"}}), fluent_of(moving, {"distance", {"here", "dock"}}));
+  EXPECT_DOUBLE_EQ(fluent_of(moving, {"dock-factor", {}}), app.constants.at("dock_factor"));
 }
 
 }  // namespace

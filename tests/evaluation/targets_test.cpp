@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
 
 #include "evaluation/run_tally.hpp"
@@ -82,6 +83,26 @@ TEST(Targets, EachViolationNamesItsScenario) {
   EXPECT_EQ(named, (std::vector<std::string>{"late: as many Guards, but done more than 10 % later with the planner",
                                              "flat: the battery ran down with the planner"}));
   EXPECT_EQ(totals_of(results).worse, 1);
+}
+
+// Survive taking the robot from a plan to recharge means the plan let the
+// battery down: a target of its own, whatever else the run did.
+TEST(Targets, APlanSurvivePreemptsMissesTheBatteryTarget) {
+  nlohmann::json s = summary({task("g1", "Guard", "completed", true, 300)});
+  s["planner"]["preempted"] = 2;
+  EXPECT_EQ(tally_run(s).preempted, 2);
+  RunTally preempted = ran(2, 5, 900);
+  preempted.preempted = 1;
+  const Verdict v = check_targets(
+      {case_of("fine", ran(2, 5, 900), ran(2, 5, 1000)), case_of("preempted", preempted, ran(2, 5, 1000))});
+  ASSERT_EQ(v.violations.size(), 1U);
+  EXPECT_EQ(v.violations[0].scenario, "preempted");
+  EXPECT_EQ(v.violations[0].what, "Survive had to take the robot away from a plan to recharge");
+  const auto target =
+      std::ranges::find(v.targets, std::string{"no plan lets the battery down to Survive's threshold"}, &Target::name);
+  ASSERT_NE(target, v.targets.end());
+  EXPECT_FALSE(target->met);
+  EXPECT_EQ(totals_of({case_of("preempted", preempted, ran(2, 5, 1000))}).on.preempted, 1);
 }
 
 }  // namespace
