@@ -1,6 +1,26 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Every test has a time limit, so that a hang fails its test instead of
+# stalling the whole run. Under the sanitizers code runs several times slower.
+set(MBA_TEST_TIMEOUT 300 CACHE STRING "Seconds a test may run before CTest stops it")
+if(MBA_SANITIZE)
+  math(EXPR MBA_TEST_TIMEOUT "${MBA_TEST_TIMEOUT} * 4")
+endif()
+
+# mba_default_timeouts(): gives the tests added so far in this folder that
+# have no TIMEOUT of their own the default one. Called at the end of every
+# CMakeLists.txt that adds tests with add_test.
+function(mba_default_timeouts)
+  get_property(_tests DIRECTORY PROPERTY TESTS)
+  foreach(_test IN LISTS _tests)
+    get_test_property(${_test} TIMEOUT _timeout)
+    if(NOT _timeout)
+      set_tests_properties(${_test} PROPERTIES TIMEOUT ${MBA_TEST_TIMEOUT})
+    endif()
+  endforeach()
+endfunction()
+
 # mba_add_test(<folder> <modules...>): one test executable per folder of tests.
 function(mba_add_test folder)
   file(GLOB _sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
@@ -11,7 +31,7 @@ function(mba_add_test folder)
   target_compile_definitions(${_target} PRIVATE MBA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # What several folders' tests share (support/: starting processes).
   target_include_directories(${_target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
-  gtest_discover_tests(${_target} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${folder})
+  gtest_discover_tests(${_target} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${folder} TIMEOUT ${MBA_TEST_TIMEOUT})
 endfunction()
 
 mba_add_test(geometry geometry)
@@ -68,7 +88,13 @@ set_tests_properties(DecisionQuality.TheHardestScenarios PROPERTIES LABELS "eval
 # Whole-project checks.
 add_test(NAME check.format COMMAND ${PROJECT_SOURCE_DIR}/tools/check-format.sh)
 add_test(NAME check.architecture COMMAND ${PROJECT_SOURCE_DIR}/tools/check-architecture.sh)
-set_tests_properties(check.format check.architecture PROPERTIES LABELS checks)
+# Every test CTest knows has a TIMEOUT and a name without raw bytes in it
+# (this one reads them all from CTest).
+add_test(NAME check.tests COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -P
+                                  ${PROJECT_SOURCE_DIR}/tools/check-tests.cmake)
+set_tests_properties(check.format check.architecture check.tests PROPERTIES LABELS checks)
 
 # The command-line tool, as a user runs it.
 add_subdirectory(cli)
+
+mba_default_timeouts()

@@ -17,15 +17,14 @@ std::vector<nav::Waypoint> places_of(const PlanningModel& model, const nav::Wayp
 
 }  // namespace
 
-PlanningStateMaker::PlanningStateMaker(const Application& app, const nav::CostMap& costs,
-                                       const nav::WaypointMap& places, PlanningSpeeds speeds,
-                                       std::map<std::string, double, std::less<>> constants)
+PlanningStateMaker::PlanningStateMaker(const Application& app, nav::SweepCache& sweeps, const nav::WaypointMap& places,
+                                       PlanningSpeeds speeds, std::map<std::string, double, std::less<>> constants)
     : model_(*app.planning),
       places_(places_of(*app.planning, places)),
-      to_places_(costs, places_),
+      to_places_(sweeps, places_),
       speeds_(speeds),
       constants_(std::move(constants)) {
-  const nav::DistanceTable table(costs, places_);
+  const nav::DistanceTable table(sweeps, places_);
   names_ = table.names();
   distances_.assign(table.size(), std::vector<double>(table.size(), 0.0));
   for (std::size_t i = 0; i < table.size(); ++i)

@@ -8,6 +8,7 @@
 #include "geometry/vec2.hpp"
 #include "nav/cost_map.hpp"
 #include "nav/distances_to_places.hpp"
+#include "nav/sweep_cache.hpp"
 #include "nav/waypoints.hpp"
 #include "reactive/goal.hpp"
 
@@ -30,7 +31,8 @@ struct PlanningSpeeds {
 class PlanningStateMaker {
  public:
   // `app` must outlive it and have a planning model.
-  PlanningStateMaker(const Application& app, const nav::CostMap& costs, const nav::WaypointMap& places,
+  // The distances come from the sweeps of `sweeps`, which must outlive it.
+  PlanningStateMaker(const Application& app, nav::SweepCache& sweeps, const nav::WaypointMap& places,
                      PlanningSpeeds speeds, std::map<std::string, double, std::less<>> constants);
 
   // The robot at `robot`: at the waypoint whose radius it is within, else

@@ -70,9 +70,7 @@ PlanMotivation::PlanMotivation(const WorldModel& world, const PluginConfig& c, c
           fmt::format("Plan: the application {} ({}) has no planning model", app_.name, app_.file.string()));
     return;
   }
-  states_ = std::make_unique<app::PlanningStateMaker>(
-      app_, world.costs, world.places,
-      app::PlanningSpeeds{speed_, c.value("top_speed", 0.5), c.value("leg_overhead", 1.0)}, constants_);
+  speeds_ = app::PlanningSpeeds{speed_, c.value("top_speed", 0.5), c.value("leg_overhead", 1.0)};
   goal_maker_ = std::make_unique<app::GoalMaker>(app_, constants_, priorities_of(app_, c));
   planner_ = planner::make_planner(
       {c.value("engine", std::string{"builtin"}), c.value("command", std::string{}),
@@ -445,6 +443,10 @@ void PlanMotivation::tick(MotivationContext& c) {
     }
     return;
   }
+  // The state's distances cost a sweep of the map per place: made when the
+  // planner first runs (a run may switch it on later, or never).
+  if (!states_)
+    states_ = std::make_unique<app::PlanningStateMaker>(app_, world_.sweeps, world_.places, speeds_, constants_);
   const reactive::State now = state_now(c);
   if (!open_tasks(c.workspace(), tasks::kRecharge).empty()) {
     if (!suspended_) note_preemption(c, now.time);

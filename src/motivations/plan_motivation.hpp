@@ -107,7 +107,8 @@ class PlanMotivation final : public Motivation {
   bool enabled_ = false;
   double speed_ = 0.4;
   std::map<std::string, double, std::less<>> constants_;
-  std::unique_ptr<app::PlanningStateMaker> states_;
+  app::PlanningSpeeds speeds_;
+  std::unique_ptr<app::PlanningStateMaker> states_;  // made on the first call with the planner on
   std::unique_ptr<app::GoalMaker> goal_maker_;
   std::unique_ptr<planner::Planner> planner_;
   std::unique_ptr<reactive::ReactiveEngine> engine_;

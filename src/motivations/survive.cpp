@@ -18,7 +18,7 @@ std::optional<double> Survive::needed_to_dock(Vec2 robot) {
   const auto per_metre = drain_.per_metre();
   if (world_ == nullptr || !per_metre) return std::nullopt;
   if (!to_dock_)
-    to_dock_ = std::make_unique<nav::DistancesToPlaces>(world_->costs, std::vector{world_->places.dock_place()});
+    to_dock_ = std::make_unique<nav::DistancesToPlaces>(world_->sweeps, std::vector{world_->places.dock_place()});
   const auto metres = to_dock_->from(robot).front();
   if (!metres) return std::nullopt;
   return *metres * *per_metre * (1.0 + dock_margin_) + dock_reserve_;

@@ -6,6 +6,7 @@
 #include "application/application.hpp"
 #include "core/task.hpp"
 #include "nav/cost_map.hpp"
+#include "nav/sweep_cache.hpp"
 #include "nav/waypoints.hpp"
 
 namespace mba {
@@ -16,6 +17,9 @@ struct WorldModel {
   const nav::WaypointMap& places;
   const nav::CostMap& costs;
   const app::Application& application;
+  // The sweeps of `costs`, made once for the run and shared by whoever
+  // needs the distances from the places (the planner's model, Survive).
+  nav::SweepCache& sweeps;
 
   // The position of a waypoint (or the dock); nothing for an unknown name.
   [[nodiscard]] std::optional<Vec2> position_of(const std::string& name) const;

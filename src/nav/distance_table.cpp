@@ -4,13 +4,15 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 
 #include "nav/grid_search.hpp"
 
 namespace mba::nav {
 
-DistanceTable::DistanceTable(const CostMap& map, const std::vector<Waypoint>& waypoints) {
+DistanceTable::DistanceTable(SweepCache& sweeps, const std::vector<Waypoint>& waypoints) {
+  const CostMap& map = sweeps.map();
   const std::size_t n = waypoints.size();
   metres_.assign(n * n, std::numeric_limits<double>::infinity());
   std::vector<std::optional<Cell>> cells;
@@ -18,18 +20,19 @@ DistanceTable::DistanceTable(const CostMap& map, const std::vector<Waypoint>& wa
     names_.push_back(w.name);
     cells.push_back(map.grid().cell_of(w.position));
   }
-  std::vector<Cell> targets;
-  for (const auto& c : cells) {
-    if (c) targets.push_back(*c);
-  }
   for (std::size_t i = 0; i < n; ++i) {
-    if (!cells[i]) continue;
-    const CostSweep sweep{map, *cells[i], {}, targets};
+    // A sweep from a cell the inflation covers reaches nothing.
+    if (!cells[i] || !map.traversable(*cells[i])) continue;
+    const CostSweep& sweep = sweeps.from(*cells[i]);
     for (std::size_t j = 0; j < n; ++j) {
       if (cells[j] && sweep.reachable(*cells[j])) metres_[i * n + j] = sweep.cost_to(*cells[j]);
     }
   }
 }
+
+DistanceTable::DistanceTable(const CostMap& map, const std::vector<Waypoint>& waypoints)
+    // The cache, a temporary, lives until the delegated constructor is done.
+    : DistanceTable(*std::make_unique<SweepCache>(map), waypoints) {}
 
 std::optional<double> DistanceTable::between(std::size_t from, std::size_t to) const {
   const double d = metres_.at(from * names_.size() + to);

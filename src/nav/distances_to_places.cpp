@@ -2,15 +2,11 @@
 
 namespace mba::nav {
 
-DistancesToPlaces::DistancesToPlaces(const CostMap& map, const std::vector<Waypoint>& waypoints) : map_(&map) {
+DistancesToPlaces::DistancesToPlaces(SweepCache& sweeps, const std::vector<Waypoint>& waypoints) : map_(&sweeps.map()) {
   for (const auto& w : waypoints) {
-    const auto cell = map.grid().cell_of(w.position);
-    const auto start = cell ? nearest_traversable(map, *cell, 1.0) : std::nullopt;
-    if (start) {
-      sweeps_.emplace_back(std::in_place, map, *start);
-    } else {
-      sweeps_.emplace_back(std::nullopt);
-    }
+    const auto cell = map_->grid().cell_of(w.position);
+    const auto start = cell ? nearest_traversable(*map_, *cell, 1.0) : std::nullopt;
+    sweeps_.push_back(start ? &sweeps.from(*start) : nullptr);
   }
 }
 
@@ -23,7 +19,7 @@ std::vector<std::optional<double>> DistancesToPlaces::from(Vec2 point) const {
   for (std::size_t i = 0; i < sweeps_.size(); ++i) {
     // Paths on the grid are the same both ways: the sweep from the
     // waypoint gives the length from the point.
-    if (sweeps_[i] && sweeps_[i]->reachable(*start)) out[i] = sweeps_[i]->cost_to(*start);
+    if (sweeps_[i] != nullptr && sweeps_[i]->reachable(*start)) out[i] = sweeps_[i]->cost_to(*start);
   }
   return out;
 }

@@ -89,7 +89,8 @@ RunResult run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
   const nav::WaypointMap places = nav::load_waypoints(spec.waypoints);
   const nav::CostMap costs{places.map.grid, {.robot_radius = kPlanningRadius}};
   const app::Application application = app::application_or_paper(spec.application);
-  const WorldModel world{places, costs, application};
+  nav::SweepCache sweeps{costs};
+  const WorldModel world{places, costs, application, sweeps};
   // The robot: simulated here, or on the network.
   NetworkRobot* const network = options.network_robot;
   std::optional<sim::Simulator> simulator;

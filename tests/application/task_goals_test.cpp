@@ -132,7 +132,8 @@ TEST_F(TaskGoals, TheFileMakesTheProblemThePaperDomainFixturesWrite) {
   const nav::WaypointMap places = nav::load_waypoints(MBA_SOURCE_DIR "/maps/office.waypoints.yaml");
   const nav::CostMap costs{places.map.grid, {.robot_radius = 0.32}};
   const PlanningSpeeds speeds{0.4, 0.5, 1.0};
-  const PlanningStateMaker states{app, costs, places, speeds, app.constants};
+  nav::SweepCache sweeps{costs};
+  const PlanningStateMaker states{app, sweeps, places, speeds, app.constants};
   const reactive::State state = states.now(100, places.at("p1").position, 1.0);
   const std::vector<Task> open{guard_task(4, "p6", 300, 200, "guard1"), delivery_task(5, "p3", "p8", "give", "msg1")};
   const auto made = goals(open, 100);
@@ -188,7 +189,8 @@ TEST(ChallengePlanningState, SaysHowFarEachPlaceAndTheRobotAreFromTheDock) {
   const Application app = load_application(MBA_SOURCE_DIR "/applications/challenge.yaml");
   const nav::WaypointMap places = nav::load_waypoints(MBA_SOURCE_DIR "/maps/conference.waypoints.yaml");
   const nav::CostMap costs{places.map.grid, {.robot_radius = 0.32}};
-  const PlanningStateMaker states{app, costs, places, PlanningSpeeds{0.4, 0.5, 1.0}, app.constants};
+  nav::SweepCache sweeps{costs};
+  const PlanningStateMaker states{app, sweeps, places, PlanningSpeeds{0.4, 0.5, 1.0}, app.constants};
   const reactive::State at_desk = states.at("desk", 0.0, 0.8);
   EXPECT_DOUBLE_EQ(fluent_of(at_desk, {"to-dock", {"dock"}}), 0.0);
   const double desk = fluent_of(at_desk, {"to-dock", {"desk"}});

@@ -15,3 +15,8 @@ set_tests_properties(
              "tiny-temporal +2 \\|      1     0.010    1.00 \\|      2     1.000    2.00.*on the 1 instances mba and optic both solve, median first plan: mba 0.010 s, optic 0.500 s\noptic solves 1 that mba does not: tiny-temporal 2"
              FAIL_REGULAR_EXPRESSION "popf +first|\\[[0-9]+/[0-9]+\\][^\n]*[^)\n]\n"
              LABELS bench)
+
+# Defined with the tests (tests/CMakeLists.txt); absent when they are not built.
+if(COMMAND mba_default_timeouts)
+  mba_default_timeouts()
+endif()

@@ -192,3 +192,5 @@ set_tests_properties(cli.request_no_mba PROPERTIES PASS_REGULAR_EXPRESSION "no M
 set_tests_properties(cli.request_help cli.request_guard_help cli.request_no_kind cli.request_unknown_kind
                      cli.request_missing_field cli.request_bad_time cli.request_bad_duration cli.request_bad_switch
                      cli.request_bad_domain cli.request_no_mba PROPERTIES LABELS cli)
+
+mba_default_timeouts()

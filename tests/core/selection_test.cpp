@@ -15,6 +15,11 @@ struct Row {
   bool selected;
 };
 
+// CTest's names carry the parameter as printed: the row, not bytes.
+void PrintTo(const Row& row, std::ostream* out) {
+  *out << "rational " << row.rational << ", instinctual " << row.instinctual << (row.selected ? ": selected" : ": not");
+}
+
 class SelectionRule : public ::testing::TestWithParam<Row> {};
 
 TEST_P(SelectionRule, FollowsTheTable) {
@@ -28,7 +33,8 @@ INSTANTIATE_TEST_SUITE_P(TruthTable, SelectionRule,
                                            Row{+1, -1, true},                                      // rational for: wins
                                            Row{0, +1, true}, Row{0, 0, false}, Row{0, -1, false},  // no rational say
                                            Row{-1, +1, false}, Row{-1, 0, false}, Row{-1, -1, false}, Row{+2, -5, true},
-                                           Row{-2, +5, false}));
+                                           Row{-2, +5, false}),
+                         [](const auto& param) { return "row" + std::to_string(param.index); });
 
 // Ties among sources of one class, built from real recommendations.
 class SelectionTies : public ::testing::Test {

@@ -31,7 +31,8 @@ class Motivations : public ::testing::Test {
   nav::WaypointMap places = nav::load_waypoints(MBA_SOURCE_DIR "/maps/office.waypoints.yaml");
   nav::CostMap costs{places.map.grid, {.robot_radius = 0.32}};
   app::Application application = app::paper_application();
-  WorldModel world{places, costs, application};
+  nav::SweepCache sweeps{costs};
+  WorldModel world{places, costs, application, sweeps};
   TaskTypeRegistry types;
   SourceRegistry sources;
   SourceId survive = sources.add({"Survive", "S", SourceKind::Instinctual});

@@ -37,7 +37,8 @@ class ObeyRequests : public ::testing::Test {
   nav::WaypointMap places = nav::load_waypoints(MBA_SOURCE_DIR "/maps/office.waypoints.yaml");
   nav::CostMap costs{places.map.grid, {.robot_radius = 0.32}};
   app::Application application = app::paper_application();
-  WorldModel world{places, costs, application};
+  nav::SweepCache sweeps{costs};
+  WorldModel world{places, costs, application, sweeps};
   TaskTypeRegistry types;
   SourceRegistry sources;
   SourceId self = sources.add({"Obey", "O", SourceKind::Instinctual});

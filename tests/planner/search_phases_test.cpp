@@ -39,6 +39,9 @@ struct BadPhases {
   const char* says;
 };
 
+// CTest's names carry the parameter as printed: the schedule text, not bytes.
+void PrintTo(const BadPhases& bad, std::ostream* out) { *out << '"' << bad.text << '"'; }
+
 class SearchPhasesError : public ::testing::TestWithParam<BadPhases> {};
 
 TEST_P(SearchPhasesError, NamesWhatIsWrong) {

@@ -2,8 +2,8 @@
 
 // The peer planners (OPTIC, POPF), where this machine has them: by the
 // environment variable (MBA_OPTIC, MBA_POPF: the binary's path), else on
-// PATH. ../shared/tools/build-peer-planners.sh builds them; tests that need
-// them are skipped, with a message, where they are absent.
+// PATH (docs/PEER_PLANNERS.md says where to get them); tests that need them
+// are skipped, with a message, where they are absent.
 #include <cstdlib>
 #include <filesystem>
 #include <optional>
@@ -18,6 +18,9 @@ struct PeerPlanner {
   const char* program;   // optic-clp
   const char* options;   // what the preset passes before {domain} {problem}
 };
+
+// CTest's names carry the parameter as printed: the preset, not bytes.
+inline void PrintTo(const PeerPlanner& peer, std::ostream* out) { *out << peer.preset; }
 
 inline constexpr PeerPlanner kOptic{"optic", "MBA_OPTIC", "optic-clp", "-N"};
 inline constexpr PeerPlanner kPopf{"popf", "MBA_POPF", "popf", ""};
@@ -43,7 +46,7 @@ inline std::string peer_command(const PeerPlanner& peer, const std::filesystem::
 
 inline std::string peer_missing(const PeerPlanner& peer) {
   return std::string{peer.program} + " not found: set " + peer.variable +
-         " to its path or put it on PATH (../shared/tools/build-peer-planners.sh builds it)";
+         " to its path or put it on PATH (docs/PEER_PLANNERS.md)";
 }
 
 // Names a parameterised test by the peer it runs ("optic", "popf").

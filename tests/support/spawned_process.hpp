@@ -19,8 +19,11 @@ namespace mba::test {
 
 // A program started by a test or a benchmark (posix_spawn: nothing runs
 // between fork and exec in this multi-threaded process), its stdout and
-// stderr into a file. Whatever the caller does, the process is gone when
-// this is: killed by its pid and waited for.
+// stderr into a file. It leads a process group of its own, so that whatever
+// it starts in turn (a planner process, a shell's children) goes with it:
+// whatever the caller does, the group is gone when this is, killed and the
+// leader waited for. Signals the test sends on purpose go to the leader
+// alone, as `kill PID` sends them: stopping its children is its own job.
 class SpawnedProcess {
  public:
   SpawnedProcess(const std::vector<std::string>& args, const std::filesystem::path& output) : output_(output) {
@@ -32,16 +35,21 @@ class SpawnedProcess {
     posix_spawn_file_actions_init(&actions);
     posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, output.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
-    if (posix_spawn(&pid_, argv[0], &actions, nullptr, argv.data(), environ) != 0) pid_ = -1;
+    posix_spawnattr_t attributes;
+    posix_spawnattr_init(&attributes);
+    posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETPGROUP);
+    posix_spawnattr_setpgroup(&attributes, 0);  // a group of its own, with its pid as the group's id
+    if (posix_spawn(&pid_, argv[0], &actions, &attributes, argv.data(), environ) != 0) pid_ = -1;
+    posix_spawnattr_destroy(&attributes);
     posix_spawn_file_actions_destroy(&actions);
   }
   SpawnedProcess(const SpawnedProcess&) = delete;
   SpawnedProcess& operator=(const SpawnedProcess&) = delete;
   ~SpawnedProcess() {
-    if (running()) {
-      ::kill(pid_, SIGKILL);
-      (void)wait_exit(std::chrono::seconds{10});
-    }
+    if (!started()) return;
+    // The whole group, the leader ended or not: what it started may outlive it.
+    ::kill(-pid_, SIGKILL);
+    if (running()) (void)wait_exit(std::chrono::seconds{10});
   }
 
   [[nodiscard]] bool started() const { return pid_ > 0; }
@@ -57,7 +65,7 @@ class SpawnedProcess {
   int stop(int sig = SIGTERM) {
     signal(sig);
     if (const auto status = wait_exit(std::chrono::seconds{10})) return *status;
-    ::kill(pid_, SIGKILL);
+    ::kill(-pid_, SIGKILL);
     return wait_exit(std::chrono::seconds{10}).value_or(-1);
   }
   // Its exit status (128 + the signal that ended it), once it has ended;
