@@ -79,6 +79,7 @@ mba_add_test(evaluation evaluation)
 add_executable(test_decision ${CMAKE_CURRENT_SOURCE_DIR}/evaluation/decision/decision_quality_test.cpp)
 target_link_libraries(test_decision PRIVATE mba::evaluation GTest::gtest GTest::gtest_main)
 target_compile_definitions(test_decision PRIVATE MBA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(test_decision PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
 add_test(NAME DecisionQuality.FixedTwentyScenarios COMMAND test_decision
          --gtest_filter=DecisionQuality.FixedTwentyScenarios)
 set_tests_properties(DecisionQuality.FixedTwentyScenarios PROPERTIES LABELS "evaluation;decision" TIMEOUT 1500)

@@ -18,5 +18,6 @@ void add_eval_command(CLI::App& app, int& exit_status);
 void add_planner_command(CLI::App& app, int& exit_status);  // planner serve
 void add_request_command(CLI::App& app, int& exit_status);
 void add_app_commands(CLI::App& app, int& exit_status);  // tasks, app check
+void add_settings_command(CLI::App& app, int& exit_status);
 
 }  // namespace mba::cli

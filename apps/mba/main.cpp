@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   mba::cli::add_planner_command(app, exit_status);
   mba::cli::add_request_command(app, exit_status);
   mba::cli::add_app_commands(app, exit_status);
+  mba::cli::add_settings_command(app, exit_status);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -22,16 +22,18 @@ const TaskType* Application::find(std::string_view type) const {
   return it == types.end() ? nullptr : &*it;
 }
 
-std::map<std::string, double, std::less<>> constants_with(const Application& app, const nlohmann::json& settings) {
+std::map<std::string, double, std::less<>> constants_with(const Application& app, Settings& settings) {
   auto out = app.constants;
-  const auto number = [](const std::string& name, const nlohmann::json& v) {
-    if (!v.is_number()) throw std::invalid_argument(name + ": expected a number");
-    return v.get<double>();
-  };
-  for (auto& [name, value] : out)
-    if (settings.contains(name)) value = number(name, settings.at(name));
-  if (settings.contains("constants"))
-    for (const auto& [name, value] : settings.at("constants").items()) out[name] = number(name, value);
+  for (auto& [name, value] : out) value = settings.number(name, value, "a constant of the application, by its name");
+  const nlohmann::json given = settings.value("constants", "map", "the application's constants by name");
+  if (given.is_null()) return out;
+  if (!given.is_object())
+    throw SettingError(settings.part(), "constants", "constants: expected a map of names to numbers");
+  for (const auto& [name, value] : given.items()) {
+    if (!value.is_number())
+      throw SettingError(settings.part(), "constants", "constants: " + name + ": expected a number");
+    out[name] = value.get<double>();
+  }
   return out;
 }
 

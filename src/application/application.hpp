@@ -11,6 +11,7 @@
 
 #include "application/atom_template.hpp"
 #include "application/expression.hpp"
+#include "core/settings.hpp"
 #include "core/task_types.hpp"
 #include "pddl/model.hpp"
 
@@ -167,10 +168,9 @@ struct Application {
 };
 
 // The application's constants, with the values `settings` (a motivation's)
-// give: by a constant's name (message_seconds: 8), or under `constants`.
-// Throws std::invalid_argument for a value that is not a number.
-[[nodiscard]] std::map<std::string, double, std::less<>> constants_with(const Application& app,
-                                                                        const nlohmann::json& settings);
+// give: by a constant's name (message_seconds: 8), or under `constants`;
+// declares both. Throws SettingError for a value that is not a number.
+[[nodiscard]] std::map<std::string, double, std::less<>> constants_with(const Application& app, Settings& settings);
 
 // The task type a setting names by key (planner priorities): the type's
 // own name, or `guard` and `delivery` for the paper's two, as before

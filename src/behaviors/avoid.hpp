@@ -2,6 +2,7 @@
 
 #include "core/behavior.hpp"
 #include "core/plugin_registry.hpp"
+#include "core/settings.hpp"
 
 namespace mba::behaviors {
 
@@ -18,7 +19,7 @@ namespace mba::behaviors {
 // including the radius), max_speed (0.5 m/s), turn_speed (0.8 rad/s).
 class Avoid final : public Behavior {
  public:
-  explicit Avoid(const PluginConfig& config);
+  explicit Avoid(Settings& settings);
   BehaviorOutput compute(const Percepts& percepts, TimePoint now) override;
 
  private:

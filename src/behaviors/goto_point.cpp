@@ -8,16 +8,17 @@
 
 namespace mba::behaviors {
 
-GotoPoint::GotoPoint(const PluginConfig& c)
-    : max_speed_(c.value("max_speed", 0.5)),
-      max_turn_(c.value("max_turn", 1.2)),
-      turn_gain_(c.value("turn_gain", 2.0)),
-      default_tolerance_(c.value("tolerance", 0.25)),
-      slow_radius_(c.value("slow_radius", 0.6)),
-      stuck_time_(seconds(c.value("stuck_seconds", 8.0))),
-      stuck_distance_(c.value("stuck_distance", 0.15)),
-      keep_away_(c.value("keep_away", 0.6)),
-      repulsion_(c.value("repulsion", 1.0)) {}
+GotoPoint::GotoPoint(Settings& s)
+    : max_speed_(s.number("max_speed", 0.5, "m/s: the robot's top speed")),
+      max_turn_(s.number("max_turn", 1.2, "rad/s: its fastest turn")),
+      turn_gain_(s.number("turn_gain", 2.0, "rad/s of turn per radian off the heading to the target")),
+      default_tolerance_(
+          s.number("tolerance", 0.25, "metres: how near the target counts as there, unless the task says")),
+      slow_radius_(s.number("slow_radius", 0.6, "metres from the target where it starts slowing down")),
+      stuck_time_(seconds(s.number("stuck_seconds", 8.0, "seconds of little progress after which the Goto fails"))),
+      stuck_distance_(s.number("stuck_distance", 0.15, "metres: less progress than this over stuck_seconds is stuck")),
+      keep_away_(s.number("keep_away", 0.6, "metres: walls nearer than this push the heading away")),
+      repulsion_(s.number("repulsion", 1.0, "how strongly near walls push the heading away")) {}
 
 void GotoPoint::activate(const Parameters& params) {
   if (const Vec2* t = params.get<Vec2>("target")) target_ = *t;

@@ -2,6 +2,7 @@
 
 #include "core/behavior.hpp"
 #include "core/plugin_registry.hpp"
+#include "core/settings.hpp"
 
 namespace mba::behaviors {
 
@@ -19,7 +20,7 @@ namespace mba::behaviors {
 // (0.15 m), keep_away (0.6 m), repulsion (1.0; 0 turns the bending off).
 class GotoPoint final : public Behavior {
  public:
-  explicit GotoPoint(const PluginConfig& config);
+  explicit GotoPoint(Settings& settings);
   void activate(const Parameters& params) override;
   BehaviorOutput compute(const Percepts& percepts, TimePoint now) override;
 

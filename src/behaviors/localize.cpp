@@ -4,22 +4,22 @@ namespace mba::behaviors {
 
 namespace {
 
-nav::LocalizerOptions options_from(const PluginConfig& c) {
+nav::LocalizerOptions options_from(Settings& s) {
   nav::LocalizerOptions o;
-  o.particles = c.value("particles", 200);
-  o.laser.beams = c.value("beams", 30);
-  o.laser.sigma_hit = c.value("sigma_hit", 0.1);
-  o.update_distance = c.value("update_distance", 0.2);
-  o.update_angle = c.value("update_angle", 0.5);
+  o.particles = static_cast<int>(s.whole("particles", 200, "how many particles the filter keeps"));
+  o.laser.beams = static_cast<int>(s.whole("beams", 30, "laser beams each update weighs the particles with"));
+  o.laser.sigma_hit = s.number("sigma_hit", 0.1, "metres: the spread of a beam's hit about the map's wall");
+  o.update_distance = s.number("update_distance", 0.2, "metres driven between updates");
+  o.update_angle = s.number("update_angle", 0.5, "radians turned between updates");
   return o;
 }
 
 }  // namespace
 
-Localize::Localize(const nav::OccupancyGrid& map, const PluginConfig& c)
-    : filter_(map, options_from(c), c.value("seed", std::uint64_t{1})),
-      sigma_xy_(c.value("initial_sigma_xy", 0.2)),
-      sigma_theta_(c.value("initial_sigma_theta", 0.1)) {}
+Localize::Localize(const nav::OccupancyGrid& map, Settings& s)
+    : filter_(map, options_from(s), s.natural("seed", 1, "the filter's seed (a run gives its own)")),
+      sigma_xy_(s.number("initial_sigma_xy", 0.2, "metres: the spread of the first particles about the start")),
+      sigma_theta_(s.number("initial_sigma_theta", 0.1, "radians: the spread of their headings")) {}
 
 void Localize::activate(const Parameters&) {
   initialized_ = false;

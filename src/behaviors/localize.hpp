@@ -4,6 +4,7 @@
 
 #include "core/behavior.hpp"
 #include "core/plugin_registry.hpp"
+#include "core/settings.hpp"
 #include "nav/particle_filter.hpp"
 
 namespace mba::behaviors {
@@ -17,7 +18,7 @@ namespace mba::behaviors {
 // initial_sigma_theta (0.1 rad), seed (1).
 class Localize final : public Behavior {
  public:
-  Localize(const nav::OccupancyGrid& map, const PluginConfig& config);
+  Localize(const nav::OccupancyGrid& map, Settings& settings);
   void activate(const Parameters& params) override;
   BehaviorOutput compute(const Percepts& percepts, TimePoint now) override;
 

@@ -2,7 +2,7 @@
 
 namespace mba::behaviors {
 
-Move::Move(const PluginConfig& config) : speed_(config.value("speed", 0.3)) {}
+Move::Move(Settings& s) : speed_(s.number("speed", 0.3, "m/s forward")) {}
 
 BehaviorOutput Move::compute(const Percepts&, TimePoint) { return {MotorCommand{speed_, 0.0}, {}, {}}; }
 

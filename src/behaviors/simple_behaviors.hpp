@@ -2,13 +2,14 @@
 
 #include "core/behavior.hpp"
 #include "core/plugin_registry.hpp"
+#include "core/settings.hpp"
 
 namespace mba::behaviors {
 
 // Move: a constant forward velocity. Settings: speed (m/s, 0.3).
 class Move final : public Behavior {
  public:
-  explicit Move(const PluginConfig& config);
+  explicit Move(Settings& settings);
   BehaviorOutput compute(const Percepts& percepts, TimePoint now) override;
 
  private:

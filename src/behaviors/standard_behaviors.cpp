@@ -15,8 +15,7 @@ void register_standard_behaviors(BehaviorRegistry& registry, const nav::Occupanc
   registry.add<Avoid>("Avoid", {}, "slow down, turn away and stop before contact, from the laser");
   registry.add<Wander>("Wander", {}, "random exploration that hits nothing");
   registry.add(
-      "Localize",
-      [&map](const PluginConfig& c) -> std::unique_ptr<Behavior> { return std::make_unique<Localize>(map, c); }, {},
+      "Localize", [&map](Settings& s) -> std::unique_ptr<Behavior> { return std::make_unique<Localize>(map, s); }, {},
       "the particle-filter localizer; no motor command");
 }
 

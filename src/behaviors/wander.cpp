@@ -6,13 +6,13 @@
 
 namespace mba::behaviors {
 
-Wander::Wander(const PluginConfig& c)
-    : speed_(c.value("speed", 0.3)),
-      max_turn_(c.value("max_turn", 0.6)),
-      interval_(seconds(c.value("turn_interval", 4.0))),
-      look_ahead_(c.value("look_ahead", 1.5)),
-      half_width_(c.value("half_width", 0.4)),
-      rng_(c.value("seed", std::uint64_t{1})) {}
+Wander::Wander(Settings& s)
+    : speed_(s.number("speed", 0.3, "m/s forward")),
+      max_turn_(s.number("max_turn", 0.6, "rad/s: its sharpest random turn")),
+      interval_(seconds(s.number("turn_interval", 4.0, "seconds between new random headings"))),
+      look_ahead_(s.number("look_ahead", 1.5, "metres ahead it keeps clear, turning towards open space")),
+      half_width_(s.number("half_width", 0.4, "metres either side of its axis it keeps clear")),
+      rng_(s.natural("seed", 1, "its random turns' seed (a run gives its own)")) {}
 
 BehaviorOutput Wander::compute(const Percepts& p, TimePoint now) {
   if (!started_ || now >= next_change_) {

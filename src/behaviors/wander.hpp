@@ -4,6 +4,7 @@
 
 #include "core/behavior.hpp"
 #include "core/plugin_registry.hpp"
+#include "core/settings.hpp"
 
 namespace mba::behaviors {
 
@@ -16,7 +17,7 @@ namespace mba::behaviors {
 // look_ahead (1.5 m), half_width (0.4 m), seed (1).
 class Wander final : public Behavior {
  public:
-  explicit Wander(const PluginConfig& config);
+  explicit Wander(Settings& settings);
   BehaviorOutput compute(const Percepts& percepts, TimePoint now) override;
 
  private:

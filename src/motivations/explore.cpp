@@ -5,8 +5,9 @@
 
 namespace mba {
 
-Explore::Explore(const PluginConfig& c)
-    : localize_(c.value("localize", true)), period_(seconds(c.value("period", 0.5))) {}
+Explore::Explore(Settings& s)
+    : localize_(s.flag("localize", true, "asks for Localize too")),
+      period_(seconds(s.number("period", 0.5, "seconds between its ticks"))) {}
 
 void Explore::start(MotivationContext& c) {
   c.recommend(c.submit(std::string{tasks::kExplore}), Recommendation::Recommend);

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "core/motivation.hpp"
+#include "core/settings.hpp"
 
 namespace mba {
 
@@ -12,7 +13,7 @@ namespace mba {
 // Settings: localize (true), period (0.5 s).
 class Explore final : public Motivation {
  public:
-  explicit Explore(const PluginConfig& config);
+  explicit Explore(Settings& settings);
   SourceKind kind() const override { return SourceKind::Instinctual; }
   Duration period() const override { return period_; }
   void start(MotivationContext& context) override;

@@ -8,14 +8,15 @@
 
 namespace mba {
 
-Navigate::Navigate(const WorldModel& world, const PluginConfig& c)
+Navigate::Navigate(const WorldModel& world, Settings& s)
     : world_(world),
-      leg_tolerance_(c.value("leg_tolerance", 0.35)),
-      wall_penalty_(c.value("wall_penalty", 2.0)),
-      max_replans_(c.value("max_replans", 6)),
-      obstacle_range_(c.value("obstacle_range", 4.0)),
-      smoothing_max_cost_(c.value("smoothing_max_cost", 0.7F)),
-      period_(seconds(c.value("period", 0.2))) {}
+      leg_tolerance_(s.number("leg_tolerance", 0.35, "metres: how near a leg's end counts as reached")),
+      wall_penalty_(s.number("wall_penalty", 2.0, "how much paths keep away from walls (0: shortest)")),
+      max_replans_(static_cast<int>(s.whole("max_replans", 6, "failed legs before the journey fails"))),
+      obstacle_range_(s.number("obstacle_range", 4.0, "metres: what the laser sees nearer is planned around")),
+      smoothing_max_cost_(static_cast<float>(
+          s.number("smoothing_max_cost", 0.7, "a smoothed path may cross cells of inflation up to this cost"))),
+      period_(seconds(s.number("period", 0.2, "seconds between its ticks"))) {}
 
 std::optional<std::vector<Vec2>> Navigate::plan(const MotivationContext& c, Vec2 to, bool avoid_seen) {
   const nav::CostMap* costs = &world_.costs;

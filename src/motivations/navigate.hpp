@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/motivation.hpp"
+#include "core/settings.hpp"
 #include "motivations/world_model.hpp"
 #include "nav/grid_search.hpp"
 
@@ -22,7 +23,7 @@ namespace mba {
 // shortcuts may pass, as an inflation cost), period (0.2 s).
 class Navigate final : public Motivation {
  public:
-  Navigate(const WorldModel& world, const PluginConfig& config);
+  Navigate(const WorldModel& world, Settings& settings);
   SourceKind kind() const override { return SourceKind::Rational; }
   Duration period() const override { return period_; }
   void tick(MotivationContext& context) override;

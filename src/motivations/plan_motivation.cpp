@@ -21,29 +21,40 @@ bool same_times(const reactive::ProblemPart& a, const reactive::ProblemPart& b) 
   });
 }
 
-reactive::EngineOptions engine_options(const PluginConfig& c) {
+reactive::EngineOptions engine_options(Settings& s) {
   reactive::EngineOptions o;
-  o.timeout_margin = c.value("timeout_margin", o.timeout_margin);
-  o.timeout_slack = c.value("timeout_slack", o.timeout_slack);
-  if (c.contains("latency") && c.at("latency").is_string()) {
-    if (c.at("latency").get<std::string>() != "measured")
-      throw std::invalid_argument("planner latency: expected seconds or \"measured\"");
+  o.timeout_margin = s.number("timeout_margin", o.timeout_margin,
+                              "an action running longer than planned x (1 + margin) + slack has timed out");
+  o.timeout_slack = s.number("timeout_slack", o.timeout_slack, "seconds: see timeout_margin");
+  const nlohmann::json latency = s.value("latency", "seconds or \"measured\"",
+                                         "the planner's latency in simulated time (default 1), or its CPU time");
+  if (latency.is_string()) {
+    if (latency.get<std::string>() != "measured")
+      throw SettingError(s.part(), "latency", "planner latency: expected seconds or \"measured\"");
     o.latency.reset();
-  } else {
-    o.latency = c.value("latency", 1.0);
+  } else if (latency.is_number()) {
+    o.latency = latency.get<double>();
+  } else if (!latency.is_null()) {
+    throw SettingError(s.part(), "latency", "planner latency: expected seconds or \"measured\"");
   }
-  o.time_limit = std::chrono::milliseconds(static_cast<long>(1000.0 * c.value("time_limit", 5.0)));
-  o.max_expansions = c.value("max_expansions", o.max_expansions);
-  o.threaded = c.value("threaded", false);
-  o.anytime = c.value("anytime", true);
+  o.time_limit =
+      std::chrono::milliseconds(static_cast<long>(1000.0 * s.number("time_limit", 5.0, "seconds a call may take")));
+  o.max_expansions =
+      static_cast<std::size_t>(s.whole("max_expansions", static_cast<std::int64_t>(o.max_expansions),
+                                       "the built-in planner's states per call: the same plan anywhere"));
+  o.threaded = s.flag("threaded", false, "calls on a thread of their own (real-time runs)");
+  o.anytime = s.flag("anytime", true, "after a first plan, look for a better one for the same goals");
   return o;
 }
 
 // The goals' values by task type.
-std::map<std::string, double, std::less<>> priorities_of(const app::Application& app, const PluginConfig& c) {
+std::map<std::string, double, std::less<>> priorities_of(const app::Application& app, Settings& s) {
   std::map<std::string, double, std::less<>> out;
-  if (!c.contains("priorities")) return out;
-  for (const auto& [key, value] : c.at("priorities").items()) {
+  const nlohmann::json given =
+      s.value("priorities", "map", "goals' value by task type when not all can be met (the application's by default)");
+  if (given.is_null()) return out;
+  if (!given.is_object()) throw SettingError(s.part(), "priorities", "Plan priorities: expected a map of task types");
+  for (const auto& [key, value] : given.items()) {
     const std::string type = app::type_named(key);
     if (app.find(type) == nullptr || !value.is_number())
       throw std::invalid_argument(
@@ -57,27 +68,39 @@ std::map<std::string, double, std::less<>> priorities_of(const app::Application&
 
 }  // namespace
 
-PlanMotivation::PlanMotivation(const WorldModel& world, const PluginConfig& c, const planner::PlannerMaker& others)
+PlanMotivation::PlanMotivation(const WorldModel& world, Settings& s, const planner::EngineRegistry* engines)
     : world_(world),
       app_(world.application),
-      period_(seconds(c.value("period", 1.0))),
-      enabled_(c.value("enabled", false)),
-      speed_(c.value("speed", 0.4)),
-      constants_(app::constants_with(app_, c)) {
+      period_(seconds(s.number("period", 1.0, "seconds between its ticks"))),
+      enabled_(s.flag("enabled", false, "Plan on at the start (requests switch it on and off later)")),
+      speed_(s.number("speed", 0.4, "m/s: the average speed plans assume")),
+      constants_(app::constants_with(app_, s)) {
+  // Every setting is read, and so declared, before anything depends on
+  // the application having a planning model.
+  speeds_ = app::PlanningSpeeds{
+      speed_, s.number("top_speed", 0.5, "m/s: a goal is given up only when not even this speed reaches it"),
+      s.number("leg_overhead", 1.0, "metres added to every leg, so that plans go straight")};
+  auto priorities = priorities_of(app_, s);
+  const planner::PlannerChoice choice{
+      s.text("engine", "builtin", "builtin, external (with command), a preset (popf, optic, lpg-td, tfd) or remote"),
+      s.text("command", "", "an external planner's command, with {domain}, {problem} and {plan}"),
+      s.optional_number("separation", "an external planner's gap between dependent happenings, seconds")};
+  const reactive::EngineOptions options = engine_options(s);
+  stand_still_limit_ =
+      s.number("stand_still", stand_still_limit_, "seconds still away from every task before a plan counts as stalled");
   if (!app_.planning) {
     if (enabled_)
       throw std::invalid_argument(
           fmt::format("Plan: the application {} ({}) has no planning model", app_.name, app_.file.string()));
     return;
   }
-  speeds_ = app::PlanningSpeeds{speed_, c.value("top_speed", 0.5), c.value("leg_overhead", 1.0)};
-  goal_maker_ = std::make_unique<app::GoalMaker>(app_, constants_, priorities_of(app_, c));
-  planner_ = planner::make_planner(
-      {c.value("engine", std::string{"builtin"}), c.value("command", std::string{}),
-       c.contains("separation") ? std::optional<double>{c.at("separation").get<double>()} : std::nullopt},
-      others);
-  engine_ = std::make_unique<reactive::ReactiveEngine>(app_.planning->domain, *planner_, engine_options(c));
-  stand_still_limit_ = c.value("stand_still", stand_still_limit_);
+  goal_maker_ = std::make_unique<app::GoalMaker>(app_, constants_, std::move(priorities));
+  try {
+    planner_ = engines != nullptr ? engines->make(choice) : planner::make_planner(choice);
+  } catch (const std::invalid_argument& e) {
+    throw SettingError(s.part(), "engine", fmt::format("{}: {}", s.part(), e.what()));
+  }
+  engine_ = std::make_unique<reactive::ReactiveEngine>(app_.planning->domain, *planner_, options);
 }
 
 PlanMotivation::~PlanMotivation() = default;

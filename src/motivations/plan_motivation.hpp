@@ -10,6 +10,7 @@
 #include "application/robot_action.hpp"
 #include "application/task_goals.hpp"
 #include "core/motivation.hpp"
+#include "core/settings.hpp"
 #include "motivations/world_model.hpp"
 #include "pddl/model.hpp"
 #include "planner/planner.hpp"
@@ -37,18 +38,12 @@ namespace mba {
 // met ends, cancelled, with the reason in the event log.
 class PlanMotivation final : public Motivation {
  public:
-  // Settings (all optional): enabled, engine (builtin | external | a preset),
-  // command, speed (m/s the plan assumes), top_speed (m/s: a goal with a
-  // deadline is given up only when not even this reaches it), leg_overhead,
-  // any constant of the application by its name (the paper's
-  // message_seconds, guard_early), latency (seconds, or "measured"),
-  // time_limit, max_expansions, timeout_margin, timeout_slack, priorities
-  // {type: number}, stand_still (seconds the robot may stand still away
-  // from every task before Plan stands back), period. `others` makes the
-  // engines the planner module does not know ("remote": a planner process).
-  // Throws std::invalid_argument when enabled for an application that has
-  // no planning model.
-  PlanMotivation(const WorldModel& world, const PluginConfig& config, const planner::PlannerMaker& others = {});
+  // Its settings are declared where they are read (`mba settings` lists
+  // them; docs/SCENARIOS.md). `engines`: the engines a run can name (the
+  // standard ones when null; a run adds "remote", a planner process). Throws
+  // std::invalid_argument when enabled for an application that has no
+  // planning model, SettingError for a setting it refuses.
+  PlanMotivation(const WorldModel& world, Settings& settings, const planner::EngineRegistry* engines = nullptr);
   ~PlanMotivation() override;
 
   SourceKind kind() const override { return SourceKind::Rational; }

@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "core/motivation.hpp"
+#include "core/settings.hpp"
 #include "motivations/world_model.hpp"
 
 namespace mba {
@@ -21,7 +22,7 @@ namespace mba {
 // message_seconds, 5), full_battery (0.95), period (0.2 s).
 class RestMotivation final : public Motivation {
  public:
-  RestMotivation(const WorldModel& world, const PluginConfig& config);
+  RestMotivation(const WorldModel& world, Settings& settings);
   SourceKind kind() const override { return SourceKind::Instinctual; }
   Duration period() const override { return period_; }
   void tick(MotivationContext& context) override;

@@ -7,8 +7,8 @@
 
 namespace mba {
 
-SelectTask::SelectTask(const WorldModel& world, const PluginConfig& c)
-    : world_(world), period_(seconds(c.value("period", 1.0))) {}
+SelectTask::SelectTask(const WorldModel& world, Settings& s)
+    : world_(world), period_(seconds(s.number("period", 1.0, "seconds between its ticks"))) {}
 
 bool SelectTask::rational_journey_under_way(const MotivationContext& c) const {
   const TaskWorkspace& dtw = c.workspace();

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "core/motivation.hpp"
+#include "core/settings.hpp"
 #include "motivations/world_model.hpp"
 
 namespace mba {
@@ -16,7 +17,7 @@ namespace mba {
 // Settings: period (1 s).
 class SelectTask final : public Motivation {
  public:
-  SelectTask(const WorldModel& world, const PluginConfig& config);
+  SelectTask(const WorldModel& world, Settings& settings);
   SourceKind kind() const override { return SourceKind::Instinctual; }
   Duration period() const override { return period_; }
   void tick(MotivationContext& context) override;

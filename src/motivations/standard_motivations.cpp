@@ -11,37 +11,33 @@
 namespace mba {
 
 void register_standard_motivations(MotivationRegistry& registry, const WorldModel& world,
-                                   std::vector<UserRequest> requests, planner::PlannerMaker planners,
+                                   std::vector<UserRequest> requests, const planner::EngineRegistry* engines,
                                    RequestInbox* inbox) {
   registry.add(
-      "Survive",
-      [&world](const PluginConfig& c) -> std::unique_ptr<Motivation> { return std::make_unique<Survive>(c, &world); },
+      "Survive", [&world](Settings& s) -> std::unique_ptr<Motivation> { return std::make_unique<Survive>(s, &world); },
       {"S"}, "recommends Avoid; recharges when the battery runs low or would barely reach the dock");
   registry.add(
       "Obey",
-      [requests, &world, inbox](const PluginConfig&) -> std::unique_ptr<Motivation> {
+      [requests, &world, inbox](Settings&) -> std::unique_ptr<Motivation> {
         return std::make_unique<Obey>(requests, world, inbox);
       },
       {"O"}, "turns the user's requests into tasks: the scenario's, and with an inbox those that arrive");
   registry.add<Explore>("Explore", {"E"}, "Explore, Localize, and Wander when idle");
   registry.add(
       "Rest",
-      [&world](const PluginConfig& c) -> std::unique_ptr<Motivation> {
-        return std::make_unique<RestMotivation>(world, c);
-      },
+      [&world](Settings& s) -> std::unique_ptr<Motivation> { return std::make_unique<RestMotivation>(world, s); },
       {"R"}, "stays where a task needs the robot: guards, messages, charging");
   registry.add(
       "Select Task",
-      [&world](const PluginConfig& c) -> std::unique_ptr<Motivation> { return std::make_unique<SelectTask>(world, c); },
-      {"ST"}, "proceeds to the nearest high-level task's next location");
+      [&world](Settings& s) -> std::unique_ptr<Motivation> { return std::make_unique<SelectTask>(world, s); }, {"ST"},
+      "proceeds to the nearest high-level task's next location");
   registry.add(
-      "Navigate",
-      [&world](const PluginConfig& c) -> std::unique_ptr<Motivation> { return std::make_unique<Navigate>(world, c); },
+      "Navigate", [&world](Settings& s) -> std::unique_ptr<Motivation> { return std::make_unique<Navigate>(world, s); },
       {"N"}, "plans paths for ProceedTo tasks and submits their Goto legs");
   registry.add(
       "Plan",
-      [&world, planners = std::move(planners)](const PluginConfig& c) -> std::unique_ptr<Motivation> {
-        return std::make_unique<PlanMotivation>(world, c, planners);
+      [&world, engines](Settings& s) -> std::unique_ptr<Motivation> {
+        return std::make_unique<PlanMotivation>(world, s, engines);
       },
       {"P"}, "the reactive planner (Algorithm 1) over a PDDL planner: ProceedTo and Rest as the plan says");
 }

@@ -5,12 +5,12 @@
 
 namespace mba {
 
-Survive::Survive(const PluginConfig& c, const WorldModel* world)
+Survive::Survive(Settings& s, const WorldModel* world)
     : world_(world),
-      low_battery_(c.value("low_battery", 0.25)),
-      dock_margin_(c.value("dock_margin", 0.5)),
-      dock_reserve_(c.value("dock_reserve", 0.05)),
-      period_(seconds(c.value("period", 0.5))) {}
+      low_battery_(s.number("low_battery", 0.25, "a Recharge below this battery, wherever the robot is")),
+      dock_margin_(s.number("dock_margin", 0.5, "the way to the dock's drain is counted 1 + this times")),
+      dock_reserve_(s.number("dock_reserve", 0.05, "battery left on arrival at the dock")),
+      period_(seconds(s.number("period", 0.5, "seconds between its ticks"))) {}
 
 Survive::~Survive() = default;
 

@@ -5,6 +5,7 @@
 #include <set>
 
 #include "core/motivation.hpp"
+#include "core/settings.hpp"
 #include "motivations/drain_estimate.hpp"
 #include "motivations/world_model.hpp"
 #include "nav/distances_to_places.hpp"
@@ -29,7 +30,7 @@ namespace mba {
 class Survive final : public Motivation {
  public:
   // Without a world (tests of the rule alone), the floor alone counts.
-  explicit Survive(const PluginConfig& config, const WorldModel* world = nullptr);
+  explicit Survive(Settings& settings, const WorldModel* world = nullptr);
   ~Survive() override;
   SourceKind kind() const override { return SourceKind::Instinctual; }
   Duration period() const override { return period_; }

@@ -8,6 +8,7 @@
 #include <optional>
 #include <stop_token>
 #include <string>
+#include <string_view>
 #include <thread>
 
 #include "net/mba_messages.hpp"
@@ -19,6 +20,9 @@
 #include "planner/planner.hpp"
 
 namespace mba::net {
+
+// The engine's name in a scenario's `planner: {engine: remote}`.
+inline constexpr std::string_view kRemoteEngine = "remote";
 
 struct RemotePlannerOptions {
   // The planner process answers within the call's time limit; the caller

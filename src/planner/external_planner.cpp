@@ -61,6 +61,12 @@ std::optional<ExternalPlannerConfig> external_preset(std::string_view name) {
   return std::nullopt;
 }
 
+std::vector<std::string> external_preset_list() {
+  std::vector<std::string> out;
+  for (const auto& p : kPresets) out.emplace_back(p.name);
+  return out;
+}
+
 std::string external_preset_names() {
   std::string out;
   for (const auto& p : kPresets) out += fmt::format("{}{}", out.empty() ? "" : ", ", p.name);

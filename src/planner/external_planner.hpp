@@ -3,6 +3,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "planner/planner.hpp"
 
@@ -28,6 +29,7 @@ struct ExternalPlannerConfig {
 // unknown.
 std::optional<ExternalPlannerConfig> external_preset(std::string_view name);
 std::string external_preset_names();  // "popf, optic, lpg-td, tfd"
+std::vector<std::string> external_preset_list();
 
 // An external planner as a black box. Whatever it does — crash, hang, print
 // garbage, print a wrong plan — the call returns a result: plans are parsed

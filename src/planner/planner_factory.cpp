@@ -9,39 +9,56 @@
 
 namespace mba::planner {
 
-namespace {
-
-bool known_engine(const std::string& engine) {
-  return engine == "builtin" || engine == "external" || external_preset(engine).has_value();
+void EngineRegistry::add(std::string name, std::string help, Maker make) {
+  if (find(name) != nullptr)
+    throw std::invalid_argument(fmt::format("planner engine '{}' is already registered", name));
+  engines_.push_back({std::move(name), std::move(help), std::move(make)});
 }
 
-}  // namespace
+const EngineRegistry::Engine* EngineRegistry::find(std::string_view name) const {
+  for (const auto& e : engines_)
+    if (e.name == name) return &e;
+  return nullptr;
+}
+
+std::string EngineRegistry::names() const {
+  std::string out;
+  for (const auto& e : engines_) out += fmt::format("{}{}", out.empty() ? "" : ", ", e.name);
+  return out;
+}
+
+std::unique_ptr<Planner> EngineRegistry::make(const PlannerChoice& choice) const {
+  const Engine* engine = find(choice.engine);
+  if (engine == nullptr)
+    throw std::invalid_argument(fmt::format("unknown planner '{}' (expected one of: {})", choice.engine, names()));
+  return engine->make(choice);
+}
+
+void register_standard_engines(EngineRegistry& registry) {
+  registry.add("builtin", "the built-in anytime temporal planner",
+               [](const PlannerChoice&) { return std::make_unique<BuiltinPlanner>(); });
+  registry.add("external", "a planner program of one's own: command, with {domain}, {problem} and {plan}",
+               [](const PlannerChoice& choice) -> std::unique_ptr<Planner> {
+                 if (choice.command.empty())
+                   throw std::invalid_argument("an external planner needs a command, e.g. \"popf {domain} {problem}\"");
+                 return std::make_unique<ExternalPlanner>(
+                     ExternalPlannerConfig{choice.command, "external", choice.separation.value_or(0.01)});
+               });
+  for (const std::string& name : external_preset_list()) {
+    registry.add(name, fmt::format("the {} preset: {}", name, external_preset(name)->command),
+                 [name](const PlannerChoice& choice) -> std::unique_ptr<Planner> {
+                   ExternalPlannerConfig preset = *external_preset(name);
+                   if (!choice.command.empty()) preset.command = choice.command;
+                   if (choice.separation) preset.separation = *choice.separation;
+                   return std::make_unique<ExternalPlanner>(preset);
+                 });
+  }
+}
 
 std::unique_ptr<Planner> make_planner(const PlannerChoice& choice) {
-  if (choice.engine == "builtin") return std::make_unique<BuiltinPlanner>();
-  if (choice.engine == "external") {
-    if (choice.command.empty())
-      throw std::invalid_argument("an external planner needs a command, e.g. \"popf {domain} {problem}\"");
-    return std::make_unique<ExternalPlanner>(
-        ExternalPlannerConfig{choice.command, "external", choice.separation.value_or(0.01)});
-  }
-  if (auto preset = external_preset(choice.engine)) {
-    if (!choice.command.empty()) preset->command = choice.command;
-    if (choice.separation) preset->separation = *choice.separation;
-    return std::make_unique<ExternalPlanner>(*preset);
-  }
-  throw std::invalid_argument(fmt::format("unknown planner '{}' (expected builtin, external, or one of {})",
-                                          choice.engine, external_preset_names()));
-}
-
-std::unique_ptr<Planner> make_planner(const PlannerChoice& choice, const PlannerMaker& others) {
-  if (!known_engine(choice.engine) && others) {
-    if (auto made = others(choice)) return made;
-  }
-  // The one engine made elsewhere that users name: say why it is missing.
-  if (choice.engine == "remote")
-    throw std::invalid_argument("planner 'remote' (mba planner serve, on the network) is not available in this run");
-  return make_planner(choice);  // the known ones, or the error that lists them
+  EngineRegistry standard;
+  register_standard_engines(standard);
+  return standard.make(choice);
 }
 
 }  // namespace mba::planner

@@ -1,6 +1,8 @@
 #include "scenario/scenario_file.hpp"
 
 #include <fmt/format.h>
+
+#include <algorithm>
 #include <set>
 
 #include "application/application.hpp"
@@ -53,10 +55,11 @@ class ScenarioReader {
   ScenarioSpec read() {
     const YAML::Node& root = file_.root();
     file_.require_map(root, "scenario");
-    file_.reject_unknown_keys(root,
-                              {"name", "application", "waypoints", "seed", "duration", "end_when_idle", "robot",
-                               "planner", "requests", "people", "doors", "sensors", "behaviors", "motivations"},
-                              "scenario");
+    file_.reject_unknown_keys(
+        root,
+        {"name", "application", "waypoints", "seed", "duration", "end_when_idle", "robot", "planner", "requests",
+         "people", "doors", "sensors", "behaviors", "motivations", "architecture"},
+        "scenario");
     ScenarioSpec s;
     s.file = file_.path();
     s.name = file_.get<std::string>(root, "name", "the scenario's name");
@@ -83,8 +86,9 @@ class ScenarioReader {
     read_people(root["people"], s);
     read_doors(root["doors"], s);
     read_sensors(root["sensors"], s);
-    if (root["behaviors"]) s.behaviors = settings(root["behaviors"], "behaviors");
-    if (root["motivations"]) s.motivations = settings(root["motivations"], "motivations");
+    if (root["behaviors"]) s.behaviors = settings(root["behaviors"], "behaviors", s);
+    if (root["motivations"]) s.motivations = settings(root["motivations"], "motivations", s);
+    read_architecture(root["architecture"], root["behaviors"], s);
     return s;
   }
 
@@ -155,13 +159,9 @@ class ScenarioReader {
     if (!node) return;
     file_.require_map(node, "planner");
     // The Plan motivation's own settings, and the application's constants
-    // by name (the paper's message_seconds, guard_early).
-    std::vector<std::string> known{"enabled",   "engine",      "command",        "speed",      "leg_overhead",
-                                   "latency",   "time_limit",  "max_expansions", "anytime",    "timeout_margin",
-                                   "top_speed", "stand_still", "timeout_slack",  "priorities", "threaded",
-                                   "period",    "separation",  "constants"};
-    for (const auto& [name, value] : application_.constants) known.push_back(name);
-    file_.reject_unknown_keys(node, known, "planner");
+    // by name (the paper's message_seconds, guard_early). Plan declares
+    // them: a key it does not, or an engine no registry has (a program may
+    // register its own), is refused at its line when the run starts.
     for (const auto& [name, value] : application_.constants)
       if (node[name]) (void)file_.as<double>(node[name], name, "a number");
     if (const YAML::Node constants = node["constants"]) {
@@ -189,13 +189,9 @@ class ScenarioReader {
       }
     }
     s.planner = to_json(node);
+    for (const auto& setting : node) note_place(s, "planner." + setting.first.Scalar(), setting.first);
     s.planner_enabled = file_.get_or<bool>(node, "enabled", false, "true or false");
-    const auto engine = file_.get_or<std::string>(node, "engine", "builtin", "builtin, external or a preset");
-    const bool preset = engine == "popf" || engine == "optic" || engine == "lpg-td" || engine == "tfd";
-    if (engine != "builtin" && engine != "external" && engine != "remote" && !preset)
-      file_.fail(node["engine"], fmt::format("planner engine: expected builtin, external, popf, optic, lpg-td, tfd or "
-                                             "remote, got '{}'",
-                                             engine));
+    const auto engine = file_.get_or<std::string>(node, "engine", "builtin", "an engine's name");
     if (engine == "external") {
       const auto command = file_.get_or<std::string>(node, "command", "", "a command with {domain} and {problem}");
       if (command.find("{domain}") == std::string::npos || command.find("{problem}") == std::string::npos)
@@ -383,9 +379,70 @@ class ScenarioReader {
     s.odometry_noise = file_.get_or<double>(node, "odometry_noise", s.odometry_noise, "a relative error");
   }
 
-  nlohmann::json settings(const YAML::Node& node, const std::string& what) const {
+  // The parts and their wiring; whether the registries know the names is
+  // checked when the run makes them (a program may register its own).
+  void read_architecture(const YAML::Node& node, const YAML::Node& behaviors, ScenarioSpec& s) const {
+    if (behaviors && behaviors["order"]) {
+      if (node && node["order"])
+        file_.fail(behaviors["order"], "behaviors order: given in architecture too; give it once, there");
+      s.architecture.order = names(behaviors["order"], "behaviors order");
+      s.behaviors.erase("order");
+    }
+    if (!node) return;
+    file_.require_map(node, "architecture");
+    file_.reject_unknown_keys(node, {"motivations", "behaviors", "order", "snow"}, "architecture");
+    if (node["motivations"]) s.architecture.motivations = names(node["motivations"], "architecture motivations");
+    if (node["behaviors"]) {
+      // What it does not say of the behaviors it lists is the paper's.
+      s.architecture.behaviors = names(node["behaviors"], "architecture behaviors");
+      const auto listed = [&](const std::string& b) {
+        return std::ranges::find(s.architecture.behaviors, b) != s.architecture.behaviors.end();
+      };
+      std::erase_if(s.architecture.order, [&](const std::string& b) { return !listed(b); });
+      std::erase_if(s.architecture.snow, [&](const auto& binding) { return !listed(binding.second); });
+    }
+    if (node["order"]) s.architecture.order = names(node["order"], "architecture order");
+    note_place(s, "architecture", node);
+    for (const char* key : {"motivations", "behaviors", "order", "snow"})
+      if (node[key]) note_place(s, std::string{"architecture."} + key, node[key]);
+    if (const YAML::Node snow = node["snow"]) {
+      file_.require_map(snow, "architecture snow");
+      s.architecture.snow.clear();
+      for (const auto& binding : snow) {
+        const std::string behavior = file_.as<std::string>(binding.second, binding.first.Scalar(), "a behavior's name");
+        s.architecture.snow.emplace_back(binding.first.Scalar(), behavior);
+      }
+    }
+  }
+
+  // A list of part names: a sequence of distinct names, not empty.
+  std::vector<std::string> names(const YAML::Node& node, const std::string& what) const {
+    if (!node.IsSequence() || node.size() == 0) file_.fail(node, what + ": expected a list of names, [A, B, ...]");
+    std::vector<std::string> out;
+    for (const auto& item : node) {
+      const auto name = file_.as<std::string>(item, what, "a name");
+      if (std::ranges::find(out, name) != out.end()) file_.fail(item, fmt::format("{}: '{}' twice", what, name));
+      out.push_back(name);
+    }
+    return out;
+  }
+
+  // A section of settings by part; where each part and setting is goes
+  // into the spec, for the parts to be checked against when the run starts.
+  nlohmann::json settings(const YAML::Node& node, const std::string& what, ScenarioSpec& s) const {
     file_.require_map(node, what);
+    for (const auto& part : node) {
+      const std::string name = what + "." + part.first.Scalar();
+      note_place(s, name, part.first);
+      if (part.second.IsMap())
+        for (const auto& setting : part.second) note_place(s, name + "." + setting.first.Scalar(), setting.first);
+    }
     return to_json(node);
+  }
+
+  static void note_place(ScenarioSpec& s, const std::string& name, const YAML::Node& at) {
+    const YAML::Mark mark = at.Mark();
+    if (!mark.is_null()) s.setting_places[name] = {mark.line + 1, mark.column + 1};
   }
 
   YamlFile file_;

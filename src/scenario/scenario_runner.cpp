@@ -19,7 +19,9 @@
 #include "scenario/decision_broadcast.hpp"
 #include "scenario/latency_record.hpp"
 #include "scenario/network_robot.hpp"
+#include "scenario/part_settings.hpp"
 #include "scenario/request_bridge.hpp"
+#include "scenario/run_world.hpp"
 #include "scenario/scenario_simulator.hpp"
 #include "scenario/standstill_watch.hpp"
 #include "scenario/task_ledger.hpp"
@@ -33,13 +35,10 @@ namespace {
 
 constexpr Duration kCyclePeriod = std::chrono::milliseconds(100);
 
-// The order the paper lists them in; it is also the order they tick in when
-// due at the same instant, which keeps runs deterministic.
-const std::vector<std::string> kMotivations{"Survive", "Obey", "Explore", "Rest", "Select Task", "Navigate", "Plan"};
-
 nlohmann::json settings_for(const nlohmann::json& all, const std::string& name) {
   const auto it = all.find(name);
-  return it != all.end() && it->is_object() ? *it : nlohmann::json::object();
+  // What is not a map reaches the part's Settings, which refuse it.
+  return it != all.end() ? *it : nlohmann::json::object();
 }
 
 // Watches the robot during the period of each task that has one (a
@@ -86,11 +85,10 @@ RunResult run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
   if (!trace_file || !event_file) throw FileError(options.out, "cannot write the run's files into this folder");
 
   // The world.
-  const nav::WaypointMap places = nav::load_waypoints(spec.waypoints);
-  const nav::CostMap costs{places.map.grid, {.robot_radius = kPlanningRadius}};
-  const app::Application application = app::application_or_paper(spec.application);
-  nav::SweepCache sweeps{costs};
-  const WorldModel world{places, costs, application, sweeps};
+  RunWorld loaded{spec};
+  const nav::WaypointMap& places = loaded.places;
+  const app::Application& application = loaded.application;
+  const WorldModel& world = loaded.model;
   // The robot: simulated here, or on the network.
   NetworkRobot* const network = options.network_robot;
   std::optional<sim::Simulator> simulator;
@@ -106,19 +104,31 @@ RunResult run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
 
   MotivationRegistry motivation_registry;
   RequestInbox inbox;  // requests as they arrive, for Obey; made before the hosts, so that it outlives them
-  // The planners the planner module cannot make: one in another process.
-  const planner::PlannerMaker planners =
-      [&](const planner::PlannerChoice& choice) -> std::unique_ptr<planner::Planner> {
-    if (choice.engine != "remote") return nullptr;
-    if (options.participant == nullptr)
-      throw std::invalid_argument(
-          "planner engine remote: the run was given no DDS participant (RunOptions::participant)");
-    return std::make_unique<net::RemotePlanner>(*options.participant, options.topic_names);
-  };
-  register_standard_motivations(motivation_registry, world, spec.requests, planners, &inbox);
+  // The engines Plan may name: the planner module's, and one it cannot
+  // make, a planner in another process.
+  planner::EngineRegistry engines;
+  planner::register_standard_engines(engines);
+  engines.add(std::string{net::kRemoteEngine}, "a planner process on the network (mba planner serve)",
+              [&](const planner::PlannerChoice&) -> std::unique_ptr<planner::Planner> {
+                if (options.participant == nullptr)
+                  throw std::invalid_argument(
+                      "planner 'remote' (mba planner serve, on the network) is not available in this run: it was "
+                      "given no DDS participant");
+                return std::make_unique<net::RemotePlanner>(*options.participant, options.topic_names);
+              });
+  register_standard_motivations(motivation_registry, world, spec.requests, &engines, &inbox);
+  BehaviorRegistry behavior_registry;
+  behaviors::register_standard_behaviors(behavior_registry, places.map.grid);
+  if (options.add_parts) {
+    RunRegistries registries{behavior_registry, motivation_registry, engines, world};
+    options.add_parts(registries);
+  }
+  check_architecture(spec, behavior_registry, motivation_registry);
   std::vector<std::unique_ptr<MotivationHost>> hosts;
   PlanMotivation* plan = nullptr;
-  for (const std::string& name : kMotivations) {
+  // The order they are listed in is the order they tick in when due at
+  // the same instant, which keeps runs deterministic.
+  for (const std::string& name : spec.architecture.motivations) {
     nlohmann::json config = settings_for(spec.motivations, name);
     if (name == "Plan") {
       for (const auto& [key, value] : spec.planner.items()) config[key] = value;
@@ -129,27 +139,30 @@ RunResult run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
       // for the planner: its calls run on a thread of their own.
       if (options.network_robot != nullptr && !config.contains("threaded")) config["threaded"] = true;
     }
-    auto motivation = motivation_registry.create(name, config);
+    // The abbreviation is the trace's setting, not the motivation's.
+    std::string abbreviation = motivation_registry.at(name).meta.abbreviation;
+    if (const auto given = config.find("abbreviation"); given != config.end()) {
+      if (!given->is_string())
+        fail_at_setting(spec, "motivations",
+                        SettingError{name, "abbreviation", name + ": setting 'abbreviation': expected text"});
+      abbreviation = given->get<std::string>();
+      config.erase(given);
+    }
+    auto motivation = make_part(spec, "motivations", [&] { return motivation_registry.create(name, config); });
     if (name == "Plan") plan = dynamic_cast<PlanMotivation*>(motivation.get());
-    const std::string abbreviation = config.value("abbreviation", motivation_registry.at(name).meta.abbreviation);
     const SourceId id = sources.add({name, abbreviation, motivation->kind()});
     hosts.push_back(std::make_unique<MotivationHost>(name, std::move(motivation), id, workspace, percepts));
   }
 
-  BehaviorRegistry behavior_registry;
-  behaviors::register_standard_behaviors(behavior_registry, places.map.grid);
   SystemKnowHow snow;
-  for (std::string_view type : {tasks::kAvoid, tasks::kRest, tasks::kGoto, tasks::kWander, tasks::kLocalize}) {
-    snow.bind(std::string{type}, std::string{type});
-  }
-  const auto order = spec.behaviors.value("order", behaviors::default_subsumption_order());
-  BehaviorLayer layer{workspace, snow, std::make_unique<SubsumptionArbiter>(order)};
-  // Localize first: its estimate reaches the behaviors after it in the same cycle.
-  for (const std::string name : {"Localize", "Avoid", "Rest", "Goto", "Move", "Wander"}) {
-    if (name == std::string{"Localize"} && !spec.localization) continue;
-    nlohmann::json config = settings_for(spec.behaviors, name);
-    config.emplace("seed", seed);
-    layer.add_behavior(name, behavior_registry.create(name, config));
+  for (const auto& [type, behavior] : spec.architecture.snow) snow.bind(type, behavior);
+  BehaviorLayer layer{workspace, snow, std::make_unique<SubsumptionArbiter>(spec.architecture.order)};
+  for (const std::string& name : spec.architecture.behaviors) {
+    if (name == "Localize" && !spec.localization) continue;  // the sensors' setting: the true pose instead
+    const nlohmann::json config = settings_for(spec.behaviors, name);
+    layer.add_behavior(name, make_part(spec, "behaviors", [&] {
+                         return behavior_registry.create(name, config, {{"seed", seed}});
+                       }));
   }
 
   // The records.

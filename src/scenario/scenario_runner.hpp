@@ -7,7 +7,11 @@
 #include <stop_token>
 #include <string>
 
+#include "core/behavior.hpp"
+#include "core/motivation.hpp"
+#include "motivations/world_model.hpp"
 #include "net/topic_names.hpp"
+#include "planner/planner_factory.hpp"
 #include "scenario/scenario_spec.hpp"
 
 namespace mba {
@@ -17,6 +21,15 @@ class RequestBridge;
 namespace net {
 class Participant;
 }
+
+// What a run can make, by name: behaviors, motivations and planner
+// engines, in the run's world.
+struct RunRegistries {
+  BehaviorRegistry& behaviors;
+  MotivationRegistry& motivations;
+  planner::EngineRegistry& engines;
+  const WorldModel& world;
+};
 
 struct RunOptions {
   std::filesystem::path out;                           // where trace.txt, events.jsonl and summary.json go
@@ -40,6 +53,10 @@ struct RunOptions {
   net::TopicNames topic_names;  // where the run's topics are, remapped
   bool use_sim_time = true;
   std::stop_token stop;
+  // A program's own parts, registered beside the standard ones before the
+  // run makes what the scenario's `architecture:` (and `planner: {engine}`)
+  // names (docs/EXTENDING.md).
+  std::function<void(RunRegistries&)> add_parts;
 };
 
 struct RunResult {
@@ -47,9 +64,10 @@ struct RunResult {
 };
 
 // The composition root of a simulated run: the simulator, the workspace, the
-// seven motivations, the six behaviors, SNOW and subsumption, ticked in
-// simulated time; writes the trace, the event log, the summary and the
-// pictures (map.svg, timeline.svg).
+// motivations and behaviors the scenario's architecture names (the paper's
+// seven and six by default), SNOW and subsumption, ticked in simulated time;
+// writes the trace, the event log, the summary and the pictures (map.svg,
+// timeline.svg).
 [[nodiscard]] RunResult run_scenario(const ScenarioSpec& spec, const RunOptions& options);
 
 }  // namespace mba

@@ -2,11 +2,13 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "motivations/requests.hpp"
+#include "scenario/architecture_spec.hpp"
 #include "sim/door.hpp"
 #include "sim/people.hpp"
 
@@ -49,10 +51,22 @@ struct ScenarioSpec {
   double laser_dropout = 0.0;    // probability
   double odometry_noise = 0.02;  // relative
 
-  // Settings by behavior name (and `order`: the subsumption order) and by
-  // motivation name (and `abbreviation`), passed to the plug-ins.
+  // The parts and their wiring: the paper's unless `architecture:` says.
+  ArchitectureSpec architecture = paper_architecture();
+  // Settings by behavior name and by motivation name (and `abbreviation`),
+  // passed to the plug-ins.
   nlohmann::json behaviors = nlohmann::json::object();
   nlohmann::json motivations = nlohmann::json::object();
+
+  // Where the file gives each part and setting of `behaviors`,
+  // `motivations` and `planner` ("motivations.Survive", "planner.speed",
+  // "behaviors.Goto.max_speed"): a setting a part refuses when the run
+  // starts is reported at its line.
+  struct Place {
+    int line = 0;
+    int column = 0;
+  };
+  std::map<std::string, Place, std::less<>> setting_places;
 };
 
 }  // namespace mba

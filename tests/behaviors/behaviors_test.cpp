@@ -35,12 +35,14 @@ Percepts moving(LaserScan scan, double speed = 0.4) {
 }
 
 TEST(Avoid, StaysQuietWhenTheWayIsClear) {
-  Avoid avoid{PluginConfig::object()};
+  Settings defaults{"Avoid", {}};
+  Avoid avoid{defaults};
   EXPECT_FALSE(avoid.compute(moving(scan_with_wall_ahead(3.0)), {}).command);
 }
 
 TEST(Avoid, SlowsNearAnObstacleAndStopsBeforeContact) {
-  Avoid avoid{PluginConfig::object()};
+  Settings defaults{"Avoid", {}};
+  Avoid avoid{defaults};
   const auto slow = avoid.compute(moving(scan_with_wall_ahead(0.6)), {}).command;
   ASSERT_TRUE(slow);
   EXPECT_GT(slow->linear, 0.0);
@@ -52,7 +54,8 @@ TEST(Avoid, SlowsNearAnObstacleAndStopsBeforeContact) {
 }
 
 TEST(Avoid, TurnsAwayFromTheObstaclesSide) {
-  Avoid avoid{PluginConfig::object()};
+  Settings defaults{"Avoid", {}};
+  Avoid avoid{defaults};
   LaserScan s = scan_with_wall_ahead(8.0);
   s.ranges[100] = 0.5;  // 10 degrees to the left, 0.49 m ahead
   const auto c = avoid.compute(moving(s), {}).command;
@@ -61,7 +64,8 @@ TEST(Avoid, TurnsAwayFromTheObstaclesSide) {
 }
 
 TEST(Goto, DrivesToItsTargetAndSucceedsThere) {
-  GotoPoint go{PluginConfig::object()};
+  Settings defaults{"GotoPoint", {}};
+  GotoPoint go{defaults};
   go.activate({{"target", Vec2{2.0, 0.0}}});
   Percepts p;
   const auto out = go.compute(p, {});
@@ -76,7 +80,8 @@ TEST(Goto, DrivesToItsTargetAndSucceedsThere) {
 }
 
 TEST(Goto, TurnsInPlaceTowardsATargetBehind) {
-  GotoPoint go{PluginConfig::object()};
+  Settings defaults{"GotoPoint", {}};
+  GotoPoint go{defaults};
   go.activate({{"target", Vec2{-2.0, 0.1}}});
   const auto out = go.compute(Percepts{}, {});
   EXPECT_DOUBLE_EQ(out.command->linear, 0.0);
@@ -84,7 +89,8 @@ TEST(Goto, TurnsInPlaceTowardsATargetBehind) {
 }
 
 TEST(Goto, FailsWhenItMakesNoHeadway) {
-  GotoPoint go{{{"stuck_seconds", 5.0}}};
+  Settings quick{"Goto", {{"stuck_seconds", 5.0}}};
+  GotoPoint go{quick};
   go.activate({{"target", Vec2{5.0, 0.0}}});
   Percepts stuck;
   EXPECT_EQ(go.compute(stuck, at_seconds(0)).result.state, BehaviorState::Running);
@@ -95,7 +101,8 @@ TEST(Goto, FailsWhenItMakesNoHeadway) {
 }
 
 TEST(Goto, KeepsOffWhatItSeesBeside) {
-  GotoPoint go{PluginConfig::object()};
+  Settings defaults{"GotoPoint", {}};
+  GotoPoint go{defaults};
   go.activate({{"target", Vec2{5.0, 0.0}}});
   Percepts p;
   LaserScan s = scan_with_wall_ahead(8.0);
@@ -107,13 +114,15 @@ TEST(Goto, KeepsOffWhatItSeesBeside) {
 TEST(RestAndMove, StopAndGoStraight) {
   Rest rest;
   EXPECT_EQ(rest.compute({}, {}).command, (MotorCommand{0.0, 0.0}));
-  Move move{{{"speed", 0.2}}};
+  Settings slow{"Move", {{"speed", 0.2}}};
+  Move move{slow};
   EXPECT_EQ(move.compute({}, {}).command, (MotorCommand{0.2, 0.0}));
 }
 
 TEST(Wander, IsDeterministicForItsSeedAndTurnsFromWalls) {
   const auto commands = [](std::uint64_t seed) {
-    Wander w{{{"seed", seed}}};
+    Settings seeded{"Wander", {{"seed", seed}}};
+    Wander w{seeded};
     std::vector<double> turns;
     for (int t = 0; t < 40; ++t)
       turns.push_back(w.compute(moving(scan_with_wall_ahead(8.0)), at_seconds(t)).command->angular);
@@ -121,7 +130,8 @@ TEST(Wander, IsDeterministicForItsSeedAndTurnsFromWalls) {
   };
   EXPECT_EQ(commands(3), commands(3));
   EXPECT_NE(commands(3), commands(4));
-  Wander w{PluginConfig::object()};
+  Settings defaults{"Wander", {}};
+  Wander w{defaults};
   const auto near_wall = w.compute(moving(scan_with_wall_ahead(0.5)), {}).command;
   EXPECT_LT(near_wall->linear, 0.3);
 }
@@ -132,7 +142,8 @@ TEST(Localize, GivesAnEstimateAndNoCommand) {
     grid.set({i, 0}, nav::OccupancyGrid::kOccupied);
     grid.set({0, i}, nav::OccupancyGrid::kOccupied);
   }
-  Localize localize{grid, PluginConfig::object()};
+  Settings defaults{"Localize", {}};
+  Localize localize{grid, defaults};
   localize.activate({});
   Percepts p;
   p.odometry = {{5.0, 5.0}, 0.0};

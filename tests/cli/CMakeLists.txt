@@ -67,6 +67,15 @@ set_tests_properties(cli.run_bad_planner_flag PROPERTIES WILL_FAIL TRUE)
 add_test(NAME cli.app_check COMMAND ${_mba} app check ${PROJECT_SOURCE_DIR}/applications/paper.yaml)
 set_tests_properties(cli.app_check PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION
                      "Deliver-Message \\(D\\): get: go to from, stay.*get-message: at \\?p, the task \\?m does its stage get.*paper.yaml: sound")
+# Every part's settings, and docs/SCENARIOS.md's tables of them kept what the parts declare.
+add_test(NAME cli.settings COMMAND ${_mba} settings ${PROJECT_SOURCE_DIR}/scenarios/aaai/trial1.yaml)
+set_tests_properties(cli.settings PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION
+                     "motivations: Survive: .*low_battery +number +0.25 .*behaviors: Goto: .*max_speed +number +0.5")
+add_test(NAME cli.settings_docs COMMAND ${CMAKE_COMMAND} -DMBA=${_mba} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P
+                                        ${PROJECT_SOURCE_DIR}/tools/check-settings-docs.cmake)
+set_tests_properties(cli.settings_docs PROPERTIES LABELS cli)
+add_test(NAME cli.settings_no_file COMMAND ${_mba} settings)
+set_tests_properties(cli.settings_no_file PROPERTIES LABELS cli WILL_FAIL TRUE)
 add_test(NAME cli.app_check_bad_file COMMAND ${_mba} app check ${CMAKE_CURRENT_SOURCE_DIR}/bad_application.yaml)
 set_tests_properties(cli.app_check_bad_file PROPERTIES LABELS cli WILL_FAIL TRUE)
 add_test(NAME cli.app_check_bad_file_message COMMAND ${_mba} app check ${CMAKE_CURRENT_SOURCE_DIR}/bad_application.yaml)

@@ -11,7 +11,7 @@ namespace {
 // The smallest user behavior: one class, registered by name.
 class Spin final : public Behavior {
  public:
-  explicit Spin(const PluginConfig& config) : rate_(config.value("rate", 1.0)) {}
+  explicit Spin(Settings& settings) : rate_(settings.number("rate", 1.0, "rad/s it turns at")) {}
   BehaviorOutput compute(const Percepts&, TimePoint) override { return {MotorCommand{0.0, rate_}, {}, {}}; }
 
  private:
@@ -32,6 +32,68 @@ TEST(PluginRegistry, CreatesRegisteredPluginsByNameWithTheirSettings) {
   EXPECT_EQ(registry.create("Spin")->compute({}, {}).command, (MotorCommand{0.0, 1.0}));
   EXPECT_FALSE(registry.create("Still")->compute({}, {}).command);
   EXPECT_EQ(registry.at("Spin").description, "turns on the spot");
+}
+
+TEST(PluginRegistry, RefusesAMisspeltSettingNamingTheNearestDeclaredOne) {
+  BehaviorRegistry registry;
+  registry.add<Spin>("Spin");
+  try {
+    (void)registry.create("Spin", {{"rat", 0.5}});
+    FAIL() << "a misspelt setting was accepted";
+  } catch (const SettingError& e) {
+    EXPECT_EQ(e.part(), "Spin");
+    EXPECT_EQ(e.key(), "rat");
+    EXPECT_STREQ(e.what(), "Spin: unknown setting 'rat', did you mean 'rate'? (its settings: rate)");
+  }
+}
+
+TEST(PluginRegistry, RefusesASettingOfTheWrongKindAndAnyForAPluginWithoutSettings) {
+  BehaviorRegistry registry;
+  registry.add<Spin>("Spin");
+  registry.add<Still>("Still");
+  try {
+    (void)registry.create("Spin", {{"rate", "fast"}});
+    FAIL();
+  } catch (const SettingError& e) {
+    EXPECT_STREQ(e.what(), "Spin: setting 'rate': expected a number, got \"fast\"");
+  }
+  try {
+    (void)registry.create("Still", {{"rate", 1.0}});
+    FAIL();
+  } catch (const SettingError& e) {
+    EXPECT_STREQ(e.what(), "Still: unknown setting 'rate' (its settings: none)");
+  }
+  EXPECT_THROW((void)registry.create("Spin", nlohmann::json::array({1, 2})), SettingError) << "not a map";
+}
+
+TEST(PluginRegistry, WhatTheRunOffersIsTakenOrLeftAndWhatTheFileGivesWins) {
+  BehaviorRegistry registry;
+  registry.add<Spin>("Spin");
+  registry.add<Still>("Still");
+  EXPECT_EQ(registry.create("Spin", {}, {{"rate", 0.25}})->compute({}, {}).command, (MotorCommand{0.0, 0.25}));
+  EXPECT_EQ(registry.create("Spin", {{"rate", 0.5}}, {{"rate", 0.25}})->compute({}, {}).command,
+            (MotorCommand{0.0, 0.5}));
+  EXPECT_NO_THROW((void)registry.create("Still", {}, {{"seed", 7}})) << "an offer is no setting of its own";
+}
+
+TEST(PluginRegistry, ListsWhatAPluginDeclares) {
+  BehaviorRegistry registry;
+  registry.add<Spin>("Spin");
+  const auto declared = registry.settings_of("Spin");
+  ASSERT_EQ(declared.size(), 1U);
+  EXPECT_EQ(declared[0].name, "rate");
+  EXPECT_EQ(declared[0].kind, "number");
+  EXPECT_EQ(declared[0].fallback, 1.0);
+  EXPECT_EQ(declared[0].help, "rad/s it turns at");
+}
+
+TEST(NearestName, IsAMisspellingOrNothing) {
+  const std::vector<std::string> known{"low_battery", "dock_margin", "dock_reserve", "period"};
+  EXPECT_EQ(nearest_name("low_batery", known), "low_battery");
+  EXPECT_EQ(nearest_name("dock_reserv", known), "dock_reserve");
+  EXPECT_EQ(nearest_name("perid", known), "period");
+  EXPECT_EQ(nearest_name("speed", known), std::nullopt) << "too far from every name";
+  EXPECT_EQ(nearest_name("x", {}), std::nullopt);
 }
 
 TEST(PluginRegistry, NamesTheKnownPluginsWhenAskedForAnUnknownOne) {

@@ -8,6 +8,7 @@
 #include "nav/map_drawing.hpp"
 #include "scenario/scenario_file.hpp"
 #include "scenario/scenario_runner.hpp"
+#include "temp_dir.hpp"
 
 namespace mba {
 namespace {
@@ -21,8 +22,7 @@ std::string bytes(const std::filesystem::path& p) {
 
 // Whether maps/<name>.yaml and .pgm are what maps/<name>.draw.yaml draws.
 void expect_drawn_from_its_description(const std::string& name) {
-  const auto out = std::filesystem::temp_directory_path() / ("mba_redraw_" + name);
-  std::filesystem::create_directories(out);
+  const test::TempDir out{"mba-redraw-" + name};
   const nav::MapDescription d = nav::load_map_description(kMaps / (name + ".draw.yaml"));
   nav::MapMetadata m;
   m.image = d.image;
@@ -32,7 +32,6 @@ void expect_drawn_from_its_description(const std::string& name) {
   EXPECT_TRUE(bytes(out / (name + ".pgm")) == bytes(kMaps / (name + ".pgm")))
       << "maps/" << name << ".pgm is stale: run `mba map draw maps/" << name << ".draw.yaml --out maps/" << name
       << ".yaml`";
-  std::filesystem::remove_all(out);
 }
 
 // Runs a scenario of five deliveries with the planner on and off: every one
@@ -42,8 +41,9 @@ std::array<double, 2> expect_deliveries_done(const std::string& scenario) {
   std::array<double, 2> driven{};
   for (const bool planner : {true, false}) {
     SCOPED_TRACE(planner ? "planner on" : "planner off");
+    const test::TempDir out{"mba-" + spec.name + (planner ? "-on" : "-off")};
     RunOptions options;
-    options.out = std::filesystem::temp_directory_path() / ("mba_" + spec.name + (planner ? "_on" : "_off"));
+    options.out = out;
     options.planner = planner;
     const auto summary = run_scenario(spec, options).summary;
     EXPECT_EQ(summary["collisions"], 0);
@@ -51,7 +51,6 @@ std::array<double, 2> expect_deliveries_done(const std::string& scenario) {
     for (const auto& t : summary["tasks"]) EXPECT_EQ(t["status"], "completed") << t["id"];
     EXPECT_LT(summary["longest_standstill_s"].get<double>(), 30.0);
     driven[planner ? 0 : 1] = summary["distance_m"].get<double>();
-    std::filesystem::remove_all(options.out);
   }
   return driven;
 }

@@ -8,6 +8,7 @@
 #include "evaluation/scenario_generator.hpp"
 #include "evaluation/seeded_random.hpp"
 #include "scenario/scenario_file.hpp"
+#include "temp_dir.hpp"
 
 namespace mba::evaluation {
 namespace {
@@ -62,8 +63,7 @@ TEST(SeededRandom, StaysInItsBoundsAndReachesThem) {
 }
 
 TEST_F(ScenarioGenerator, TheSameSeedGivesTheSameBytes) {
-  const auto dir = std::filesystem::temp_directory_path() / "mba_generator_same";
-  std::filesystem::remove_all(dir);
+  const test::TempDir dir{"mba-generator-same"};
   for (const PlaceDistances* map : {&office(), &lab()}) {
     const auto first = bytes(write_scenario(generate_scenario(*map, {.seed = 17}), *map, dir));
     const auto second = bytes(write_scenario(generate_scenario(*map, {.seed = 17}), *map, dir));
@@ -75,7 +75,7 @@ TEST_F(ScenarioGenerator, TheSameSeedGivesTheSameBytes) {
 }
 
 TEST_F(ScenarioGenerator, NamesTheMapRelativeToTheFileInTheSameTree) {
-  const auto dir = std::filesystem::temp_directory_path() / "mba_generator_ref";
+  const test::TempDir dir{"mba-generator-ref"};
   const auto file = write_scenario(generate_scenario(lab(), {.seed = 3}), lab(), dir);
   const ScenarioSpec spec = load_scenario(file);
   EXPECT_EQ(std::filesystem::weakly_canonical(spec.waypoints),
@@ -86,8 +86,7 @@ TEST_F(ScenarioGenerator, NamesTheMapRelativeToTheFileInTheSameTree) {
 // Every generated scenario is a valid scenario file and keeps the rules of
 // docs/EVALUATION.md; over 40 seeds each kind of Guard shows up.
 TEST_F(ScenarioGenerator, ScenariosAreValidOnBothMaps) {
-  const auto dir = std::filesystem::temp_directory_path() / "mba_generator_valid";
-  std::filesystem::remove_all(dir);
+  const test::TempDir dir{"mba-generator-valid"};
   std::map<GuardRelation, int> relations;
   int late = 0;
   int clashing = 0;
@@ -159,8 +158,7 @@ class GeneratorFamilies : public ::testing::Test {
     OracleTasks tasks;
   };
   std::vector<Made> made(Family family, std::uint64_t seeds = 8) {
-    const auto dir = std::filesystem::temp_directory_path() / ("mba_families_" + std::string{to_string(family)});
-    std::filesystem::remove_all(dir);
+    const test::TempDir dir{"mba-families-" + std::string{to_string(family)}};
     std::vector<Made> out;
     for (const PlaceDistances* map : {&office_, &lab_, &corridors_})
       for (std::uint64_t seed = 1; seed <= seeds; ++seed) {
@@ -169,7 +167,6 @@ class GeneratorFamilies : public ::testing::Test {
         OracleTasks tasks = oracle_tasks(spec.requests);
         out.push_back({std::move(g), std::move(spec), std::move(tasks)});
       }
-    std::filesystem::remove_all(dir);
     return out;
   }
   PlaceDistances office_{kMaps / "office.waypoints.yaml"};
@@ -266,8 +263,7 @@ namespace {
 
 TEST(ChallengeDays, AreValidDaysOfTheChallengeApplicationAndTheSameForOneSeed) {
   const PlaceDistances conference{kMaps / "conference.waypoints.yaml"};
-  const auto dir = std::filesystem::temp_directory_path() / "mba_challenge_days";
-  std::filesystem::remove_all(dir);
+  const test::TempDir dir{"mba-challenge-days"};
   const ChallengeDayOptions first{7, MBA_SOURCE_DIR "/applications/challenge.yaml"};
   EXPECT_EQ(challenge_day_yaml(conference, first, "w", "a"), challenge_day_yaml(conference, first, "w", "a"));
   double lowest = 1.0;
@@ -297,7 +293,6 @@ TEST(ChallengeDays, AreValidDaysOfTheChallengeApplicationAndTheSameForOneSeed) {
   EXPECT_LT(lowest, 0.5);
   EXPECT_GT(highest, 0.8);
   EXPECT_LE(highest, 1.0);
-  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include "application/paper_application.hpp"
 #include "motivations/framework_tasks.hpp"
+#include "office_world.hpp"
 #include "scenario/standstill_watch.hpp"
 
 namespace mba {
@@ -9,7 +10,7 @@ namespace {
 
 // The office (p1 at (3.25, 4.5), p3 at (22.75, 4.5), p6 at (35, 13)) and a
 // workspace to open and close tasks in.
-class Standstill : public ::testing::Test {
+class Standstill : public ::testing::Test, protected test::OfficeWorld {
  protected:
   Standstill() { tasks::register_tasks(types, application); }
 
@@ -26,11 +27,6 @@ class Standstill : public ::testing::Test {
     for (double t = from; t < to; t += 1.0) watch.check(at_seconds(t), at);
   }
 
-  nav::WaypointMap places = nav::load_waypoints(MBA_SOURCE_DIR "/maps/office.waypoints.yaml");
-  nav::CostMap costs{places.map.grid, {.robot_radius = 0.32}};
-  app::Application application = app::paper_application();
-  nav::SweepCache sweeps{costs};
-  WorldModel world{places, costs, application, sweeps};
   TaskTypeRegistry types;
   SourceRegistry sources;
   SourceId obey = sources.add({"Obey", "O", SourceKind::Instinctual});

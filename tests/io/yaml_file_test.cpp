@@ -4,12 +4,19 @@
 #include <fstream>
 
 #include "io/yaml_file.hpp"
+#include "temp_dir.hpp"
 
 namespace mba {
 namespace {
 
+// Files of this process's own: ctest runs the tests in parallel processes.
+const test::TempDir& folder() {
+  static const test::TempDir dir{"mba-io-test"};
+  return dir;
+}
+
 std::filesystem::path write(const std::string& name, const std::string& text) {
-  const auto path = std::filesystem::temp_directory_path() / ("mba_io_test_" + name);
+  const auto path = folder() / name;
   std::ofstream(path) << text;
   return path;
 }
@@ -50,7 +57,7 @@ TEST(YamlFile, RefusesMissingFilesAndBadSyntax) {
 
 TEST(YamlFile, ResolvesPathsRelativeToItsFolder) {
   const YamlFile file{write("rel.yaml", "x: 1\n")};
-  EXPECT_EQ(file.resolve("maps/office.yaml"), std::filesystem::temp_directory_path() / "maps/office.yaml");
+  EXPECT_EQ(file.resolve("maps/office.yaml"), folder() / "maps/office.yaml");
   EXPECT_EQ(file.resolve("/abs/office.yaml"), std::filesystem::path{"/abs/office.yaml"});
 }
 

@@ -10,12 +10,13 @@
 #include "motivations/select_task.hpp"
 #include "motivations/survive.hpp"
 #include "motivations/task_queries.hpp"
+#include "office_world.hpp"
 
 namespace mba {
 namespace {
 
 // The office's waypoints and a workspace with the paper's sources.
-class Motivations : public ::testing::Test {
+class Motivations : public ::testing::Test, protected test::OfficeWorld {
  protected:
   Motivations() { tasks::register_tasks(types, application); }
   MotivationContext context(SourceId self, Vec2 robot = {3.25, 4.5}) {
@@ -28,11 +29,6 @@ class Motivations : public ::testing::Test {
     return names;
   }
 
-  nav::WaypointMap places = nav::load_waypoints(MBA_SOURCE_DIR "/maps/office.waypoints.yaml");
-  nav::CostMap costs{places.map.grid, {.robot_radius = 0.32}};
-  app::Application application = app::paper_application();
-  nav::SweepCache sweeps{costs};
-  WorldModel world{places, costs, application, sweeps};
   TaskTypeRegistry types;
   SourceRegistry sources;
   SourceId survive = sources.add({"Survive", "S", SourceKind::Instinctual});
@@ -70,7 +66,8 @@ TEST_F(Motivations, SelectTaskProceedsToTheNearestNextPlace) {
          world};
   auto oc = context(obey);
   o.tick(oc);
-  SelectTask st{world, PluginConfig::object()};
+  Settings defaults{"Select Task", {}};
+  SelectTask st{world, defaults};
   auto c = context(select, {20.0, 10.0});  // in the corridor: p3 is nearer than p6
   st.tick(c);
   const auto proceeds = open_tasks(dtw, tasks::kProceedTo);
@@ -90,14 +87,16 @@ TEST_F(Motivations, SelectTaskStandsBackForARationalJourney) {
   o.tick(oc);
   const TaskId planned = dtw.add(plan, {std::string{tasks::kProceedTo}, {{"destination", WaypointRef{"p3"}}}, {}});
   dtw.recommend(plan, planned, Recommendation::Recommend);
-  SelectTask st{world, PluginConfig::object()};
+  Settings defaults{"Select Task", {}};
+  SelectTask st{world, defaults};
   auto c = context(select, {20.0, 10.0});
   st.tick(c);
   EXPECT_EQ(open_tasks(dtw, tasks::kProceedTo).size(), 1U) << "only the planner's";
 }
 
 TEST_F(Motivations, SurviveRecommendsAvoidAndRechargesWhenLow) {
-  Survive s{PluginConfig::object()};
+  Settings defaults{"Survive", {}};
+  Survive s{defaults};
   auto c = context(survive);
   s.start(c);
   EXPECT_THAT(open_types(), ::testing::ElementsAre("Avoid"));
@@ -125,7 +124,8 @@ void drive_twenty_metres(Survive& s, ManualClock& clock, Percepts& percepts,
 
 TEST_F(Motivations, SurviveTurnsBackSoonerTheFartherTheDock) {
   const auto at = [&](Vec2 where) { return context(survive, where); };
-  Survive s{PluginConfig::object(), &world};
+  Settings defaults{"Survive", {}};
+  Survive s{defaults, &world};
   drive_twenty_metres(s, clock, percepts, at, 0.004);
   EXPECT_TRUE(open_tasks(dtw, tasks::kRecharge).empty()) << "above the floor and near enough";
   // What the way back takes: the path's length times the drain, half as much
@@ -144,7 +144,8 @@ TEST_F(Motivations, SurviveTurnsBackSoonerTheFartherTheDock) {
   EXPECT_TRUE(open_tasks(dtw, tasks::kRecharge).empty());
   // A robot that drains twice as fast: 38 % is plenty a step from the dock,
   // and too little at p8, though well above the floor.
-  Survive steep{PluginConfig::object(), &world};
+  Settings steep_defaults{"Survive", {}};
+  Survive steep{steep_defaults, &world};
   drive_twenty_metres(steep, clock, percepts, at, 0.008);
   percepts.battery = 0.38;
   auto near_dock = at({9.75, 3.0});
@@ -156,7 +157,8 @@ TEST_F(Motivations, SurviveTurnsBackSoonerTheFartherTheDock) {
 }
 
 TEST_F(Motivations, ExploreWandersOnlyWhenThereIsNothingElseToDo) {
-  Explore e{PluginConfig::object()};
+  Settings defaults{"Explore", {}};
+  Explore e{defaults};
   auto c = context(explore);
   e.start(c);
   EXPECT_THAT(open_types(), ::testing::ElementsAre("Explore", "Localize", "Wander"));

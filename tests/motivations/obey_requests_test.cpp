@@ -8,13 +8,14 @@
 #include "motivations/framework_tasks.hpp"
 #include "motivations/obey.hpp"
 #include "motivations/task_queries.hpp"
+#include "office_world.hpp"
 
 namespace mba {
 namespace {
 
 using ::testing::HasSubstr;
 
-class ObeyRequests : public ::testing::Test {
+class ObeyRequests : public ::testing::Test, protected test::OfficeWorld {
  protected:
   ObeyRequests() {
     tasks::register_tasks(types, application);
@@ -34,11 +35,6 @@ class ObeyRequests : public ::testing::Test {
     return answers.empty() ? RequestAnswer{} : answers.front();
   }
 
-  nav::WaypointMap places = nav::load_waypoints(MBA_SOURCE_DIR "/maps/office.waypoints.yaml");
-  nav::CostMap costs{places.map.grid, {.robot_radius = 0.32}};
-  app::Application application = app::paper_application();
-  nav::SweepCache sweeps{costs};
-  WorldModel world{places, costs, application, sweeps};
   TaskTypeRegistry types;
   SourceRegistry sources;
   SourceId self = sources.add({"Obey", "O", SourceKind::Instinctual});

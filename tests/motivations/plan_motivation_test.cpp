@@ -5,25 +5,21 @@
 #include "motivations/obey.hpp"
 #include "motivations/plan_motivation.hpp"
 #include "motivations/task_queries.hpp"
+#include "office_world.hpp"
 
 namespace mba {
 namespace {
 
 // Plan on the office with the paper's application, ticked by hand.
-class Plan : public ::testing::Test {
+class Plan : public ::testing::Test, protected test::OfficeWorld {
  protected:
   Plan() { tasks::register_tasks(types, application); }
   MotivationContext context(SourceId self, Vec2 robot = {3.25, 4.5}) {
     percepts.odometry = {robot, 0.0};
     return {dtw, self, percepts, clock.now()};
   }
-  std::size_t places() const { return places_map.waypoints.size() + (application.planning->dock_is_place ? 1 : 0); }
+  std::size_t place_count() const { return places.waypoints.size() + (application.planning->dock_is_place ? 1 : 0); }
 
-  nav::WaypointMap places_map = nav::load_waypoints(MBA_SOURCE_DIR "/maps/office.waypoints.yaml");
-  nav::CostMap costs{places_map.map.grid, {.robot_radius = 0.32}};
-  app::Application application = app::paper_application();
-  nav::SweepCache sweeps{costs};
-  WorldModel world{places_map, costs, application, sweeps};
   TaskTypeRegistry types;
   SourceRegistry sources;
   SourceId obey = sources.add({"Obey", "O", SourceKind::Instinctual});
@@ -34,24 +30,26 @@ class Plan : public ::testing::Test {
 };
 
 TEST_F(Plan, SweepsTheMapOnlyOnceSwitchedOn) {
-  PlanMotivation p{world, {{"enabled", false}}};
+  Settings off{"Plan", {{"enabled", false}}};
+  PlanMotivation p{world, off};
   auto c = context(plan);
   p.tick(c);
   EXPECT_EQ(sweeps.made(), 0U) << "a run without the planner pays no sweep";
   p.set_enabled(true);
   auto on = context(plan);
   p.tick(on);
-  EXPECT_EQ(sweeps.made(), places()) << "one per place, the table and the robot's distances sharing them";
+  EXPECT_EQ(sweeps.made(), place_count()) << "one per place, the table and the robot's distances sharing them";
   auto again = context(plan);
   p.tick(again);
-  EXPECT_EQ(sweeps.made(), places());
+  EXPECT_EQ(sweeps.made(), place_count());
 }
 
 TEST_F(Plan, SendsTheRobotToTheDeliveryAndStandsBackWhenSwitchedOff) {
   Obey o{{{at_seconds(0), "m", DeliverRequest{"p3", "p8"}}}, world};
   auto oc = context(obey);
   o.tick(oc);
-  PlanMotivation p{world, {{"enabled", true}}};
+  Settings on{"Plan", {{"enabled", true}}};
+  PlanMotivation p{world, on};
   for (int second = 0; second < 5 && p.calls() == 0; ++second) {
     clock.set(at_seconds(second));
     auto c = context(plan);
@@ -73,9 +71,12 @@ TEST_F(Plan, SendsTheRobotToTheDeliveryAndStandsBackWhenSwitchedOff) {
 TEST_F(Plan, RefusesToBeSwitchedOnForAnApplicationWithoutAPlanningModel) {
   app::Application no_model = application;
   no_model.planning.reset();
-  const WorldModel bare{places_map, costs, no_model, sweeps};
-  EXPECT_THROW((PlanMotivation{bare, {{"enabled", true}}}), std::invalid_argument);
-  EXPECT_NO_THROW((PlanMotivation{bare, {{"enabled", false}}}));
+  const WorldModel bare{places, costs, no_model, sweeps};
+  Settings on{"Plan", {{"enabled", true}}};
+  EXPECT_THROW((PlanMotivation{bare, on}), std::invalid_argument);
+  Settings off{"Plan", {{"enabled", false}, {"speed", 0.3}}};
+  EXPECT_NO_THROW((PlanMotivation{bare, off}));
+  EXPECT_NO_THROW(off.check()) << "its settings are declared with or without a planning model";
 }
 
 }  // namespace

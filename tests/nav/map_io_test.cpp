@@ -7,18 +7,13 @@
 
 #include "io/file_error.hpp"
 #include "nav/map_io.hpp"
+#include "temp_dir.hpp"
 
 namespace mba::nav {
 namespace {
 
 class MapFiles : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir = std::filesystem::temp_directory_path() /
-          ("mba_map_test_" + std::string{::testing::UnitTest::GetInstance()->current_test_info()->name()});
-    std::filesystem::remove_all(dir);
-    std::filesystem::create_directories(dir);
-  }
   std::filesystem::path write(const std::string& name, const std::string& text) const {
     std::ofstream(dir / name, std::ios::binary) << text;
     return dir / name;
@@ -31,7 +26,7 @@ class MapFiles : public ::testing::Test {
     }
     return "no error";
   }
-  std::filesystem::path dir;
+  test::TempDir dir{"mba-map-test"};  // one per test: ctest runs them in parallel processes
 };
 
 GrayImage random_image(int w, int h, unsigned seed) {

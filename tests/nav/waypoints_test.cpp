@@ -6,6 +6,7 @@
 #include "io/file_error.hpp"
 #include "nav/map_drawing.hpp"
 #include "nav/waypoints.hpp"
+#include "temp_dir.hpp"
 
 namespace mba::nav {
 namespace {
@@ -15,10 +16,6 @@ const std::filesystem::path kMaps = MBA_SOURCE_DIR "/maps";
 class WaypointFiles : public ::testing::Test {
  protected:
   void SetUp() override {
-    // One folder per test: ctest runs the tests of this fixture in parallel processes.
-    dir = std::filesystem::temp_directory_path() /
-          ("mba_waypoints_test_" + std::string{::testing::UnitTest::GetInstance()->current_test_info()->name()});
-    std::filesystem::create_directories(dir);
     // A 10 m x 5 m map with a wall down the middle.
     OccupancyGrid grid{100, 50, 0.1};
     for (int y = 0; y < 50; ++y) grid.set({50, y}, OccupancyGrid::kOccupied);
@@ -36,7 +33,7 @@ class WaypointFiles : public ::testing::Test {
     }
     return "no error";
   }
-  std::filesystem::path dir;
+  test::TempDir dir{"mba-waypoints-test"};  // one per test: ctest runs them in parallel processes
 };
 
 TEST_F(WaypointFiles, ReadsBothFormsAndTheDock) {
@@ -85,8 +82,7 @@ TEST_F(WaypointFiles, RefusesMalformedFiles) {
 }
 
 TEST(OfficeMap, IsWhatItsDescriptionDraws) {
-  const auto out = std::filesystem::temp_directory_path() / "mba_office_redraw";
-  std::filesystem::create_directories(out);
+  const test::TempDir out{"mba-office-redraw"};
   const MapDescription d = load_map_description(kMaps / "office.draw.yaml");
   MapMetadata m;
   m.image = d.image;
@@ -105,7 +101,8 @@ TEST(OfficeMap, IsWhatItsDescriptionDraws) {
 }
 
 TEST(MapDrawing, RefusesSizesThatAreNotAMap) {
-  const auto file = std::filesystem::temp_directory_path() / "mba_tiny_map.yaml";
+  const test::TempDir dir{"mba-tiny-map"};
+  const auto file = dir / "tiny.yaml";
   std::ofstream(file) << "size: [0.01, 2]\nresolution: 0.05\n";
   try {
     (void)load_map_description(file);

@@ -20,6 +20,7 @@
 #include "net/reader.hpp"
 #include "scenario/scenario_file.hpp"
 #include "scenario/scenario_runner.hpp"
+#include "temp_dir.hpp"
 
 namespace mba {
 namespace {
@@ -45,12 +46,8 @@ constexpr double kFast = MBA_SIM_RATE;
 constexpr double kFast = 20.0;
 #endif
 
-std::filesystem::path folder(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("mba_network_" + name);
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
+// The test's files; declared before its processes, it outlives them.
+test::TempDir folder(const std::string& name) { return test::TempDir{"mba-network-" + name}; }
 
 std::vector<std::string> net_args(int domain) { return {"--loopback", "--domain", std::to_string(domain)}; }
 

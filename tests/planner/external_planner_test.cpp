@@ -14,6 +14,7 @@
 #include "planner/child_process.hpp"
 #include "planner/external_planner.hpp"
 #include "planner/planner_factory.hpp"
+#include "temp_dir.hpp"
 
 namespace mba::planner {
 namespace {
@@ -142,8 +143,8 @@ TEST_F(ExternalPlannerTest, PlansAreCheckedWithThePlannersOwnSeparation) {
 
 // OPTIC stops at a negative condition; the robot domain's Guard has one.
 TEST_F(ExternalPlannerTest, APlannerWithoutNegativeConditionsGetsThemCompiledAway) {
-  const std::filesystem::path seen = std::filesystem::temp_directory_path() / "mba-external-negation-domain.pddl";
-  std::filesystem::remove(seen);
+  const test::TempDir dir{"mba-external-negation"};
+  const std::filesystem::path seen = dir / "domain.pddl";
   const std::string command = "cp {domain} " + seen.string() + "; printf '" + good_ + "' # {problem}";
   ExternalPlannerConfig config{command, "positive", 0.01, false};
   ExternalPlanner planner(config);
@@ -152,13 +153,11 @@ TEST_F(ExternalPlannerTest, APlannerWithoutNegativeConditionsGetsThemCompiledAwa
   const std::string text{std::istreambuf_iterator<char>(in), {}};
   EXPECT_THAT(text, HasSubstr("(not-guarded ?g)"));
   EXPECT_THAT(text, ::testing::Not(HasSubstr(":negative-preconditions")));
-  std::filesystem::remove(seen);
 }
 
 // A file name with a quote or a space in it is one word for the shell.
 TEST(ShellCommand, APathIsOneWordWhateverItHolds) {
-  const auto dir = std::filesystem::temp_directory_path() / "mba shell 'quoted' test";
-  std::filesystem::create_directories(dir);
+  const test::TempDir dir{"mba shell 'quoted' test"};
   const auto out = dir / "it's here.txt";
   const std::string command = replace_all("printf '%s' {word} > {out}", "{word}", shell_quoted("a 'b' c"));
   const ProcessOutcome o = run_child_process(replace_all(command, "{out}", shell_quoted(out)), dir, dir / "stdout",
@@ -166,7 +165,6 @@ TEST(ShellCommand, APathIsOneWordWhateverItHolds) {
   EXPECT_EQ(o.exit_code, 0);
   std::ifstream in(out);
   EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), "a 'b' c");
-  std::filesystem::remove_all(dir);
 }
 
 TEST(PlannerFactory, KnowsTheBuiltinTheExternalAndThePresets) {
@@ -186,7 +184,8 @@ TEST(PlannerFactory, KnowsTheBuiltinTheExternalAndThePresets) {
     make_planner({"sapa", ""});
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_THAT(e.what(), HasSubstr("expected builtin, external, or one of popf, optic, lpg-td, tfd"));
+    EXPECT_THAT(e.what(),
+                HasSubstr("unknown planner 'sapa' (expected one of: builtin, external, popf, optic, lpg-td, tfd)"));
   }
 }
 

@@ -25,6 +25,7 @@
 #include "motivations/obey.hpp"
 #include "net/fields.hpp"
 #include "net/loopback_config.hpp"
+#include "office_world.hpp"
 #include "scenario/request_bridge.hpp"
 #include "scenario/request_messages.hpp"
 
@@ -229,7 +230,7 @@ TEST(RequestBridge, ABurstOfTenThousandKeepsTheInboxBoundedCountsDropsAndNeverSt
 
 // A run's side of `mba request`: the bridge and Obey on a workspace, the
 // time now fixed.
-class RequestBridgeCli : public ::testing::Test {
+class RequestBridgeCli : public ::testing::Test, protected test::OfficeWorld {
  protected:
   RequestBridgeCli() {
     tasks::register_tasks(types, application);
@@ -258,11 +259,6 @@ class RequestBridgeCli : public ::testing::Test {
   }
   void listen(const net::Participant& p) { bridge.emplace(p, net::TopicNames{}); }
 
-  nav::WaypointMap places = nav::load_waypoints(MBA_SOURCE_DIR "/maps/office.waypoints.yaml");
-  nav::CostMap costs{places.map.grid, {.robot_radius = 0.32}};
-  app::Application application = app::paper_application();
-  nav::SweepCache sweeps{costs};
-  WorldModel world{places, costs, application, sweeps};
   TaskTypeRegistry types;
   SourceRegistry sources;
   SourceId self = sources.add({"Obey", "O", SourceKind::Instinctual});

@@ -11,6 +11,7 @@
 
 #include "scenario/scenario_file.hpp"
 #include "scenario/scenario_runner.hpp"
+#include "temp_dir.hpp"
 
 namespace mba {
 
@@ -28,16 +29,16 @@ inline std::vector<nlohmann::json> events_of(const std::filesystem::path& dir) {
   return events;
 }
 
+// A run's files, in a folder of its own that goes with it.
 struct RunFiles {
-  std::filesystem::path dir;
+  test::TempDir folder;
+  std::filesystem::path dir = folder.path();
   nlohmann::json summary;
   std::vector<std::string> trace;
 };
 
 inline RunFiles run(const std::string& scenario, const std::string& tag = "", std::optional<bool> planner = {}) {
-  RunFiles r;
-  r.dir = std::filesystem::temp_directory_path() / ("mba_run_" + std::filesystem::path(scenario).stem().string() + tag);
-  std::filesystem::remove_all(r.dir);
+  RunFiles r{test::TempDir{"mba-run-" + std::filesystem::path(scenario).stem().string() + tag}};
   RunOptions options;
   options.out = r.dir;
   options.planner = planner;
@@ -48,9 +49,7 @@ inline RunFiles run(const std::string& scenario, const std::string& tag = "", st
 
 // A shipped scenario with its planner settings changed (an engine, a command).
 inline RunFiles run_with_planner(const std::string& scenario, const std::string& tag, const nlohmann::json& planner) {
-  RunFiles r;
-  r.dir = std::filesystem::temp_directory_path() / ("mba_run_" + tag);
-  std::filesystem::remove_all(r.dir);
+  RunFiles r{test::TempDir{"mba-run-" + tag}};
   ScenarioSpec spec = load_scenario(kScenarios / scenario);
   for (const auto& [key, value] : planner.items()) spec.planner[key] = value;
   RunOptions options;

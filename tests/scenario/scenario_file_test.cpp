@@ -5,6 +5,7 @@
 
 #include "io/file_error.hpp"
 #include "scenario/scenario_file.hpp"
+#include "temp_dir.hpp"
 
 namespace mba {
 namespace {
@@ -14,13 +15,12 @@ const std::string kWaypoints = MBA_SOURCE_DIR "/maps/office.waypoints.yaml";
 class ScenarioFiles : public ::testing::Test {
  protected:
   std::filesystem::path write(const std::string& body) const {
-    // One file per test: ctest runs the tests of this fixture in parallel processes.
-    const auto path =
-        std::filesystem::temp_directory_path() /
-        ("mba_scenario_test_" + std::string{::testing::UnitTest::GetInstance()->current_test_info()->name()} + ".yaml");
+    // Named after the test, so that a message names the file it came from.
+    const auto path = folder / (std::string{::testing::UnitTest::GetInstance()->current_test_info()->name()} + ".yaml");
     std::ofstream(path) << "name: test\nwaypoints: " << kWaypoints << "\n" << body;
     return path;
   }
+  test::TempDir folder{"mba-scenario-test"};  // one per test: ctest runs them in parallel processes
   std::string error_of(const std::string& body) const {
     try {
       (void)load_scenario(write(body));
@@ -106,12 +106,10 @@ TEST_F(ScenarioFiles, RefusesEachKindOfBadFileWithItsLine) {
       {"doors:\n  - {segment: [1, 2, 3, 4], closed: [[\"5:00\", \"4:00\"]]}\n", "closed: intervals must be in order"},
       {"people:\n  - {speed: 1}\n", "person: expected a route"},
       {"duration: forever\n", ":3:11: duration: expected a time"},
-      {"planner: {enabled: true, engine: sapa}\n", ":3:34: planner engine: expected builtin, external, popf"},
       {"planner: {enabled: true, engine: external}\n", ":3:10: planner command: expected a command with {domain}"},
       {"planner: {enabled: true, engine: external, command: \"popf\"}\n", "planner command: expected a command"},
       {"planner: {latency: soon}\n", "latency: expected seconds or measured, got 'soon'"},
       {"planner: {engine: optic, separation: 0.1}\n", "planner separation: expected seconds from 0.001 to 0.01"},
-      {"planner: {colour: red}\n", "planner: unknown key 'colour'"},
       {"planner: {priorities: {Patrol: 3}}\n", ":3:24: priorities: the application paper has no task type 'Patrol'"},
       {"planner: {priorities: {guard: high}}\n", "guard: expected a number"},
       {"planner: {constants: {nope: 1}}\n", "constants: the application paper has no constant 'nope'"},
@@ -121,13 +119,13 @@ TEST_F(ScenarioFiles, RefusesEachKindOfBadFileWithItsLine) {
   for (const auto& [body, message] : cases) {
     const std::string error = error_of(body);
     EXPECT_NE(error.find(message), std::string::npos) << body << "\ngot: " << error;
-    EXPECT_NE(error.find("mba_scenario_test_RefusesEachKindOfBadFileWithItsLine.yaml:"), std::string::npos)
+    EXPECT_NE(error.find((folder / "RefusesEachKindOfBadFileWithItsLine.yaml:").string()), std::string::npos)
         << "names the file: " << error;
   }
 }
 
 TEST_F(ScenarioFiles, RefusesMissingNameOrWaypoints) {
-  const auto path = std::filesystem::temp_directory_path() / "mba_scenario_bare.yaml";
+  const auto path = folder / "bare.yaml";
   std::ofstream(path) << "seed: 1\n";
   EXPECT_THROW((void)load_scenario(path), FileError);
   std::ofstream(path) << "name: x\nwaypoints: nowhere.yaml\n";

@@ -9,6 +9,7 @@
 #include <regex>
 #include <sstream>
 
+#include "io/file_error.hpp"
 #include "run_helpers.hpp"
 
 namespace mba {
@@ -114,8 +115,7 @@ TEST(LowBattery, ChargingPreemptsAndTheWorkResumes) {
 // its requests of declared types: the same run as the shorthand's with the
 // built-in application.
 TEST(Applications, TrialTwoWithTheApplicationFileAndTypedRequestsRunsAsWithTheShorthand) {
-  const auto dir = std::filesystem::temp_directory_path() / "mba_typed_trial2";
-  std::filesystem::create_directories(dir);
+  const test::TempDir dir{"mba-typed-trial2"};
   std::string text = read(kScenarios / "aaai/trial2.yaml");
   const auto replace = [&](const std::string& from, const std::string& to) {
     const auto at = text.find(from);
@@ -138,6 +138,62 @@ TEST(Applications, TrialTwoWithTheApplicationFileAndTypedRequestsRunsAsWithTheSh
   const RunFiles shorthand = run("aaai/trial2.yaml", "_shorthand");
   EXPECT_EQ(typed, shorthand.trace);
   EXPECT_EQ(read(dir / "run" / "trace.txt"), read(shorthand.dir / "trace.txt"));
+}
+
+}  // namespace
+}  // namespace mba
+
+namespace mba {
+namespace {
+
+// What a part refuses stops the run before it starts, at the file's line.
+class PartSettingsOfAScenario : public ::testing::Test {
+ protected:
+  std::string error_of(const std::string& sections) {
+    const auto file = folder / "scenario.yaml";
+    std::ofstream(file) << "name: parts\nwaypoints: " MBA_SOURCE_DIR "/maps/office.waypoints.yaml\nduration: 5\n"
+                        << sections;
+    RunOptions options;
+    options.out = folder / "run";
+    try {
+      (void)run_scenario(load_scenario(file), options);
+    } catch (const FileError& e) {
+      return e.what();
+    }
+    return "no error";
+  }
+  test::TempDir folder{"mba-part-settings"};
+};
+
+TEST_F(PartSettingsOfAScenario, AMisspeltSettingIsRefusedAtItsLineWithTheNearestName) {
+  const std::string error = error_of("motivations:\n  Survive: {abbreviation: Sur, low_batery: 0.3}\n");
+  EXPECT_THAT(error, ::testing::HasSubstr("scenario.yaml:5:32: motivations: Survive: unknown setting 'low_batery', "
+                                          "did you mean 'low_battery'?"));
+}
+
+TEST_F(PartSettingsOfAScenario, AValueOfTheWrongKindAndAnUnknownPartAreRefusedAtTheirLines) {
+  EXPECT_THAT(error_of("behaviors:\n  Goto:\n    max_speed: fast\n"),
+              ::testing::HasSubstr("scenario.yaml:6:5: behaviors: Goto: setting 'max_speed': expected a number"));
+  EXPECT_THAT(error_of("motivations:\n  Survve: {low_battery: 0.3}\n"),
+              ::testing::HasSubstr("scenario.yaml:5:3: motivations: unknown part 'Survve', did you mean 'Survive'?"));
+  EXPECT_THAT(error_of("behaviors:\n  order: [Avoid, Rest, Goto, Move, Wander]\n  Wander: 3\n"),
+              ::testing::HasSubstr("scenario.yaml:6:3: behaviors: Wander: expected its settings as a map"));
+}
+
+TEST_F(PartSettingsOfAScenario, ThePlannerSectionIsPlansSettingsCheckedAsTheOthers) {
+  EXPECT_THAT(error_of("planner: {enabled: true, colour: red}\n"),
+              ::testing::HasSubstr("scenario.yaml:4:26: planner: Plan: unknown setting 'colour'"));
+  EXPECT_THAT(error_of("planner: {enabled: true, sped: 0.3}\n"),
+              ::testing::HasSubstr(":4:26: planner: Plan: unknown setting 'sped', did you mean 'speed'?"));
+  EXPECT_THAT(error_of("planner: {enabled: true, engine: sapa}\n"),
+              ::testing::HasSubstr(":4:26: planner: Plan: unknown planner 'sapa' (expected one of: builtin, "
+                                   "external, popf, optic, lpg-td, tfd, remote)"));
+}
+
+TEST_F(PartSettingsOfAScenario, DeclaredSettingsAreTakenAndTheRunGoesOn) {
+  EXPECT_EQ(error_of("motivations:\n  Survive: {low_battery: 0.3}\n  Plan: {speed: 0.35}\nbehaviors:\n"
+                     "  Goto: {max_speed: 0.4}\n  Wander: {seed: 3}\n"),
+            "no error");
 }
 
 }  // namespace

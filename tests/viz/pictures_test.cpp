@@ -10,6 +10,7 @@
 #include "io/file_error.hpp"
 #include "scenario/scenario_file.hpp"
 #include "scenario/scenario_runner.hpp"
+#include "temp_dir.hpp"
 #include "viz/render.hpp"
 #include "viz/run_record.hpp"
 
@@ -73,8 +74,8 @@ class Pictures : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     // One folder per process: ctest runs these tests in parallel processes.
-    dir_ = std::filesystem::temp_directory_path() / ("mba_viz_trial1_" + std::to_string(::getpid()));
-    std::filesystem::remove_all(dir_);
+    folder_ = new test::TempDir{"mba-viz-trial1"};
+    dir_ = folder_->path();
     RunOptions options;
     options.out = dir_;
     options.png = true;
@@ -86,9 +87,15 @@ class Pictures : public ::testing::Test {
     for (std::string line; std::getline(in, line);) list.push_back(nlohmann::json::parse(line));
     return list;
   }
+  static void TearDownTestSuite() {
+    delete folder_;
+    folder_ = nullptr;
+  }
+  static test::TempDir* folder_;  // the run's, for all the suite's tests
   static std::filesystem::path dir_;
 };
 
+test::TempDir* Pictures::folder_ = nullptr;
 std::filesystem::path Pictures::dir_;
 
 TEST_F(Pictures, BothAreWellFormedSvg) {
@@ -134,7 +141,8 @@ TEST_F(Pictures, RenderingTwiceGivesIdenticalFiles) {
 }
 
 TEST(RunRecord, IntervalsFollowTheEvents) {
-  const auto file = std::filesystem::temp_directory_path() / "mba_viz_events.jsonl";
+  const test::TempDir dir{"mba-viz"};
+  const auto file = dir / "events.jsonl";
   std::ofstream(file) << R"json({"t":0,"event":"run","scenario":"s","map":"/m.yaml","waypoints":{"p1":[1,2]}}
 {"t":1,"event":"task_added","task":1,"type":"ProceedTo","source":"Select Task","params":{"destination":{"waypoint":"p1"}},"label":"P(ST/p1)","in_trace":true}
 {"t":1,"event":"task_added","task":2,"type":"Goto","source":"Navigate","params":{},"parent":1,"label":"G2(N)","in_trace":false}
@@ -163,7 +171,8 @@ TEST(RunRecord, IntervalsFollowTheEvents) {
 }
 
 TEST(RunRecord, RefusesWhatIsNotARunsLog) {
-  const auto file = std::filesystem::temp_directory_path() / "mba_viz_bad.jsonl";
+  const test::TempDir dir{"mba-viz"};
+  const auto file = dir / "bad.jsonl";
   std::ofstream(file) << "{\"t\":0,\"event\":\"pose\",\"x\":1,\"y\":2,\"theta\":0}\nnot json\n";
   try {
     (void)read_run(file);
@@ -178,7 +187,8 @@ TEST(RunRecord, RefusesWhatIsNotARunsLog) {
 // A task id that is not a whole number (here one too large for any integer,
 // which the fuzzer found) is refused with its line, not converted.
 TEST(RunRecord, RefusesATaskIdThatIsNotAWholeNumber) {
-  const auto file = std::filesystem::temp_directory_path() / "mba_viz_bad_id.jsonl";
+  const test::TempDir dir{"mba-viz"};
+  const auto file = dir / "bad_id.jsonl";
   for (const char* id : {"1e111", "-3", "2.5", "\"7\""}) {
     std::ofstream(file) << "{\"t\":0,\"event\":\"run\",\"map\":\"m.yaml\",\"waypoints\":{}}\n"
                         << "{\"t\":1,\"event\":\"task_removed\",\"task\":" << id << "}\n";

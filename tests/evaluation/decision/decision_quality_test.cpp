@@ -11,13 +11,13 @@
 #include "evaluation/eval_runner.hpp"
 #include "evaluation/targets.hpp"
 #include "scenario/scenario_file.hpp"
+#include "temp_dir.hpp"
 
 namespace mba::evaluation {
 namespace {
 
 TEST(DecisionQuality, FixedTwentyScenarios) {
-  const auto dir = std::filesystem::temp_directory_path() / "mba_decision_quality";
-  std::filesystem::remove_all(dir);
+  const test::TempDir dir{"mba-decision-quality"};
   std::vector<PlaceDistances> maps;
   maps.emplace_back(MBA_SOURCE_DIR "/maps/office.waypoints.yaml");
   maps.emplace_back(MBA_SOURCE_DIR "/maps/lab.waypoints.yaml");
@@ -58,14 +58,12 @@ TEST(DecisionQuality, TheHardestScenarios) {
     const ScenarioSpec spec = load_scenario(file);
     cases.push_back(make_case(spec.name, spec, std::nullopt, PlaceDistances{spec.waypoints}));
   }
-  const auto dir = std::filesystem::temp_directory_path() / "mba_decision_hardest";
-  std::filesystem::remove_all(dir);
+  const test::TempDir dir{"mba-decision-hardest"};
   const auto results = run_evaluation(cases, {.out = dir, .jobs = 2});
   const Verdict verdict = check_targets(results);
   std::cout << results_table(results) << totals_block(totals_of(results), verdict);
   for (const auto& target : verdict.targets) EXPECT_TRUE(target.met) << target.name << ": " << target.detail;
   for (const auto& v : verdict.violations) ADD_FAILURE() << v.scenario << ": " << v.what << ": " << v.numbers;
-  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -1,0 +1,29 @@
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace mba {
+
+// Which parts a robot has and how they are wired, as data: the
+// motivations, in the order they tick when due at one instant; the
+// behaviors, in the order they run in each cycle (Localize first, so that
+// its estimate reaches the others in the same cycle); the subsumption
+// order, highest first; and SNOW's bindings of task types to behaviors.
+// A scenario's `architecture:` section gives it (docs/SCENARIOS.md); the
+// names are those the registries know, the standard parts' and any a
+// program registers (docs/EXTENDING.md).
+struct ArchitectureSpec {
+  std::vector<std::string> motivations;
+  std::vector<std::string> behaviors;
+  std::vector<std::string> order;
+  std::vector<std::pair<std::string, std::string>> snow;  // task type, behavior
+};
+
+// The paper's robot: its seven motivations, its six behaviors, Avoid over
+// Rest over Goto over Move over Wander, and each framework task type
+// bound to the behavior of its name.
+[[nodiscard]] ArchitectureSpec paper_architecture();
+
+}  // namespace mba
