@@ -25,6 +25,7 @@ declare -A allowed=(
   [evaluation]="scenario motivations nav io geometry core"
   [viz]="geometry nav io"
   [net]="core geometry planner pddl"
+  [bridge]="core trace motivations net geometry"
 )
 
 status=0

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "bridge/request_messages.hpp"
 #include "commands.hpp"
 #include "geometry/mission_time.hpp"
 #include "net/dds_error.hpp"
@@ -20,7 +21,6 @@
 #include "net/reader.hpp"
 #include "net/writer.hpp"
 #include "network_options.hpp"
-#include "scenario/request_messages.hpp"
 
 namespace mba::cli {
 namespace {

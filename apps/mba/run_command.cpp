@@ -3,13 +3,13 @@
 #include <fmt/format.h>
 #include <memory>
 
+#include "bridge/network_robot.hpp"
+#include "bridge/request_bridge.hpp"
 #include "commands.hpp"
 #include "io/file_error.hpp"
 #include "net/dds_error.hpp"
 #include "network_options.hpp"
 #include "planner/external_planner.hpp"
-#include "scenario/network_robot.hpp"
-#include "scenario/request_bridge.hpp"
 #include "scenario/scenario_file.hpp"
 #include "scenario/scenario_runner.hpp"
 #include "stop_signals.hpp"

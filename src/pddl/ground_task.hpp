@@ -209,7 +209,7 @@ struct GroundTask {
   std::map<std::string, int, std::less<>> action_index;  // signature -> action
 };
 
-// Instantiates `problem` over `domain`. Both come from the parser, which has
+// Instantiates `problem` over `domain` (grounder.cpp). Both come from the parser, which has
 // already checked names, arities and types.
 GroundTask ground(const Domain& domain, const Problem& problem);
 

@@ -21,13 +21,13 @@
 #include <utility>
 
 #include "application/paper_application.hpp"
+#include "bridge/request_bridge.hpp"
+#include "bridge/request_messages.hpp"
 #include "motivations/framework_tasks.hpp"
 #include "motivations/obey.hpp"
 #include "net/fields.hpp"
 #include "net/loopback_config.hpp"
 #include "office_world.hpp"
-#include "scenario/request_bridge.hpp"
-#include "scenario/request_messages.hpp"
 
 namespace mba {
 namespace {

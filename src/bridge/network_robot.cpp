@@ -1,4 +1,4 @@
-#include "scenario/network_robot.hpp"
+#include "bridge/network_robot.hpp"
 
 #include "net/geometry_conversions.hpp"
 #include "net/percept_conversions.hpp"

@@ -1,9 +1,9 @@
-#include "scenario/request_bridge.hpp"
+#include "bridge/request_bridge.hpp"
 
 #include <fmt/format.h>
 
+#include "bridge/request_messages.hpp"
 #include "net/fields.hpp"
-#include "scenario/request_messages.hpp"
 
 namespace mba {
 

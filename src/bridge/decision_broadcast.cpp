@@ -1,4 +1,4 @@
-#include "scenario/decision_broadcast.hpp"
+#include "bridge/decision_broadcast.hpp"
 
 #include <string>
 #include <vector>

@@ -1,4 +1,4 @@
-#include "scenario/request_messages.hpp"
+#include "bridge/request_messages.hpp"
 
 #include <fmt/format.h>
 
