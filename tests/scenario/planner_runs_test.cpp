@@ -176,7 +176,9 @@ TEST(OverlappingGuards, BothAreKeptAtTheirPlaceAndNothingIsCancelled) {
   EXPECT_EQ(task(r, "guard2")["on_time"], true);
   EXPECT_EQ(task(r, "msg1")["status"], "completed");
   EXPECT_TRUE(events_named(r, "goal_cancelled").empty());
-  for (const auto& e : events_named(r, "planner_call"))
+  const auto calls = events_named(r, "planner_call");
+  ASSERT_FALSE(calls.empty()) << "the planner was called";
+  for (const auto& e : calls)
     EXPECT_THAT(e["summary"].get<std::string>(), ::testing::Not(HasSubstr("no plan"))) << e.dump();
 }
 
@@ -227,7 +229,9 @@ TEST(ExternalPlanner, WhenItFailsSelectTaskCarriesOn) {
   const auto calls = events_named(r, "planner_call");
   ASSERT_FALSE(calls.empty());
   EXPECT_THAT(calls[0]["summary"].get<std::string>(), HasSubstr("command not found"));
-  for (const auto& e : events_named(r, "task_added")) EXPECT_NE(e["source"], "Plan") << e.dump();
+  const auto added = events_named(r, "task_added");
+  ASSERT_FALSE(added.empty());
+  for (const auto& e : added) EXPECT_NE(e["source"], "Plan") << e.dump();
 }
 
 // OPTIC and POPF themselves, where installed, as the scenario's planner:

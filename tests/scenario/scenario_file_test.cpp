@@ -110,6 +110,9 @@ TEST_F(ScenarioFiles, RefusesEachKindOfBadFileWithItsLine) {
       {"planner: {enabled: true, engine: external, command: \"popf\"}\n", "planner command: expected a command"},
       {"planner: {latency: soon}\n", "latency: expected seconds or measured, got 'soon'"},
       {"planner: {engine: optic, separation: 0.1}\n", "planner separation: expected seconds from 0.001 to 0.01"},
+      {"architecture: {behaviors: [Avoid, Avoid]}\n", ":3:35: architecture behaviors: 'Avoid' twice"},
+      {"architecture: {motivations: []}\n", ":3:29: architecture motivations: expected a list of names"},
+      {"architecture: {wiring: x}\n", ":3:16: architecture: unknown key 'wiring'"},
       {"planner: {priorities: {Patrol: 3}}\n", ":3:24: priorities: the application paper has no task type 'Patrol'"},
       {"planner: {priorities: {guard: high}}\n", "guard: expected a number"},
       {"planner: {constants: {nope: 1}}\n", "constants: the application paper has no constant 'nope'"},
@@ -192,6 +195,26 @@ TEST_F(ScenarioFiles, AnApplicationThatDoesNotReadIsNamedWithTheScenariosLine) {
   const std::string what = error_of("application: nowhere.yaml\n");
   EXPECT_NE(what.find(":3:14: application: "), std::string::npos) << what;
   EXPECT_NE(what.find("nowhere.yaml"), std::string::npos) << what;
+}
+
+// The parts and their wiring: the paper's unless the file says; what it
+// leaves out of the behaviors it lists is the paper's.
+TEST_F(ScenarioFiles, ReadsTheArchitectureAndKeepsThePapersForWhatItLeavesOut) {
+  const ScenarioSpec paper = load_scenario(write(""));
+  EXPECT_EQ(paper.architecture.motivations, paper_architecture().motivations);
+  EXPECT_EQ(paper.architecture.order, (std::vector<std::string>{"Avoid", "Rest", "Goto", "Move", "Wander"}));
+  const ScenarioSpec fewer = load_scenario(write("architecture:\n  behaviors: [Avoid, Goto, Wander]\n"));
+  EXPECT_EQ(fewer.architecture.order, (std::vector<std::string>{"Avoid", "Goto", "Wander"}));
+  EXPECT_EQ(fewer.architecture.snow.size(), 3U) << "Avoid, Goto and Wander keep their bindings";
+  const ScenarioSpec old_style = load_scenario(write("behaviors:\n  order: [Avoid, Goto, Rest, Move, Wander]\n"));
+  EXPECT_EQ(old_style.architecture.order, (std::vector<std::string>{"Avoid", "Goto", "Rest", "Move", "Wander"}));
+  EXPECT_FALSE(old_style.behaviors.contains("order")) << "the order is the architecture's, not a behavior's";
+  const ScenarioSpec own =
+      load_scenario(write("architecture:\n  motivations: [Survive, Curious]\n  snow: {Wander: Spin, Avoid: Avoid}\n"));
+  EXPECT_EQ(own.architecture.motivations, (std::vector<std::string>{"Survive", "Curious"}))
+      << "names a registry may know only when the run starts";
+  ASSERT_EQ(own.architecture.snow.size(), 2U);
+  EXPECT_EQ(own.architecture.snow[0], (std::pair<std::string, std::string>{"Wander", "Spin"}));
 }
 
 }  // namespace
