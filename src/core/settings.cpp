@@ -1,6 +1,7 @@
 #include "core/settings.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <limits>
@@ -80,13 +81,10 @@ void Settings::check() const {
   std::vector<std::string> known(names_.begin(), names_.end());
   for (const auto& [key, value] : given_.items()) {
     if (names_.contains(key)) continue;
-    const auto near = nearest_name(key, known);
-    std::string list;
-    for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
     throw SettingError(
         part_, key,
-        fmt::format("{}: unknown setting '{}'{} (its settings: {})", part_, key,
-                    near ? fmt::format(", did you mean '{}'?", *near) : "", list.empty() ? "none" : list));
+        fmt::format("{}: unknown setting '{}'{} (its settings: {})", part_, key, did_you_mean(key, known),
+                    known.empty() ? "none" : fmt::format("{}", fmt::join(known, ", "))));
   }
 }
 
@@ -121,6 +119,11 @@ std::optional<std::string> nearest_name(std::string_view name, const std::vector
   }
   if (!best || best_distance * 3 > std::max(name.size(), best->size())) return std::nullopt;
   return best;
+}
+
+std::string did_you_mean(std::string_view name, const std::vector<std::string>& known) {
+  const auto near = nearest_name(name, known);
+  return near ? fmt::format(", did you mean '{}'?", *near) : std::string{};
 }
 
 }  // namespace mba

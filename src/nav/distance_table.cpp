@@ -4,14 +4,20 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <memory>
 #include <stdexcept>
 
 #include "nav/grid_search.hpp"
 
 namespace mba::nav {
 
-DistanceTable::DistanceTable(SweepCache& sweeps, const std::vector<Waypoint>& waypoints) {
+DistanceTable::DistanceTable(SweepCache& sweeps, const std::vector<Waypoint>& waypoints) { fill(sweeps, waypoints); }
+
+DistanceTable::DistanceTable(const CostMap& map, const std::vector<Waypoint>& waypoints) {
+  SweepCache sweeps{map};  // its own, dropped once the table is made
+  fill(sweeps, waypoints);
+}
+
+void DistanceTable::fill(SweepCache& sweeps, const std::vector<Waypoint>& waypoints) {
   const CostMap& map = sweeps.map();
   const std::size_t n = waypoints.size();
   metres_.assign(n * n, std::numeric_limits<double>::infinity());
@@ -29,10 +35,6 @@ DistanceTable::DistanceTable(SweepCache& sweeps, const std::vector<Waypoint>& wa
     }
   }
 }
-
-DistanceTable::DistanceTable(const CostMap& map, const std::vector<Waypoint>& waypoints)
-    // The cache, a temporary, lives until the delegated constructor is done.
-    : DistanceTable(*std::make_unique<SweepCache>(map), waypoints) {}
 
 std::optional<double> DistanceTable::between(std::size_t from, std::size_t to) const {
   const double d = metres_.at(from * names_.size() + to);

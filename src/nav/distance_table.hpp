@@ -33,6 +33,8 @@ class DistanceTable {
   [[nodiscard]] std::size_t index_of(const std::string& name) const;
 
  private:
+  void fill(SweepCache& sweeps, const std::vector<Waypoint>& waypoints);
+
   std::vector<std::string> names_;
   std::vector<double> metres_;  // row-major; infinity where unreachable
 };

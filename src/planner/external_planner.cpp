@@ -1,6 +1,7 @@
 #include "planner/external_planner.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <array>
@@ -67,11 +68,7 @@ std::vector<std::string> external_preset_list() {
   return out;
 }
 
-std::string external_preset_names() {
-  std::string out;
-  for (const auto& p : kPresets) out += fmt::format("{}{}", out.empty() ? "" : ", ", p.name);
-  return out;
-}
+std::string external_preset_names() { return fmt::format("{}", fmt::join(external_preset_list(), ", ")); }
 
 ExternalPlanner::ExternalPlanner(ExternalPlannerConfig config) : config_(std::move(config)) {
   if (config_.command.find("{domain}") == std::string::npos || config_.command.find("{problem}") == std::string::npos)

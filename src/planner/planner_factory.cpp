@@ -1,6 +1,7 @@
 #include "planner/planner_factory.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <stdexcept>
 
@@ -22,9 +23,9 @@ const EngineRegistry::Engine* EngineRegistry::find(std::string_view name) const 
 }
 
 std::string EngineRegistry::names() const {
-  std::string out;
-  for (const auto& e : engines_) out += fmt::format("{}{}", out.empty() ? "" : ", ", e.name);
-  return out;
+  std::vector<std::string> names;
+  for (const auto& e : engines_) names.push_back(e.name);
+  return fmt::format("{}", fmt::join(names, ", "));
 }
 
 std::unique_ptr<Planner> EngineRegistry::make(const PlannerChoice& choice) const {

@@ -1,8 +1,10 @@
 #include "scenario/part_settings.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
+#include <optional>
 
 #include "behaviors/standard_behaviors.hpp"
 #include "io/file_error.hpp"
@@ -16,6 +18,12 @@ namespace {
 const ScenarioSpec::Place* place_of(const ScenarioSpec& spec, const std::string& name) {
   const auto it = spec.setting_places.find(name);
   return it == spec.setting_places.end() ? nullptr : &it->second;
+}
+
+std::optional<std::string> first_unknown(const std::vector<std::string>& names, const std::vector<std::string>& known) {
+  for (const auto& name : names)
+    if (std::ranges::find(known, name) == known.end()) return name;
+  return std::nullopt;
 }
 
 [[noreturn]] void fail_at(const ScenarioSpec& spec, const ScenarioSpec::Place* at, const std::string& message) {
@@ -43,15 +51,12 @@ void check_part_names(const ScenarioSpec& spec, std::string_view section, const 
   if (!given.is_object()) return;
   std::vector<std::string> names = known;
   for (const auto a : also) names.emplace_back(a);
-  for (const auto& [name, settings] : given.items()) {
-    if (std::ranges::find(names, name) != names.end()) continue;
-    const auto near = nearest_name(name, names);
-    std::string list;
-    for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
-    fail_at(spec, place_of(spec, fmt::format("{}.{}", section, name)),
-            fmt::format("{}: unknown part '{}'{} (expected one of: {})", section, name,
-                        near ? fmt::format(", did you mean '{}'?", *near) : "", list));
-  }
+  std::vector<std::string> parts;
+  for (const auto& [name, settings] : given.items()) parts.push_back(name);
+  if (const auto name = first_unknown(parts, names))
+    fail_at(spec, place_of(spec, fmt::format("{}.{}", section, *name)),
+            fmt::format("{}: unknown part '{}'{} (expected one of: {})", section, *name, did_you_mean(*name, names),
+                        fmt::join(names, ", ")));
 }
 
 namespace {
@@ -65,15 +70,10 @@ std::vector<std::string> names_of(const Registry& registry) {
 
 void check_listed(const ScenarioSpec& spec, const std::string& where, const std::vector<std::string>& listed,
                   const std::vector<std::string>& known, std::string_view what) {
-  for (const auto& name : listed) {
-    if (std::ranges::find(known, name) != known.end()) continue;
-    const auto near = nearest_name(name, known);
-    std::string list;
-    for (const auto& n : known) list += (list.empty() ? "" : ", ") + n;
+  if (const auto name = first_unknown(listed, known))
     fail_at(spec, place_of(spec, where),
-            fmt::format("{}: no {} '{}'{} (known: {})", where, what, name,
-                        near ? fmt::format(", did you mean '{}'?", *near) : "", list));
-  }
+            fmt::format("{}: no {} '{}'{} (known: {})", where, what, *name, did_you_mean(*name, known),
+                        fmt::join(known, ", ")));
 }
 
 }  // namespace

@@ -27,11 +27,7 @@ RunRecords::RunRecords(const ScenarioSpec& spec, const RunWorld& world, RunArchi
       ledger{architecture.workspace()},
       guards{architecture.workspace(), world.model},
       standstill{architecture.workspace(), world.model},
-      trace{architecture.workspace(), [this](const std::string& row) {
-              trace_file << row << '\n';
-              trace_file.flush();
-              if (run_options.on_row) run_options.on_row(row);
-            }} {
+      trace{architecture.workspace(), [this](const std::string& row) { note(row); }} {
   if (options.participant != nullptr)
     broadcast.emplace(architecture.workspace(), *options.participant, options.topic_names);
   architecture.layer().add_observer(log);
@@ -46,6 +42,7 @@ RunRecords::RunRecords(const ScenarioSpec& spec, const RunWorld& world, RunArchi
 
 void RunRecords::note(const std::string& row) {
   trace_file << row << '\n';
+  trace_file.flush();  // a trace a user watches with tail -f
   if (run_options.on_row) run_options.on_row(row);
 }
 

@@ -25,7 +25,9 @@ class RunRecords {
   RunRecords(const RunRecords&) = delete;
   RunRecords& operator=(const RunRecords&) = delete;
 
-  // A line of the trace that is not a DTW change (the robot going silent).
+  // A line of the trace, written, flushed and handed to RunOptions::on_row:
+  // the recorder's rows, and those that are not a DTW change (the robot
+  // going silent).
   void note(const std::string& row);
 
   const RunOptions& run_options;

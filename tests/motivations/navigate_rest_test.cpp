@@ -24,6 +24,13 @@ class HandTicked : public ::testing::Test, protected test::OfficeWorld {
     return id;
   }
   std::vector<Task> gotos() const { return open_tasks(dtw, tasks::kGoto); }
+  // A Guard at p6 from 100 s to 150 s, requested at 0 s as a user would.
+  TaskId guard_at_p6() {
+    Obey o{{{at_seconds(0), "g", GuardRequest{"p6", at_seconds(100), seconds(50)}}}, world};
+    auto c = context(obey);
+    o.tick(c);
+    return o.tasks_by_request().at("g");
+  }
 
   TaskTypeRegistry types;
   SourceRegistry sources;
@@ -91,10 +98,7 @@ TEST_F(HandTicked, NavigateReplansAFailedLegAndGivesUpAfterItsReplans) {
 }
 
 TEST_F(HandTicked, RestKeepsTheRobotAtAGuardThroughItsPeriodAndCompletesIt) {
-  Obey o{{{at_seconds(0), "g", GuardRequest{"p6", at_seconds(100), seconds(50)}}}, world};
-  auto oc = context(obey);
-  o.tick(oc);
-  const TaskId guard = o.tasks_by_request().at("g");
+  const TaskId guard = guard_at_p6();
   Settings defaults{"Rest", {}};
   RestMotivation r{world, defaults};
   stand_at("p6");
@@ -118,10 +122,7 @@ TEST_F(HandTicked, RestKeepsTheRobotAtAGuardThroughItsPeriodAndCompletesIt) {
 }
 
 TEST_F(HandTicked, RestFailsAGuardWhosePeriodPassedWithTheRobotAway) {
-  Obey o{{{at_seconds(0), "g", GuardRequest{"p6", at_seconds(100), seconds(50)}}}, world};
-  auto oc = context(obey);
-  o.tick(oc);
-  const TaskId guard = o.tasks_by_request().at("g");
+  const TaskId guard = guard_at_p6();
   Settings defaults{"Rest", {}};
   RestMotivation r{world, defaults};
   stand_at("p1");

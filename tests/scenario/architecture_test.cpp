@@ -48,27 +48,22 @@ class ComposedRun : public ::testing::Test {
  protected:
   // Runs the office scenario with `sections`, the test's parts registered.
   nlohmann::json run(const std::string& sections) {
-    const auto file = folder / "scenario.yaml";
-    std::ofstream(file) << "name: composed\nwaypoints: " MBA_SOURCE_DIR "/maps/office.waypoints.yaml\n"
-                        << "duration: 20\nsensors: {localization: false}\n"
-                        << sections;
     RunOptions options;
-    options.out = folder / "run";
     options.add_parts = [](RunRegistries& r) {
       r.behaviors.add<Spin>("Spin", {}, "turns on the spot");
       r.motivations.add<Restless>("Restless", {"Rs"}, "asks for a Wander, always");
       r.engines.add("never", "a planner that never finds a plan",
                     [](const planner::PlannerChoice&) { return std::make_unique<NeverPlanner>(); });
     };
-    return run_scenario(load_scenario(file), options).summary;
+    return run_text(folder,
+                    "name: composed\nwaypoints: " MBA_SOURCE_DIR
+                    "/maps/office.waypoints.yaml\n"
+                    "duration: 20\nsensors: {localization: false}\n" +
+                        sections,
+                    options);
   }
   std::string error_of(const std::string& sections) {
-    try {
-      (void)run(sections);
-    } catch (const FileError& e) {
-      return e.what();
-    }
-    return "no error";
+    return file_error_of([&] { return run(sections); });
   }
   test::TempDir folder{"mba-composed"};
 };

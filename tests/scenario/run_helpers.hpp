@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "io/file_error.hpp"
 #include "scenario/scenario_file.hpp"
 #include "scenario/scenario_runner.hpp"
 #include "temp_dir.hpp"
@@ -57,6 +58,26 @@ inline RunFiles run_with_planner(const std::string& scenario, const std::string&
   options.on_row = [&](const std::string& row) { r.trace.push_back(row); };
   r.summary = run_scenario(spec, options).summary;
   return r;
+}
+
+// A scenario of a test's own: `text` written to `folder`/scenario.yaml and
+// run into `folder`/run with `options`; its summary.
+inline nlohmann::json run_text(const std::filesystem::path& folder, const std::string& text, RunOptions options = {}) {
+  const auto file = folder / "scenario.yaml";
+  std::ofstream(file) << text;
+  options.out = folder / "run";
+  return run_scenario(load_scenario(file), options).summary;
+}
+
+// What `make()` refuses, as its FileError says it; "no error" when it runs.
+template <class Make>
+std::string file_error_of(Make make) {
+  try {
+    (void)make();
+  } catch (const FileError& e) {
+    return e.what();
+  }
+  return "no error";
 }
 
 inline const nlohmann::json& task(const RunFiles& r, const std::string& id) {

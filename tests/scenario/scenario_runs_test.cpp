@@ -150,17 +150,10 @@ namespace {
 class PartSettingsOfAScenario : public ::testing::Test {
  protected:
   std::string error_of(const std::string& sections) {
-    const auto file = folder / "scenario.yaml";
-    std::ofstream(file) << "name: parts\nwaypoints: " MBA_SOURCE_DIR "/maps/office.waypoints.yaml\nduration: 5\n"
-                        << sections;
-    RunOptions options;
-    options.out = folder / "run";
-    try {
-      (void)run_scenario(load_scenario(file), options);
-    } catch (const FileError& e) {
-      return e.what();
-    }
-    return "no error";
+    return file_error_of([&] {
+      return run_text(
+          folder, "name: parts\nwaypoints: " MBA_SOURCE_DIR "/maps/office.waypoints.yaml\nduration: 5\n" + sections);
+    });
   }
   test::TempDir folder{"mba-part-settings"};
 };
