@@ -72,6 +72,8 @@ task_types:
       under_way:
         opens: "{now}"
         fluents: {"(talk-duration {id})": "max(0.1, {start} + {duration} - {now} - 0.05)"}
+      # A Guard in the room during the talk is kept by the same stay.
+      combine_overlapping: true
 
   Guard:
     letter: G

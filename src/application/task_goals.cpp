@@ -35,6 +35,8 @@ Member member_of(const Task& task, const TaskType& type) {
 
 double period_start(const Member& m) { return m.numbers.at(m.type->period->start); }
 double period_end(const Member& m) { return period_start(m) + m.numbers.at(m.type->period->duration); }
+// Where the task's one stage stands (checked with combine_overlapping).
+const std::string& place_name(const Member& m) { return m.names.at(m.stage->place); }
 
 bool plain_name(const std::string& s) {
   return !s.empty() && std::isalpha(static_cast<unsigned char>(s[0])) != 0 && std::ranges::all_of(s, [](char c) {
@@ -165,9 +167,12 @@ std::string GoalMaker::object_name(const Task& task, const TaskType& type, const
 
 std::vector<TaskGoal> GoalMaker::goals(const std::vector<Task>& open, double now, const Held& held,
                                        const Taken& taken) const {
-  // Tasks combined with an earlier one: at its place, their periods
-  // overlapping the union so far (a chain of overlaps joins tasks that do
-  // not overlap each other directly).
+  // Tasks combined with an earlier one: of any type that combines, at its
+  // place, their periods overlapping the union so far (a chain of overlaps
+  // joins tasks that do not overlap each other directly). The whole is
+  // planned as the first one's type (`open` in the application's order):
+  // one stay keeps them all, as the robot without the planner keeps a
+  // Guard and a talk in one room.
   std::vector<Member> members;
   for (const Task& t : open) {
     const TaskType* type = app_.find(t.type);
@@ -181,15 +186,14 @@ std::vector<TaskGoal> GoalMaker::goals(const std::vector<Task>& open, double now
     std::vector<std::size_t> group{i};
     const Member& first = members[i];
     if (first.type->planning->combine_overlapping) {
-      const std::string& place_param = first.stage->place;
+      const std::string& place = place_name(first);
       double from = period_start(first);
       double to = period_end(first);
       for (bool grew = true; grew;) {
         grew = false;
         for (std::size_t j = 0; j < members.size(); ++j) {
           const Member& m = members[j];
-          if (taken_member[j] || m.type != first.type || m.names.at(place_param) != first.names.at(place_param))
-            continue;
+          if (taken_member[j] || !m.type->planning->combine_overlapping || place_name(m) != place) continue;
           if (!(period_start(m) < to && from < period_end(m))) continue;
           taken_member[j] = true;
           grew = true;

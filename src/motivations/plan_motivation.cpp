@@ -38,10 +38,18 @@ reactive::EngineOptions engine_options(Settings& s) {
     throw SettingError(s.part(), "latency", "planner latency: expected seconds or \"measured\"");
   }
   o.time_limit =
-      std::chrono::milliseconds(static_cast<long>(1000.0 * s.number("time_limit", 5.0, "seconds a call may take")));
+      std::chrono::milliseconds(static_cast<long>(1000.0 * s.number("time_limit", 5.0, "seconds a call may take (real time: simulated calls keep to max_expansions)")));
   o.max_expansions =
       static_cast<std::size_t>(s.whole("max_expansions", static_cast<std::int64_t>(o.max_expansions),
                                        "the built-in planner's states per call: the same plan anywhere"));
+  o.choice_states = static_cast<std::size_t>(
+      s.natural("choice_states", o.choice_states,
+                "the built-in planner's generated states all the checks of one choice of goals may take; 0: no bound"));
+  const double choice_seconds =
+      s.number("choice_time_limit", 15.0, "seconds all the checks of one choice may take (real time); 0: none");
+  if (!(choice_seconds >= 0.0 && choice_seconds <= 86'400.0))
+    throw SettingError(s.part(), "choice_time_limit", "expected seconds from 0 to 86400");
+  o.choice_time_limit = std::chrono::milliseconds(static_cast<long>(1000.0 * choice_seconds));
   o.threaded = s.flag("threaded", false, "calls on a thread of their own (real-time runs)");
   o.anytime = s.flag("anytime", true, "after a first plan, look for a better one for the same goals");
   return o;

@@ -3,8 +3,10 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <chrono>
 #include <ctime>
 #include <map>
+#include <set>
 
 #include "reactive/goal_choice.hpp"
 
@@ -50,17 +52,20 @@ class GoalPlanning {
     const GoalChoice choice = choose_goals(
         items,
         [&](ItemSet set) -> std::optional<Fit> {
-          const Fit fit = fit_of(goals_of(atoms, set), false);
+          const Fit fit = check(goals_of(atoms, set));
           if (gave_up()) return std::nullopt;
           return fit;
         },
         kExactChoice);
     if (choice.gave_up) return finish();
-    out_.exact_choice = choice.exact;
+    out_.exact_choice = choice.exact && !out_.budget_spent;
     const std::vector<Goal> kept = goals_of(atoms, choice.keep);
     for (std::size_t i = 0; i < atoms.size(); ++i) {
       const ItemSet b = ItemSet{1} << i;
-      if ((choice.unreachable & b) != 0)
+      const bool never_checked = unchecked_.contains(ids_of(goals_of(atoms, b)));
+      if ((choice.unreachable & b) != 0 && never_checked)
+        out_.suspended.push_back({*atoms[i].goal, "the choice's budget was spent before a plan for it alone was tried"});
+      else if ((choice.unreachable & b) != 0)
         out_.unreachable.push_back({*atoms[i].goal, alone_note_});
       else if ((choice.keep & b) == 0)
         out_.suspended.push_back(
@@ -72,12 +77,28 @@ class GoalPlanning {
  private:
   bool gave_up() const { return out_.planner_failed || out_.cancelled; }
 
+  bool budget_spent() const {
+    const bool states = request_.choice_states > 0 && checks_generated_ >= request_.choice_states;
+    const bool time = request_.choice_time_limit.count() > 0 &&
+                      std::chrono::steady_clock::now() - started_ >= request_.choice_time_limit;
+    return states || time;
+  }
+
+  static std::vector<std::string> ids_of(const std::vector<Goal>& goals) {
+    std::vector<std::string> ids;
+    for (const Goal& g : goals) ids.push_back(g.id);
+    std::ranges::sort(ids);
+    return ids;
+  }
+
   // One call; nullopt when the planner itself failed or was cancelled.
   std::optional<planner::PlanResult> attempt(bool fast, const std::vector<Goal>& subset) {
     const pddl::Problem problem = make_problem(domain_, request_.now, subset, fast || request_.at_top_speed);
     planner::PlanRequest call{&domain_, &problem, request_.time_limit, request_.anytime, request_.max_expansions};
     planner::PlanResult r = planner_.plan(call, stop_);
     ++out_.calls;
+    out_.expanded += r.statistics.expanded;
+    out_.generated += r.statistics.generated;
     if (!r.has_plan()) ++out_.failures;
     if (r.status == planner::PlanStatus::Cancelled) {
       out_.cancelled = true;
@@ -105,10 +126,23 @@ class GoalPlanning {
 
   // How a plan meets `subset`: at the average speed, else at the top speed;
   // adopted when `keep` (a check of the choice only looks).
+  // A check of the choice; past its budget it is not tried: "not known to fit".
+  Fit check(const std::vector<Goal>& subset) {
+    const std::vector<std::string> ids = ids_of(subset);
+    if (const auto it = looked_.find(ids); it != looked_.end()) return it->second;
+    if (budget_spent()) {
+      out_.budget_spent = true;
+      unchecked_.insert(ids);
+      return Fit::No;
+    }
+    const std::size_t before = out_.generated;
+    const Fit fit = fit_of(subset, false);
+    checks_generated_ += out_.generated - before;
+    return fit;
+  }
+
   Fit fit_of(const std::vector<Goal>& subset, bool keep) {
-    std::vector<std::string> ids;
-    for (const Goal& g : subset) ids.push_back(g.id);
-    std::ranges::sort(ids);
+    const std::vector<std::string> ids = ids_of(subset);
     if (const auto it = looked_.find(ids); it != looked_.end() && (!keep || it->second == Fit::No)) return it->second;
     const Fit fit = fit_now(subset, keep);
     if (!gave_up()) looked_[ids] = fit;
@@ -213,6 +247,7 @@ class GoalPlanning {
 
   GoalPlan finish() {
     if (!out_.found && out_.summary.empty()) out_.summary = out_.cancelled ? "cancelled by a newer event" : "no plan";
+    if (out_.budget_spent) out_.summary += "; the choice's budget was spent: it kept the best set known to fit";
     out_.cpu_seconds = cpu_now() - cpu_start_;
     return std::move(out_);
   }
@@ -225,6 +260,9 @@ class GoalPlanning {
   std::string speed_note_;
   std::string alone_note_;
   std::map<std::vector<std::string>, Fit> looked_;  // the checks' answers, by the goals' ids
+  std::set<std::vector<std::string>> unchecked_;    // checks the budget left untried
+  std::size_t checks_generated_ = 0;
+  std::chrono::steady_clock::time_point started_ = std::chrono::steady_clock::now();
   std::vector<const Goal*> timed_;
   std::vector<const Goal*> patient_;
   GoalPlan out_;

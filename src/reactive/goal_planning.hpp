@@ -40,8 +40,13 @@ struct GoalPlan {
   // Whether the kept set was chosen among all the sets (false past
   // kExactChoice goals with a deadline: a greedy choice).
   bool exact_choice = true;
+  // The choice's checks spent their budget before it ended: it kept the
+  // best set known to fit by then, and set the others aside.
+  bool budget_spent = false;
   int calls = 0;
   int failures = 0;  // calls that gave no plan
+  std::size_t expanded = 0;   // states the built-in planner expanded, over every call
+  std::size_t generated = 0;  // and the states it generated (each one evaluated)
   double cpu_seconds = 0.0;
   std::string summary;  // one line for the event log
 };
@@ -55,9 +60,16 @@ struct GoalPlanningRequest {
   // timed out, the goal that action served is set aside first.
   std::optional<std::string> drop_first;
   std::string drop_reason = "its action failed and no plan meets it with the others now";
-  std::chrono::milliseconds time_limit{5000};
-  std::size_t max_expansions = 0;
+  std::chrono::milliseconds time_limit{5000};  // of each planner call
+  std::size_t max_expansions = 0;               // of each planner call; 0: none
   bool anytime = true;
+  // What the choice's checks may spend together, beyond which it keeps the
+  // best set known to fit (0: no bound). The states the built-in planner
+  // generates (each one evaluated: the work, where expansions are not)
+  // bound it the same on any machine; the time, on a robot, bounds it on
+  // the wall clock. Planning the kept set is not counted: it always runs.
+  std::size_t choice_states = 0;
+  std::chrono::milliseconds choice_time_limit{0};
   // Some goals did not fit at the last call: the choice is made at once,
   // without first trying every goal together.
   bool known_conflict = false;

@@ -37,6 +37,9 @@ namespace {
 
 // The anytime improvement of a first plan: the same goals, the best plan
 // the budget allows.
+// A limit no simulated call reaches (a day), where states bound the work.
+constexpr std::chrono::milliseconds kNoClock{86'400'000};
+
 GoalPlanningRequest improvement_of(GoalPlanningRequest job, const GoalPlan& quick) {
   job.goals = quick.kept;
   job.drop_first.reset();
@@ -108,15 +111,20 @@ void ReactiveEngine::request(const std::string& reason, const State& now, std::o
   auto call = std::make_unique<Call>();
   call->reason = reason;
   call->requested_at = now.time;
-  GoalPlanningRequest job{now,
-                          false,
-                          goals_,
-                          std::move(drop_first),
-                          std::move(drop_reason),
-                          options_.time_limit,
-                          options_.max_expansions,
-                          false,
-                          !suspended_.empty()};
+  // Simulated (not threaded), the budgets of states alone bound the work,
+  // so that a run gives the same answer on any machine: the clock's limits
+  // are for real time.
+  const bool by_the_clock = options_.threaded || options_.max_expansions == 0;
+  GoalPlanningRequest job{.now = now,
+                          .goals = goals_,
+                          .drop_first = std::move(drop_first),
+                          .drop_reason = std::move(drop_reason),
+                          .time_limit = by_the_clock ? options_.time_limit : kNoClock,
+                          .max_expansions = options_.max_expansions,
+                          .anytime = false,
+                          .choice_states = options_.choice_states,
+                          .choice_time_limit = by_the_clock ? options_.choice_time_limit : kNoClock.zero(),
+                          .known_conflict = !suspended_.empty()};
   const bool improve = options_.anytime;
   if (options_.threaded) {
     Call* target = call.get();

@@ -28,8 +28,15 @@ struct EngineOptions {
   std::optional<double> latency = 1.0;
   // Real time: calls run on a thread and arrive when they finish.
   bool threaded = false;
+  // Each call's limits: the time (real time only), and the built-in
+  // planner's states, which alone bound simulated calls: determinism over speed.
   std::chrono::milliseconds time_limit{5000};
-  std::size_t max_expansions = 100'000;  // built-in planner: determinism over speed
+  std::size_t max_expansions = 100'000;
+  // What the checks of one choice of goals may spend together
+  // (GoalPlanningRequest): states the built-in planner generates, and the
+  // time (real time only); 0: no bound.
+  std::size_t choice_states = 2'000'000;
+  std::chrono::milliseconds choice_time_limit{15'000};
   bool anytime = true;
   // The same action failing or timing out this many times in a row, with no
   // goal added, removed or reached in between, stalls the plan.

@@ -183,6 +183,36 @@ double fluent_of(const reactive::State& s, const pddl::Atom& a) {
   return -1.0;
 }
 
+// A talk and a Guard in one room at once: the robot without the planner
+// keeps both by standing there, so the planner plans them as one stay.
+TEST(ChallengeTaskGoals, AGuardAndATalkInOneRoomAtOnceArePlannedAsOneStay) {
+  const Application app = load_application(MBA_SOURCE_DIR "/applications/challenge.yaml");
+  const GoalMaker maker{app, app.constants};
+  Task talk;
+  talk.id = TaskId{8};
+  talk.type = "Give-Talk";
+  talk.params = {{"room", WaypointRef{"room_b"}},
+                 {"start", at_seconds(1318)},
+                 {"duration", seconds(262)},
+                 {"request", std::string{"talk"}}};
+  const auto goals_of = [&](const std::vector<Task>& open) {
+    return maker.goals(
+        open, 0.0, [](const Task&, const std::string&) { return false; },
+        [](std::string_view) { return false; });
+  };
+  const auto together = goals_of({guard_task(7, "room_b", 1435, 92, "guard1"), talk});
+  ASSERT_EQ(together.size(), 1U);
+  EXPECT_EQ(together[0].goal.id, "guard1-talk");
+  EXPECT_THAT(together[0].tasks, ::testing::ElementsAre(TaskId{7}, TaskId{8}));
+  EXPECT_EQ(together[0].goal.deadline, 1580.0) << "over the union, to the talk's end";
+  ASSERT_EQ(together[0].goal.members.size(), 2U);
+  EXPECT_EQ(together[0].goal.members[1].deadline, 1580.0);
+  EXPECT_EQ(together[0].goal.members[1].part.goal[0].name, "talk-given") << "the talk alone, as its own type";
+  // In another room, or after the talk, they stay two goals.
+  EXPECT_EQ(goals_of({guard_task(7, "room_a", 1435, 92, "guard1"), talk}).size(), 2U);
+  EXPECT_EQ(goals_of({guard_task(7, "room_b", 1600, 92, "guard1"), talk}).size(), 2U);
+}
+
 // The Challenge's plans keep the battery above what Survive asks for at
 // each place: the state says how far each place is from the dock.
 TEST(ChallengePlanningState, SaysHowFarEachPlaceAndTheRobotAreFromTheDock) {

@@ -396,6 +396,43 @@ TEST_F(MeasuredLatency, TheResultArrivesAfterTheCallsCpuTime) {
   EXPECT_EQ(current(), "goto p2");
 }
 
+// The choice's checks share one budget of states: past it, a set not yet
+// checked is "not known to fit", the best set known to fit is kept, and a
+// goal never tried alone is set aside, never ended.
+TEST(ChoiceBudget, KeepsTheBestSetKnownToFitAndEndsNoGoalItNeverTried) {
+  const pddl::Domain domain = pddl::parse_domain(app::paper_domain_text(), "domain.pddl");
+  FakePlanner fake;
+  fake.refuse = [](const std::vector<std::string>& o) { return has(o, "g1") && has(o, "g2"); };
+  GoalPlanningRequest request{.now = at("p2", 0),
+                              .goals = {guard("g1", "p1", 100, 50), guard("g2", "p3", 300, 50),
+                                        guard("g3", "p3", 500, 50)},
+                              .max_expansions = 100'000,
+                              .anytime = false,
+                              .choice_states = 1};
+  const GoalPlan cut = plan_for_goals(domain, fake, request, {});
+  // All three together (refused), g1 alone (its states spend the budget),
+  // then the plan for what is kept: nothing else was tried.
+  EXPECT_EQ(cut.calls, 3);
+  EXPECT_TRUE(cut.budget_spent);
+  EXPECT_FALSE(cut.exact_choice);
+  EXPECT_TRUE(cut.unreachable.empty());
+  ASSERT_EQ(cut.suspended.size(), 2U);
+  for (const auto& d : cut.suspended)
+    EXPECT_EQ(d.reason, "the choice's budget was spent before a plan for it alone was tried") << d.goal.id;
+  ASSERT_EQ(cut.kept.size(), 1U);
+  EXPECT_EQ(cut.kept[0].id, "g1");
+  EXPECT_THAT(cut.summary, HasSubstr("the choice's budget was spent"));
+  // Without the budget the same goals keep g1 and g3: g2 clashes with g1 only.
+  request.choice_states = 0;
+  const GoalPlan whole = plan_for_goals(domain, fake, request, {});
+  EXPECT_FALSE(whole.budget_spent);
+  EXPECT_TRUE(whole.exact_choice);
+  ASSERT_EQ(whole.suspended.size(), 1U);
+  EXPECT_EQ(whole.suspended[0].goal.id, "g2");
+  EXPECT_EQ(whole.kept.size(), 2U);
+  EXPECT_GT(whole.calls, cut.calls);
+}
+
 class Anytime : public EngineTest {
  protected:
   Anytime() : EngineTest(EngineOptions{}) {}
