@@ -39,6 +39,26 @@ std::optional<std::string> missing(const char* field, std::string_view name, std
   return fmt::format("{}: missing field '{}' ({})", kind, name, what);
 }
 
+// A parameter as params_json carries it, so that the receiver reads back
+// the same value by its kind: times and durations in seconds.
+struct WireValue {
+  nlohmann::json operator()(const WaypointRef& w) const { return w.name; }
+  nlohmann::json operator()(Vec2 p) const { return fmt::format("{},{}", p.x, p.y); }
+  nlohmann::json operator()(TimePoint t) const { return to_seconds(t); }
+  nlohmann::json operator()(Duration d) const { return to_seconds(d); }
+  nlohmann::json operator()(double n) const { return n; }
+  nlohmann::json operator()(const std::string& text) const { return text; }
+};
+
+// A request of kind task: its type, its parameters as JSON, its priority.
+void task_fields(net::msgs::UserRequest& m, const std::string& type, const nlohmann::json& params,
+                 std::optional<double> priority) {
+  net::assign(m.kind, "task");
+  net::assign(m.task_type, type);
+  net::assign(m.params_json, params.dump());
+  m.priority = priority.value_or(kNaN);
+}
+
 // A task's parameters as text, from a JSON object of strings and numbers.
 std::variant<std::vector<std::pair<std::string, std::string>>, std::string> read_params_json(std::string_view text) {
   if (text.size() > kMaxRequestText * 16)
@@ -85,11 +105,11 @@ ReadRequest read_request(const net::msgs::UserRequest& m) {
     if (auto why = missing(m.area, "area", kind, "a waypoint")) return refused(std::move(*why));
     if (auto why = bad_seconds(m.start, "start", false)) return refused(std::move(*why));
     if (auto why = bad_seconds(m.duration, "duration", true)) return refused(std::move(*why));
-    r.what = GuardRequest{std::string{net::text(m.area)}, at_seconds(m.start), seconds(m.duration), priority};
+    r.what = guard_request(std::string{net::text(m.area)}, at_seconds(m.start), seconds(m.duration), priority);
   } else if (kind == "deliver") {
     if (auto why = missing(m.from_place, "from_place", kind, "a waypoint")) return refused(std::move(*why));
     if (auto why = missing(m.to_place, "to_place", kind, "a waypoint")) return refused(std::move(*why));
-    r.what = DeliverRequest{std::string{net::text(m.from_place)}, std::string{net::text(m.to_place)}, priority};
+    r.what = delivery_request(std::string{net::text(m.from_place)}, std::string{net::text(m.to_place)}, priority);
   } else if (kind == "cancel") {
     if (auto why = missing(m.target_id, "target_id", kind, "the request_id to cancel")) return refused(std::move(*why));
     r.what = CancelRequest{std::string{net::text(m.target_id)}};
@@ -112,30 +132,20 @@ net::Sample<net::msgs::UserRequest> request_message(const IncomingRequest& r) {
   net::Sample<net::msgs::UserRequest> m;
   net::assign(m->request_id, r.id);
   m->priority = m->start = m->duration = kNaN;
-  if (const auto* g = std::get_if<GuardRequest>(&r.what)) {
-    net::assign(m->kind, "guard");
-    net::assign(m->area, g->area);
-    m->start = to_seconds(g->start);
-    m->duration = to_seconds(g->duration);
-    m->priority = g->priority.value_or(kNaN);
-  } else if (const auto* d = std::get_if<DeliverRequest>(&r.what)) {
-    net::assign(m->kind, "deliver");
-    net::assign(m->from_place, d->from);
-    net::assign(m->to_place, d->to);
-    m->priority = d->priority.value_or(kNaN);
+  if (const auto* t = std::get_if<TaskRequest>(&r.what)) {
+    nlohmann::json params = nlohmann::json::object();
+    for (const auto& [name, value] : t->params) params[name] = std::visit(WireValue{}, value);
+    task_fields(*m, t->type, params, t->priority);
   } else if (const auto* c = std::get_if<CancelRequest>(&r.what)) {
     net::assign(m->kind, "cancel");
     net::assign(m->target_id, c->id);
   } else if (const auto* p = std::get_if<PlannerRequest>(&r.what)) {
     net::assign(m->kind, "planner");
     m->planner_on = p->on;
-  } else if (const auto* t = std::get_if<NamedTaskRequest>(&r.what)) {
-    net::assign(m->kind, "task");
-    net::assign(m->task_type, t->type);
+  } else if (const auto* named = std::get_if<NamedTaskRequest>(&r.what)) {
     nlohmann::json params = nlohmann::json::object();
-    for (const auto& [name, value] : t->params) params[name] = value;
-    net::assign(m->params_json, params.dump());
-    m->priority = t->priority.value_or(kNaN);
+    for (const auto& [name, value] : named->params) params[name] = value;
+    task_fields(*m, named->type, params, named->priority);
   }
   // Every string filled, as a ROS 2 sender's are: empty, never null.
   for (char** field :

@@ -30,11 +30,16 @@ OracleTasks oracle_tasks(const std::vector<UserRequest>& requests) {
   };
   OracleTasks tasks;
   for (const auto& r : requests) {
-    if (const auto* g = std::get_if<GuardRequest>(&r.what)) {
-      OracleGuard guard{r.id, g->area, to_seconds(r.at), to_seconds(g->start), to_seconds(g->duration)};
+    const auto* t = std::get_if<TaskRequest>(&r.what);
+    if (t == nullptr) continue;
+    const auto place = [&](const char* name) { return t->params.get<WaypointRef>(name)->name; };
+    if (t->type == "Guard") {
+      OracleGuard guard{r.id, place("area"), to_seconds(r.at), to_seconds(*t->params.get<TimePoint>("start")),
+                        to_seconds(*t->params.get<Duration>("duration"))};
       if (!cancelled_before(r.id, guard.end_s())) tasks.guards.push_back(std::move(guard));
-    } else if (const auto* d = std::get_if<DeliverRequest>(&r.what)) {
-      if (!cancelled_deliveries.contains(r.id)) tasks.deliveries.push_back({r.id, d->from, d->to, to_seconds(r.at)});
+    } else if (t->type == "Deliver-Message") {
+      if (!cancelled_deliveries.contains(r.id))
+        tasks.deliveries.push_back({r.id, place("from"), place("to"), to_seconds(r.at)});
     }
   }
   return tasks;

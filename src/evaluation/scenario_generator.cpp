@@ -77,12 +77,12 @@ class Generator {
     for (const auto& g : guards_) {
       s.guards.push_back(g.about);
       s.requests.push_back({at_seconds(static_cast<double>(g.requested)), g.about.id,
-                            GuardRequest{g.area, at_seconds(static_cast<double>(g.start)),
-                                         seconds(static_cast<double>(g.duration)), std::nullopt}});
+                            guard_request(g.area, at_seconds(static_cast<double>(g.start)),
+                                          seconds(static_cast<double>(g.duration)))});
     }
     for (const auto& d : deliveries_) {
       s.requests.push_back(
-          {at_seconds(static_cast<double>(d.requested)), d.id, DeliverRequest{d.from, d.to, std::nullopt}});
+          {at_seconds(static_cast<double>(d.requested)), d.id, delivery_request(d.from, d.to)});
     }
     // Stable, so that requests made at the same second keep one order.
     std::stable_sort(s.requests.begin(), s.requests.end(), [](const auto& a, const auto& b) { return a.at < b.at; });
@@ -429,12 +429,21 @@ GeneratedScenario generate_scenario(const PlaceDistances& map, const GeneratorOp
   return Generator{map, options}.generate();
 }
 
+namespace {
+
+std::string_view type_of(const UserRequest& r) {
+  const auto* t = std::get_if<TaskRequest>(&r.what);
+  return t != nullptr ? std::string_view{t->type} : std::string_view{};
+}
+
+}  // namespace
+
 std::string scenario_yaml(const GeneratedScenario& s, const std::string& waypoints_ref) {
   int guards = 0;
   int deliveries = 0;
   for (const auto& r : s.requests) {
-    guards += std::holds_alternative<GuardRequest>(r.what) ? 1 : 0;
-    deliveries += std::holds_alternative<DeliverRequest>(r.what) ? 1 : 0;
+    guards += type_of(r) == "Guard" ? 1 : 0;
+    deliveries += type_of(r) == "Deliver-Message" ? 1 : 0;
   }
   std::string out = fmt::format(
       "# Generated for the decision-quality evaluation (docs/EVALUATION.md) from\n"
@@ -456,11 +465,16 @@ std::string scenario_yaml(const GeneratedScenario& s, const std::string& waypoin
   out += "requests:\n";
   for (const auto& r : s.requests) {
     const std::string at = format_mm_ss(r.at);
-    if (const auto* g = std::get_if<GuardRequest>(&r.what)) {
+    const auto* t = std::get_if<TaskRequest>(&r.what);
+    if (t == nullptr) continue;
+    const auto place = [&](const char* name) { return t->params.get<WaypointRef>(name)->name; };
+    if (t->type == "Guard") {
       out += fmt::format("  - {{at: \"{}\", id: {}, guard: {{area: {}, start: \"{}\", duration: {}}}}}\n", at, r.id,
-                         g->area, format_mm_ss(g->start), std::llround(to_seconds(g->duration)));
-    } else if (const auto* d = std::get_if<DeliverRequest>(&r.what)) {
-      out += fmt::format("  - {{at: \"{}\", id: {}, deliver: {{from: {}, to: {}}}}}\n", at, r.id, d->from, d->to);
+                         place("area"), format_mm_ss(*t->params.get<TimePoint>("start")),
+                         std::llround(to_seconds(*t->params.get<Duration>("duration"))));
+    } else if (t->type == "Deliver-Message") {
+      out += fmt::format("  - {{at: \"{}\", id: {}, deliver: {{from: {}, to: {}}}}}\n", at, r.id, place("from"),
+                         place("to"));
     }
   }
   return out;

@@ -22,11 +22,7 @@ Obey::Obey(std::vector<UserRequest> requests, const WorldModel& world, RequestIn
 void Obey::tick(MotivationContext& c) {
   for (; next_ < requests_.size() && requests_[next_].at <= c.now(); ++next_) {
     const UserRequest& r = requests_[next_];
-    if (const auto* g = std::get_if<GuardRequest>(&r.what)) {
-      task(c, r.id, to_task_request(*g));
-    } else if (const auto* d = std::get_if<DeliverRequest>(&r.what)) {
-      task(c, r.id, to_task_request(*d));
-    } else if (const auto* t = std::get_if<TaskRequest>(&r.what)) {
+    if (const auto* t = std::get_if<TaskRequest>(&r.what)) {
       task(c, r.id, *t);
     } else if (const auto* cancellation = std::get_if<CancelRequest>(&r.what)) {
       cancel(c, *cancellation);
@@ -68,11 +64,7 @@ RequestAnswer Obey::answer(MotivationContext& c, IncomingRequest r) {
   if (auto why = refusal(c, r)) return {r.id, false, {}, std::move(*why)};
   used_ids_.insert(r.id);
   TaskId task;
-  if (const auto* g = std::get_if<GuardRequest>(&r.what)) {
-    task = this->task(c, r.id, to_task_request(*g));
-  } else if (const auto* d = std::get_if<DeliverRequest>(&r.what)) {
-    task = this->task(c, r.id, to_task_request(*d));
-  } else if (const auto* t = std::get_if<TaskRequest>(&r.what)) {
+  if (const auto* t = std::get_if<TaskRequest>(&r.what)) {
     task = this->task(c, r.id, *t);
   } else if (const auto* cancellation = std::get_if<CancelRequest>(&r.what)) {
     cancel(c, *cancellation);
@@ -83,8 +75,6 @@ RequestAnswer Obey::answer(MotivationContext& c, IncomingRequest r) {
 }
 
 std::optional<std::string> Obey::refusal(const MotivationContext& c, const IncomingRequest& r) const {
-  if (const auto* g = std::get_if<GuardRequest>(&r.what)) return refusal(c, to_task_request(*g));
-  if (const auto* d = std::get_if<DeliverRequest>(&r.what)) return refusal(c, to_task_request(*d));
   if (const auto* t = std::get_if<TaskRequest>(&r.what)) return refusal(c, *t);
   if (const auto* cancellation = std::get_if<CancelRequest>(&r.what)) {
     const auto it = tasks_.find(cancellation->id);

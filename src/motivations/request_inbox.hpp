@@ -25,7 +25,7 @@ struct PlannerRequest {
 // it is made when Obey takes it.
 struct IncomingRequest {
   std::string id;  // empty: Obey names it (net-1, net-2 ...)
-  std::variant<GuardRequest, DeliverRequest, CancelRequest, PlannerRequest, TaskRequest, NamedTaskRequest> what;
+  std::variant<TaskRequest, NamedTaskRequest, CancelRequest, PlannerRequest> what;
 };
 
 // What became of one request: accepted, with the task it made (none for a

@@ -2,12 +2,12 @@
 
 namespace mba {
 
-TaskRequest to_task_request(const GuardRequest& g) {
-  return {"Guard", {{"area", WaypointRef{g.area}}, {"start", g.start}, {"duration", g.duration}}, g.priority};
+TaskRequest guard_request(std::string area, TimePoint start, Duration duration, std::optional<double> priority) {
+  return {"Guard", {{"area", WaypointRef{std::move(area)}}, {"start", start}, {"duration", duration}}, priority};
 }
 
-TaskRequest to_task_request(const DeliverRequest& d) {
-  return {"Deliver-Message", {{"from", WaypointRef{d.from}}, {"to", WaypointRef{d.to}}}, d.priority};
+TaskRequest delivery_request(std::string from, std::string to, std::optional<double> priority) {
+  return {"Deliver-Message", {{"from", WaypointRef{std::move(from)}}, {"to", WaypointRef{std::move(to)}}}, priority};
 }
 
 }  // namespace mba

@@ -10,19 +10,6 @@
 
 namespace mba {
 
-struct GuardRequest {
-  std::string area;
-  TimePoint start;
-  Duration duration{};
-  std::optional<double> priority;  // for the planner; its default by type when absent
-};
-
-struct DeliverRequest {
-  std::string from;
-  std::string to;
-  std::optional<double> priority;
-};
-
 // A task of any type the application declares, with its parameters as
 // the declaration says (a Guard: area, start, duration).
 struct TaskRequest {
@@ -40,9 +27,13 @@ struct NamedTaskRequest {
   std::optional<double> priority;
 };
 
-// The paper's shorthand requests as what they ask for.
-[[nodiscard]] TaskRequest to_task_request(const GuardRequest& guard);
-[[nodiscard]] TaskRequest to_task_request(const DeliverRequest& delivery);
+// The paper's shorthand requests (`guard:` and `deliver:` in a scenario,
+// the kinds guard and deliver on the wire) as the tasks they ask for: the
+// application's Guard and Deliver-Message, like any other type.
+[[nodiscard]] TaskRequest guard_request(std::string area, TimePoint start, Duration duration,
+                                        std::optional<double> priority = std::nullopt);
+[[nodiscard]] TaskRequest delivery_request(std::string from, std::string to,
+                                           std::optional<double> priority = std::nullopt);
 
 struct CancelRequest {
   std::string id;  // the request to cancel
@@ -52,7 +43,7 @@ struct CancelRequest {
 struct UserRequest {
   TimePoint at;
   std::string id;
-  std::variant<GuardRequest, DeliverRequest, CancelRequest, TaskRequest> what;
+  std::variant<TaskRequest, CancelRequest> what;
 };
 
 }  // namespace mba

@@ -246,13 +246,13 @@ class ScenarioReader {
         if (!g["area"] || !g["start"] || !g["duration"]) {
           file_.fail(g, "guard: expected area (a waypoint), start (a time) and duration (seconds)");
         }
-        u.what = GuardRequest{place(g["area"], "guard area"), time(g["start"], "guard start"),
-                              seconds_of(g["duration"], "guard duration"), priority_of(g)};
+        u.what = guard_request(place(g["area"], "guard area"), time(g["start"], "guard start"),
+                               seconds_of(g["duration"], "guard duration"), priority_of(g));
       } else if (const auto d = r["deliver"]) {
         file_.require_map(d, "deliver");
         file_.reject_unknown_keys(d, {"from", "to", "priority"}, "deliver");
         if (!d["from"] || !d["to"]) file_.fail(d, "deliver: expected from and to (waypoints)");
-        u.what = DeliverRequest{place(d["from"], "deliver from"), place(d["to"], "deliver to"), priority_of(d)};
+        u.what = delivery_request(place(d["from"], "deliver from"), place(d["to"], "deliver to"), priority_of(d));
       } else {
         const auto target = file_.as<std::string>(r["cancel"], "cancel", "the id of an earlier request");
         if (!ids.contains(target)) {

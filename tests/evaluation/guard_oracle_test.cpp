@@ -98,10 +98,10 @@ TEST(DeliveriesBound, RequestPlusTripPlusTwoMessagesTheLatest) {
 
 TEST(OracleTasks, LeavesOutWhatALaterRequestCancels) {
   const std::vector<UserRequest> requests{
-      {at_seconds(0), "g1", GuardRequest{"A", at_seconds(100), seconds(50)}},
-      {at_seconds(0), "g2", GuardRequest{"B", at_seconds(300), seconds(50)}},
-      {at_seconds(5), "m1", DeliverRequest{"A", "B"}},
-      {at_seconds(6), "m2", DeliverRequest{"B", "C"}},
+      {at_seconds(0), "g1", guard_request("A", at_seconds(100), seconds(50))},
+      {at_seconds(0), "g2", guard_request("B", at_seconds(300), seconds(50))},
+      {at_seconds(5), "m1", delivery_request("A", "B")},
+      {at_seconds(6), "m2", delivery_request("B", "C")},
       {at_seconds(120), "c1", CancelRequest{"g1"}},  // during g1: it is out
       {at_seconds(400), "c2", CancelRequest{"g2"}},  // after g2 ended: it counts
       {at_seconds(500), "c3", CancelRequest{"m1"}},

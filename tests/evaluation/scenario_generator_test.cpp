@@ -276,8 +276,6 @@ TEST(ChallengeDays, AreValidDaysOfTheChallengeApplicationAndTheSameForOneSeed) {
     for (const auto& r : spec.requests) {
       EXPECT_LE(to_seconds(r.at), 15 * 60.0);
       if (const auto* t = std::get_if<TaskRequest>(&r.what)) ++types[t->type];
-      if (std::holds_alternative<GuardRequest>(r.what)) ++types["Guard"];
-      if (std::holds_alternative<DeliverRequest>(r.what)) ++types["Deliver-Message"];
     }
     EXPECT_EQ(types["Register"], 1);
     EXPECT_EQ(types["Give-Talk"], 1);

@@ -42,8 +42,8 @@ class Motivations : public ::testing::Test, protected test::OfficeWorld {
 };
 
 TEST_F(Motivations, ObeyMakesTasksAtTheirTimesAndCancelsThem) {
-  Obey o{{{at_seconds(10), "g", GuardRequest{"p6", at_seconds(100), seconds(50)}},
-          {at_seconds(20), "m", DeliverRequest{"p3", "p8"}},
+  Obey o{{{at_seconds(10), "g", guard_request("p6", at_seconds(100), seconds(50))},
+          {at_seconds(20), "m", delivery_request("p3", "p8")},
           {at_seconds(30), "c", CancelRequest{"m"}}},
          world};
   auto c = context(obey);
@@ -61,8 +61,8 @@ TEST_F(Motivations, ObeyMakesTasksAtTheirTimesAndCancelsThem) {
 }
 
 TEST_F(Motivations, SelectTaskProceedsToTheNearestNextPlace) {
-  Obey o{{{at_seconds(0), "g", GuardRequest{"p6", at_seconds(100), seconds(50)}},
-          {at_seconds(0), "m", DeliverRequest{"p3", "p8"}}},
+  Obey o{{{at_seconds(0), "g", guard_request("p6", at_seconds(100), seconds(50))},
+          {at_seconds(0), "m", delivery_request("p3", "p8")}},
          world};
   auto oc = context(obey);
   o.tick(oc);
@@ -82,7 +82,7 @@ TEST_F(Motivations, SelectTaskProceedsToTheNearestNextPlace) {
 }
 
 TEST_F(Motivations, SelectTaskStandsBackForARationalJourney) {
-  Obey o{{{at_seconds(0), "m", DeliverRequest{"p3", "p8"}}}, world};
+  Obey o{{{at_seconds(0), "m", delivery_request("p3", "p8")}}, world};
   auto oc = context(obey);
   o.tick(oc);
   const TaskId planned = dtw.add(plan, {std::string{tasks::kProceedTo}, {{"destination", WaypointRef{"p3"}}}, {}});

@@ -26,7 +26,7 @@ class HandTicked : public ::testing::Test, protected test::OfficeWorld {
   std::vector<Task> gotos() const { return open_tasks(dtw, tasks::kGoto); }
   // A Guard at p6 from 100 s to 150 s, requested at 0 s as a user would.
   TaskId guard_at_p6() {
-    Obey o{{{at_seconds(0), "g", GuardRequest{"p6", at_seconds(100), seconds(50)}}}, world};
+    Obey o{{{at_seconds(0), "g", guard_request("p6", at_seconds(100), seconds(50))}}, world};
     auto c = context(obey);
     o.tick(c);
     return o.tasks_by_request().at("g");

@@ -45,13 +45,13 @@ class ObeyRequests : public ::testing::Test, protected test::OfficeWorld {
 };
 
 IncomingRequest guard(std::string id, std::string area, double start, double duration) {
-  return {std::move(id), GuardRequest{std::move(area), at_seconds(start), seconds(duration), std::nullopt}};
+  return {std::move(id), guard_request(std::move(area), at_seconds(start), seconds(duration))};
 }
 
 TEST_F(ObeyRequests, AGuardAndADeliveryBecomeRecommendedTasksWithTheirIds) {
   Obey obey{{}, world, &inbox};
   inbox.push(guard("g1", "p6", 259, 360));
-  inbox.push({"m1", DeliverRequest{"p3", "p8", 20.0}});
+  inbox.push({"m1", delivery_request("p3", "p8", 20.0)});
   const auto answers = tick(obey);
   ASSERT_EQ(answers.size(), 2U);
   EXPECT_TRUE(answers[0].accepted);
@@ -75,7 +75,7 @@ TEST_F(ObeyRequests, AGuardAndADeliveryBecomeRecommendedTasksWithTheirIds) {
 TEST_F(ObeyRequests, AnUnknownWaypointIsRefusedWithTheKnownOnesAndChangesNothing) {
   Obey obey{{}, world, &inbox};
   inbox.push(guard("g1", "p42", 259, 360));
-  inbox.push({"m1", DeliverRequest{"p3", "p99", std::nullopt}});
+  inbox.push({"m1", delivery_request("p3", "p99")});
   const auto answers = tick(obey);
   ASSERT_EQ(answers.size(), 2U);
   EXPECT_FALSE(answers[0].accepted);
@@ -135,7 +135,7 @@ TEST_F(ObeyRequests, AGuardMustStartNoEarlierThanNowAndLast) {
 }
 
 TEST_F(ObeyRequests, AnIdIsUsedOnceIncludingThoseOfScriptedRequestsStillToCome) {
-  Obey obey{{{at_seconds(500), "later", DeliverRequest{"p1", "p2", std::nullopt}}}, world, &inbox};
+  Obey obey{{{at_seconds(500), "later", delivery_request("p1", "p2")}}, world, &inbox};
   inbox.push(guard("g1", "p6", 100, 10));
   inbox.push(guard("g1", "p7", 100, 10));
   inbox.push(guard("later", "p6", 100, 10));
@@ -170,8 +170,8 @@ TEST_F(ObeyRequests, RequestsWithoutAnIdAreNamedNetOneTwoAndSoOn) {
 }
 
 TEST_F(ObeyRequests, ACancellationNamesAKnownRequestThatIsStillOpen) {
-  Obey obey{{{at_seconds(10), "scripted", DeliverRequest{"p1", "p2", std::nullopt}}}, world, &inbox};
-  inbox.push({"m1", DeliverRequest{"p3", "p8", std::nullopt}});
+  Obey obey{{{at_seconds(10), "scripted", delivery_request("p1", "p2")}}, world, &inbox};
+  inbox.push({"m1", delivery_request("p3", "p8")});
   ASSERT_TRUE(only_answer(obey).accepted);
   inbox.push({"c1", CancelRequest{"nobody"}});
   EXPECT_EQ(only_answer(obey).reason, "cancel: no request has the id 'nobody'");
@@ -200,14 +200,14 @@ TEST_F(ObeyRequests, APlannerSwitchIsAcceptedAndLeftForTheCompositionRoot) {
 
 TEST_F(ObeyRequests, ABurstIsTakenAFewRequestsATick) {
   Obey obey{{}, world, &inbox};
-  for (int i = 0; i < 40; ++i) inbox.push({fmt::format("m{}", i), DeliverRequest{"p3", "p8", std::nullopt}});
+  for (int i = 0; i < 40; ++i) inbox.push({fmt::format("m{}", i), delivery_request("p3", "p8")});
   EXPECT_EQ(tick(obey).size(), Obey::kTakenPerTick);
   EXPECT_EQ(inbox.size(), 40U - Obey::kTakenPerTick);
   EXPECT_EQ(dtw.query().size(), Obey::kTakenPerTick);
 }
 
 TEST_F(ObeyRequests, ScriptedRequestsStillComeAtTheirTimes) {
-  Obey obey{{{at_seconds(100), "g", GuardRequest{"p6", at_seconds(200), seconds(50), std::nullopt}}}, world, &inbox};
+  Obey obey{{{at_seconds(100), "g", guard_request("p6", at_seconds(200), seconds(50))}}, world, &inbox};
   EXPECT_TRUE(tick(obey).empty());
   EXPECT_TRUE(dtw.query().empty());
   EXPECT_TRUE(tick(obey, at_seconds(100)).empty());  // no answer: nobody asked on the network

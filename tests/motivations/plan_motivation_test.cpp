@@ -45,7 +45,7 @@ TEST_F(Plan, SweepsTheMapOnlyOnceSwitchedOn) {
 }
 
 TEST_F(Plan, SendsTheRobotToTheDeliveryAndStandsBackWhenSwitchedOff) {
-  Obey o{{{at_seconds(0), "m", DeliverRequest{"p3", "p8"}}}, world};
+  Obey o{{{at_seconds(0), "m", delivery_request("p3", "p8")}}, world};
   auto oc = context(obey);
   o.tick(oc);
   Settings on{"Plan", {{"enabled", true}}};

@@ -10,7 +10,7 @@
 namespace mba {
 namespace {
 
-IncomingRequest deliver(int i) { return {fmt::format("m{}", i), DeliverRequest{"p3", "p8", std::nullopt}}; }
+IncomingRequest deliver(int i) { return {fmt::format("m{}", i), delivery_request("p3", "p8")}; }
 
 TEST(RequestInbox, HoldsItsBoundAndCountsWhatItDrops) {
   RequestInbox inbox{4};

@@ -76,29 +76,42 @@ TEST(RequestBridge, ConvertsEachKindIntoTheInbox) {
   RequestInbox inbox;
   net::Writer writer{p, names, net::topics::request};
   ASSERT_TRUE(writer.wait_for_readers(1, 5s));
-  EXPECT_TRUE(
-      writer.write(request_message({"g1", GuardRequest{"p6", at_seconds(259), seconds(360), std::optional{20.0}}})));
-  EXPECT_TRUE(writer.write(request_message({"", DeliverRequest{"p3", "p8", std::nullopt}})));
+  // The wire's shorthands for the paper's two types, as a ROS 2 node sends them.
+  auto guard = blank("g1", "guard");
+  net::assign(guard->area, "p6");
+  guard->start = 259;
+  guard->duration = 360;
+  guard->priority = 20;
+  EXPECT_TRUE(writer.write(guard));
+  auto delivery = blank("", "deliver");
+  net::assign(delivery->from_place, "p3");
+  net::assign(delivery->to_place, "p8");
+  EXPECT_TRUE(writer.write(delivery));
   EXPECT_TRUE(writer.write(request_message({"c1", CancelRequest{"g1"}})));
   EXPECT_TRUE(writer.write(request_message({"s1", PlannerRequest{true}})));
   EXPECT_TRUE(writer.write(
       request_message({"k1", NamedTaskRequest{"Register", {{"desk", "desk"}, {"opens", "2:00"}}, std::nullopt}})));
   std::vector<IncomingRequest> got;
+  // A typed task goes as a task with its parameters in seconds, read back by their kinds.
+  EXPECT_TRUE(writer.write(request_message({"t1", guard_request("p6", at_seconds(259.5), seconds(360))})));
   poll_until(bridge, inbox, [&] {
     for (auto& r : inbox.take(10)) got.push_back(std::move(r));
-    return got.size() >= 5;
+    return got.size() >= 6;
   });
-  ASSERT_EQ(got.size(), 5U);
+  ASSERT_EQ(got.size(), 6U);
   EXPECT_EQ(got[0].id, "g1");
-  const auto& g = std::get<GuardRequest>(got[0].what);
-  EXPECT_EQ(g.area, "p6");
-  EXPECT_EQ(g.start, at_seconds(259));
-  EXPECT_EQ(g.duration, seconds(360));
+  // The wire's shorthands arrive as the tasks they ask for.
+  const auto& g = std::get<TaskRequest>(got[0].what);
+  EXPECT_EQ(g.type, "Guard");
+  EXPECT_EQ(g.params.get<WaypointRef>("area")->name, "p6");
+  EXPECT_EQ(*g.params.get<TimePoint>("start"), at_seconds(259));
+  EXPECT_EQ(*g.params.get<Duration>("duration"), seconds(360));
   EXPECT_EQ(g.priority, std::optional{20.0});
   EXPECT_EQ(got[1].id, "");  // Obey names it
-  const auto& d = std::get<DeliverRequest>(got[1].what);
-  EXPECT_EQ(d.from, "p3");
-  EXPECT_EQ(d.to, "p8");
+  const auto& d = std::get<TaskRequest>(got[1].what);
+  EXPECT_EQ(d.type, "Deliver-Message");
+  EXPECT_EQ(d.params.get<WaypointRef>("from")->name, "p3");
+  EXPECT_EQ(d.params.get<WaypointRef>("to")->name, "p8");
   EXPECT_FALSE(d.priority);  // NaN: the default
   EXPECT_EQ(std::get<CancelRequest>(got[2].what).id, "g1");
   EXPECT_TRUE(std::get<PlannerRequest>(got[3].what).on);
@@ -106,7 +119,12 @@ TEST(RequestBridge, ConvertsEachKindIntoTheInbox) {
   EXPECT_EQ(k.type, "Register");
   const std::vector<std::pair<std::string, std::string>> params{{"desk", "desk"}, {"opens", "2:00"}};
   EXPECT_EQ(k.params, params);
-  EXPECT_EQ(bridge.counts().received, 5U);
+  const auto& t = std::get<NamedTaskRequest>(got[5].what);
+  EXPECT_EQ(t.type, "Guard");
+  const std::vector<std::pair<std::string, std::string>> guard_params{
+      {"area", "p6"}, {"duration", "360"}, {"start", "259.5"}};
+  EXPECT_EQ(t.params, guard_params);
+  EXPECT_EQ(bridge.counts().received, 6U);
   EXPECT_EQ(bridge.counts().unreadable, 0U);
 }
 
@@ -188,7 +206,7 @@ TEST(RequestBridge, ABurstOfTenThousandKeepsTheInboxBoundedCountsDropsAndNeverSt
   std::atomic<bool> sent{false};
   std::thread sender{[&] {
     for (int i = 0; i < 10'000; ++i)
-      (void)writer.write(request_message({fmt::format("b{}", i), DeliverRequest{"p3", "p8", std::nullopt}}));
+      (void)writer.write(request_message({fmt::format("b{}", i), delivery_request("p3", "p8")}));
     sent = true;
   }};
   // Polls as a decision loop would, while the burst comes and a little after;
@@ -218,7 +236,7 @@ TEST(RequestBridge, ABurstOfTenThousandKeepsTheInboxBoundedCountsDropsAndNeverSt
 
   // Still listening: once the inbox is drained, the next request gets in.
   (void)inbox.take(inbox.capacity());
-  EXPECT_TRUE(writer.write(request_message({"after", DeliverRequest{"p3", "p8", std::nullopt}})));
+  EXPECT_TRUE(writer.write(request_message({"after", delivery_request("p3", "p8")})));
   std::vector<IncomingRequest> after;
   poll_until(bridge, inbox, [&] {
     for (auto& r : inbox.take(10)) after.push_back(std::move(r));

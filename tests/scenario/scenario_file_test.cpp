@@ -62,10 +62,12 @@ motivations: {Survive: {abbreviation: Sur, low_battery: 0.3}}
   EXPECT_TRUE(s.planner_enabled);
   EXPECT_EQ(s.planner["engine"], "builtin");
   ASSERT_EQ(s.requests.size(), 3U);
-  EXPECT_EQ(std::get<GuardRequest>(s.requests[0].what).start, at_seconds(480));
-  EXPECT_EQ(std::get<GuardRequest>(s.requests[0].what).duration, seconds(200));
+  const auto& guard = std::get<TaskRequest>(s.requests[0].what);
+  EXPECT_EQ(guard.type, "Guard");
+  EXPECT_EQ(*guard.params.get<TimePoint>("start"), at_seconds(480));
+  EXPECT_EQ(*guard.params.get<Duration>("duration"), seconds(200));
   EXPECT_EQ(s.requests[1].at, at_seconds(252));
-  EXPECT_EQ(std::get<DeliverRequest>(s.requests[1].what).to, "dock");
+  EXPECT_EQ(std::get<TaskRequest>(s.requests[1].what).params.get<WaypointRef>("to")->name, "dock");
   EXPECT_EQ(std::get<CancelRequest>(s.requests[2].what).id, "msg1");
   ASSERT_EQ(s.planner_switches.size(), 1U);
   EXPECT_FALSE(s.planner_switches[0].on);
@@ -148,7 +150,7 @@ TEST_F(ScenarioFiles, ARequestOfADeclaredTypeIsTheShorthandsEqual) {
 )"));
   ASSERT_EQ(s.requests.size(), 3U);
   const auto& typed = std::get<TaskRequest>(s.requests[0].what);
-  const TaskRequest shorthand = to_task_request(std::get<GuardRequest>(s.requests[1].what));
+  const auto& shorthand = std::get<TaskRequest>(s.requests[1].what);
   EXPECT_EQ(typed.type, shorthand.type);
   EXPECT_EQ(typed.params, shorthand.params);
   EXPECT_EQ(typed.priority, shorthand.priority);
