@@ -27,9 +27,17 @@ using NodePtr = std::shared_ptr<const Node>;
 // atom := number | '{' name '}' | '(' sum ')' | ('min'|'max') '(' sum (',' sum)* ')'.
 class Reader {
  public:
+  // Deeper nesting than any formula needs, shallow enough that reading,
+  // evaluating and freeing it never exhaust the stack; and a length that
+  // bounds the chains of operators (each one level of the tree) likewise.
+  static constexpr int kMaxDepth = 64;
+  static constexpr std::size_t kMaxLength = 4096;
+
   explicit Reader(std::string_view text) : text_(text) {}
 
   NodePtr whole() {
+    if (text_.size() > kMaxLength)
+      fail(fmt::format("longer than {} characters (an expression is a short formula)", kMaxLength));
     NodePtr n = sum();
     skip();
     if (at_ < text_.size()) fail("expected an operator or the end");
@@ -39,8 +47,24 @@ class Reader {
 
  private:
   [[noreturn]] void fail(std::string_view what) const {
-    throw std::invalid_argument(fmt::format("'{}' at column {}: {}", text_, at_ + 1, what));
+    constexpr std::size_t kShown = 60;
+    const std::string shown =
+        text_.size() <= kShown ? std::string{text_} : fmt::format("{}...", text_.substr(0, kShown));
+    throw std::invalid_argument(fmt::format("'{}' at column {}: {}", shown, at_ + 1, what));
   }
+  // One level deeper for as long as it lives: parentheses, min(, max(, a minus.
+  class Deeper {
+   public:
+    explicit Deeper(Reader& r) : r_(r) {
+      if (++r_.depth_ > kMaxDepth) r_.fail(fmt::format("nested deeper than {} levels", kMaxDepth));
+    }
+    ~Deeper() { --r_.depth_; }
+    Deeper(const Deeper&) = delete;
+    Deeper& operator=(const Deeper&) = delete;
+
+   private:
+    Reader& r_;
+  };
   void skip() {
     while (at_ < text_.size() && std::isspace(static_cast<unsigned char>(text_[at_])) != 0) ++at_;
   }
@@ -83,13 +107,17 @@ class Reader {
     }
   }
   NodePtr unary() {
-    if (take('-')) return make(Node::Kind::Neg, {unary()});
+    if (take('-')) {
+      const Deeper deeper{*this};
+      return make(Node::Kind::Neg, {unary()});
+    }
     return atom();
   }
   NodePtr atom() {
     skip();
     if (at_ >= text_.size()) fail("expected a number, a {name} or '('");
     if (take('(')) {
+      const Deeper deeper{*this};
       NodePtr inner = sum();
       if (!take(')')) fail("expected ')'");
       return inner;
@@ -111,6 +139,7 @@ class Reader {
       if (text_.substr(at_, word.size()) != word) continue;
       at_ += word.size();
       if (!take('(')) fail(fmt::format("expected '(' after {}", word));
+      const Deeper deeper{*this};
       std::vector<NodePtr> operands{sum()};
       while (take(',')) operands.push_back(sum());
       if (!take(')')) fail("expected ',' or ')'");
@@ -129,6 +158,7 @@ class Reader {
 
   std::string_view text_;
   std::size_t at_ = 0;
+  int depth_ = 0;
 };
 
 double evaluate_node(const Node& n, const Expression::Lookup& value) {

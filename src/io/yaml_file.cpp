@@ -3,6 +3,8 @@
 #include "io/text_file.hpp"
 
 #include <algorithm>
+#include <map>
+#include <vector>
 #include <fstream>
 #include <sstream>
 
@@ -10,12 +12,62 @@ namespace mba {
 
 YamlFile::YamlFile(std::filesystem::path file) : YamlFile(file, read_text_file(file)) {}
 
+namespace {
+
+// Far more than any of MBA's files holds (a scenario of 10,000 requests is
+// about 100,000), far less than YAML's aliases can make a few hundred bytes
+// stand for ("billion laughs"): every reader may walk the whole tree.
+constexpr std::size_t kMaxNodes = 2'000'000;
+constexpr int kMaxDepth = 200;
+
+// Walks the tree as its readers will, aliases expanded, counting its
+// nodes and refusing a key given twice in one mapping (YAML forbids it;
+// yaml-cpp would keep one of them without a word).
+class TreeCheck {
+ public:
+  explicit TreeCheck(const YamlFile& file) : file_(file) {}
+
+  void walk(const YAML::Node& node, int depth) {
+    if (++nodes_ > kMaxNodes)
+      file_.fail(node, fmt::format("more than {} values, aliases expanded (aliases that stand for more than they "
+                                   "show?)",
+                                   kMaxNodes));
+    if (depth > kMaxDepth) file_.fail(node, fmt::format("nested deeper than {} levels", kMaxDepth));
+    if (node.IsSequence()) {
+      for (const auto& e : node) walk(e, depth + 1);
+    } else if (node.IsMap()) {
+      std::map<std::string, YAML::Mark> keys;
+      for (const auto& e : node) {
+        if (e.first.IsScalar()) {
+          const auto [it, fresh] = keys.try_emplace(e.first.Scalar(), e.first.Mark());
+          if (!fresh)
+            file_.fail(e.first, fmt::format("key '{}' is given twice in this mapping (first at line {})",
+                                            e.first.Scalar(), it->second.line + 1));
+        }
+        walk(e.first, depth + 1);
+        walk(e.second, depth + 1);
+      }
+    }
+  }
+
+ private:
+  const YamlFile& file_;
+  std::size_t nodes_ = 0;
+};
+
+}  // namespace
+
 YamlFile::YamlFile(std::filesystem::path file, std::string_view text) : path_(std::move(file)) {
+  std::vector<YAML::Node> documents;
   try {
-    root_ = YAML::Load(std::string{text});
+    documents = YAML::LoadAll(std::string{text});
   } catch (const YAML::ParserException& e) {
     throw FileError(path_, e.mark.line + 1, e.mark.column + 1, fmt::format("not valid YAML: {}", e.msg));
   }
+  if (documents.size() > 1)
+    fail(documents[1], "a second YAML document ('---'): a file holds one, and the rest would be ignored");
+  if (!documents.empty()) root_ = documents.front();
+  TreeCheck{*this}.walk(root_, 0);
 }
 
 std::filesystem::path YamlFile::resolve(const std::filesystem::path& relative) const {

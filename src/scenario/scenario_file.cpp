@@ -3,7 +3,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <set>
+#include <stdexcept>
 
 #include "application/application.hpp"
 #include "application/application_file.hpp"
@@ -15,17 +17,24 @@ namespace mba {
 
 namespace {
 
+// More values than any part's settings hold: YAML's aliases can make a few
+// hundred bytes stand for billions ("billion laughs").
+constexpr std::size_t kMaxSettingValues = 10'000;
+
 // Reads YAML into JSON for plug-in settings: numbers, booleans and strings
-// keep their kinds.
-nlohmann::json to_json(const YAML::Node& node) {
+// keep their kinds; a number that is not finite stays text, which no
+// setting of a number takes. Throws std::length_error past `left` values.
+nlohmann::json to_json(const YAML::Node& node, std::size_t& left) {
+  if (left == 0) throw std::length_error("too many values");
+  --left;
   if (node.IsMap()) {
     auto object = nlohmann::json::object();
-    for (const auto& e : node) object[e.first.Scalar()] = to_json(e.second);
+    for (const auto& e : node) object[e.first.Scalar()] = to_json(e.second, left);
     return object;
   }
   if (node.IsSequence()) {
     auto array = nlohmann::json::array();
-    for (const auto& e : node) array.push_back(to_json(e));
+    for (const auto& e : node) array.push_back(to_json(e, left));
     return array;
   }
   if (!node.IsScalar()) return nullptr;
@@ -40,7 +49,7 @@ nlohmann::json to_json(const YAML::Node& node) {
   try {
     std::size_t used = 0;
     const double d = std::stod(s, &used);
-    if (used == s.size()) return d;
+    if (used == s.size() && std::isfinite(d)) return d;
   } catch (const std::exception&) {
   }
   if (s == "true" || s == "yes" || s == "on") return true;
@@ -188,7 +197,7 @@ class ScenarioReader {
         (void)file_.as<double>(e.second, key, "a number (higher is kept first)");
       }
     }
-    s.planner = to_json(node);
+    s.planner = settings_json(node, "planner");
     for (const auto& setting : node) note_place(s, "planner." + setting.first.Scalar(), setting.first);
     s.planner_enabled = file_.get_or<bool>(node, "enabled", false, "true or false");
     const auto engine = file_.get_or<std::string>(node, "engine", "builtin", "an engine's name");
@@ -437,7 +446,17 @@ class ScenarioReader {
       if (part.second.IsMap())
         for (const auto& setting : part.second) note_place(s, name + "." + setting.first.Scalar(), setting.first);
     }
-    return to_json(node);
+    return settings_json(node, what);
+  }
+
+  nlohmann::json settings_json(const YAML::Node& node, std::string_view what) const {
+    std::size_t left = kMaxSettingValues;
+    try {
+      return to_json(node, left);
+    } catch (const std::length_error&) {
+      file_.fail(node, fmt::format("{}: more than {} values (aliases that stand for more than they show?)", what,
+                                   kMaxSettingValues));
+    }
   }
 
   static void note_place(ScenarioSpec& s, const std::string& name, const YAML::Node& at) {

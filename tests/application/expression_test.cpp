@@ -36,6 +36,37 @@ TEST(Expression, BadTextIsRefusedWithItsColumn) {
   }
 }
 
+// Hostile formulas are refused, never followed down until the stack ends.
+TEST(Expression, NestingAndLengthHaveLimitsThatAFormulaNeverMeets) {
+  const auto refusal = [](const std::string& text) -> std::string {
+    try {
+      (void)Expression::parse(text);
+    } catch (const std::invalid_argument& e) {
+      return e.what();
+    }
+    return "accepted";
+  };
+  const auto nested = [](int depth, const std::string& open, const std::string& close) {
+    std::string text;
+    for (int i = 0; i < depth; ++i) text += open;
+    text += "1";
+    for (int i = 0; i < depth; ++i) text += close;
+    return text;
+  };
+  EXPECT_DOUBLE_EQ(Expression::parse(nested(64, "(", ")")).evaluate(values), 1.0);
+  EXPECT_THAT(refusal(nested(65, "(", ")")), ::testing::HasSubstr("nested deeper than 64 levels"));
+  EXPECT_THAT(refusal(nested(65, "max(0, ", ")")), ::testing::HasSubstr("nested deeper than 64 levels"));
+  EXPECT_THAT(refusal(nested(65, "-", "")), ::testing::HasSubstr("nested deeper than 64 levels"));
+  const std::string deep = nested(20'000, "(", ")");
+  const std::string why = refusal(deep);
+  EXPECT_THAT(why, ::testing::HasSubstr("longer than 4096 characters"));
+  EXPECT_LT(why.size(), 200U) << "the message shows the formula's beginning, not all of it";
+  // A chain of 2,000 additions is as long as allowed and still evaluates.
+  std::string chain = "1";
+  for (int i = 0; i < 2'000; ++i) chain += "+1";
+  EXPECT_DOUBLE_EQ(Expression::parse(chain).evaluate(values), 2'001.0);
+}
+
 TEST(Expression, AnUnknownNameIsAnError) {
   EXPECT_THROW((void)Expression::parse("{later}").evaluate(values), std::out_of_range);
 }

@@ -1,3 +1,4 @@
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -53,6 +54,26 @@ TEST(YamlFile, RefusesMissingFilesAndBadSyntax) {
   const auto path = write("syntax.yaml", "a: [1, 2\nb: 3\n");
   EXPECT_NE(error_of([&] { YamlFile{path}; }).find(path.string() + ":"), std::string::npos);
   EXPECT_NE(error_of([&] { YamlFile{path}; }).find("not valid YAML"), std::string::npos);
+}
+
+TEST(YamlFile, RefusesAKeyGivenTwiceASecondDocumentAndAliasesThatExpandWithoutEnd) {
+  const auto twice = write("twice.yaml", "a: 1\nb:\n  c: 2\n  c: 3\n");
+  EXPECT_EQ(error_of([&] { YamlFile{twice}; }),
+            twice.string() + ":4:3: key 'c' is given twice in this mapping (first at line 3)");
+  const auto two = write("two.yaml", "a: 1\n---\na: 2\n");
+  EXPECT_NE(error_of([&] { YamlFile{two}; }).find(two.string() + ":3:1: a second YAML document"), std::string::npos);
+  // "Billion laughs": 9 levels of 9 aliases each, 387 million values in 300 bytes.
+  std::string bomb = "l0: &l0 [x, x, x, x, x, x, x, x, x]\n";
+  for (int i = 1; i <= 9; ++i) {
+    bomb += fmt::format("l{}: &l{} [", i, i);
+    for (int k = 0; k < 9; ++k) bomb += fmt::format("{}*l{}", k == 0 ? "" : ", ", i - 1);
+    bomb += "]\n";
+  }
+  const auto laughs = write("laughs.yaml", bomb);
+  EXPECT_NE(error_of([&] { YamlFile{laughs}; }).find("more than 2000000 values, aliases expanded"), std::string::npos);
+  // Aliases that stand for little are YAML as usual.
+  const YamlFile shared{write("shared.yaml", "a: &a {x: 1}\nb: *a\n")};
+  EXPECT_EQ(shared.get<int>(shared.root()["b"], "x", "a number"), 1);
 }
 
 TEST(YamlFile, ResolvesPathsRelativeToItsFolder) {

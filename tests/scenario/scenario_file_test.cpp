@@ -120,6 +120,11 @@ TEST_F(ScenarioFiles, RefusesEachKindOfBadFileWithItsLine) {
       {"planner: {constants: {nope: 1}}\n", "constants: the application paper has no constant 'nope'"},
       {"planner: {guard_early: soon}\n", "guard_early: expected a number"},
       {"requests:\n  - {at: 10, deliver: {from: p3, to: p8, priority: high}}\n", "priority: expected a number"},
+      {"behaviors:\n  Goto: {speed: 1}\n  Goto: {speed: 2}\n", ":5:3: key 'Goto' is given twice in this mapping"},
+      {"behaviors:\n  Goto: {path: &p [0, 0, 0, 0, 0, 0, 0, 0, 0, 0]}\n  Wander: {a: &q [*p, *p, *p, *p, *p, *p, *p, "
+       "*p, *p, *p], b: &r [*q, *q, *q, *q, *q, *q, *q, *q, *q, *q], c: [*r, *r, *r, *r, *r, *r, *r, *r, *r, *r, "
+       "*r]}\n",
+       ":4:3: behaviors: more than 10000 values (aliases that stand for more than they show?)"},
   };
   for (const auto& [body, message] : cases) {
     const std::string error = error_of(body);
