@@ -490,7 +490,7 @@ Application load_application(const std::filesystem::path& file, std::string_view
 }
 
 Application load_application(const std::filesystem::path& file) {
-  return load_application(file, read_text_file(file), read_text_file);
+  return load_application(file, read_text_file(file), [](const std::filesystem::path& p) { return read_text_file(p); });
 }
 
 }  // namespace mba::app

@@ -15,6 +15,6 @@ std::string locate(const std::filesystem::path& file, int line, int column, cons
 }  // namespace
 
 FileError::FileError(const std::filesystem::path& file, int line, int column, const std::string& message)
-    : std::runtime_error(locate(file, line, column, message)), file_(file), line_(line) {}
+    : std::runtime_error(locate(file, line, column, message)), file_(file), line_(line), reason_(message) {}
 
 }  // namespace mba

@@ -15,10 +15,13 @@ class FileError : public std::runtime_error {
 
   [[nodiscard]] const std::filesystem::path& file() const { return file_; }
   [[nodiscard]] int line() const { return line_; }
+  // What is wrong, without where.
+  [[nodiscard]] const std::string& reason() const { return reason_; }
 
  private:
   std::filesystem::path file_;
   int line_;
+  std::string reason_;
 };
 
 }  // namespace mba

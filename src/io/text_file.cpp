@@ -1,18 +1,37 @@
 #include "io/text_file.hpp"
 
+#include <fmt/format.h>
+
 #include <fstream>
-#include <sstream>
+#include <system_error>
 
 #include "io/file_error.hpp"
 
 namespace mba {
 
-std::string read_text_file(const std::filesystem::path& path) {
-  std::ifstream in(path);
+void require_regular_file(const std::filesystem::path& path) {
+  std::error_code error;
+  const auto status = std::filesystem::status(path, error);
+  if (error || !std::filesystem::exists(status)) throw FileError(path, "cannot open the file");
+  if (!std::filesystem::is_regular_file(status))
+    throw FileError(path, std::filesystem::is_directory(status)
+                              ? "a folder, where a file was expected"
+                              : "not a regular file (a device or a pipe): MBA reads inputs from files only");
+}
+
+std::string read_text_file(const std::filesystem::path& path, std::size_t max_bytes) {
+  require_regular_file(path);
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw FileError(path, "cannot open the file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
+  // Read one byte more than allowed: the file may have grown since asked.
+  std::string text(max_bytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  if (text.size() > max_bytes)
+    throw FileError(path, max_bytes % (std::size_t{1} << 20) == 0
+                              ? fmt::format("larger than {} MiB: not an input MBA reads", max_bytes >> 20)
+                              : fmt::format("larger than {} bytes: not an input MBA reads", max_bytes));
+  return text;
 }
 
 }  // namespace mba

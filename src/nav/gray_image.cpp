@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "io/file_error.hpp"
+#include "io/text_file.hpp"
 
 namespace mba::nav {
 
@@ -138,6 +139,7 @@ GrayImage read_png(const std::filesystem::path& file) {
 
 GrayImage read_gray_image(const std::filesystem::path& file) {
   if (!std::filesystem::exists(file)) throw FileError(file, "the image file does not exist");
+  require_regular_file(file);
   return has_png_extension(file) ? read_png(file) : read_pgm(file);
 }
 

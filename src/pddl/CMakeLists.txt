@@ -1,1 +1,1 @@
-mba_add_module(NAME pddl LIBS fmt::fmt)
+mba_add_module(NAME pddl DEPENDS io LIBS fmt::fmt)

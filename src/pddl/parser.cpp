@@ -9,6 +9,8 @@
 #include <set>
 #include <sstream>
 
+#include "io/file_error.hpp"
+#include "io/text_file.hpp"
 #include "pddl/number.hpp"
 #include "pddl/sexpr.hpp"
 #include "pddl/syntax_error.hpp"
@@ -764,11 +766,11 @@ Problem parse_problem(std::string_view text, const std::string& file, const Doma
 }
 
 std::string read_text_file(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw SyntaxError(path.string(), 0, 0, "cannot open the file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  try {
+    return mba::read_text_file(path);
+  } catch (const FileError& e) {
+    throw SyntaxError(path.string(), 0, 0, e.reason());
+  }
 }
 
 Domain load_domain(const std::filesystem::path& path) { return parse_domain(read_text_file(path), path.string()); }

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "io/text_file.hpp"
 #include "io/yaml_file.hpp"
 #include "temp_dir.hpp"
 
@@ -74,6 +75,19 @@ TEST(YamlFile, RefusesAKeyGivenTwiceASecondDocumentAndAliasesThatExpandWithoutEn
   // Aliases that stand for little are YAML as usual.
   const YamlFile shared{write("shared.yaml", "a: &a {x: 1}\nb: *a\n")};
   EXPECT_EQ(shared.get<int>(shared.root()["b"], "x", "a number"), 1);
+}
+
+TEST(TextFile, ReadsOnlyRegularFilesAndNoMoreThanItsLimit) {
+  EXPECT_EQ(error_of([] { (void)read_text_file("/dev/zero"); }),
+            "/dev/zero: not a regular file (a device or a pipe): MBA reads inputs from files only");
+  EXPECT_EQ(error_of([] { (void)read_text_file(folder().path()); }),
+            folder().path().string() + ": a folder, where a file was expected");
+  const auto eleven = write("eleven.txt", "0123456789\n");
+  EXPECT_EQ(read_text_file(eleven, 11), "0123456789\n");
+  EXPECT_EQ(error_of([&] { (void)read_text_file(eleven, 10); }),
+            eleven.string() + ": larger than 10 bytes: not an input MBA reads");
+  EXPECT_EQ(error_of([] { YamlFile{"/dev/zero"}; }),
+            "/dev/zero: not a regular file (a device or a pipe): MBA reads inputs from files only");
 }
 
 TEST(YamlFile, ResolvesPathsRelativeToItsFolder) {
