@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "number_checks.hpp"
 #include "core/behavior_layer.hpp"
 #include "core/motivation_host.hpp"
 #include "core/simulated_scheduler.hpp"
@@ -99,7 +100,7 @@ void add_demo_command(CLI::App& app, int& exit_status) {
   CLI::App* demo = app.add_subcommand("demo", "Run a small demo of the MBA core: a point robot in an empty room");
   demo->add_option("--duration", options->duration_s, "Simulated seconds to run")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(finite_between(0.001, kMaxMissionSeconds));
   demo->add_option("--out", options->out, "Folder for trace.txt and events.jsonl")->capture_default_str();
   demo->add_flag("--quiet", options->quiet, "Do not print the trace as it goes");
   demo->callback([options, &exit_status] { exit_status = run_demo(*options); });

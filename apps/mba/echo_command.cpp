@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "number_checks.hpp"
 #include "net/dds_error.hpp"
 #include "net/message_yaml.hpp"
 #include "net/participant.hpp"
@@ -142,7 +143,7 @@ void add_echo_command(CLI::App& app, int& exit_status) {
   cmd->add_option("TOPIC", o->topic, "One of the topics below (cmd_vel, scan, mba/decision ...)")->required();
   cmd->add_option("--count", o->count, "Exit after this many messages")->check(CLI::PositiveNumber);
   cmd->add_option("--timeout", o->timeout, "Give up after this many seconds (exit 1 if the messages did not come)")
-      ->check(CLI::PositiveNumber);
+      ->check(finite_between(0.001, 86'400));
   cmd->add_flag("--best-effort", o->best_effort,
                 "Listen best effort and volatile, to hear publishers with any QoS (the first messages may be missed)");
   add_network_options(*cmd, o->network);

@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "commands.hpp"
+#include "number_checks.hpp"
 #include "pddl/ground_task.hpp"
 #include "pddl/parser.hpp"
 #include "pddl/syntax_error.hpp"
@@ -123,7 +124,7 @@ void add_plan_command(CLI::App& app, int& exit_status) {
   cmd->add_option("problem", o->problem, "PDDL problem file")->required();
   cmd->add_option("--timeout", o->timeout, "seconds the planner may take")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(finite_between(0.001, 86'400));
   cmd->add_option("--planner", o->planner,
                   "builtin, external (with --command), or a preset: " + planner::external_preset_names())
       ->capture_default_str();
@@ -155,7 +156,7 @@ void add_plan_command(CLI::App& app, int& exit_status) {
   val->add_option("plan", v->plan, "plan in IPC format, e.g. 0.000: (goto r p1 p3) [20.000]")->required();
   val->add_option("--tolerance", v->tolerance, "seconds within which happenings are simultaneous (VAL's default)")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(finite_between(1e-9, 1));
   val->footer(
       "Prints 'valid' with the makespan and metric, or the first violation with its plan line.\n"
       "Exit status: 0 valid; 1 invalid; 2 bad input.");

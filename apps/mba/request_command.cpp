@@ -15,6 +15,7 @@
 
 #include "bridge/request_messages.hpp"
 #include "commands.hpp"
+#include "number_checks.hpp"
 #include "geometry/mission_time.hpp"
 #include "net/dds_error.hpp"
 #include "net/fields.hpp"
@@ -56,7 +57,7 @@ std::unique_ptr<CLI::App> make_parser(RequestCommandOptions& o) {
   app->fallthrough();  // --domain, --timeout ... may come after the kind too
   add_network_options(*app, o.network);
   app->add_option("--timeout", o.timeout, "Seconds to wait for an MBA to answer (default 5)")
-      ->check(CLI::PositiveNumber);
+      ->check(finite_between(0.001, 86'400));
   const auto id = [&o](CLI::App* kind) {
     kind->add_option("--id", o.id, "The request's id, for its answer and a later cancel (default: one is made)");
   };

@@ -7,11 +7,13 @@
 namespace mba::behaviors {
 
 Avoid::Avoid(Settings& s)
-    : half_width_(s.number("half_width", 0.29, "metres either side of the robot's axis that count as in its way")),
-      slow_distance_(s.number("slow_distance", 0.7, "metres: an obstacle nearer than this slows the robot")),
-      stop_distance_(s.number("stop_distance", 0.3, "metres: an obstacle nearer than this stops it and it turns")),
-      max_speed_(s.number("max_speed", 0.5, "m/s: its speed with nothing in the way")),
-      turn_speed_(s.number("turn_speed", 0.8, "rad/s it turns away at")) {}
+    : half_width_(
+          s.number("half_width", 0.29, {0, 10}, "metres either side of the robot's axis that count as in its way")),
+      slow_distance_(s.number("slow_distance", 0.7, {0, 10}, "metres: an obstacle nearer than this slows the robot")),
+      stop_distance_(
+          s.number("stop_distance", 0.3, {0, 10}, "metres: an obstacle nearer than this stops it and it turns")),
+      max_speed_(s.number("max_speed", 0.5, {0.01, 10}, "m/s: its speed with nothing in the way")),
+      turn_speed_(s.number("turn_speed", 0.8, {0.01, 10}, "rad/s it turns away at")) {}
 
 BehaviorOutput Avoid::compute(const Percepts& p, TimePoint) {
   BehaviorOutput out;

@@ -9,16 +9,18 @@
 namespace mba::behaviors {
 
 GotoPoint::GotoPoint(Settings& s)
-    : max_speed_(s.number("max_speed", 0.5, "m/s: the robot's top speed")),
-      max_turn_(s.number("max_turn", 1.2, "rad/s: its fastest turn")),
-      turn_gain_(s.number("turn_gain", 2.0, "rad/s of turn per radian off the heading to the target")),
+    : max_speed_(s.number("max_speed", 0.5, {0.01, 10}, "m/s: the robot's top speed")),
+      max_turn_(s.number("max_turn", 1.2, {0.01, 10}, "rad/s: its fastest turn")),
+      turn_gain_(s.number("turn_gain", 2.0, {0, 100}, "rad/s of turn per radian off the heading to the target")),
       default_tolerance_(
-          s.number("tolerance", 0.25, "metres: how near the target counts as there, unless the task says")),
-      slow_radius_(s.number("slow_radius", 0.6, "metres from the target where it starts slowing down")),
-      stuck_time_(seconds(s.number("stuck_seconds", 8.0, "seconds of little progress after which the Goto fails"))),
-      stuck_distance_(s.number("stuck_distance", 0.15, "metres: less progress than this over stuck_seconds is stuck")),
-      keep_away_(s.number("keep_away", 0.6, "metres: walls nearer than this push the heading away")),
-      repulsion_(s.number("repulsion", 1.0, "how strongly near walls push the heading away")) {}
+          s.number("tolerance", 0.25, {0.01, 10}, "metres: how near the target counts as there, unless the task says")),
+      slow_radius_(s.number("slow_radius", 0.6, {0, 10}, "metres from the target where it starts slowing down")),
+      stuck_time_(seconds(
+          s.number("stuck_seconds", 8.0, {0.1, 3600}, "seconds of little progress after which the Goto fails"))),
+      stuck_distance_(
+          s.number("stuck_distance", 0.15, {0, 10}, "metres: less progress than this over stuck_seconds is stuck")),
+      keep_away_(s.number("keep_away", 0.6, {0, 10}, "metres: walls nearer than this push the heading away")),
+      repulsion_(s.number("repulsion", 1.0, {0, 100}, "how strongly near walls push the heading away")) {}
 
 void GotoPoint::activate(const Parameters& params) {
   if (const Vec2* t = params.get<Vec2>("target")) target_ = *t;

@@ -2,7 +2,7 @@
 
 namespace mba::behaviors {
 
-Move::Move(Settings& s) : speed_(s.number("speed", 0.3, "m/s forward")) {}
+Move::Move(Settings& s) : speed_(s.number("speed", 0.3, {0.01, 10}, "m/s forward")) {}
 
 BehaviorOutput Move::compute(const Percepts&, TimePoint) { return {MotorCommand{speed_, 0.0}, {}, {}}; }
 

@@ -7,11 +7,11 @@
 namespace mba::behaviors {
 
 Wander::Wander(Settings& s)
-    : speed_(s.number("speed", 0.3, "m/s forward")),
-      max_turn_(s.number("max_turn", 0.6, "rad/s: its sharpest random turn")),
-      interval_(seconds(s.number("turn_interval", 4.0, "seconds between new random headings"))),
-      look_ahead_(s.number("look_ahead", 1.5, "metres ahead it keeps clear, turning towards open space")),
-      half_width_(s.number("half_width", 0.4, "metres either side of its axis it keeps clear")),
+    : speed_(s.number("speed", 0.3, {0.01, 10}, "m/s forward")),
+      max_turn_(s.number("max_turn", 0.6, {0.01, 10}, "rad/s: its sharpest random turn")),
+      interval_(seconds(s.number("turn_interval", 4.0, {0.01, 3600}, "seconds between new random headings"))),
+      look_ahead_(s.number("look_ahead", 1.5, {0, 100}, "metres ahead it keeps clear, turning towards open space")),
+      half_width_(s.number("half_width", 0.4, {0, 10}, "metres either side of its axis it keeps clear")),
       rng_(s.natural("seed", 1, "its random turns' seed (a run gives its own)")) {}
 
 BehaviorOutput Wander::compute(const Percepts& p, TimePoint now) {

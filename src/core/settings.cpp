@@ -45,6 +45,13 @@ double Settings::number(std::string_view name, double fallback, std::string_view
   return read(name, "number", "a number", fallback, help, [](const nlohmann::json& v) { return v.is_number(); });
 }
 
+double Settings::number(std::string_view name, double fallback, Range range, std::string_view help) {
+  const std::string kind = fmt::format("number from {:g} to {:g}", range.min, range.max);
+  return read(name, kind, "a " + kind, fallback, help, [&](const nlohmann::json& v) {
+    return v.is_number() && v.get<double>() >= range.min && v.get<double>() <= range.max;
+  });
+}
+
 std::int64_t Settings::whole(std::string_view name, std::int64_t fallback, std::string_view help) {
   return read(name, "whole number", "a whole number", fallback, help,
               [](const nlohmann::json& v) { return v.is_number_integer(); });

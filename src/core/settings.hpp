@@ -49,6 +49,14 @@ class Settings {
   Settings(std::string part, nlohmann::json given, nlohmann::json offered = nullptr);
 
   double number(std::string_view name, double fallback, std::string_view help);
+  // A number that must lie in [min, max]: the bounds are declared with it
+  // (`mba settings` shows them) and a value outside is refused, so that
+  // no period of 0, speed below 0 or limit of 1e308 gets into a part.
+  struct Range {
+    double min;
+    double max;
+  };
+  double number(std::string_view name, double fallback, Range range, std::string_view help);
   std::int64_t whole(std::string_view name, std::int64_t fallback, std::string_view help);
   // A whole number from 0 up (a seed).
   std::uint64_t natural(std::string_view name, std::uint64_t fallback, std::string_view help);

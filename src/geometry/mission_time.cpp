@@ -3,10 +3,15 @@
 #include <fmt/format.h>
 #include <charconv>
 #include <cmath>
+#include <stdexcept>
 
 namespace mba {
 
-Duration seconds(double s) { return Duration{static_cast<Duration::rep>(std::llround(s * 1e6))}; }
+Duration seconds(double s) {
+  constexpr double kLimit = 1000.0 * kMaxMissionSeconds;
+  if (!(std::abs(s) <= kLimit)) throw std::out_of_range(fmt::format("{} s: not a time MBA can hold", s));
+  return Duration{static_cast<Duration::rep>(std::llround(s * 1e6))};
+}
 
 double to_seconds(Duration d) { return static_cast<double>(d.count()) / 1e6; }
 
@@ -28,7 +33,8 @@ std::optional<double> parse_non_negative(std::string_view text) {
   double value = 0.0;
   const auto* end = text.data() + text.size();
   const auto [ptr, ec] = std::from_chars(text.data(), end, value);
-  if (ec != std::errc{} || ptr != end || !std::isfinite(value) || value < 0.0) return std::nullopt;
+  if (ec != std::errc{} || ptr != end || !std::isfinite(value) || value < 0.0 || value > kMaxMissionSeconds)
+    return std::nullopt;
   return value;
 }
 
@@ -45,7 +51,7 @@ std::optional<TimePoint> parse_mission_time(std::string_view text) {
   const auto secs = parse_non_negative(text.substr(colon + 1));
   const bool whole_minutes =
       minutes && *minutes == std::floor(*minutes) && minutes_text.find('.') == std::string_view::npos;
-  if (!whole_minutes || !secs || *secs >= 60.0) return std::nullopt;
+  if (!whole_minutes || !secs || *secs >= 60.0 || *minutes * 60.0 + *secs > kMaxMissionSeconds) return std::nullopt;
   return at_seconds(*minutes * 60.0 + *secs);
 }
 

@@ -25,6 +25,12 @@ using TimePoint = MissionEpoch::time_point;
 
 [[nodiscard]] constexpr TimePoint mission_start() { return TimePoint{Duration{0}}; }
 
+// The longest time or duration MBA reads (about 31 years): far past any
+// mission, far inside what microseconds in 64 bits hold (292,000 years).
+inline constexpr double kMaxMissionSeconds = 1e9;
+
+// Throws std::out_of_range for a value that is not finite or lies beyond
+// 1000 x kMaxMissionSeconds either way: converted, it would wrap.
 [[nodiscard]] Duration seconds(double s);
 [[nodiscard]] double to_seconds(Duration d);
 [[nodiscard]] double to_seconds(TimePoint t);
@@ -35,7 +41,8 @@ using TimePoint = MissionEpoch::time_point;
 [[nodiscard]] std::string format_mm_ss(TimePoint t);
 
 // Reads "mm:ss", "m:ss.s" or plain seconds ("200", "12.5"). Returns nothing
-// when the text is neither, or when seconds are not in [0, 60).
+// when the text is neither, when seconds are not in [0, 60), or when the
+// time is past kMaxMissionSeconds.
 [[nodiscard]] std::optional<TimePoint> parse_mission_time(std::string_view text);
 
 }  // namespace mba

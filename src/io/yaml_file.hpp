@@ -3,10 +3,12 @@
 #include <yaml-cpp/yaml.h>
 
 #include <fmt/format.h>
+#include <cmath>
 #include <filesystem>
 #include <initializer_list>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <vector>
 
 #include "io/file_error.hpp"
@@ -53,11 +55,17 @@ class YamlFile {
     return as<T>(node, key, expected);
   }
 
+  // A number is finite: NaN and infinity (.nan, .inf) are no value any
+  // setting takes, and would come out far from where they were written.
   template <class T>
   [[nodiscard]] T as(const YAML::Node& node, std::string_view what, std::string_view expected) const {
     if (!node.IsScalar()) fail(node, fmt::format("{}: expected {}", what, expected));
     try {
-      return node.as<T>();
+      T value = node.as<T>();
+      if constexpr (std::is_floating_point_v<T>) {
+        if (!std::isfinite(value)) throw YAML::Exception(node.Mark(), "not finite");
+      }
+      return value;
     } catch (const YAML::Exception&) {
       fail(node, fmt::format("{}: expected {}, got '{}'", what, expected, node.Scalar()));
     }

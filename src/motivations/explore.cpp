@@ -7,7 +7,7 @@ namespace mba {
 
 Explore::Explore(Settings& s)
     : localize_(s.flag("localize", true, "asks for Localize too")),
-      period_(seconds(s.number("period", 0.5, "seconds between its ticks"))) {}
+      period_(seconds(s.number("period", 0.5, {0.01, 3600}, "seconds between its ticks"))) {}
 
 void Explore::start(MotivationContext& c) {
   c.recommend(c.submit(std::string{tasks::kExplore}), Recommendation::Recommend);

@@ -10,13 +10,14 @@ namespace mba {
 
 Navigate::Navigate(const WorldModel& world, Settings& s)
     : world_(world),
-      leg_tolerance_(s.number("leg_tolerance", 0.35, "metres: how near a leg's end counts as reached")),
-      wall_penalty_(s.number("wall_penalty", 2.0, "how much paths keep away from walls (0: shortest)")),
+      leg_tolerance_(s.number("leg_tolerance", 0.35, {0.01, 10}, "metres: how near a leg's end counts as reached")),
+      wall_penalty_(s.number("wall_penalty", 2.0, {0, 100}, "how much paths keep away from walls (0: shortest)")),
       max_replans_(static_cast<int>(s.whole("max_replans", 6, "failed legs before the journey fails"))),
-      obstacle_range_(s.number("obstacle_range", 4.0, "metres: what the laser sees nearer is planned around")),
+      obstacle_range_(
+          s.number("obstacle_range", 4.0, {0, 100}, "metres: what the laser sees nearer is planned around")),
       smoothing_max_cost_(static_cast<float>(
-          s.number("smoothing_max_cost", 0.7, "a smoothed path may cross cells of inflation up to this cost"))),
-      period_(seconds(s.number("period", 0.2, "seconds between its ticks"))) {}
+          s.number("smoothing_max_cost", 0.7, {0, 1}, "a smoothed path may cross cells of inflation up to this cost"))),
+      period_(seconds(s.number("period", 0.2, {0.01, 3600}, "seconds between its ticks"))) {}
 
 std::optional<std::vector<Vec2>> Navigate::plan(const MotivationContext& c, Vec2 to, bool avoid_seen) {
   const nav::CostMap* costs = &world_.costs;

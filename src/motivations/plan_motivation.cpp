@@ -23,9 +23,9 @@ bool same_times(const reactive::ProblemPart& a, const reactive::ProblemPart& b) 
 
 reactive::EngineOptions engine_options(Settings& s) {
   reactive::EngineOptions o;
-  o.timeout_margin = s.number("timeout_margin", o.timeout_margin,
+  o.timeout_margin = s.number("timeout_margin", o.timeout_margin, {0, 100},
                               "an action running longer than planned x (1 + margin) + slack has timed out");
-  o.timeout_slack = s.number("timeout_slack", o.timeout_slack, "seconds: see timeout_margin");
+  o.timeout_slack = s.number("timeout_slack", o.timeout_slack, {0, 86400}, "seconds: see timeout_margin");
   const nlohmann::json latency = s.value("latency", "seconds or \"measured\"",
                                          "the planner's latency in simulated time (default 1), or its CPU time");
   if (latency.is_string()) {
@@ -37,18 +37,16 @@ reactive::EngineOptions engine_options(Settings& s) {
   } else if (!latency.is_null()) {
     throw SettingError(s.part(), "latency", "planner latency: expected seconds or \"measured\"");
   }
-  o.time_limit =
-      std::chrono::milliseconds(static_cast<long>(1000.0 * s.number("time_limit", 5.0, "seconds a call may take (real time: simulated calls keep to max_expansions)")));
-  o.max_expansions =
-      static_cast<std::size_t>(s.whole("max_expansions", static_cast<std::int64_t>(o.max_expansions),
-                                       "the built-in planner's states per call: the same plan anywhere"));
+  o.time_limit = std::chrono::milliseconds(static_cast<long>(
+      1000.0 * s.number("time_limit", 5.0, {0.001, 86400},
+                        "seconds a call may take (real time: simulated calls keep to max_expansions)")));
+  o.max_expansions = static_cast<std::size_t>(
+      s.natural("max_expansions", o.max_expansions, "the built-in planner's states per call: the same plan anywhere"));
   o.choice_states = static_cast<std::size_t>(
       s.natural("choice_states", o.choice_states,
                 "the built-in planner's generated states all the checks of one choice of goals may take; 0: no bound"));
-  const double choice_seconds =
-      s.number("choice_time_limit", 15.0, "seconds all the checks of one choice may take (real time); 0: none");
-  if (!(choice_seconds >= 0.0 && choice_seconds <= 86'400.0))
-    throw SettingError(s.part(), "choice_time_limit", "expected seconds from 0 to 86400");
+  const double choice_seconds = s.number("choice_time_limit", 15.0, {0, 86400},
+                                         "seconds all the checks of one choice may take (real time); 0: none");
   o.choice_time_limit = std::chrono::milliseconds(static_cast<long>(1000.0 * choice_seconds));
   o.threaded = s.flag("threaded", false, "calls on a thread of their own (real-time runs)");
   o.anytime = s.flag("anytime", true, "after a first plan, look for a better one for the same goals");
@@ -79,23 +77,24 @@ std::map<std::string, double, std::less<>> priorities_of(const app::Application&
 PlanMotivation::PlanMotivation(const WorldModel& world, Settings& s, const planner::EngineRegistry* engines)
     : world_(world),
       app_(world.application),
-      period_(seconds(s.number("period", 1.0, "seconds between its ticks"))),
+      period_(seconds(s.number("period", 1.0, {0.01, 3600}, "seconds between its ticks"))),
       enabled_(s.flag("enabled", false, "Plan on at the start (requests switch it on and off later)")),
-      speed_(s.number("speed", 0.4, "m/s: the average speed plans assume")),
+      speed_(s.number("speed", 0.4, {0.01, 10}, "m/s: the average speed plans assume")),
       constants_(app::constants_with(app_, s)) {
   // Every setting is read, and so declared, before anything depends on
   // the application having a planning model.
   speeds_ = app::PlanningSpeeds{
-      speed_, s.number("top_speed", 0.5, "m/s: a goal is given up only when not even this speed reaches it"),
-      s.number("leg_overhead", 1.0, "metres added to every leg, so that plans go straight")};
+      speed_,
+      s.number("top_speed", 0.5, {0.01, 10}, "m/s: a goal is given up only when not even this speed reaches it"),
+      s.number("leg_overhead", 1.0, {0, 1000}, "metres added to every leg, so that plans go straight")};
   auto priorities = priorities_of(app_, s);
   const planner::PlannerChoice choice{
       s.text("engine", "builtin", "builtin, external (with command), a preset (popf, optic, lpg-td, tfd) or remote"),
       s.text("command", "", "an external planner's command, with {domain}, {problem} and {plan}"),
       s.optional_number("separation", "an external planner's gap between dependent happenings, seconds")};
   const reactive::EngineOptions options = engine_options(s);
-  stand_still_limit_ =
-      s.number("stand_still", stand_still_limit_, "seconds still away from every task before a plan counts as stalled");
+  stand_still_limit_ = s.number("stand_still", stand_still_limit_, {1, 86400},
+                                "seconds still away from every task before a plan counts as stalled");
   if (!app_.planning) {
     if (enabled_)
       throw std::invalid_argument(

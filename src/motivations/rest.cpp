@@ -38,8 +38,8 @@ Duration RestMotivation::stay_seconds(const app::Stage& stage) const {
 RestMotivation::RestMotivation(const WorldModel& world, Settings& s)
     : world_(world),
       constants_(app::constants_with(world.application, s)),
-      full_battery_(s.number("full_battery", 0.95, "a charge ends at this battery")),
-      period_(seconds(s.number("period", 0.2, "seconds between its ticks"))) {}
+      full_battery_(s.number("full_battery", 0.95, {0, 1}, "a charge ends at this battery")),
+      period_(seconds(s.number("period", 0.2, {0.01, 3600}, "seconds between its ticks"))) {}
 
 const app::Stage* RestMotivation::stage_of(const Task& task) const {
   const app::TaskType* type = world_.type_of(task);

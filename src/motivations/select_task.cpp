@@ -8,7 +8,7 @@
 namespace mba {
 
 SelectTask::SelectTask(const WorldModel& world, Settings& s)
-    : world_(world), period_(seconds(s.number("period", 1.0, "seconds between its ticks"))) {}
+    : world_(world), period_(seconds(s.number("period", 1.0, {0.01, 3600}, "seconds between its ticks"))) {}
 
 bool SelectTask::rational_journey_under_way(const MotivationContext& c) const {
   const TaskWorkspace& dtw = c.workspace();

@@ -7,10 +7,10 @@ namespace mba {
 
 Survive::Survive(Settings& s, const WorldModel* world)
     : world_(world),
-      low_battery_(s.number("low_battery", 0.25, "a Recharge below this battery, wherever the robot is")),
-      dock_margin_(s.number("dock_margin", 0.5, "the way to the dock's drain is counted 1 + this times")),
-      dock_reserve_(s.number("dock_reserve", 0.05, "battery left on arrival at the dock")),
-      period_(seconds(s.number("period", 0.5, "seconds between its ticks"))) {}
+      low_battery_(s.number("low_battery", 0.25, {0, 1}, "a Recharge below this battery, wherever the robot is")),
+      dock_margin_(s.number("dock_margin", 0.5, {0, 10}, "the way to the dock's drain is counted 1 + this times")),
+      dock_reserve_(s.number("dock_reserve", 0.05, {0, 1}, "battery left on arrival at the dock")),
+      period_(seconds(s.number("period", 0.5, {0.01, 3600}, "seconds between its ticks"))) {}
 
 Survive::~Survive() = default;
 

@@ -111,7 +111,9 @@ class ScenarioReader {
 
   Duration seconds_of(const YAML::Node& node, const std::string& what) const {
     const double s = file_.as<double>(node, what, "a positive number of seconds");
-    if (!(s > 0.0)) file_.fail(node, fmt::format("{}: expected a positive number of seconds", what));
+    if (!(s > 0.0 && s <= kMaxMissionSeconds))
+      file_.fail(node, fmt::format("{}: expected a positive number of seconds up to {:g}, got {}", what,
+                                   kMaxMissionSeconds, node.Scalar()));
     return seconds(s);
   }
 

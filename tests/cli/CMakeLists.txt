@@ -131,6 +131,20 @@ add_test(NAME cli.plan_no_polish_external COMMAND ${CMAKE_COMMAND} -DCOMMAND=${_
                                        -DARGS=plan\;${_domain}\;${_examples}/small.pddl\;--planner\;popf\;--no-polish
                                        -P ${CMAKE_CURRENT_SOURCE_DIR}/exit_status.cmake)
 set_tests_properties(cli.plan_no_polish_external PROPERTIES PASS_REGULAR_EXPRESSION "for the built-in planner only")
+# A number option is finite and within its bounds: 1e308 seconds would wrap
+# when made milliseconds, nan would pass a plain "positive" check.
+foreach(_bad 1e308 nan -1)
+  add_test(NAME cli.plan_timeout_${_bad} COMMAND ${CMAKE_COMMAND} -DCOMMAND=${_mba} -DEXPECT=2
+                                         -DARGS=plan\;${_domain}\;${_examples}/small.pddl\;--timeout\;${_bad}
+                                         -P ${CMAKE_CURRENT_SOURCE_DIR}/exit_status.cmake)
+  set_tests_properties(cli.plan_timeout_${_bad} PROPERTIES PASS_REGULAR_EXPRESSION
+                       "--timeout: expected a number from 0.001 to 86400, got '${_bad}'")
+endforeach()
+# Endless inputs are refused, not read.
+add_test(NAME cli.plan_endless_file COMMAND ${CMAKE_COMMAND} -DCOMMAND=${_mba} -DEXPECT=2
+                                     -DARGS=plan\;/dev/zero\;${_examples}/small.pddl
+                                     -P ${CMAKE_CURRENT_SOURCE_DIR}/exit_status.cmake)
+set_tests_properties(cli.plan_endless_file PROPERTIES PASS_REGULAR_EXPRESSION "/dev/zero: not a regular file")
 set_tests_properties(cli.plan_small cli.plan_bad_input cli.plan_bad_input_says_where cli.validate_good cli.validate_wrong
                      cli.validate_wrong_says_line cli.plan_search cli.plan_bad_search cli.plan_no_polish
                      cli.plan_no_polish_external PROPERTIES LABELS cli)

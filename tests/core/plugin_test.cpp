@@ -66,6 +66,27 @@ TEST(PluginRegistry, RefusesASettingOfTheWrongKindAndAnyForAPluginWithoutSetting
   EXPECT_THROW((void)registry.create("Spin", nlohmann::json::array({1, 2})), SettingError) << "not a map";
 }
 
+TEST(Settings, ANumberWithBoundsRefusesWhatLiesOutsideAndDeclaresThem) {
+  const auto read = [](nlohmann::json given) {
+    Settings s{"Survive", std::move(given)};
+    return s.number("low_battery", 0.25, {0, 1}, "a Recharge below this battery");
+  };
+  EXPECT_DOUBLE_EQ(read(nlohmann::json::object()), 0.25);
+  EXPECT_DOUBLE_EQ(read({{"low_battery", 1}}), 1.0) << "the bounds are in";
+  for (const nlohmann::json& bad : {nlohmann::json(-5), nlohmann::json(1.5), nlohmann::json(1e308)}) {
+    try {
+      (void)read({{"low_battery", bad}});
+      ADD_FAILURE() << "accepted " << bad.dump();
+    } catch (const SettingError& e) {
+      EXPECT_EQ(e.key(), "low_battery");
+      EXPECT_THAT(e.what(), ::testing::HasSubstr("expected a number from 0 to 1, got"));
+    }
+  }
+  Settings s{"Survive", nlohmann::json::object()};
+  (void)s.number("low_battery", 0.25, {0, 1}, "help");
+  EXPECT_EQ(s.declared().front().kind, "number from 0 to 1");
+}
+
 TEST(PluginRegistry, WhatTheRunOffersIsTakenOrLeftAndWhatTheFileGivesWins) {
   BehaviorRegistry registry;
   registry.add<Spin>("Spin");

@@ -121,6 +121,13 @@ TEST_F(ScenarioFiles, RefusesEachKindOfBadFileWithItsLine) {
       {"planner: {guard_early: soon}\n", "guard_early: expected a number"},
       {"requests:\n  - {at: 10, deliver: {from: p3, to: p8, priority: high}}\n", "priority: expected a number"},
       {"behaviors:\n  Goto: {speed: 1}\n  Goto: {speed: 2}\n", ":5:3: key 'Goto' is given twice in this mapping"},
+      // Numbers that would wrap when made microseconds, or are no number.
+      {"duration: 1e308\n", ":3:11: duration: expected a time, \"mm:ss\" or seconds, got '1e308'"},
+      {"requests:\n  - {at: 10, guard: {area: p6, start: 1e16, duration: 200}}\n",
+       "guard start: expected a time, \"mm:ss\" or seconds, got '1e16'"},
+      {"requests:\n  - {at: 10, guard: {area: p6, start: 100, duration: 1e308}}\n",
+       "guard duration: expected a positive number of seconds up to 1e+09, got 1e308"},
+      {"robot: {battery: .nan}\n", "battery: expected a state of charge between 0 and 1"},
       {"behaviors:\n  Goto: {path: &p [0, 0, 0, 0, 0, 0, 0, 0, 0, 0]}\n  Wander: {a: &q [*p, *p, *p, *p, *p, *p, *p, "
        "*p, *p, *p], b: &r [*q, *q, *q, *q, *q, *q, *q, *q, *q, *q], c: [*r, *r, *r, *r, *r, *r, *r, *r, *r, *r, "
        "*r]}\n",
