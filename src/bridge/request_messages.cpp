@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <nlohmann/json.hpp>
@@ -101,6 +102,9 @@ ReadRequest read_request(const net::msgs::UserRequest& m) {
 
   IncomingRequest r;
   r.id = std::string{net::text(m.request_id)};
+  // An id names a task in traces and tables: one word, no control character.
+  if (std::ranges::any_of(r.id, [](char c) { return static_cast<unsigned char>(c) <= ' ' || c == '\x7f'; }))
+    return refused("request_id: expected no spaces and no control characters (a newline, a tab)");
   if (kind == "guard") {
     if (auto why = missing(m.area, "area", kind, "a waypoint")) return refused(std::move(*why));
     if (auto why = bad_seconds(m.start, "start", false)) return refused(std::move(*why));

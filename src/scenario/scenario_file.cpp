@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <set>
 #include <stdexcept>
@@ -57,6 +58,15 @@ nlohmann::json to_json(const YAML::Node& node, std::size_t& left) {
   return s;
 }
 
+// A name that is one word of a path and of a table: letters, digits, '-',
+// '_' and '.', not only dots, at most `longest` long.
+bool plain_name(const std::string& name, std::size_t longest) {
+  const bool allowed = std::ranges::all_of(name, [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '-' || c == '_' || c == '.';
+  });
+  return allowed && !name.empty() && name.size() <= longest && name.find_first_not_of('.') != std::string::npos;
+}
+
 class ScenarioReader {
  public:
   explicit ScenarioReader(const std::filesystem::path& path) : file_(path) {}
@@ -72,6 +82,11 @@ class ScenarioReader {
     ScenarioSpec s;
     s.file = file_.path();
     s.name = file_.get<std::string>(root, "name", "the scenario's name");
+    // The run goes to runs/<name>: a path there would write elsewhere.
+    if (!plain_name(s.name, 100))
+      file_.fail(root["name"], fmt::format("name: expected letters, digits, '-', '_' or '.' (up to 100, not only "
+                                           "dots), as runs/<name> is where the run goes; got '{}'",
+                                           s.name));
     s.waypoints = file_.resolve(file_.get<std::string>(root, "waypoints", "a waypoints file, relative to this file"));
     try {
       places_ = nav::load_waypoints(s.waypoints);
@@ -248,6 +263,9 @@ class ScenarioReader {
       UserRequest u;
       u.at = at;
       u.id = r["id"] ? file_.as<std::string>(r["id"], "id", "a name") : fmt::format("request{}", ++anonymous);
+      // Ids name tasks in traces, tables and on the wire: one word each.
+      if (!plain_name(u.id, 64))
+        file_.fail(r["id"], fmt::format("id: expected letters, digits, '-', '_' or '.' (up to 64); got '{}'", u.id));
       if (!ids.insert(u.id).second) file_.fail(r["id"], fmt::format("id: '{}' is used twice", u.id));
       if (const auto t = r["type"]) {
         u.what = task_request(r);

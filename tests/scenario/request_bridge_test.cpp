@@ -175,6 +175,7 @@ TEST(RequestBridge, RefusesMissingFieldsAndBadValuesWithTheReasonAndForwardsNoth
   add(std::move(deliver), "deliver: missing field 'to_place' (a waypoint)");
   add(blank("r10", "cancel"), "cancel: missing field 'target_id' (the request_id to cancel)");
   add(blank(std::string(300, 'x'), "planner"), "request_id: longer than 256 characters");
+  add(blank("two\nlines", "planner"), "request_id: expected no spaces and no control characters (a newline, a tab)");
 
   for (const auto& [m, reason] : cases) EXPECT_TRUE(writer.write(m));
   std::map<std::string, net::Sample<net::msgs::RequestAnswer>> got;

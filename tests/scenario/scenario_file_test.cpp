@@ -128,6 +128,8 @@ TEST_F(ScenarioFiles, RefusesEachKindOfBadFileWithItsLine) {
       {"requests:\n  - {at: 10, guard: {area: p6, start: 100, duration: 1e308}}\n",
        "guard duration: expected a positive number of seconds up to 1e+09, got 1e308"},
       {"robot: {battery: .nan}\n", "battery: expected a state of charge between 0 and 1"},
+      {"requests:\n  - {at: 10, id: \"a\\nb\", deliver: {from: p3, to: p8}}\n",
+       "id: expected letters, digits, '-', '_' or '.' (up to 64); got 'a\nb'"},
       {"behaviors:\n  Goto: {path: &p [0, 0, 0, 0, 0, 0, 0, 0, 0, 0]}\n  Wander: {a: &q [*p, *p, *p, *p, *p, *p, *p, "
        "*p, *p, *p], b: &r [*q, *q, *q, *q, *q, *q, *q, *q, *q, *q], c: [*r, *r, *r, *r, *r, *r, *r, *r, *r, *r, "
        "*r]}\n",
@@ -152,6 +154,22 @@ TEST_F(ScenarioFiles, RefusesMissingNameOrWaypoints) {
   } catch (const FileError& e) {
     EXPECT_NE(std::string{e.what()}.find(":2:12: waypoints: "), std::string::npos) << e.what();
   }
+}
+
+// runs/<name> is where a run goes: a name that is a path would write elsewhere.
+TEST_F(ScenarioFiles, ANameIsOneWordNotAPath) {
+  const auto path = folder / "named.yaml";
+  for (const std::string name : {"../../x", "/tmp/x", "..", "a b", "x/y"}) {
+    std::ofstream(path) << "name: \"" << name << "\"\nwaypoints: " << kWaypoints << "\n";
+    try {
+      (void)load_scenario(path);
+      ADD_FAILURE() << "accepted the name " << name;
+    } catch (const FileError& e) {
+      EXPECT_NE(std::string{e.what()}.find(":1:7: name: expected letters, digits"), std::string::npos) << e.what();
+    }
+  }
+  std::ofstream(path) << "name: trial-1.b_2\nwaypoints: " << kWaypoints << "\n";
+  EXPECT_EQ(load_scenario(path).name, "trial-1.b_2");
 }
 
 TEST_F(ScenarioFiles, ARequestOfADeclaredTypeIsTheShorthandsEqual) {
