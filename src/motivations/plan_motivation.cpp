@@ -121,13 +121,38 @@ reactive::State PlanMotivation::state_now(const MotivationContext& c) const {
   return states_->now(to_seconds(c.now()), c.percepts().pose().position, c.percepts().battery);
 }
 
+std::optional<std::string> PlanMotivation::unplannable_place(const Task& task) const {
+  for (const auto& [name, value] : task.params) {
+    const auto* w = std::get_if<WaypointRef>(&value);
+    if (w == nullptr || world_.places.find(w->name) != nullptr) continue;
+    if (w->name == tasks::kDock && app_.planning && app_.planning->dock_is_place) continue;
+    return w->name;
+  }
+  return std::nullopt;
+}
+
 std::vector<Task> PlanMotivation::planned_tasks(const TaskWorkspace& dtw) const {
   std::vector<Task> out;
   for (const app::TaskType& type : app_.types) {
     if (!type.planning) continue;
-    for (Task& t : open_tasks(dtw, type.info.name)) out.push_back(std::move(t));
+    for (Task& t : open_tasks(dtw, type.info.name))
+      if (!unplannable_place(t)) out.push_back(std::move(t));
   }
   return out;
+}
+
+void PlanMotivation::note_unplannable(const TaskWorkspace& dtw, double now) {
+  for (const app::TaskType& type : app_.types) {
+    if (!type.planning) continue;
+    for (const Task& t : open_tasks(dtw, type.info.name)) {
+      const auto place = unplannable_place(t);
+      if (!place || !unplannable_noted_.insert(t.id).second) continue;
+      const auto* request = t.params.get<std::string>("request");
+      notices_.push_back({now, "goal_unplannable", request != nullptr ? *request : std::string{},
+                          fmt::format("{} is left to Select Task: {} is no place of the planning model of {}",
+                                      request != nullptr ? *request : t.type, *place, app_.name)});
+    }
+  }
 }
 
 const std::vector<TaskId>* PlanMotivation::tasks_of(const std::string& goal) const {
@@ -490,6 +515,7 @@ void PlanMotivation::tick(MotivationContext& c) {
   }
   // The goals' parts as they are now, before any event plans with them;
   // the goals added and ended after the progress of the current action.
+  note_unplannable(c.workspace(), now.time);
   std::vector<app::TaskGoal> wanted = wanted_goals(c, now.time);
   refresh_goals(wanted);
   follow_progress(c, now);

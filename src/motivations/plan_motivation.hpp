@@ -82,8 +82,14 @@ class PlanMotivation final : public Motivation {
   void withdraw(MotivationContext& c);
   // The current action as the robot does it; nothing without a plan.
   [[nodiscard]] std::optional<app::RobotAction> current_action() const;
-  // The open tasks of the types that plan, in id order.
+  // The open tasks of the types that plan, in id order, but those that name
+  // a place the planning model lacks (the dock, where the model has no
+  // dock): no plan could meet them, and they would stall the others.
   [[nodiscard]] std::vector<Task> planned_tasks(const TaskWorkspace& dtw) const;
+  // The waypoint a task names that is no place of the planning model.
+  [[nodiscard]] std::optional<std::string> unplannable_place(const Task& task) const;
+  // Says once, per task, that one is left to Select Task and why.
+  void note_unplannable(const TaskWorkspace& dtw, double now);
   // The first still open of the tasks a goal stands for.
   [[nodiscard]] std::optional<Task> open_task_of(const TaskWorkspace& dtw, const std::string& goal) const;
   // The tasks a goal, or a member of a combined goal, stands for.
@@ -122,6 +128,7 @@ class PlanMotivation final : public Motivation {
   Vec2 still_at_{};
   TimePoint still_since_{};
   std::map<TaskId, std::string> stages_;  // as last seen: a task moving on is an event
+  std::set<TaskId> unplannable_noted_;
 };
 
 }  // namespace mba

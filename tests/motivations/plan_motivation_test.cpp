@@ -68,6 +68,37 @@ TEST_F(Plan, SendsTheRobotToTheDeliveryAndStandsBackWhenSwitchedOff) {
   EXPECT_TRUE(open_tasks(dtw, tasks::kProceedTo).empty()) << "switched off, Plan withdraws what it asked for";
 }
 
+// The paper's model has no dock among its places: a delivery to the dock
+// is left to Select Task, and the other goals are planned as if it were not.
+TEST_F(Plan, LeavesATaskAtAPlaceTheModelLacksToSelectTaskAndPlansTheRest) {
+  Obey o{{{at_seconds(0), "m", delivery_request("p3", "p8")}, {at_seconds(0), "d", delivery_request("dock", "dock")}},
+         world};
+  auto oc = context(obey);
+  o.tick(oc);
+  Settings on{"Plan", {{"enabled", true}}};
+  PlanMotivation p{world, on};
+  std::vector<reactive::EngineNotice> notices;
+  for (int second = 0; second < 5; ++second) {
+    clock.set(at_seconds(second));
+    auto c = context(plan);
+    p.tick(c);
+    for (auto& n : p.take_notices()) notices.push_back(std::move(n));
+  }
+  EXPECT_EQ(p.failures(), 0) << "no call stalls on the delivery no plan could meet";
+  int unplannable = 0;
+  for (const auto& n : notices) {
+    EXPECT_NE(n.kind, "planner_stuck") << n.text;
+    if (n.kind != "goal_unplannable") continue;
+    ++unplannable;
+    EXPECT_EQ(n.goal, "d");
+    EXPECT_EQ(n.text, "d is left to Select Task: dock is no place of the planning model of paper");
+  }
+  EXPECT_EQ(unplannable, 1) << "said once";
+  auto proceeds = open_tasks(dtw, tasks::kProceedTo);
+  ASSERT_EQ(proceeds.size(), 1U);
+  EXPECT_EQ(proceeds[0].params.get<WaypointRef>("destination")->name, "p3") << "the other delivery is planned";
+}
+
 TEST_F(Plan, RefusesToBeSwitchedOnForAnApplicationWithoutAPlanningModel) {
   app::Application no_model = application;
   no_model.planning.reset();
