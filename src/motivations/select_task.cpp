@@ -1,5 +1,6 @@
 #include "motivations/select_task.hpp"
 
+#include <algorithm>
 #include <limits>
 
 #include "motivations/framework_tasks.hpp"
@@ -63,6 +64,17 @@ void SelectTask::tick(MotivationContext& c) {
   if (proceed_) {
     const auto mine = dtw.find(proceed_);
     if (mine->parent == best->id && mine->params.get<WaypointRef>("destination")->name == best_place) return;
+    // The way there may lead away first (round a block of offices): the
+    // nearest as the crow flies then changes back and forth, and a robot
+    // that followed it would never arrive. It keeps to the task it is
+    // driving to while that one still wants the same place, unless another
+    // is much nearer.
+    const std::string& going = mine->params.get<WaypointRef>("destination")->name;
+    const bool still_wanted = std::ranges::any_of(candidates, [&](const Task& t) {
+      return t.id == mine->parent && world_.next_location(t) == going;
+    });
+    const auto there = world_.position_of(going);
+    if (still_wanted && there && best_distance >= kSwitchFraction * distance(*there, robot)) return;
     withdraw(c);
   }
   proceed_ = c.submit(std::string{tasks::kProceedTo}, {{"destination", WaypointRef{best_place}}}, best->id);

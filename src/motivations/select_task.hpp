@@ -26,6 +26,10 @@ class SelectTask final : public Motivation {
   [[nodiscard]] bool rational_journey_under_way(const MotivationContext& c) const;
   void withdraw(MotivationContext& c);
 
+  // Another task draws the robot away from the one it drives to only when
+  // this much nearer (a fraction of the distance left).
+  static constexpr double kSwitchFraction = 0.5;
+
   const WorldModel& world_;
   Duration period_;
   TaskId proceed_;  // the ProceedTo it submitted, while open
