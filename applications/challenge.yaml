@@ -23,12 +23,7 @@ constants:
   message_capacity: 1000
   register_seconds: 20   # at the desk
   guard_early: 10        # seconds before a Guard's start the robot may take up its position
-  # A talk's window opens this little before it starts: enough that the
-  # give-talk action (of the talk's whole duration) can begin just after
-  # the window opens and still end by the talk's end, so that the plan
-  # holds the robot in the room until the talk's true end and plans what
-  # comes after from there (with 30 s the plan thought it free 30 s early).
-  talk_early: 1
+  talk_early: 30         # seconds before a talk the robot may be in the room
   reserve: 0.3           # state of charge no move may leave less than (Survive's low battery is 0.25)
   floor: 0.27            # what a plan at the robot's limits may leave: a little above Survive's low battery (0.25)
   drain_per_metre: 0.008

@@ -20,7 +20,7 @@ constants:
   message_seconds: 5     # to get or to give a message, once there
   register_seconds: 20   # at the desk
   guard_early: 10        # seconds before a Guard's start the robot may take up its position
-  talk_early: 1          # seconds before a talk its window opens
+  talk_early: 30         # seconds before a talk the robot may be in the room
   reserve: 0.3           # state of charge no action may leave less than (Survive's low battery is 0.25)
   drain_per_metre: 0.008
   drain_per_second: 0.0001
