@@ -66,16 +66,20 @@ void SelectTask::tick(MotivationContext& c) {
     if (mine->parent == best->id && mine->params.get<WaypointRef>("destination")->name == best_place) return;
     // The way there may lead away first (round a block of offices): the
     // nearest as the crow flies then changes back and forth, and a robot
-    // that followed it would never arrive. It keeps to the task it is
-    // driving to while that one still wants the same place, unless another
-    // is much nearer.
+    // that followed it for ever would never arrive. Turning back to where
+    // it just gave up going is the sign: after kTurnsBack of them it keeps
+    // to the task it drives to while that one still wants the same place.
+    // A few turns are the paper's instinct (Table 1's oscillations).
     const std::string& going = mine->params.get<WaypointRef>("destination")->name;
-    const bool still_wanted = std::ranges::any_of(candidates, [&](const Task& t) {
-      return t.id == mine->parent && world_.next_location(t) == going;
-    });
-    const auto there = world_.position_of(going);
-    if (still_wanted && there && best_distance >= kSwitchFraction * distance(*there, robot)) return;
+    const bool still_wanted = std::ranges::any_of(
+        candidates, [&](const Task& t) { return t.id == mine->parent && world_.next_location(t) == going; });
+    if (still_wanted && turns_back_ >= kTurnsBack) return;
+    if (still_wanted && best_place == left_) ++turns_back_;
+    left_ = going;
     withdraw(c);
+  } else {
+    turns_back_ = 0;  // arrived, or set free: a new journey
+    left_.clear();
   }
   proceed_ = c.submit(std::string{tasks::kProceedTo}, {{"destination", WaypointRef{best_place}}}, best->id);
   c.recommend(proceed_, Recommendation::Recommend);

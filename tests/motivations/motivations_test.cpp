@@ -81,6 +81,33 @@ TEST_F(Motivations, SelectTaskProceedsToTheNearestNextPlace) {
   EXPECT_EQ(now[0].params.get<WaypointRef>("destination")->name, "p6");
 }
 
+// The nearest as the crow flies may change back and forth on the way (a
+// corridor that leads away first): after three turns back to where it gave
+// up going, Select Task keeps to its journey, or the robot never arrives.
+TEST_F(Motivations, SelectTaskStopsTurningBackAndForthAndKeepsToItsJourney) {
+  Obey o{{{at_seconds(0), "a", delivery_request("p1", "p8")}, {at_seconds(0), "b", delivery_request("p3", "p8")}},
+         world};
+  auto oc = context(obey);
+  o.tick(oc);
+  Settings defaults{"Select Task", {}};
+  SelectTask st{world, defaults};
+  const auto going_to = [&](Vec2 robot) {
+    auto c = context(select, robot);
+    st.tick(c);
+    const auto proceeds = open_tasks(dtw, tasks::kProceedTo);
+    return proceeds.size() == 1U ? proceeds[0].params.get<WaypointRef>("destination")->name : std::string{"?"};
+  };
+  const Vec2 by_p1{8.0, 4.5};   // p1 (3.25, 4.5) is the nearer
+  const Vec2 by_p3{18.0, 4.5};  // p3 (22.75, 4.5) is the nearer
+  std::vector<std::string> way;
+  for (int i = 0; i < 5; ++i) {
+    way.push_back(going_to(by_p1));
+    way.push_back(going_to(by_p3));
+  }
+  // p1, p3, then back to p1 (1), p3 (2), p1 (3): from then on, p1.
+  EXPECT_THAT(way, ::testing::ElementsAre("p1", "p3", "p1", "p3", "p1", "p1", "p1", "p1", "p1", "p1"));
+}
+
 TEST_F(Motivations, SelectTaskStandsBackForARationalJourney) {
   Obey o{{{at_seconds(0), "m", delivery_request("p3", "p8")}}, world};
   auto oc = context(obey);
