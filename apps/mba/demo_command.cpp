@@ -8,11 +8,11 @@
 #include <vector>
 
 #include "commands.hpp"
-#include "number_checks.hpp"
 #include "core/behavior_layer.hpp"
 #include "core/motivation_host.hpp"
 #include "core/simulated_scheduler.hpp"
 #include "demo_world.hpp"
+#include "number_checks.hpp"
 #include "trace/event_log.hpp"
 #include "trace/trace_recorder.hpp"
 

@@ -13,7 +13,6 @@
 #include <vector>
 
 #include "commands.hpp"
-#include "number_checks.hpp"
 #include "net/dds_error.hpp"
 #include "net/message_yaml.hpp"
 #include "net/participant.hpp"
@@ -21,6 +20,7 @@
 #include "net/topic_names.hpp"
 #include "net/topics.hpp"
 #include "network_options.hpp"
+#include "number_checks.hpp"
 
 namespace mba::cli {
 namespace {

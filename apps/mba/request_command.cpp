@@ -15,13 +15,13 @@
 
 #include "bridge/request_messages.hpp"
 #include "commands.hpp"
-#include "number_checks.hpp"
 #include "geometry/mission_time.hpp"
 #include "net/dds_error.hpp"
 #include "net/fields.hpp"
 #include "net/reader.hpp"
 #include "net/writer.hpp"
 #include "network_options.hpp"
+#include "number_checks.hpp"
 
 namespace mba::cli {
 namespace {

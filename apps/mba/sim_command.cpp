@@ -6,10 +6,10 @@
 #include <stdexcept>
 
 #include "commands.hpp"
-#include "number_checks.hpp"
 #include "io/file_error.hpp"
 #include "net/dds_error.hpp"
 #include "network_options.hpp"
+#include "number_checks.hpp"
 #include "scenario/scenario_file.hpp"
 #include "scenario/sim_node.hpp"
 #include "stop_signals.hpp"
@@ -66,7 +66,8 @@ void add_sim_command(CLI::App& app, int& exit_status) {
       ->required()
       ->check(CLI::ExistingFile);
   cmd->add_flag("--dds", o->dds, "Publish scan, odom, battery_state and /clock, obey cmd_vel (required)");
-  cmd->add_option("--rate", o->rate, "Simulated seconds per wall second (default 1)")->check(finite_between(0.001, 1e6));
+  cmd->add_option("--rate", o->rate, "Simulated seconds per wall second (default 1)")
+      ->check(finite_between(0.001, 1e6));
   cmd->add_flag("--lockstep", o->lockstep,
                 "Wait for the cmd_vel that answers each scan (up to 0.5 s) instead of keeping to --rate: as fast as "
                 "the decision layer follows");

@@ -76,13 +76,12 @@ class Generator {
     s.duration = at_seconds(static_cast<double>(std::min(duration, max_duration_)));
     for (const auto& g : guards_) {
       s.guards.push_back(g.about);
-      s.requests.push_back({at_seconds(static_cast<double>(g.requested)), g.about.id,
-                            guard_request(g.area, at_seconds(static_cast<double>(g.start)),
-                                          seconds(static_cast<double>(g.duration)))});
+      s.requests.push_back(
+          {at_seconds(static_cast<double>(g.requested)), g.about.id,
+           guard_request(g.area, at_seconds(static_cast<double>(g.start)), seconds(static_cast<double>(g.duration)))});
     }
     for (const auto& d : deliveries_) {
-      s.requests.push_back(
-          {at_seconds(static_cast<double>(d.requested)), d.id, delivery_request(d.from, d.to)});
+      s.requests.push_back({at_seconds(static_cast<double>(d.requested)), d.id, delivery_request(d.from, d.to)});
     }
     // Stable, so that requests made at the same second keep one order.
     std::stable_sort(s.requests.begin(), s.requests.end(), [](const auto& a, const auto& b) { return a.at < b.at; });

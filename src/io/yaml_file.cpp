@@ -3,10 +3,10 @@
 #include "io/text_file.hpp"
 
 #include <algorithm>
-#include <map>
-#include <vector>
 #include <fstream>
+#include <map>
 #include <sstream>
+#include <vector>
 
 namespace mba {
 

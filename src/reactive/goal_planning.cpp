@@ -64,7 +64,8 @@ class GoalPlanning {
       const ItemSet b = ItemSet{1} << i;
       const bool never_checked = unchecked_.contains(ids_of(goals_of(atoms, b)));
       if ((choice.unreachable & b) != 0 && never_checked)
-        out_.suspended.push_back({*atoms[i].goal, "the choice's budget was spent before a plan for it alone was tried"});
+        out_.suspended.push_back(
+            {*atoms[i].goal, "the choice's budget was spent before a plan for it alone was tried"});
       else if ((choice.unreachable & b) != 0)
         out_.unreachable.push_back({*atoms[i].goal, alone_note_});
       else if ((choice.keep & b) == 0)

@@ -44,7 +44,7 @@ struct GoalPlan {
   // best set known to fit by then, and set the others aside.
   bool budget_spent = false;
   int calls = 0;
-  int failures = 0;  // calls that gave no plan
+  int failures = 0;           // calls that gave no plan
   std::size_t expanded = 0;   // states the built-in planner expanded, over every call
   std::size_t generated = 0;  // and the states it generated (each one evaluated)
   double cpu_seconds = 0.0;
@@ -61,7 +61,7 @@ struct GoalPlanningRequest {
   std::optional<std::string> drop_first;
   std::string drop_reason = "its action failed and no plan meets it with the others now";
   std::chrono::milliseconds time_limit{5000};  // of each planner call
-  std::size_t max_expansions = 0;               // of each planner call; 0: none
+  std::size_t max_expansions = 0;              // of each planner call; 0: none
   bool anytime = true;
   // What the choice's checks may spend together, beyond which it keeps the
   // best set known to fit (0: no bound). The states the built-in planner

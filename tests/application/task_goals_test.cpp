@@ -197,8 +197,7 @@ TEST(ChallengeTaskGoals, AGuardAndATalkInOneRoomAtOnceArePlannedAsOneStay) {
                  {"request", std::string{"talk"}}};
   const auto goals_of = [&](const std::vector<Task>& open) {
     return maker.goals(
-        open, 0.0, [](const Task&, const std::string&) { return false; },
-        [](std::string_view) { return false; });
+        open, 0.0, [](const Task&, const std::string&) { return false; }, [](std::string_view) { return false; });
   };
   const auto together = goals_of({guard_task(7, "room_b", 1435, 92, "guard1"), talk});
   ASSERT_EQ(together.size(), 1U);

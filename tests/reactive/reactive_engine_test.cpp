@@ -403,12 +403,12 @@ TEST(ChoiceBudget, KeepsTheBestSetKnownToFitAndEndsNoGoalItNeverTried) {
   const pddl::Domain domain = pddl::parse_domain(app::paper_domain_text(), "domain.pddl");
   FakePlanner fake;
   fake.refuse = [](const std::vector<std::string>& o) { return has(o, "g1") && has(o, "g2"); };
-  GoalPlanningRequest request{.now = at("p2", 0),
-                              .goals = {guard("g1", "p1", 100, 50), guard("g2", "p3", 300, 50),
-                                        guard("g3", "p3", 500, 50)},
-                              .max_expansions = 100'000,
-                              .anytime = false,
-                              .choice_states = 1};
+  GoalPlanningRequest request{
+      .now = at("p2", 0),
+      .goals = {guard("g1", "p1", 100, 50), guard("g2", "p3", 300, 50), guard("g3", "p3", 500, 50)},
+      .max_expansions = 100'000,
+      .anytime = false,
+      .choice_states = 1};
   const GoalPlan cut = plan_for_goals(domain, fake, request, {});
   // All three together (refused), g1 alone (its states spend the budget),
   // then the plan for what is kept: nothing else was tried.
