@@ -130,7 +130,10 @@ IncomingRequest request_of(const RequestCommandOptions& o) {
       const auto equals = p.find('=');
       if (equals == std::string::npos || equals == 0)
         throw BadArgument(fmt::format("--param: expected NAME=VALUE, got '{}'", p));
-      t.params.emplace_back(p.substr(0, equals), p.substr(equals + 1));
+      const std::string name = p.substr(0, equals);
+      if (std::ranges::find(t.params, name, &std::pair<std::string, std::string>::first) != t.params.end())
+        throw BadArgument(fmt::format("--param: '{}' is given twice", name));
+      t.params.emplace_back(name, p.substr(equals + 1));
     }
     r.what = std::move(t);
   } else if (o.kind == "cancel") {

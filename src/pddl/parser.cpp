@@ -242,6 +242,18 @@ class Parser {
         if (parent != "object" && std::ranges::find(d.types, parent, &TypedName::name) == d.types.end())
           d.types.push_back(TypedName{parent, "object"});
       }
+      // Each type's line of parents must reach object: a cycle (a - b,
+      // b - a) would leave every question of subtypes without an end.
+      for (const TypedName& t : d.types) {
+        std::string at = t.name;
+        for (std::size_t steps = 0; at != "object"; ++steps) {
+          const auto up = std::ranges::find(d.types, at, &TypedName::name);
+          if (up == d.types.end()) break;
+          if (steps > d.types.size() || up->type == t.name)
+            fail(section, fmt::format("type '{}' is its own ancestor: its parents go round in a circle", t.name));
+          at = up->type;
+        }
+      }
       types_ = d.types;
     } else if (key == ":constants") {
       d.constants = typed_list(section, 1, true);

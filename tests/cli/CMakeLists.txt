@@ -147,7 +147,8 @@ add_test(NAME cli.plan_endless_file COMMAND ${CMAKE_COMMAND} -DCOMMAND=${_mba} -
 set_tests_properties(cli.plan_endless_file PROPERTIES PASS_REGULAR_EXPRESSION "/dev/zero: not a regular file")
 set_tests_properties(cli.plan_small cli.plan_bad_input cli.plan_bad_input_says_where cli.validate_good cli.validate_wrong
                      cli.validate_wrong_says_line cli.plan_search cli.plan_bad_search cli.plan_no_polish
-                     cli.plan_no_polish_external PROPERTIES LABELS cli)
+                     cli.plan_no_polish_external cli.plan_timeout_1e308 cli.plan_timeout_nan cli.plan_timeout_-1
+                     cli.plan_endless_file PROPERTIES LABELS cli)
 
 # The second floor's map (maps/lab.*) and mba eval.
 add_test(NAME cli.map_check_lab COMMAND ${_mba} map check ${PROJECT_SOURCE_DIR}/maps/lab.waypoints.yaml)
@@ -191,6 +192,10 @@ add_test(NAME cli.request_missing_field COMMAND ${CMAKE_COMMAND} -DCOMMAND=${_mb
                                              -DARGS=request\;guard\;--area\;p6\;--duration\;360
                                              -P ${CMAKE_CURRENT_SOURCE_DIR}/exit_status.cmake)
 set_tests_properties(cli.request_missing_field PROPERTIES PASS_REGULAR_EXPRESSION "--start is required")
+add_test(NAME cli.request_param_twice COMMAND ${CMAKE_COMMAND} -DCOMMAND=${_mba} -DEXPECT=2
+                                           -DARGS=request\;task\;--type\;Register\;--param\;desk=desk\;--param\;desk=hall
+                                           -P ${CMAKE_CURRENT_SOURCE_DIR}/exit_status.cmake)
+set_tests_properties(cli.request_param_twice PROPERTIES PASS_REGULAR_EXPRESSION "--param: 'desk' is given twice")
 add_test(NAME cli.request_bad_time COMMAND ${CMAKE_COMMAND} -DCOMMAND=${_mba} -DEXPECT=2
                                         -DARGS=request\;guard\;--area\;p6\;--start\;4:99\;--duration\;360
                                         -P ${CMAKE_CURRENT_SOURCE_DIR}/exit_status.cmake)
@@ -214,6 +219,6 @@ add_test(NAME cli.request_no_mba COMMAND ${CMAKE_COMMAND} -DCOMMAND=${_mba} -DEX
 set_tests_properties(cli.request_no_mba PROPERTIES PASS_REGULAR_EXPRESSION "no MBA answered within 1 s on DDS domain 189")
 set_tests_properties(cli.request_help cli.request_guard_help cli.request_no_kind cli.request_unknown_kind
                      cli.request_missing_field cli.request_bad_time cli.request_bad_duration cli.request_bad_switch
-                     cli.request_bad_domain cli.request_no_mba PROPERTIES LABELS cli)
+                     cli.request_bad_domain cli.request_no_mba cli.request_param_twice PROPERTIES LABELS cli)
 
 mba_default_timeouts()
