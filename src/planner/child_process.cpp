@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -46,6 +47,10 @@ ProcessOutcome run_child_process(const std::string& command, const std::filesyst
   }
   if (pid == 0) {
     setpgid(0, 0);
+    // No file it writes grows past the cap: a planner that floods its plan
+    // file is stopped (SIGXFSZ) before it fills the disk.
+    const rlimit cap{kMaxChildFileBytes, kMaxChildFileBytes};
+    setrlimit(RLIMIT_FSIZE, &cap);
     const int o = open(out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     const int e = open(err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     const int in = open("/dev/null", O_RDONLY);

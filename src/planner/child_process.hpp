@@ -1,5 +1,7 @@
 #pragma once
 
+#include <sys/resource.h>
+
 #include <chrono>
 #include <filesystem>
 #include <stop_token>
@@ -18,10 +20,15 @@ struct ProcessOutcome {
   std::string error;  // why it could not start
 };
 
+// The largest file a child may write (its plan, its output): a planner's
+// plans are kilobytes; one that writes gigabytes is stopped by SIGXFSZ.
+inline constexpr rlim_t kMaxChildFileBytes = rlim_t{64} << 20;
+
 // Runs `command` with /bin/sh in `directory`, in a process group of its own,
 // stdout and stderr to the files given. At the deadline, or when `stop` is
 // requested, the whole group gets SIGTERM, then SIGKILL after `grace`: a
 // planner that forks helpers (TFD's driver does) cannot outlive the call.
+// No file the child writes may grow past kMaxChildFileBytes.
 ProcessOutcome run_child_process(const std::string& command, const std::filesystem::path& directory,
                                  const std::filesystem::path& stdout_file, const std::filesystem::path& stderr_file,
                                  std::chrono::steady_clock::time_point deadline, std::stop_token stop,

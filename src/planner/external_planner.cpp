@@ -48,10 +48,26 @@ fs::path make_work_directory() {
   return pattern;
 }
 
+// What the planner wrote, up to the cap its files were held to.
 std::string read_or_empty(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
+  std::string text(kMaxChildFileBytes, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  return text;
 }
+
+// The call's working folder goes with the call, on every way out.
+struct RemovedAtEnd {
+  explicit RemovedAtEnd(fs::path folder) : dir(std::move(folder)) {}
+  fs::path dir;
+  RemovedAtEnd(const RemovedAtEnd&) = delete;
+  RemovedAtEnd& operator=(const RemovedAtEnd&) = delete;
+  ~RemovedAtEnd() {
+    std::error_code ignored;
+    fs::remove_all(dir, ignored);
+  }
+};
 
 }  // namespace
 
@@ -86,6 +102,7 @@ PlanResult ExternalPlanner::plan(const PlanRequest& request, std::stop_token sto
     result.message = e.what();
     return result;
   }
+  const RemovedAtEnd removed{dir};
   const fs::path domain_file = dir / "domain.pddl";
   const fs::path problem_file = dir / "problem.pddl";
   const fs::path plan_file = dir / "plan.txt";
@@ -108,12 +125,24 @@ PlanResult ExternalPlanner::plan(const PlanRequest& request, std::stop_token sto
   result.statistics.total_seconds = run.seconds;
 
   // Every plan it left: on stdout, in {plan}, in {plan}.N and {plan}_N.SOL.
-  std::vector<std::pair<std::string, std::string>> sources;  // name, text
-  sources.emplace_back("stdout", pddl::plan_lines(read_or_empty(dir / "stdout.txt")));
   std::vector<fs::path> files;
   for (const auto& entry : fs::directory_iterator(dir))
     if (entry.path().filename().string().starts_with("plan.txt")) files.push_back(entry.path());
   std::ranges::sort(files);
+  // A file at the cap was cut short (its writer stopped by SIGXFSZ): what
+  // it holds is no plan, and reading megabytes of it would be wasted.
+  std::vector<fs::path> written = files;
+  for (const char* stream : {"stdout.txt", "stderr.txt"}) written.push_back(dir / stream);
+  for (const fs::path& f : written) {
+    std::error_code error;
+    if (fs::file_size(f, error) >= kMaxChildFileBytes && !error) {
+      result.message = fmt::format("{} wrote {} MiB or more to {}: stopped there, no plan read", config_.name,
+                                   kMaxChildFileBytes >> 20, f.filename().string());
+      return result;
+    }
+  }
+  std::vector<std::pair<std::string, std::string>> sources;  // name, text
+  sources.emplace_back("stdout", pddl::plan_lines(read_or_empty(dir / "stdout.txt")));
   for (const auto& f : files) sources.emplace_back(f.filename().string(), pddl::plan_lines(read_or_empty(f)));
 
   const pddl::GroundTask task = pddl::ground(*request.domain, *request.problem);
@@ -145,9 +174,6 @@ PlanResult ExternalPlanner::plan(const PlanRequest& request, std::stop_token sto
       }
     }
   }
-  std::error_code ignored;
-  fs::remove_all(dir, ignored);
-
   if (result.plan) {
     result.status = PlanStatus::Solved;
     result.separation = config_.separation;

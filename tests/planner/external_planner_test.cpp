@@ -97,6 +97,23 @@ TEST_F(ExternalPlannerTest, CancellationStopsTheProcess) {
   EXPECT_LT(r.statistics.total_seconds, 3.0);
 }
 
+// A planner that floods its plan file is stopped at the cap on what it may
+// write, not when the disk is full, and its working folder goes with it.
+TEST_F(ExternalPlannerTest, AFloodOfOutputIsStoppedAtTheCapAndItsFolderRemoved) {
+  const test::TempDir here{"mba-flood-test"};
+  const auto where = here.path() / "where";
+  const auto r = run(
+      "pwd > " + shell_quoted(where) + "; yes '0.000: (goto r p1 p2) [10.000]' > {plan} # {domain} {problem}", 20000ms);
+  EXPECT_EQ(r.status, PlanStatus::Failed);
+  EXPECT_THAT(r.message, HasSubstr("fake wrote 64 MiB or more to plan.txt: stopped there, no plan read"));
+  EXPECT_LT(r.statistics.total_seconds, 15.0);
+  std::ifstream in(where);
+  std::string dir;
+  std::getline(in, dir);
+  ASSERT_FALSE(dir.empty());
+  EXPECT_FALSE(std::filesystem::exists(dir)) << dir;
+}
+
 TEST_F(ExternalPlannerTest, GarbageIsACleanFailure) {
   const auto r = run("head -c 2000 /dev/urandom | tr -dc 'a-z()0-9:. \\n'; echo; echo '1.0: (((' # {domain} {problem}");
   EXPECT_EQ(r.status, PlanStatus::Failed);
