@@ -53,8 +53,8 @@ FUZZ_LIMIT = $(if $(FUZZ_RUNS),-runs=$(FUZZ_RUNS) -seed=1,-max_total_time=$(FUZZ
 fuzz: deps
 	@CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
 	  -DMBA_SANITIZE=address,undefined,fuzzer-no-link -DMBA_BUILD_FUZZERS=ON -DMBA_BUILD_TESTS=OFF -DMBA_BUILD_BENCHMARKS=OFF > /dev/null
-	@cmake --build build-fuzz -j $(JOBS) --target fuzz_image fuzz_map_file fuzz_scenario_file fuzz_event_log fuzz_pddl fuzz_application_file
-	@for f in image map_file scenario_file event_log pddl application_file; do \
+	@cmake --build build-fuzz -j $(JOBS) --target fuzz_image fuzz_map_file fuzz_scenario_file fuzz_event_log fuzz_pddl fuzz_application_file fuzz_expression
+	@for f in image map_file scenario_file event_log pddl application_file expression; do \
 	  mkdir -p build-fuzz/corpus/$$f && cp -n fuzz/corpus/$$f/* build-fuzz/corpus/$$f/ 2>/dev/null; \
 	  echo "fuzz_$$f: $(FUZZ_LIMIT)"; \
 	  build-fuzz/bin/fuzz_$$f $(FUZZ_LIMIT) -print_final_stats=1 -artifact_prefix=build-fuzz/ \
