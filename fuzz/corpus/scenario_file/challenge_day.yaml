@@ -9,7 +9,6 @@
 # low; the tasks still get done.
 name: challenge-day
 application: ../../applications/challenge.yaml
-waypoints: ../../maps/conference.waypoints.yaml
 seed: 11
 duration: "40:00"
 end_when_idle: true
