@@ -24,8 +24,12 @@ EvalCase make_case(std::string name, ScenarioSpec spec, std::optional<std::uint6
   c.deliveries_total = static_cast<int>(tasks.deliveries.size());
   c.oracle_guards = bound.keepable;
   c.oracle_chain = bound.chain;
-  c.oracle_applies = std::ranges::none_of(
-      spec.requests, [](const UserRequest& r) { return std::holds_alternative<TaskRequest>(r.what); });
+  // The oracle knows Guards and deliveries: a day with other tasks (a
+  // talk, a desk) is judged against planner off only.
+  c.oracle_applies = std::ranges::all_of(spec.requests, [](const UserRequest& r) {
+    const auto* t = std::get_if<TaskRequest>(&r.what);
+    return t == nullptr || t->type == "Guard" || t->type == "Deliver-Message";
+  });
   c.deliveries_lower_bound_s = deliveries_lower_bound_s(tasks.deliveries, metres, spec.max_speed);
   // Only what a later request cancels is not judged.
   for (const auto& r : spec.requests)

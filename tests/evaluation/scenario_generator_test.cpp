@@ -4,6 +4,7 @@
 #include <set>
 
 #include "evaluation/challenge_day_generator.hpp"
+#include "evaluation/eval_case.hpp"
 #include "evaluation/guard_oracle.hpp"
 #include "evaluation/scenario_generator.hpp"
 #include "evaluation/seeded_random.hpp"
@@ -85,6 +86,20 @@ TEST_F(ScenarioGenerator, NamesTheMapRelativeToTheFileInTheSameTree) {
 
 // Every generated scenario is a valid scenario file and keeps the rules of
 // docs/EVALUATION.md; over 40 seeds each kind of Guard shows up.
+// The oracle bounds the Guards of days of Guards and deliveries; a
+// Challenge day (a talk, a desk) is judged against planner off alone.
+TEST_F(ScenarioGenerator, TheOracleAppliesToGuardsAndDeliveriesAndNotToChallengeDays) {
+  const test::TempDir dir{"mba-generator-oracle"};
+  const GeneratedScenario g = generate_scenario(office(), {.seed = 3});
+  const EvalCase guards = make_case("g", load_scenario(write_scenario(g, office(), dir)), 3, office());
+  EXPECT_TRUE(guards.oracle_applies);
+  EXPECT_GE(guards.oracle_guards, 1);
+  const PlaceDistances conference{kMaps / "conference.waypoints.yaml"};
+  const ScenarioSpec day =
+      load_scenario(write_challenge_day(conference, {3, MBA_SOURCE_DIR "/applications/challenge.yaml"}, dir));
+  EXPECT_FALSE(make_case("c", day, 3, conference).oracle_applies);
+}
+
 TEST_F(ScenarioGenerator, ScenariosAreValidOnBothMaps) {
   const test::TempDir dir{"mba-generator-valid"};
   std::map<GuardRelation, int> relations;
