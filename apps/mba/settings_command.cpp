@@ -24,7 +24,7 @@ void print_plain(const std::vector<PartSettings>& parts) {
     fmt::print("{}: {}: {}\n", part.section, part.part, part.description);
     if (part.settings.empty()) fmt::print("  (no settings)\n");
     for (const auto& s : part.settings)
-      fmt::print("  {:<20} {:<14} {:<10} {}\n", s.name, s.kind, s.fallback.is_null() ? "-" : s.fallback.dump(), s.help);
+      fmt::print("  {:<20} {:<24} {:<10} {}\n", s.name, s.kind, s.fallback.is_null() ? "-" : s.fallback.dump(), s.help);
   }
 }
 

@@ -70,7 +70,7 @@ set_tests_properties(cli.app_check PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION
 # Every part's settings, and docs/SCENARIOS.md's tables of them kept what the parts declare.
 add_test(NAME cli.settings COMMAND ${_mba} settings ${PROJECT_SOURCE_DIR}/scenarios/aaai/trial1.yaml)
 set_tests_properties(cli.settings PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION
-                     "motivations: Survive: .*low_battery +number +0.25 .*behaviors: Goto: .*max_speed +number +0.5")
+                     "motivations: Survive: .*low_battery +number from 0 to 1 +0.25 .*behaviors: Goto: .*max_speed +number from 0.01 to 10 +0.5")
 add_test(NAME cli.settings_docs COMMAND ${CMAKE_COMMAND} -DMBA=${_mba} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P
                                         ${PROJECT_SOURCE_DIR}/tools/check-settings-docs.cmake)
 set_tests_properties(cli.settings_docs PROPERTIES LABELS cli)
