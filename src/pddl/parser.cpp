@@ -584,7 +584,7 @@ class Parser {
                          !parse_number(right.atom) && left.atom != "?duration" && right.atom != "?duration";
       if (terms) {
         Condition c{.kind = ConditionKind::Equality};
-        c.atom.name = "=";
+        c.atom.name = std::string(1, '=');  // not = "=": GCC 12 warns falsely there (-Wrestrict, PR 105651)
         c.atom.args = {term(left, scope), term(right, scope)};
         return c;
       }
