@@ -50,8 +50,11 @@ fs::path make_work_directory() {
 
 // What the planner wrote, up to the cap its files were held to.
 std::string read_or_empty(const fs::path& p) {
+  std::error_code error;
+  const auto size = fs::file_size(p, error);
+  if (error) return {};
   std::ifstream in(p, std::ios::binary);
-  std::string text(kMaxChildFileBytes, '\0');
+  std::string text(std::min<std::uintmax_t>(size, kMaxChildFileBytes), '\0');
   in.read(text.data(), static_cast<std::streamsize>(text.size()));
   text.resize(static_cast<std::size_t>(in.gcount()));
   return text;
