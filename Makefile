@@ -46,7 +46,8 @@ tsan: deps
 # The parsers under libFuzzer (clang, with AddressSanitizer and UBSan), each
 # for FUZZ_SECONDS from the seed corpora in fuzz/corpus/; or, with FUZZ_RUNS
 # set, for that many inputs from a fixed seed, which CI uses so that its
-# verdict is the same on every run of the same commit.
+# verdict is the same on every run of the same commit. An input that takes
+# more than a minute or 2 GB is a finding, so a hang fails fast, not CI's clock.
 FUZZ_SECONDS ?= 30
 FUZZ_RUNS ?=
 FUZZ_LIMIT = $(if $(FUZZ_RUNS),-runs=$(FUZZ_RUNS) -seed=1,-max_total_time=$(FUZZ_SECONDS))
@@ -57,7 +58,7 @@ fuzz: deps
 	@for f in image map_file scenario_file event_log pddl application_file expression; do \
 	  mkdir -p build-fuzz/corpus/$$f && cp -n fuzz/corpus/$$f/* build-fuzz/corpus/$$f/ 2>/dev/null; \
 	  echo "fuzz_$$f: $(FUZZ_LIMIT)"; \
-	  build-fuzz/bin/fuzz_$$f $(FUZZ_LIMIT) -print_final_stats=1 -artifact_prefix=build-fuzz/ \
+	  build-fuzz/bin/fuzz_$$f $(FUZZ_LIMIT) -timeout=60 -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix=build-fuzz/ \
 	    build-fuzz/corpus/$$f > build-fuzz/fuzz_$$f.log 2>&1 || { tail -40 build-fuzz/fuzz_$$f.log; exit 1; }; \
 	  grep -E "stat::number_of_executed_units" build-fuzz/fuzz_$$f.log; \
 	done

@@ -2,9 +2,12 @@
 
 #include "io/text_file.hpp"
 
+#include <yaml-cpp/eventhandler.h>
+
 #include <algorithm>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <vector>
 
@@ -55,18 +58,51 @@ class TreeCheck {
   std::size_t nodes_ = 0;
 };
 
+// Finds where a second document starts, reading no further than its first
+// event: yaml-cpp's LoadAll never ends on some malformed input (it keeps
+// finding one more empty document), so documents are counted one at a time.
+class SecondDocument : public YAML::EventHandler {
+ public:
+  static std::optional<YAML::Mark> find(const std::string& text) {
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    SecondDocument ignore;
+    if (!parser.HandleNextDocument(ignore)) return std::nullopt;
+    SecondDocument second;
+    if (!parser.HandleNextDocument(second)) return std::nullopt;
+    return second.start_;
+  }
+
+  void OnDocumentStart(const YAML::Mark& mark) override { start_ = mark; }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+
+ private:
+  YAML::Mark start_ = YAML::Mark::null_mark();
+};
+
 }  // namespace
 
 YamlFile::YamlFile(std::filesystem::path file, std::string_view text) : path_(std::move(file)) {
-  std::vector<YAML::Node> documents;
+  const std::string content{text};
+  std::optional<YAML::Mark> second;
   try {
-    documents = YAML::LoadAll(std::string{text});
+    root_ = YAML::Load(content);
+    second = SecondDocument::find(content);
   } catch (const YAML::ParserException& e) {
     throw FileError(path_, e.mark.line + 1, e.mark.column + 1, fmt::format("not valid YAML: {}", e.msg));
   }
-  if (documents.size() > 1)
-    fail(documents[1], "a second YAML document ('---'): a file holds one, and the rest would be ignored");
-  if (!documents.empty()) root_ = documents.front();
+  if (second) {
+    const std::string message = "a second YAML document ('---', or text after the first one ends): a file holds one";
+    if (second->is_null()) throw FileError(path_, message);
+    throw FileError(path_, second->line + 1, second->column + 1, message);
+  }
   TreeCheck{*this}.walk(root_, 0);
 }
 

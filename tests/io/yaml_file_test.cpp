@@ -62,7 +62,10 @@ TEST(YamlFile, RefusesAKeyGivenTwiceASecondDocumentAndAliasesThatExpandWithoutEn
   EXPECT_EQ(error_of([&] { YamlFile{twice}; }),
             twice.string() + ":4:3: key 'c' is given twice in this mapping (first at line 3)");
   const auto two = write("two.yaml", "a: 1\n---\na: 2\n");
-  EXPECT_NE(error_of([&] { YamlFile{two}; }).find(two.string() + ":3:1: a second YAML document"), std::string::npos);
+  EXPECT_NE(error_of([&] { YamlFile{two}; }).find(two.string() + ":2:1: a second YAML document"), std::string::npos);
+  // yaml-cpp's LoadAll finds one more empty document after this one forever.
+  const auto stray = write("stray.yaml", ", 4, 1]]\nboxes: [[0, 0, 2, 0.5]]\n");
+  EXPECT_NE(error_of([&] { YamlFile{stray}; }).find("a second YAML document"), std::string::npos);
   // "Billion laughs": 9 levels of 9 aliases each, 387 million values in 300 bytes.
   std::string bomb = "l0: &l0 [x, x, x, x, x, x, x, x, x]\n";
   for (int i = 1; i <= 9; ++i) {
