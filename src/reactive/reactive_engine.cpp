@@ -321,12 +321,15 @@ void ReactiveEngine::tick(const State& now) {
   }
   const PlannedAction* a = current();
   if (a == nullptr) return;
+  // An action the robot took up before its planned start (it was already
+  // there) is timed from that start: the wait was planned, not slow.
+  const double began = std::max(current_since_, a->start);
   const double allowed = a->duration * (1.0 + options_.timeout_margin) + options_.timeout_slack;
-  const double deadline = std::max(current_since_ + allowed, a->end() + options_.timeout_slack);
+  const double deadline = std::max(began + allowed, a->end() + options_.timeout_slack);
   if (now.time > deadline && !missed(*a, now.time, "timed out"))
-    request(fmt::format("action {} timed out ({:.0f} s, {:.0f} s planned)", a->describe(), now.time - current_since_,
-                        a->duration),
-            now, a->goal, "its action timed out and no plan meets it with the others now");
+    request(
+        fmt::format("action {} timed out ({:.0f} s, {:.0f} s planned)", a->describe(), now.time - began, a->duration),
+        now, a->goal, "its action timed out and no plan meets it with the others now");
 }
 
 bool ReactiveEngine::projection_valid(const State& projected) const {

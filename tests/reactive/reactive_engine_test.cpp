@@ -231,6 +231,22 @@ TEST_F(EngineTest, SensedDataReplansOnlyWhenTheProjectionFails) {
   EXPECT_THAT(notices_of("plan_invalid"), ::testing::SizeIs(1));
 }
 
+TEST_F(EngineTest, AnActionTakenUpBeforeItsPlannedStartIsTimedFromThatStart) {
+  // Already at p1 for a Guard there from 100 s (position from 95 s): the
+  // guard action is current from 1 s, planned from 95 s to 115 s.
+  engine_.new_goal(guard("g1", "p1", 100, 20), at("p1", 0));
+  engine_.tick(at("p1", 1));
+  ASSERT_EQ(current(), "guard g1 at p1");
+  ASSERT_NEAR(engine_.current()->start, 95.0, 0.1);
+  // Allowed 1.5 x 20 + 15 s = 45 s from 95 s, not from 1 s: the wait was planned.
+  engine_.take_notices();
+  engine_.tick(at("p1", 139));
+  EXPECT_EQ(fake_.calls, 1);
+  EXPECT_THAT(notices_of("planner_call"), ::testing::IsEmpty());
+  engine_.tick(at("p1", 141));
+  EXPECT_EQ(fake_.calls, 2);
+}
+
 TEST_F(EngineTest, ActionTimedOutReplansAndDropsItsGoalWhenNoPlanExists) {
   // A Guard at p3 from 22 s: only going there at once (20 s) is in time;
   // a delivery from p2 to p1 after it.
