@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 
@@ -40,6 +41,8 @@ struct ValidateOptions {
 };
 
 int plan(const PlanOptions& o) {
+  // --timeout is for the whole call: reading the files counts too.
+  const auto started = std::chrono::steady_clock::now();
   pddl::Domain domain;
   pddl::Problem problem;
   std::unique_ptr<planner::Planner> engine;
@@ -77,7 +80,9 @@ int plan(const PlanOptions& o) {
   planner::PlanRequest request;
   request.domain = &domain;
   request.problem = &problem;
-  request.time_limit = std::chrono::milliseconds(static_cast<long>(o.timeout * 1000.0));
+  const auto spent = std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now() - started);
+  request.time_limit = std::max(std::chrono::milliseconds(static_cast<long>(o.timeout * 1000.0)) - spent,
+                                std::chrono::milliseconds::zero());
   request.anytime = o.anytime;
   const planner::PlanResult result = engine->plan(request, std::stop_token{});
   // Flushed before the engine frees its search (seconds, after a long one):

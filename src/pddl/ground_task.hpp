@@ -1,9 +1,12 @@
 #pragma once
 
+#include <chrono>
 #include <limits>
 #include <map>
 #include <optional>
 #include <span>
+#include <stdexcept>
+#include <stop_token>
 #include <string>
 #include <vector>
 
@@ -209,8 +212,24 @@ struct GroundTask {
   std::map<std::string, int, std::less<>> action_index;  // signature -> action
 };
 
+// When grounding must give up: a problem of many objects can have more
+// instances than a planner's time allows, and its caller's timeout covers
+// the grounding too.
+struct GroundLimits {
+  std::optional<std::chrono::steady_clock::time_point> deadline;
+  std::stop_token stop;
+};
+
+// Grounding stopped by its limits; `cancelled` when by the stop token.
+class GroundingStopped : public std::runtime_error {
+ public:
+  explicit GroundingStopped(bool by_stop)
+      : std::runtime_error(by_stop ? "grounding cancelled" : "grounding did not finish in time"), cancelled(by_stop) {}
+  bool cancelled;
+};
+
 // Instantiates `problem` over `domain` (grounder.cpp). Both come from the parser, which has
-// already checked names, arities and types.
-GroundTask ground(const Domain& domain, const Problem& problem);
+// already checked names, arities and types. Throws GroundingStopped past `limits`.
+GroundTask ground(const Domain& domain, const Problem& problem, const GroundLimits& limits = {});
 
 }  // namespace mba::pddl

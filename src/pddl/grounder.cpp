@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <set>
 
 #include "pddl/ground_task.hpp"
@@ -15,7 +16,8 @@ namespace {
 
 class Grounder {
  public:
-  Grounder(const Domain& domain, const Problem& problem) : domain_(domain), problem_(problem) {
+  Grounder(const Domain& domain, const Problem& problem, const GroundLimits& limits)
+      : domain_(domain), problem_(problem), limits_(limits) {
     for (const auto& a : domain.actions)
       for (const auto& e : a.effects) {
         if (e.kind == EffectKind::Add || e.kind == EffectKind::Delete) {
@@ -56,6 +58,14 @@ class Grounder {
 
  private:
   using Binding = std::vector<std::string>;  // parameter index -> object
+
+  // The clock is read once every few thousand bindings: cheap, and still
+  // within milliseconds of the deadline.
+  void check_limits() {
+    if (++bindings_ % 4096 != 0) return;
+    if (limits_.stop.stop_requested()) throw GroundingStopped(true);
+    if (limits_.deadline && std::chrono::steady_clock::now() > *limits_.deadline) throw GroundingStopped(false);
+  }
 
   void ground_derived_rules() {
     const Strata strata = stratify(domain_.derived);
@@ -110,6 +120,7 @@ class Grounder {
   // from instantiating what can never apply.
   void bind(const Action& a, const std::vector<std::vector<std::string>>& candidates, Binding& binding,
             std::size_t index) {
+    check_limits();
     if (index == binding.size()) {
       instantiate(a, binding);
       return;
@@ -351,6 +362,7 @@ class Grounder {
   template <typename Body>
   void for_each_binding(const std::vector<TypedName>& variables, std::vector<std::string> names, Binding binding,
                         Body&& body, std::size_t index = 0) {
+    check_limits();
     if (index == variables.size()) {
       body(names, binding);
       return;
@@ -424,6 +436,8 @@ class Grounder {
 
   const Domain& domain_;
   const Problem& problem_;
+  const GroundLimits& limits_;
+  std::uint64_t bindings_ = 0;
   std::vector<TypedName> objects_;
   std::set<std::string, std::less<>> changing_predicates_;
   std::set<std::string, std::less<>> changing_functions_;
@@ -436,6 +450,8 @@ class Grounder {
 
 }  // namespace
 
-GroundTask ground(const Domain& domain, const Problem& problem) { return Grounder(domain, problem).run(); }
+GroundTask ground(const Domain& domain, const Problem& problem, const GroundLimits& limits) {
+  return Grounder(domain, problem, limits).run();
+}
 
 }  // namespace mba::pddl

@@ -13,12 +13,23 @@ PlanResult BuiltinPlanner::plan(const PlanRequest& request, std::stop_token stop
     result.message = "no domain or problem given";
     return result;
   }
-  pddl::GroundTask task = pddl::ground(*request.domain, *request.problem);
+  // The time limit covers grounding as well as the search.
+  const auto deadline = std::chrono::steady_clock::now() + request.time_limit;
+  pddl::GroundTask task;
+  try {
+    task = pddl::ground(*request.domain, *request.problem, {.deadline = deadline, .stop = stop});
+  } catch (const pddl::GroundingStopped& e) {
+    result.status = e.cancelled ? PlanStatus::Cancelled : PlanStatus::NoPlanInTime;
+    result.message = e.cancelled ? "cancelled while grounding"
+                                 : fmt::format("no plan within {} ms: the problem was still being grounded",
+                                               request.time_limit.count());
+    return result;
+  }
   task.remove_unreachable_actions();
   SearchOptions options = options_;
   options.anytime = request.anytime;
   options.spent_states = spent_states_.get();
-  options.deadline = std::chrono::steady_clock::now() + request.time_limit;
+  options.deadline = deadline;
   if (request.max_expansions > 0) options.max_expansions = request.max_expansions;
   // Every improvement, in order: the best may fail as printed where an
   // earlier one does not.

@@ -1,3 +1,4 @@
+#include <fmt/format.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -236,6 +237,28 @@ TEST(BuiltinPlanner, ACancelledCallReturnsCancelled) {
   // Cancelled at once: either before any plan, or with the plan found so far.
   EXPECT_TRUE(r.status == PlanStatus::Cancelled || r.status == PlanStatus::Solved) << to_string(r.status);
   EXPECT_LT(r.statistics.total_seconds, 1.0);
+}
+
+TEST(BuiltinPlanner, TheTimeLimitCoversGrounding) {
+  // One action over six of 40 objects: 4 billion instances, hours of grounding.
+  const auto domain = pddl::parse_domain(R"((define (domain wide) (:requirements :typing)
+      (:types thing) (:predicates (done))
+      (:action touch :parameters (?a ?b ?c ?d ?e ?f - thing) :precondition (and) :effect (done))))",
+                                         "wide.pddl");
+  std::string objects;
+  for (int i = 0; i < 40; ++i) objects += fmt::format(" o{}", i);
+  const auto problem = pddl::parse_problem(
+      fmt::format("(define (problem p) (:domain wide) (:objects{} - thing) (:init) (:goal (done)))", objects), "p.pddl",
+      domain);
+  const auto r = solve(domain, problem, false, 200ms);
+  EXPECT_EQ(r.status, PlanStatus::NoPlanInTime);
+  EXPECT_THAT(r.message, ::testing::HasSubstr("still being grounded"));
+  std::stop_source stop;
+  stop.request_stop();
+  BuiltinPlanner planner;
+  const auto cancelled = planner.plan(PlanRequest{&domain, &problem, 60s, false}, stop.get_token());
+  EXPECT_EQ(cancelled.status, PlanStatus::Cancelled);
+  EXPECT_THAT(cancelled.message, ::testing::HasSubstr("grounding"));
 }
 
 }  // namespace
