@@ -16,7 +16,13 @@ if(MBA_SANITIZE)
               "MBA_SANITIZE: unknown sanitizer '${_san}' (expected address, undefined, thread or fuzzer-no-link)")
     endif()
   endforeach()
+  # GCC's "undefined" leaves out a double converted to an integer it does not
+  # fit (clang's includes it): every number read from a file passes there.
+  set(_mba_sanitize "${MBA_SANITIZE}")
+  if("undefined" IN_LIST _mba_sanitizers)
+    string(APPEND _mba_sanitize ",float-cast-overflow")
+  endif()
   target_compile_options(mba_compile_options INTERFACE
-    -fsanitize=${MBA_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
-  target_link_options(mba_compile_options INTERFACE -fsanitize=${MBA_SANITIZE})
+    -fsanitize=${_mba_sanitize} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  target_link_options(mba_compile_options INTERFACE -fsanitize=${_mba_sanitize})
 endif()

@@ -71,6 +71,8 @@ mba_add_test(threaded core planner reactive paper_problems)
 mba_add_test(net net)
 target_compile_definitions(test_net PRIVATE MBA_CLI="$<TARGET_FILE:mba>")
 add_dependencies(test_net mba)
+# The corpus of hostile inputs: every reader refuses each with its error.
+mba_add_test(hostile scenario application nav pddl)
 # The evaluation module, the lab map and the stand-still watch.
 mba_add_test(evaluation evaluation)
 # The decision-quality suite on its fixed 20 scenarios: minutes of runs, in a

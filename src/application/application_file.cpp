@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -38,6 +39,16 @@ class ApplicationReader {
                               "application file");
     app_.file = file_.path();
     app_.name = file_.get<std::string>(root, "application", "the application's name");
+    // It names the application in traces and summaries, and a user may make
+    // a folder of it: one word.
+    const bool word = !app_.name.empty() && app_.name.size() <= 100 && std::ranges::all_of(app_.name, [](char c) {
+      return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '-' || c == '_';
+    });
+    if (!word)
+      file_.fail(root["application"],
+                 fmt::format("application: expected one word of letters, digits, '-' and '_' (at most 100), got "
+                             "'{}'",
+                             app_.name));
     app_.description = file_.get_or<std::string>(root, "description", "", "a sentence");
     if (const YAML::Node c = root["constants"]) {
       file_.require_map(c, "constants");
@@ -233,6 +244,12 @@ class ApplicationReader {
     file_.require_map(node, t.info.name);
     file_.reject_unknown_keys(node, {"letter", "description", "params", "period", "recipe", "planning"}, t.info.name);
     t.info.letter = file_.get<std::string>(node, "letter", "its letter in traces, as G for Guard");
+    // Trace rows show a task by its letter: one letter each, told apart.
+    if (t.info.letter.size() != 1 || std::isalpha(static_cast<unsigned char>(t.info.letter[0])) == 0)
+      file_.fail(node["letter"], fmt::format("letter: expected one letter, as G for Guard, got '{}'", t.info.letter));
+    for (const TaskType& other : app_.types)
+      if (other.info.letter == t.info.letter)
+        file_.fail(node["letter"], fmt::format("letter: '{}' is {}'s already", t.info.letter, other.info.name));
     t.info.description = file_.get_or<std::string>(node, "description", "", "a sentence");
     if (const YAML::Node params = node["params"]) {
       file_.require_map(params, "params");

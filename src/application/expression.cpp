@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cctype>
 #include <charconv>
+#include <cmath>
 #include <stdexcept>
 
 namespace mba::app {
@@ -150,6 +151,7 @@ class Reader {
     double value = 0.0;
     const auto [stop, error] = std::from_chars(begin, end, value);
     if (error != std::errc{} || stop == begin) fail("expected a number, a {name}, '(', min( or max(");
+    if (!std::isfinite(value)) fail("expected a finite number");
     at_ += static_cast<std::size_t>(stop - begin);
     auto n = std::make_shared<Node>();
     n->value = value;

@@ -33,7 +33,8 @@ std::optional<double> parse_non_negative(std::string_view text) {
   double value = 0.0;
   const auto* end = text.data() + text.size();
   const auto [ptr, ec] = std::from_chars(text.data(), end, value);
-  if (ec != std::errc{} || ptr != end || !std::isfinite(value) || value < 0.0 || value > kMaxMissionSeconds)
+  // "-0" parses to -0.0, which is not below zero: the sign is refused as such.
+  if (ec != std::errc{} || ptr != end || !std::isfinite(value) || std::signbit(value) || value > kMaxMissionSeconds)
     return std::nullopt;
   return value;
 }

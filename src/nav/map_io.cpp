@@ -75,10 +75,17 @@ MapMode parse_mode(const YamlFile& file, const YAML::Node& root) {
 MapMetadata parse_metadata(const YamlFile& file) {
   const YAML::Node& root = file.root();
   file.require_map(root, "map file");
+  file.reject_unknown_keys(root, {"image", "mode", "resolution", "origin", "negate", "occupied_thresh", "free_thresh"},
+                           "map file");
   MapMetadata m;
   m.image = file.get<std::string>(root, "image", "the image file name");
+  // From a tenth of a millimetre to a hundred metres a cell, and an origin
+  // within a thousand kilometres: beyond, a floor's metres lose their
+  // precision or a cell holds nothing a robot could find its way in.
   m.resolution = file.get<double>(root, "resolution", "a positive number of metres per cell");
-  if (!(m.resolution > 0.0)) file.fail(root["resolution"], "resolution: expected a positive number of metres per cell");
+  if (!(m.resolution >= 1e-4 && m.resolution <= 100.0))
+    file.fail(root["resolution"], fmt::format("resolution: expected metres per cell from 0.0001 to 100, got {}",
+                                              root["resolution"].Scalar()));
   const YAML::Node origin = root["origin"];
   if (!origin) file.fail(root, "missing field 'origin' ([x, y, yaw] in metres and radians)");
   if (!origin.IsSequence() || origin.size() != 3) {
@@ -86,6 +93,9 @@ MapMetadata parse_metadata(const YamlFile& file) {
   }
   m.origin = {{file.as<double>(origin[0], "origin x", "a number"), file.as<double>(origin[1], "origin y", "a number")},
               file.as<double>(origin[2], "origin yaw", "a number")};
+  for (int i = 0; i < 2; ++i)
+    if (std::abs(origin[i].as<double>()) > 1e6)
+      file.fail(origin[i], fmt::format("origin: expected metres within 1,000 km of 0, got {}", origin[i].Scalar()));
   const int negate = file.get_or<int>(root, "negate", 0, "0 or 1");
   if (negate != 0 && negate != 1) file.fail(root["negate"], "negate: expected 0 or 1");
   m.negate = negate == 1;

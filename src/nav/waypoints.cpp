@@ -1,6 +1,8 @@
 #include "nav/waypoints.hpp"
 
 #include <fmt/format.h>
+#include <algorithm>
+#include <cctype>
 #include <stdexcept>
 
 #include "io/yaml_file.hpp"
@@ -28,6 +30,16 @@ const Waypoint& WaypointMap::at(std::string_view name) const {
 
 namespace {
 
+constexpr double kMaxWaypointRadius = 10.0;
+
+// A waypoint is an object of the planning problem and a word of the trace:
+// a letter, then letters, digits, '-' and '_' (PDDL's names).
+bool waypoint_name(const std::string& name) {
+  return !name.empty() && name.size() <= 64 && std::isalpha(static_cast<unsigned char>(name[0])) != 0 &&
+         std::ranges::all_of(
+             name, [](char c) { return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '-' || c == '_'; });
+}
+
 Waypoint parse_waypoint(const YamlFile& file, const std::string& name, const YAML::Node& node) {
   Waypoint w{name, {}, std::nullopt, 0.5};
   const std::string expected = "[x, y] or {x, y, yaw, radius} in metres";
@@ -39,7 +51,10 @@ Waypoint parse_waypoint(const YamlFile& file, const std::string& name, const YAM
     w.position = {file.get<double>(node, "x", "a number"), file.get<double>(node, "y", "a number")};
     if (node["yaw"]) w.yaw = file.as<double>(node["yaw"], "yaw", "a number of radians");
     w.radius = file.get_or<double>(node, "radius", 0.5, "a positive number of metres");
-    if (!(w.radius > 0.0)) file.fail(node["radius"], "radius: expected a positive number of metres");
+    // How near counts as there: beyond a room's size it would mean anywhere.
+    if (!(w.radius > 0.0 && w.radius <= kMaxWaypointRadius))
+      file.fail(node["radius"], fmt::format("radius: expected a positive number of metres up to {:g}, got {}",
+                                            kMaxWaypointRadius, node["radius"].Scalar()));
   } else {
     file.fail(node, fmt::format("waypoint '{}': expected {}", name, expected));
   }
@@ -81,6 +96,10 @@ WaypointMap load_waypoints(const std::filesystem::path& path) {
   for (const auto& entry : list) {
     const std::string name = entry.first.Scalar();
     if (result.find(name) != nullptr) file.fail(entry.first, fmt::format("waypoint '{}' is defined twice", name));
+    if (!waypoint_name(name))
+      file.fail(entry.first, fmt::format("waypoint '{}': a name is a letter, then letters, digits, '-' and '_' "
+                                         "(at most 64): it is an object of the planning problem",
+                                         name));
     Waypoint w = parse_waypoint(file, name, entry.second);
     check_in_free_space(file, entry.second, grid, w.position, fmt::format("waypoint '{}'", name));
     result.waypoints.push_back(std::move(w));

@@ -477,6 +477,11 @@ class Parser {
     }
   }
 
+  static bool mentions_continuous_time(const SExpr& e) {
+    if (!e.is_list) return e.is_symbol("#t");
+    return std::ranges::any_of(e.items, [](const SExpr& item) { return mentions_continuous_time(item); });
+  }
+
   std::pair<TimeSpec, const SExpr*> time_spec(const SExpr& e, bool condition_side) const {
     const char* expected =
         condition_side ? "(at start ...), (over all ...) or (at end ...)" : "(at start ...) or (at end ...)";
@@ -485,6 +490,8 @@ class Parser {
     if (e.items[0].is_symbol("at") && e.items[1].is_symbol("end")) return {TimeSpec::AtEnd, &e.items[2]};
     if (condition_side && e.items[0].is_symbol("over") && e.items[1].is_symbol("all"))
       return {TimeSpec::OverAll, &e.items[2]};
+    // A continuous effect has no time of its own: say so, not that one is missing.
+    if (!condition_side && mentions_continuous_time(e)) fail(e, "continuous effects (#t) are not supported");
     fail(e, fmt::format("expected {}", expected));
   }
 
@@ -734,10 +741,13 @@ class Parser {
       p.init_values.push_back(FluentValue{f.fluent, *value});
       return;
     }
-    if (head == "at" && e.items.size() == 3 && e.items[1].is_atom() && parse_number(e.items[1].atom) &&
-        e.items[2].is_list) {
+    // (at TIME LITERAL): a predicate's arguments are never lists, so this is
+    // a timed literal even where the domain has a predicate `at`.
+    if (head == "at" && e.items.size() == 3 && e.items[1].is_atom() && e.items[2].is_list) {
       TimedLiteral til;
-      til.time = *parse_number(e.items[1].atom);
+      const auto time = parse_number(e.items[1].atom);
+      if (!time) fail(e.items[1], "expected the time of a timed initial literal, a finite number");
+      til.time = *time;
       if (til.time < 0) fail(e.items[1], "a timed initial literal cannot happen before time 0");
       const SExpr* literal = &e.items[2];
       if (literal->head() == "not") {

@@ -165,7 +165,10 @@ class ScenarioReader {
     if (node["start"]) s.start = place(node["start"], "robot start");
     s.start_yaw = file_.get_or<double>(node, "yaw", 0.0, "a heading in radians");
     s.max_speed = file_.get_or<double>(node, "max_speed", 0.5, "a positive speed in m/s");
-    if (!(s.max_speed > 0.0)) file_.fail(node["max_speed"], "max_speed: expected a positive speed in m/s");
+    // The bounds of the Plan motivation's top_speed, which it becomes.
+    if (!(s.max_speed >= 0.01 && s.max_speed <= 10.0))
+      file_.fail(node["max_speed"],
+                 fmt::format("max_speed: expected a speed from 0.01 to 10 m/s, got {}", node["max_speed"].Scalar()));
     s.battery = file_.get_or<double>(node, "battery", 1.0, "a state of charge between 0 and 1");
     if (s.battery < 0.0 || s.battery > 1.0) {
       file_.fail(node["battery"], "battery: expected a state of charge between 0 and 1");

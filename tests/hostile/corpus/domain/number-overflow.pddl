@@ -1,0 +1,13 @@
+; hostile: number overflow
+; expect: 1e999
+; at line: 11
+(define (domain hostile)
+  (:requirements :strips :typing :durative-actions :numeric-fluents :timed-initial-literals)
+  (:types place)
+  (:predicates (at ?p - place) (link ?a ?b - place))
+  (:functions (distance ?a ?b - place))
+  (:durative-action move
+    :parameters (?a ?b - place)
+    :duration (= ?duration 1e999)
+    :condition (and (at start (at ?a)) (over all (link ?a ?b)))
+    :effect (and (at start (not (at ?a))) (at end (at ?b)))))

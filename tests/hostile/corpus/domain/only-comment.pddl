@@ -1,0 +1,4 @@
+; hostile: only comment
+; expect: define
+; at line: -
+; nothing here

@@ -1,0 +1,10 @@
+# hostile: image dev zero
+# expect: not a regular file
+# at line: -
+image: /dev/zero
+resolution: 0.05
+origin: [0, 0, 0]
+negate: 0
+occupied_thresh: 0.65
+free_thresh: 0.196
+mode: trinary

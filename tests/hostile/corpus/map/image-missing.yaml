@@ -1,0 +1,10 @@
+# hostile: image missing
+# expect: the image file does not exist
+# at line: 4
+image: nowhere.pgm
+resolution: 0.05
+origin: [0, 0, 0]
+negate: 0
+occupied_thresh: 0.65
+free_thresh: 0.196
+mode: trinary

@@ -1,0 +1,10 @@
+# hostile: negate words
+# expect: negate
+# at line: 7
+image: ../../../../maps/office.pgm
+resolution: 0.05
+origin: [0, 0, 0]
+negate: yes please
+occupied_thresh: 0.65
+free_thresh: 0.196
+mode: trinary

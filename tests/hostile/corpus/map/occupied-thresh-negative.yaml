@@ -1,0 +1,10 @@
+# hostile: occupied thresh negative
+# expect: occupied_thresh
+# at line: 8
+image: ../../../../maps/office.pgm
+resolution: 0.05
+origin: [0, 0, 0]
+negate: 0
+occupied_thresh: -0.1
+free_thresh: 0.196
+mode: trinary

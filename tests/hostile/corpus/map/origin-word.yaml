@@ -1,0 +1,10 @@
+# hostile: origin word
+# expect: origin
+# at line: 6
+image: ../../../../maps/office.pgm
+resolution: 0.05
+origin: here
+negate: 0
+occupied_thresh: 0.65
+free_thresh: 0.196
+mode: trinary

@@ -1,0 +1,11 @@
+# hostile: unknown key
+# expect: unknown key 'colour'
+# at line: 11
+image: ../../../../maps/office.pgm
+resolution: 0.05
+origin: [0, 0, 0]
+negate: 0
+occupied_thresh: 0.65
+free_thresh: 0.196
+mode: trinary
+colour: grey

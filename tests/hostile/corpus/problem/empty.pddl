@@ -1,0 +1,3 @@
+; hostile: empty
+; expect: define
+; at line: -

@@ -1,0 +1,8 @@
+; hostile: metric direction
+; expect: shrink
+; at line: 8
+(define (problem hostile-1) (:domain hostile)
+  (:objects a b c - place)
+  (:init (at a) (link a b) (link b c) (= (distance a b) 2) (= (distance b c) 3))
+  (:goal (and (at c)))
+  (:metric shrink (total-time)))

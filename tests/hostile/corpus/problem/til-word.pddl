@@ -1,0 +1,7 @@
+; hostile: til word
+; expect: expected the time of a timed initial literal
+; at line: 6
+(define (problem hostile-1) (:domain hostile)
+  (:objects a b c - place)
+  (:init (at a) (link a b) (link b c) (at soon (at b)) (= (distance a b) 2) (= (distance b c) 3))
+  (:goal (and (at c))))

@@ -1,0 +1,7 @@
+; hostile: value nan
+; expect: expected a number
+; at line: 6
+(define (problem hostile-1) (:domain hostile)
+  (:objects a b c - place)
+  (:init (at a) (link a b) (link b c) (= (distance a b) nan) (= (distance b c) 3))
+  (:goal (and (at c))))

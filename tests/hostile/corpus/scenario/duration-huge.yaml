@@ -1,0 +1,13 @@
+# hostile: duration huge
+# expect: duration
+# at line: 7
+name: hostile
+waypoints: ../../../../maps/office.waypoints.yaml
+seed: 2
+duration: "1e308"
+end_when_idle: true
+robot: {start: p1, max_speed: 0.5}
+planner: {enabled: true}
+requests:
+  - {at: "0:26", id: guard1, guard: {area: p6, start: "4:19", duration: 360}}
+  - {at: "2:30", id: msg1, deliver: {from: p3, to: p8}}

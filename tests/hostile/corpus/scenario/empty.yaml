@@ -1,0 +1,3 @@
+# hostile: empty
+# expect: mapping
+# at line: -

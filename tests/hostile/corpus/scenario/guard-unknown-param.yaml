@@ -1,0 +1,13 @@
+# hostile: guard unknown param
+# expect: colour
+# at line: 12
+name: hostile
+waypoints: ../../../../maps/office.waypoints.yaml
+seed: 2
+duration: "30:00"
+end_when_idle: true
+robot: {start: p1, max_speed: 0.5}
+planner: {enabled: true}
+requests:
+  - {at: "0:26", id: guard1, guard: {area: p6, start: "4:19", duration: 360, colour: red}}
+  - {at: "2:30", id: msg1, deliver: {from: p3, to: p8}}

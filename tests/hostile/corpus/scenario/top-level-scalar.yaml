@@ -1,0 +1,4 @@
+# hostile: top level scalar
+# expect: mapping
+# at line: 4
+hostile

@@ -1,0 +1,9 @@
+# hostile: dock short
+# expect: dock
+# at line: 9
+map: ../../../../maps/office.yaml
+waypoints:
+  p1: [3.25, 4.5]
+  p2: [12.0, 15.5]
+  p6: {x: 35.0, y: 13.0, radius: 0.6}
+dock: [9.75]
