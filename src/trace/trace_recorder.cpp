@@ -1,5 +1,9 @@
 #include "trace/trace_recorder.hpp"
 
+#include <fmt/format.h>
+
+#include <algorithm>
+
 #include "trace/trace_format.hpp"
 
 namespace mba {
@@ -24,9 +28,16 @@ void TraceRecorder::on_event(const TaskEvent& event) {
 }
 
 void TraceRecorder::flush(TimePoint now) {
+  // A row shows the oldest open tasks and counts the rest: a run with
+  // thousands of tasks open at once writes rows of a few hundred
+  // characters, not of a hundred thousand, every time one changes.
   std::vector<std::string> current;
-  current.reserve(open_.size());
-  for (const auto& [id, text] : open_) current.push_back(text);
+  current.reserve(std::min(open_.size(), kMostTasksInARow) + 1);
+  for (const auto& [id, text] : open_) {
+    if (current.size() == kMostTasksInARow) break;
+    current.push_back(text);
+  }
+  if (open_.size() > kMostTasksInARow) current.push_back(fmt::format("... {} more", open_.size() - kMostTasksInARow));
   if (current == last_written_) return;
   last_written_ = std::move(current);
   rows_.push_back(format_trace_row(now, last_written_));

@@ -16,6 +16,8 @@ namespace mba {
 class TraceRecorder {
  public:
   using RowSink = std::function<void(const std::string& row)>;
+  // A row lists at most this many open tasks, oldest first, then "... N more".
+  static constexpr std::size_t kMostTasksInARow = 32;
 
   TraceRecorder(TaskWorkspace& workspace, RowSink sink);
 

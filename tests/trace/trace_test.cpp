@@ -97,6 +97,22 @@ TEST_F(TraceRecorderTest, ListsTasksInTheOrderTheyWereAdded) {
   EXPECT_THAT(printed, ElementsAre("01:39  P(ST/p1), D(O/p3,p8), A(S)"));
 }
 
+TEST_F(TraceRecorderTest, ARowShowsTheOldestTasksAndCountsTheRest) {
+  const std::size_t most = TraceRecorder::kMostTasksInARow;
+  std::vector<TaskId> ids;
+  for (std::size_t i = 0; i < most + 8; ++i) ids.push_back(w.deliver("p3", "p8"));
+  recorder.flush(at_seconds(1));
+  ASSERT_EQ(printed.size(), 1U);
+  std::string expected = "00:01  ";
+  for (std::size_t i = 0; i < most; ++i) expected += "D(O/p3,p8), ";
+  EXPECT_EQ(printed.back(), expected + "... 8 more");
+  // One more done changes the count, and so the row.
+  w.dtw.set_status(ids.back(), TaskStatus::Succeeded);
+  recorder.flush(at_seconds(2));
+  ASSERT_EQ(printed.size(), 2U);
+  EXPECT_THAT(printed.back(), ::testing::EndsWith("D(O/p3,p8), ... 7 more"));
+}
+
 TEST(EventLog, WritesOneFlushedJsonLinePerEvent) {
   testing::Workspace w;
   std::ostringstream out;
