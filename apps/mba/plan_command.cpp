@@ -17,6 +17,7 @@
 #include "planner/external_planner.hpp"
 #include "planner/planner_factory.hpp"
 #include "planner/search_phases.hpp"
+#include "stop_signals.hpp"
 
 namespace mba::cli {
 namespace {
@@ -43,6 +44,10 @@ struct ValidateOptions {
 int plan(const PlanOptions& o) {
   // --timeout is for the whole call: reading the files counts too.
   const auto started = std::chrono::steady_clock::now();
+  // SIGINT and SIGTERM stop the planner as a cancellation: an external
+  // planner's process is stopped and its working folder removed, and the
+  // built-in planner prints the best plan it has.
+  const StopSignals stop;
   pddl::Domain domain;
   pddl::Problem problem;
   std::unique_ptr<planner::Planner> engine;
@@ -84,7 +89,7 @@ int plan(const PlanOptions& o) {
   request.time_limit = std::max(std::chrono::milliseconds(static_cast<long>(o.timeout * 1000.0)) - spent,
                                 std::chrono::milliseconds::zero());
   request.anytime = o.anytime;
-  const planner::PlanResult result = engine->plan(request, std::stop_token{});
+  const planner::PlanResult result = engine->plan(request, stop.token());
   // Flushed before the engine frees its search (seconds, after a long one):
   // a caller that stops this process at its deadline still reads the plan.
   const auto& s = result.statistics;

@@ -221,4 +221,9 @@ set_tests_properties(cli.request_help cli.request_guard_help cli.request_no_kind
                      cli.request_missing_field cli.request_bad_time cli.request_bad_duration cli.request_bad_switch
                      cli.request_bad_domain cli.request_no_mba cli.request_param_twice PROPERTIES LABELS cli)
 
+# SIGTERM during `mba plan` with an external planner: the planner stopped,
+# its working folder removed, exit 1.
+add_test(NAME cli.plan_stopped_by_sigterm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plan_stopped.sh ${_mba} ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.plan_stopped_by_sigterm PROPERTIES LABELS cli TIMEOUT 60)
+
 mba_default_timeouts()
