@@ -151,7 +151,9 @@ class ScenarioReader {
   Vec2 point(const YAML::Node& node, const std::string& what) const {
     if (node.IsSequence()) {
       if (node.size() != 2) file_.fail(node, fmt::format("{}: expected a waypoint name or [x, y]", what));
-      return {file_.as<double>(node[0], what, "a number"), file_.as<double>(node[1], what, "a number")};
+      const Vec2 p{file_.as<double>(node[0], what, "a number"), file_.as<double>(node[1], what, "a number")};
+      if (!places_.map.grid.cell_of(p)) file_.fail(node, fmt::format("{}: ({}, {}) is off the map", what, p.x, p.y));
+      return p;
     }
     const std::string name = place(node, what);
     return name == "dock" ? places_.dock.position : places_.at(name).position;
@@ -354,15 +356,23 @@ class ScenarioReader {
         if (step.IsMap()) {
           file_.reject_unknown_keys(step, {"at", "wait"}, "route point");
           if (!step["at"]) file_.fail(step, "route point: missing field 'at'");
-          person.route.push_back(
-              {point(step["at"], "route point"), file_.get_or<double>(step, "wait", 0.0, "a number of seconds")});
+          const double wait = file_.get_or<double>(step, "wait", 0.0, "a number of seconds");
+          if (!(wait >= 0.0 && wait <= kMaxMissionSeconds))
+            file_.fail(step["wait"], fmt::format("wait: expected seconds from 0 to {:g}, got {}", kMaxMissionSeconds,
+                                                 step["wait"].Scalar()));
+          person.route.push_back({point(step["at"], "route point"), wait});
         } else {
           person.route.push_back({point(step, "route point"), 0.0});
         }
       }
       person.speed = file_.get_or<double>(p, "speed", 1.0, "a speed in m/s");
+      if (!(person.speed > 0.0 && person.speed <= 10.0))
+        file_.fail(p["speed"],
+                   fmt::format("speed: expected a walking speed above 0, up to 10 m/s, got {}", p["speed"].Scalar()));
       person.start = p["start"] ? time(p["start"], "start") : mission_start();
       person.radius = file_.get_or<double>(p, "radius", 0.25, "a radius in metres");
+      if (!(person.radius > 0.0 && person.radius <= 5.0))
+        file_.fail(p["radius"], fmt::format("radius: expected metres above 0, up to 5, got {}", p["radius"].Scalar()));
       person.loop = file_.get_or<bool>(p, "loop", false, "true or false");
       s.people.push_back(std::move(person));
     }
