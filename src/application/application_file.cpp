@@ -8,6 +8,7 @@
 #include <set>
 #include <sstream>
 
+#include "io/plain_name.hpp"
 #include "io/text_file.hpp"
 #include "io/yaml_file.hpp"
 #include "pddl/parser.hpp"
@@ -41,10 +42,7 @@ class ApplicationReader {
     app_.name = file_.get<std::string>(root, "application", "the application's name");
     // It names the application in traces and summaries, and a user may make
     // a folder of it: one word.
-    const bool word = !app_.name.empty() && app_.name.size() <= 100 && std::ranges::all_of(app_.name, [](char c) {
-      return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '-' || c == '_';
-    });
-    if (!word)
+    if (!is_plain_name(app_.name, {.longest = 100}))
       file_.fail(root["application"],
                  fmt::format("application: expected one word of letters, digits, '-' and '_' (at most 100), got "
                              "'{}'",

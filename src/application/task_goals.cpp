@@ -7,6 +7,7 @@
 #include <cctype>
 
 #include "application/recipe.hpp"
+#include "io/plain_name.hpp"
 
 namespace mba::app {
 namespace {
@@ -38,12 +39,7 @@ double period_end(const Member& m) { return period_start(m) + m.numbers.at(m.typ
 // Where the task's one stage stands (checked with combine_overlapping).
 const std::string& place_name(const Member& m) { return m.names.at(m.stage->place); }
 
-bool plain_name(const std::string& s) {
-  return !s.empty() && std::isalpha(static_cast<unsigned char>(s[0])) != 0 && std::ranges::all_of(s, [](char c) {
-    return std::islower(static_cast<unsigned char>(c)) != 0 || std::isdigit(static_cast<unsigned char>(c)) != 0 ||
-           c == '-' || c == '_';
-  });
-}
+bool plain_name(const std::string& s) { return is_plain_name(s, {.letter_first = true, .lowercase_only = true}); }
 
 // What every goal of one call of GoalMaker::goals is made with.
 struct Making {

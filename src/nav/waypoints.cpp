@@ -5,6 +5,7 @@
 #include <cctype>
 #include <stdexcept>
 
+#include "io/plain_name.hpp"
 #include "io/yaml_file.hpp"
 
 namespace mba::nav {
@@ -34,11 +35,7 @@ constexpr double kMaxWaypointRadius = 10.0;
 
 // A waypoint is an object of the planning problem and a word of the trace:
 // a letter, then letters, digits, '-' and '_' (PDDL's names).
-bool waypoint_name(const std::string& name) {
-  return !name.empty() && name.size() <= 64 && std::isalpha(static_cast<unsigned char>(name[0])) != 0 &&
-         std::ranges::all_of(
-             name, [](char c) { return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '-' || c == '_'; });
-}
+bool waypoint_name(const std::string& name) { return is_plain_name(name, {.longest = 64, .letter_first = true}); }
 
 Waypoint parse_waypoint(const YamlFile& file, const std::string& name, const YAML::Node& node) {
   Waypoint w{name, {}, std::nullopt, 0.5};

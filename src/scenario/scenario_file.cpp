@@ -11,6 +11,7 @@
 #include "application/application.hpp"
 #include "application/application_file.hpp"
 #include "application/paper_application.hpp"
+#include "io/plain_name.hpp"
 #include "io/yaml_file.hpp"
 #include "nav/waypoints.hpp"
 
@@ -61,10 +62,7 @@ nlohmann::json to_json(const YAML::Node& node, std::size_t& left) {
 // A name that is one word of a path and of a table: letters, digits, '-',
 // '_' and '.', not only dots, at most `longest` long.
 bool plain_name(const std::string& name, std::size_t longest) {
-  const bool allowed = std::ranges::all_of(name, [](char c) {
-    return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '-' || c == '_' || c == '.';
-  });
-  return allowed && !name.empty() && name.size() <= longest && name.find_first_not_of('.') != std::string::npos;
+  return is_plain_name(name, {.longest = longest, .also = "-_."});
 }
 
 class ScenarioReader {
