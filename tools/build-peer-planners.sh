@@ -15,7 +15,7 @@
 #
 # At the end it prints the three variables the tests and bench_ipc read
 # (MBA_OPTIC, MBA_POPF, MBA_VAL; docs/PEER_PLANNERS.md), and writes them to
-# DIR/env.sh for `. build-peers/env.sh`. About six minutes on two cores.
+# DIR/env.sh for `. build-peers/env.sh`. About ten minutes on two cores.
 set -euo pipefail
 
 usage() { sed -n '2,/^set -euo/p' "$0" | sed '$d; s/^# \{0,1\}//'; exit "${1:-2}"; }
