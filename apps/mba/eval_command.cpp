@@ -14,6 +14,7 @@
 #include "evaluation/eval_runner.hpp"
 #include "geometry/mission_time.hpp"
 #include "io/file_error.hpp"
+#include "stop_signals.hpp"
 
 namespace mba::cli {
 
@@ -123,6 +124,9 @@ std::string progress_line(const evaluation::RunProgress& p) {
 }
 
 int evaluate(const EvalCommandOptions& o) {
+  // Before any run's thread: SIGINT and SIGTERM stop the runs under way
+  // (an external planner's process and folder too).
+  const StopSignals stop;
   const auto jobs = whole_number(o.jobs, "--jobs", 1);
   const std::filesystem::path out{o.out};
   const auto cases = cases_for(o, out);
@@ -130,6 +134,7 @@ int evaluate(const EvalCommandOptions& o) {
   options.out = out / "runs";
   options.jobs = static_cast<int>(std::min<std::uint64_t>(jobs, 256));
   options.reuse = o.reuse;
+  options.stop = stop.token();
   options.on_run = [](const evaluation::RunProgress& p) {
     fmt::print(stderr, "{}", progress_line(p));
     std::fflush(stderr);
@@ -194,6 +199,9 @@ void add_eval_command(CLI::App& app, int& exit_status) {
     } catch (const FileError& e) {
       fmt::print(stderr, "mba eval: {}\n", e.what());
       exit_status = 2;
+    } catch (const evaluation::EvaluationStopped& e) {
+      fmt::print(stderr, "mba eval: {}; the same command with --reuse resumes\n", e.what());
+      exit_status = 1;
     }
   });
 }

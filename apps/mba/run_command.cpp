@@ -33,13 +33,13 @@ struct RunCommandOptions {
 };
 
 int run(const RunCommandOptions& o) {
-  // A robot on the network: stop signals first (before DDS starts its
-  // threads), then the participant the run's robot and planner share.
-  std::optional<StopSignals> stop;
+  // SIGINT and SIGTERM end the run early, its planner call stopped (an
+  // external planner's process and folder too) and its records written.
+  // Made first, before DDS or a planner starts a thread.
+  const StopSignals stop;
   std::unique_ptr<net::Participant> participant;
   std::optional<NetworkRobot> network_robot;
   std::optional<RequestBridge> request_bridge;
-  if (o.robot == "dds") stop.emplace();
   ScenarioSpec spec = load_scenario(o.scenario);
   if (!o.engine.empty()) spec.planner["engine"] = o.engine;
   RunOptions options;
@@ -55,10 +55,10 @@ int run(const RunCommandOptions& o) {
     request_bridge.emplace(*participant, topic_names(o.network));
     options.requests = &*request_bridge;
     options.use_sim_time = !o.wall_clock;
-    options.stop = stop->token();
     fmt::print(stderr, "mba run: driving the robot on DDS domain {}, on its {}\n", participant->domain(),
                o.wall_clock ? "wall clock" : "/clock");
   }
+  options.stop = stop.token();
   options.out = o.out.empty() ? std::filesystem::path{"runs"} / spec.name : std::filesystem::path{o.out};
   options.seed = o.seed;
   if (!o.planner.empty()) options.planner = o.planner == "on";
@@ -84,6 +84,13 @@ int run(const RunCommandOptions& o) {
                t["on_time"].is_null() ? "-" : (t["on_time"].get<bool>() ? "yes" : "no"));
   }
   fmt::print("wrote {0}/trace.txt, events.jsonl, summary.json, map.svg and timeline.svg\n", options.out.string());
+  // On a network robot a signal is how a run ends; a simulation stopped by
+  // one did not run to its end, and a script must be able to tell.
+  if (s["stopped"].get<bool>() && o.robot == "sim") {
+    fmt::print(stderr, "mba run: stopped by a signal at {}, before the scenario's end\n",
+               format_mm_ss(at_seconds(s["sim_time_s"].get<double>())));
+    return 1;
+  }
   return 0;
 }
 

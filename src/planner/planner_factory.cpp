@@ -7,6 +7,7 @@
 
 #include "planner/builtin_planner.hpp"
 #include "planner/external_planner.hpp"
+#include "planner/stop_joined_planner.hpp"
 
 namespace mba::planner {
 
@@ -32,7 +33,9 @@ std::unique_ptr<Planner> EngineRegistry::make(const PlannerChoice& choice) const
   const Engine* engine = find(choice.engine);
   if (engine == nullptr)
     throw std::invalid_argument(fmt::format("unknown planner '{}' (expected one of: {})", choice.engine, names()));
-  return engine->make(choice);
+  std::unique_ptr<Planner> made = engine->make(choice);
+  if (!stop_.stop_possible()) return made;
+  return std::make_unique<StopJoinedPlanner>(std::move(made), stop_);
 }
 
 void register_standard_engines(EngineRegistry& registry) {

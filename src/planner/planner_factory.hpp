@@ -3,6 +3,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <stop_token>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -45,9 +46,13 @@ class EngineRegistry {
   // Throws std::invalid_argument for an unknown engine (naming the known
   // ones and the nearest) or a choice the engine refuses.
   [[nodiscard]] std::unique_ptr<Planner> make(const PlannerChoice& choice) const;
+  // Every planner made from now on also stops its call when `stop` is
+  // requested (the run's: SIGINT or SIGTERM), whatever its caller asked.
+  void stop_all_with(std::stop_token stop) { stop_ = std::move(stop); }
 
  private:
   std::vector<Engine> engines_;
+  std::stop_token stop_;
 };
 
 // builtin, external (a command of one's own) and the external presets.

@@ -33,6 +33,7 @@ RunArchitecture::RunArchitecture(const ScenarioSpec& spec, const RunWorld& world
   // The engines Plan may name: the planner module's, and one it cannot
   // make, a planner in another process.
   planner::register_standard_engines(engines_);
+  engines_.stop_all_with(options.stop);
   engines_.add(std::string{net::kRemoteEngine}, "a planner process on the network (mba planner serve)",
                [&options](const planner::PlannerChoice&) -> std::unique_ptr<planner::Planner> {
                  if (options.participant == nullptr)

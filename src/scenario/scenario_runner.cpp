@@ -42,6 +42,7 @@ struct Run {
   std::size_t next_switch = 0;
   int collisions = 0;
   bool robot_silent = network != nullptr;  // until it is first heard
+  bool stopped = false;                    // by options.stop, before the end
   // Wall time from the percepts' arrival to the motor command: the
   // decision layer's reaction (everything due at that instant).
   LatencyRecord reaction;
@@ -155,6 +156,10 @@ void schedule_supervisor(Run& run) {
       }
     }
     run.records.trace.flush(now);
+    if (run.options.stop.stop_requested()) {
+      run.stopped = true;
+      run.scheduler.request_stop();
+    }
     if (run.options.realtime) run.wall.sleep_until(now);
   });
 }
@@ -184,6 +189,7 @@ void drive_network_robot(Run& run) {
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
     }
   }
+  if (run.options.stop.stop_requested()) run.stopped = true;
   network.command({});
 }
 
@@ -209,6 +215,7 @@ nlohmann::json summary_of(Run& run) {
       {"scenario", run.spec.name},
       {"seed", run.seed},
       {"sim_time_s", to_seconds(run.architecture.clock().now())},
+      {"stopped", run.stopped},
       {"wall_time_s", to_seconds(run.wall.now())},
       {"robot", simulator != nullptr ? "simulated" : "network"},
       {"distance_m", simulator != nullptr ? simulator->robot().distance_travelled() : run.network->distance()},

@@ -52,6 +52,9 @@ struct RunOptions {
   const net::Participant* participant = nullptr;
   net::TopicNames topic_names;  // where the run's topics are, remapped
   bool use_sim_time = true;
+  // Ends the run early (SIGINT or SIGTERM in `mba run`): its planner call
+  // is stopped, and the records so far are written; summary.json says
+  // "stopped": true.
   std::stop_token stop;
   // A program's own parts, registered beside the standard ones before the
   // run makes what the scenario's `architecture:` (and `planner: {engine}`)

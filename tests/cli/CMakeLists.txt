@@ -223,7 +223,9 @@ set_tests_properties(cli.request_help cli.request_guard_help cli.request_no_kind
 
 # SIGTERM during `mba plan` with an external planner: the planner stopped,
 # its working folder removed, exit 1.
-add_test(NAME cli.plan_stopped_by_sigterm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plan_stopped.sh ${_mba} ${PROJECT_SOURCE_DIR})
+add_test(NAME cli.plan_stopped_by_sigterm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/stopped_by_signal.sh ${_mba} ${PROJECT_SOURCE_DIR} plan)
 set_tests_properties(cli.plan_stopped_by_sigterm PROPERTIES LABELS cli TIMEOUT 60)
+add_test(NAME cli.run_stopped_by_sigint COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/stopped_by_signal.sh ${_mba} ${PROJECT_SOURCE_DIR} run)
+set_tests_properties(cli.run_stopped_by_sigint PROPERTIES LABELS cli TIMEOUT 60)
 
 mba_default_timeouts()

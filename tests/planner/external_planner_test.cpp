@@ -14,6 +14,7 @@
 #include "planner/child_process.hpp"
 #include "planner/external_planner.hpp"
 #include "planner/planner_factory.hpp"
+#include "planner/stop_joined_planner.hpp"
 #include "temp_dir.hpp"
 
 namespace mba::planner {
@@ -93,6 +94,46 @@ TEST_F(ExternalPlannerTest, CancellationStopsTheProcess) {
     stop.request_stop();
   });
   const auto r = planner.plan(PlanRequest{&domain_, &problem_, 10000ms, true}, stop.get_token());
+  EXPECT_EQ(r.status, PlanStatus::Cancelled);
+  EXPECT_LT(r.statistics.total_seconds, 3.0);
+}
+
+// A simulated run's calls have no stop of their own: the registry joins the
+// run's stop (a signal) into every planner it makes, and the caller's own
+// stop still works besides it.
+TEST_F(ExternalPlannerTest, ARegistrysStopEndsTheCallsOfEveryPlannerItMakes) {
+  std::stop_source run_stop;
+  EngineRegistry engines;
+  register_standard_engines(engines);
+  engines.stop_all_with(run_stop.get_token());
+  const auto planner = engines.make({"external", "sleep 30 # {domain} {problem}"});
+  EXPECT_EQ(planner->name(), "external");
+  {
+    std::jthread signal([&] {
+      std::this_thread::sleep_for(100ms);
+      run_stop.request_stop();
+    });
+    const auto r = planner->plan(PlanRequest{&domain_, &problem_, 10000ms, true}, std::stop_token{});
+    EXPECT_EQ(r.status, PlanStatus::Cancelled);
+    EXPECT_LT(r.statistics.total_seconds, 3.0);
+  }
+  // Already requested: the next call ends at once.
+  const auto again = planner->plan(PlanRequest{&domain_, &problem_, 10000ms, true}, std::stop_token{});
+  EXPECT_EQ(again.status, PlanStatus::Cancelled);
+  EXPECT_LT(again.statistics.total_seconds, 3.0);
+}
+
+TEST_F(ExternalPlannerTest, AJoinedPlannerStillStopsForItsCaller) {
+  const std::stop_source never;
+  StopJoinedPlanner planner(
+      std::make_unique<ExternalPlanner>(ExternalPlannerConfig{"sleep 30 # {domain} {problem}", "fake"}),
+      never.get_token());
+  std::stop_source caller;
+  std::jthread cancel([&] {
+    std::this_thread::sleep_for(100ms);
+    caller.request_stop();
+  });
+  const auto r = planner.plan(PlanRequest{&domain_, &problem_, 10000ms, true}, caller.get_token());
   EXPECT_EQ(r.status, PlanStatus::Cancelled);
   EXPECT_LT(r.statistics.total_seconds, 3.0);
 }
