@@ -22,7 +22,7 @@ target_compile_definitions(bench_planner PRIVATE MBA_SOURCE_DIR="${PROJECT_SOURC
 # The modules as processes on the network: a command too, as it starts
 # `mba run` and `mba planner serve` and runs for about a minute.
 add_executable(bench_network network_bench.cpp)
-target_link_libraries(bench_network PRIVATE mba::scenario CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json
+target_link_libraries(bench_network PRIVATE mba::scenario mba::sim_node CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json
                                             mba_compile_options)
 target_include_directories(bench_network PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_compile_definitions(bench_network PRIVATE MBA_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MBA_CLI="$<TARGET_FILE:mba>")

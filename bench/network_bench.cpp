@@ -22,7 +22,7 @@
 #include "net/loopback_config.hpp"
 #include "scenario/scenario_file.hpp"
 #include "scenario/scenario_runner.hpp"
-#include "scenario/sim_node.hpp"
+#include "sim_node/sim_node.hpp"
 #include "spawned_process.hpp"
 
 namespace {

@@ -22,6 +22,7 @@ declare -A allowed=(
   [application]="core pddl reactive nav geometry io"
   [motivations]="core nav reactive planner pddl geometry application io"
   [scenario]="*"
+  [sim_node]="scenario net core"
   [evaluation]="scenario motivations nav io geometry core"
   [viz]="geometry nav io"
   [net]="core geometry planner pddl"

@@ -11,7 +11,7 @@
 #include "network_options.hpp"
 #include "number_checks.hpp"
 #include "scenario/scenario_file.hpp"
-#include "scenario/sim_node.hpp"
+#include "sim_node/sim_node.hpp"
 #include "stop_signals.hpp"
 
 namespace mba::cli {

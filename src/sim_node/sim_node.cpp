@@ -1,4 +1,4 @@
-#include "scenario/sim_node.hpp"
+#include "sim_node/sim_node.hpp"
 
 #include <fmt/format.h>
 
