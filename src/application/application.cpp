@@ -1,5 +1,7 @@
 #include "application/application.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <stdexcept>
 
@@ -30,6 +32,9 @@ std::map<std::string, double, std::less<>> constants_with(const Application& app
   if (!given.is_object())
     throw SettingError(settings.part(), "constants", "constants: expected a map of names to numbers");
   for (const auto& [name, value] : given.items()) {
+    if (!app.constants.contains(name))
+      throw SettingError(settings.part(), "constants",
+                         fmt::format("constants: the application {} has no constant '{}'", app.name, name));
     if (!value.is_number())
       throw SettingError(settings.part(), "constants", "constants: " + name + ": expected a number");
     out[name] = value.get<double>();

@@ -72,10 +72,12 @@ std::string Settings::text(std::string_view name, std::string fallback, std::str
   return read(name, "text", "text", std::move(fallback), help, [](const nlohmann::json& v) { return v.is_string(); });
 }
 
-std::optional<double> Settings::optional_number(std::string_view name, std::string_view help) {
-  const nlohmann::json* v = declare(name, "number", nullptr, help);
+std::optional<double> Settings::optional_number(std::string_view name, Range range, std::string_view help) {
+  const std::string kind = fmt::format("number from {:g} to {:g}", range.min, range.max);
+  const nlohmann::json* v = declare(name, kind, nullptr, help);
   if (v == nullptr) return std::nullopt;
-  if (!v->is_number()) wrong_kind(name, "a number", *v);
+  if (!v->is_number() || !(v->get<double>() >= range.min && v->get<double>() <= range.max))
+    wrong_kind(name, "a " + kind, *v);
   return v->get<double>();
 }
 

@@ -62,8 +62,8 @@ class Settings {
   std::uint64_t natural(std::string_view name, std::uint64_t fallback, std::string_view help);
   bool flag(std::string_view name, bool fallback, std::string_view help);
   std::string text(std::string_view name, std::string fallback, std::string_view help);
-  // A number with no default: nothing when not given.
-  std::optional<double> optional_number(std::string_view name, std::string_view help);
+  // A number in [min, max] with no default: nothing when not given.
+  std::optional<double> optional_number(std::string_view name, Range range, std::string_view help);
   // A setting the part reads itself (a map, or a value of several kinds):
   // null when not given.
   nlohmann::json value(std::string_view name, std::string_view kind, std::string_view help);

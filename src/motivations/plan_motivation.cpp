@@ -28,15 +28,13 @@ reactive::EngineOptions engine_options(Settings& s) {
   o.timeout_slack = s.number("timeout_slack", o.timeout_slack, {0, 86400}, "seconds: see timeout_margin");
   const nlohmann::json latency = s.value("latency", "seconds or \"measured\"",
                                          "the planner's latency in simulated time (default 1), or its CPU time");
-  if (latency.is_string()) {
-    if (latency.get<std::string>() != "measured")
-      throw SettingError(s.part(), "latency", "planner latency: expected seconds or \"measured\"");
-    o.latency.reset();
-  } else if (latency.is_number()) {
-    o.latency = latency.get<double>();
-  } else if (!latency.is_null()) {
-    throw SettingError(s.part(), "latency", "planner latency: expected seconds or \"measured\"");
-  }
+  const bool measured = latency.is_string() && latency.get<std::string>() == "measured";
+  const bool in_range = latency.is_number() && latency.get<double>() >= 0.0 && latency.get<double>() <= 86400.0;
+  if (!latency.is_null() && !measured && !in_range)
+    throw SettingError(s.part(), "latency",
+                       fmt::format("latency: expected seconds from 0 to 86400 or measured, got {}", latency.dump()));
+  if (measured) o.latency.reset();
+  if (in_range) o.latency = latency.get<double>();
   o.time_limit = std::chrono::milliseconds(static_cast<long>(
       1000.0 * s.number("time_limit", 5.0, {0.001, 86400},
                         "seconds a call may take (real time: simulated calls keep to max_expansions)")));
@@ -59,14 +57,15 @@ std::map<std::string, double, std::less<>> priorities_of(const app::Application&
   const nlohmann::json given =
       s.value("priorities", "map", "goals' value by task type when not all can be met (the application's by default)");
   if (given.is_null()) return out;
-  if (!given.is_object()) throw SettingError(s.part(), "priorities", "Plan priorities: expected a map of task types");
+  if (!given.is_object()) throw SettingError(s.part(), "priorities", "priorities: expected a map of task types");
   for (const auto& [key, value] : given.items()) {
     const std::string type = app::type_named(key);
-    if (app.find(type) == nullptr || !value.is_number())
-      throw std::invalid_argument(
-          fmt::format("Plan priorities: '{}': expected a task type of the application {} "
-                      "and a number",
-                      key, app.name));
+    if (app.find(type) == nullptr)
+      throw SettingError(s.part(), "priorities",
+                         fmt::format("priorities: the application {} has no task type '{}'", app.name, key));
+    if (!value.is_number())
+      throw SettingError(s.part(), "priorities",
+                         fmt::format("priorities: {}: expected a number (higher is kept first)", key));
     out[type] = value.get<double>();
   }
   return out;
@@ -91,7 +90,8 @@ PlanMotivation::PlanMotivation(const WorldModel& world, Settings& s, const plann
   const planner::PlannerChoice choice{
       s.text("engine", "builtin", "builtin, external (with command), a preset (popf, optic, lpg-td, tfd) or remote"),
       s.text("command", "", "an external planner's command, with {domain}, {problem} and {plan}"),
-      s.optional_number("separation", "an external planner's gap between dependent happenings, seconds")};
+      s.optional_number("separation", {0.001, 0.01},
+                        "an external planner's gap between dependent happenings, seconds")};
   const reactive::EngineOptions options = engine_options(s);
   stand_still_limit_ = s.number("stand_still", stand_still_limit_, {1, 86400},
                                 "seconds still away from every task before a plan counts as stalled");

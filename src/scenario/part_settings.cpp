@@ -89,6 +89,9 @@ void check_architecture(const ScenarioSpec& spec, const BehaviorRegistry& behavi
   check_listed(spec, "architecture.snow", bound, a.behaviors, "behavior of the architecture");
   check_part_names(spec, "motivations", spec.motivations, a.motivations);
   check_part_names(spec, "behaviors", spec.behaviors, a.behaviors);
+  // The planner section is Plan's settings: without Plan, nothing would read them.
+  if (!spec.planner.empty() && std::ranges::find(a.motivations, "Plan") == a.motivations.end())
+    fail_at(spec, place_of(spec, "planner"), "planner: the architecture has no Plan motivation to take these settings");
 }
 
 std::vector<PartSettings> declared_settings(const ScenarioSpec& spec) {

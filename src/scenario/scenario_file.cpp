@@ -187,50 +187,13 @@ class ScenarioReader {
   void read_planner(const YAML::Node& node, ScenarioSpec& s) const {
     if (!node) return;
     file_.require_map(node, "planner");
-    // The Plan motivation's own settings, and the application's constants
-    // by name (the paper's message_seconds, guard_early). Plan declares
-    // them: a key it does not, or an engine no registry has (a program may
-    // register its own), is refused at its line when the run starts.
-    for (const auto& [name, value] : application_.constants)
-      if (node[name]) (void)file_.as<double>(node[name], name, "a number");
-    if (const YAML::Node constants = node["constants"]) {
-      file_.require_map(constants, "constants");
-      for (const auto& e : constants) {
-        if (!application_.constants.contains(e.first.Scalar()))
-          file_.fail(e.first, fmt::format("constants: the application {} has no constant '{}'", application_.name,
-                                          e.first.Scalar()));
-        (void)file_.as<double>(e.second, e.first.Scalar(), "a number");
-      }
-    }
-    if (node["separation"]) {
-      const double separation = file_.get_or<double>(node, "separation", 0.01, "seconds, from 0.001 to 0.01");
-      if (!(separation >= 0.001 && separation <= 0.01))
-        file_.fail(node["separation"], "planner separation: expected seconds from 0.001 to 0.01");
-    }
-    if (const YAML::Node priorities = node["priorities"]) {
-      file_.require_map(priorities, "priorities");
-      for (const auto& e : priorities) {
-        const std::string key = e.first.Scalar();
-        if (application_.find(app::type_named(key)) == nullptr)
-          file_.fail(e.first,
-                     fmt::format("priorities: the application {} has no task type '{}'", application_.name, key));
-        (void)file_.as<double>(e.second, key, "a number (higher is kept first)");
-      }
-    }
+    // The Plan motivation's settings, which it declares and checks itself
+    // when the run makes it (a refusal points at the key's line, noted
+    // here), as every part's under `motivations:`.
     s.planner = settings_json(node, "planner");
+    note_place(s, "planner", node);
     for (const auto& setting : node) note_place(s, "planner." + setting.first.Scalar(), setting.first);
     s.planner_enabled = file_.get_or<bool>(node, "enabled", false, "true or false");
-    const auto engine = file_.get_or<std::string>(node, "engine", "builtin", "an engine's name");
-    if (engine == "external") {
-      const auto command = file_.get_or<std::string>(node, "command", "", "a command with {domain} and {problem}");
-      if (command.find("{domain}") == std::string::npos || command.find("{problem}") == std::string::npos)
-        file_.fail(node["command"] ? node["command"] : node,
-                   "planner command: expected a command with {domain} and {problem}, e.g. \"popf {domain} {problem}\"");
-    }
-    if (node["latency"] &&
-        !(node["latency"].IsScalar() && (node["latency"].Scalar() == "measured" ||
-                                         file_.as<double>(node["latency"], "latency", "seconds or measured") >= 0.0)))
-      file_.fail(node["latency"], "planner latency: expected seconds or measured");
   }
 
   void read_requests(const YAML::Node& list, ScenarioSpec& s) const {

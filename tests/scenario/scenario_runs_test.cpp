@@ -181,6 +181,29 @@ TEST_F(PartSettingsOfAScenario, ThePlannerSectionIsPlansSettingsCheckedAsTheOthe
   EXPECT_THAT(error_of("planner: {enabled: true, engine: sapa}\n"),
               ::testing::HasSubstr(":4:26: planner: Plan: unknown planner 'sapa' (expected one of: builtin, "
                                    "external, popf, optic, lpg-td, tfd, remote)"));
+  // Declared once, by Plan: the scenario reader takes the section as it is.
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"planner: {enabled: true, engine: external}\n", ":4:26: planner: Plan: an external planner needs a command"},
+      {"planner: {enabled: true, engine: external, command: \"popf\"}\n",
+       ":4:26: planner: Plan: planner command 'popf' must contain {domain} and {problem}"},
+      {"planner: {latency: soon}\n",
+       ":4:11: planner: latency: expected seconds from 0 to 86400 or measured, got "
+       "\"soon\""},
+      {"planner: {latency: -5}\n", ":4:11: planner: latency: expected seconds from 0 to 86400 or measured, got -5"},
+      {"planner: {engine: optic, separation: 0.1}\n",
+       ":4:26: planner: Plan: setting 'separation': expected a number from 0.001 to 0.01"},
+      {"planner: {priorities: {Patrol: 3}}\n",
+       ":4:11: planner: priorities: the application paper has no task type "
+       "'Patrol'"},
+      {"planner: {priorities: {guard: high}}\n",
+       ":4:11: planner: priorities: guard: expected a number (higher is kept first)"},
+      {"planner: {constants: {nope: 1}}\n", ":4:11: planner: constants: the application paper has no constant 'nope'"},
+      {"planner: {guard_early: soon}\n", ":4:11: planner: Plan: setting 'guard_early': expected a number"},
+      {"architecture: {motivations: [Survive, Obey, Navigate]}\nplanner: {enabled: false}\n",
+       ":5:10: planner: the architecture has no Plan motivation to take these settings"},
+  };
+  ASSERT_FALSE(cases.empty());
+  for (const auto& [section, message] : cases) EXPECT_THAT(error_of(section), ::testing::HasSubstr(message)) << section;
 }
 
 TEST_F(PartSettingsOfAScenario, DeclaredSettingsAreTakenAndTheRunGoesOn) {
