@@ -4,42 +4,19 @@
 #include <functional>
 
 #include "application/paper_application.hpp"
+#include "hand_ticked_world.hpp"
 #include "motivations/explore.hpp"
 #include "motivations/framework_tasks.hpp"
 #include "motivations/obey.hpp"
 #include "motivations/select_task.hpp"
 #include "motivations/survive.hpp"
 #include "motivations/task_queries.hpp"
-#include "office_world.hpp"
 
 namespace mba {
 namespace {
 
 // The office's waypoints and a workspace with the paper's sources.
-class Motivations : public ::testing::Test, protected test::OfficeWorld {
- protected:
-  Motivations() { tasks::register_tasks(types, application); }
-  MotivationContext context(SourceId self, Vec2 robot = {3.25, 4.5}) {
-    percepts.odometry = {robot, 0.0};
-    return {dtw, self, percepts, clock.now()};
-  }
-  std::vector<std::string> open_types() const {
-    std::vector<std::string> names;
-    for (const Task& t : dtw.query({.open_only = true})) names.push_back(t.type);
-    return names;
-  }
-
-  TaskTypeRegistry types;
-  SourceRegistry sources;
-  SourceId survive = sources.add({"Survive", "S", SourceKind::Instinctual});
-  SourceId obey = sources.add({"Obey", "O", SourceKind::Instinctual});
-  SourceId explore = sources.add({"Explore", "E", SourceKind::Instinctual});
-  SourceId select = sources.add({"Select Task", "ST", SourceKind::Instinctual});
-  SourceId plan = sources.add({"Plan", "P", SourceKind::Rational});
-  ManualClock clock;
-  TaskWorkspace dtw{types, sources, clock};
-  Percepts percepts;
-};
+class Motivations : public ::testing::Test, protected test::HandTickedWorld {};
 
 TEST_F(Motivations, ObeyMakesTasksAtTheirTimesAndCancelsThem) {
   Obey o{{{at_seconds(10), "g", guard_request("p6", at_seconds(100), seconds(50))},

@@ -3,21 +3,18 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "hand_ticked_world.hpp"
 #include "motivations/framework_tasks.hpp"
 #include "motivations/navigate.hpp"
 #include "motivations/obey.hpp"
 #include "motivations/rest.hpp"
 #include "motivations/task_queries.hpp"
-#include "office_world.hpp"
 
 namespace mba {
 namespace {
 
-class HandTicked : public ::testing::Test, protected test::OfficeWorld {
+class HandTicked : public ::testing::Test, protected test::HandTickedWorld {
  protected:
-  HandTicked() { tasks::register_tasks(types, application); }
-  MotivationContext context(SourceId self) { return {dtw, self, percepts, clock.now()}; }
-  void stand_at(const std::string& place) { percepts.odometry = {*world.position_of(place), 0.0}; }
   TaskId proceed_to(const std::string& place) {
     const TaskId id = dtw.add(select, {std::string{tasks::kProceedTo}, {{"destination", WaypointRef{place}}}, {}});
     dtw.recommend(select, id, Recommendation::Recommend);
@@ -31,16 +28,6 @@ class HandTicked : public ::testing::Test, protected test::OfficeWorld {
     o.tick(c);
     return o.tasks_by_request().at("g");
   }
-
-  TaskTypeRegistry types;
-  SourceRegistry sources;
-  SourceId obey = sources.add({"Obey", "O", SourceKind::Instinctual});
-  SourceId rest = sources.add({"Rest", "R", SourceKind::Instinctual});
-  SourceId select = sources.add({"Select Task", "ST", SourceKind::Instinctual});
-  SourceId navigate = sources.add({"Navigate", "N", SourceKind::Instinctual});
-  ManualClock clock;
-  TaskWorkspace dtw{types, sources, clock};
-  Percepts percepts;
 };
 
 TEST_F(HandTicked, NavigateDrivesAProceedToLegByLegToItsPlace) {

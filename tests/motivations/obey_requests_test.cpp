@@ -5,42 +5,33 @@
 #include <gtest/gtest.h>
 
 #include "application/paper_application.hpp"
+#include "hand_ticked_world.hpp"
 #include "motivations/framework_tasks.hpp"
 #include "motivations/obey.hpp"
 #include "motivations/task_queries.hpp"
-#include "office_world.hpp"
 
 namespace mba {
 namespace {
 
 using ::testing::HasSubstr;
 
-class ObeyRequests : public ::testing::Test, protected test::OfficeWorld {
+class ObeyRequests : public ::testing::Test, protected test::HandTickedWorld {
  protected:
-  ObeyRequests() {
-    tasks::register_tasks(types, application);
-    clock.set(at_seconds(60));
-  }
+  ObeyRequests() { clock.set(at_seconds(60)); }
   // One tick at `now`; the answers it gave.
-  std::vector<RequestAnswer> tick(Obey& obey, TimePoint now) {
+  std::vector<RequestAnswer> tick(Obey& motivation, TimePoint now) {
     clock.set(now);
-    MotivationContext c{dtw, self, percepts, now};
-    obey.tick(c);
+    auto c = context(obey);
+    motivation.tick(c);
     return inbox.take_answers(1000);
   }
-  std::vector<RequestAnswer> tick(Obey& obey) { return tick(obey, clock.now()); }
-  RequestAnswer only_answer(Obey& obey) {
-    auto answers = tick(obey);
+  std::vector<RequestAnswer> tick(Obey& motivation) { return tick(motivation, clock.now()); }
+  RequestAnswer only_answer(Obey& motivation) {
+    auto answers = tick(motivation);
     EXPECT_EQ(answers.size(), 1U);
     return answers.empty() ? RequestAnswer{} : answers.front();
   }
 
-  TaskTypeRegistry types;
-  SourceRegistry sources;
-  SourceId self = sources.add({"Obey", "O", SourceKind::Instinctual});
-  ManualClock clock;
-  TaskWorkspace dtw{types, sources, clock};
-  Percepts percepts;
   RequestInbox inbox;
 };
 
@@ -49,14 +40,14 @@ IncomingRequest guard(std::string id, std::string area, double start, double dur
 }
 
 TEST_F(ObeyRequests, AGuardAndADeliveryBecomeRecommendedTasksWithTheirIds) {
-  Obey obey{{}, world, &inbox};
+  Obey motivation{{}, world, &inbox};
   inbox.push(guard("g1", "p6", 259, 360));
   inbox.push({"m1", delivery_request("p3", "p8", 20.0)});
-  const auto answers = tick(obey);
+  const auto answers = tick(motivation);
   ASSERT_EQ(answers.size(), 2U);
   EXPECT_TRUE(answers[0].accepted);
   EXPECT_EQ(answers[0].request_id, "g1");
-  EXPECT_EQ(answers[0].task, obey.tasks_by_request().at("g1"));
+  EXPECT_EQ(answers[0].task, motivation.tasks_by_request().at("g1"));
   EXPECT_TRUE(answers[1].accepted);
   EXPECT_TRUE(answers[1].reason.empty());
   const Task g = *dtw.find(answers[0].task);
@@ -73,25 +64,25 @@ TEST_F(ObeyRequests, AGuardAndADeliveryBecomeRecommendedTasksWithTheirIds) {
 }
 
 TEST_F(ObeyRequests, AnUnknownWaypointIsRefusedWithTheKnownOnesAndChangesNothing) {
-  Obey obey{{}, world, &inbox};
+  Obey motivation{{}, world, &inbox};
   inbox.push(guard("g1", "p42", 259, 360));
   inbox.push({"m1", delivery_request("p3", "p99")});
-  const auto answers = tick(obey);
+  const auto answers = tick(motivation);
   ASSERT_EQ(answers.size(), 2U);
   EXPECT_FALSE(answers[0].accepted);
   EXPECT_FALSE(answers[0].task);
   EXPECT_EQ(answers[0].reason, "unknown waypoint 'p42' (known: p1, p2, p3, p4, p5, p6, p7, p8, dock)");
   EXPECT_THAT(answers[1].reason, HasSubstr("unknown waypoint 'p99'"));
   EXPECT_TRUE(dtw.query().empty());
-  EXPECT_TRUE(obey.tasks_by_request().empty());
+  EXPECT_TRUE(motivation.tasks_by_request().empty());
 }
 
 // A task of any declared type, as the network carries it: each parameter
 // as text, read by the kind its type declares.
 TEST_F(ObeyRequests, ATaskTypedAsTextIsReadByItsDeclaredKinds) {
-  Obey obey{{}, world, &inbox};
+  Obey motivation{{}, world, &inbox};
   inbox.push({"g1", NamedTaskRequest{"Guard", {{"area", "p6"}, {"start", "4:19"}, {"duration", "360"}}, 3.0}});
-  const RequestAnswer a = only_answer(obey);
+  const RequestAnswer a = only_answer(motivation);
   ASSERT_TRUE(a.accepted) << a.reason;
   const Task g = *dtw.find(a.task);
   EXPECT_EQ(g.type, "Guard");
@@ -102,7 +93,7 @@ TEST_F(ObeyRequests, ATaskTypedAsTextIsReadByItsDeclaredKinds) {
 }
 
 TEST_F(ObeyRequests, ATaskTypedAsTextIsRefusedForEachMistakeWithItsReason) {
-  Obey obey{{}, world, &inbox};
+  Obey motivation{{}, world, &inbox};
   const std::vector<std::pair<NamedTaskRequest, std::string>> cases{
       {{"Guard", {{"area", "p6"}, {"start", "soon"}, {"duration", "360"}}, std::nullopt},
        "Guard start: expected mm:ss or seconds of mission time, got 'soon'"},
@@ -114,7 +105,7 @@ TEST_F(ObeyRequests, ATaskTypedAsTextIsRefusedForEachMistakeWithItsReason) {
   };
   for (const auto& [request, reason] : cases) {
     inbox.push({"", request});
-    const RequestAnswer a = only_answer(obey);
+    const RequestAnswer a = only_answer(motivation);
     EXPECT_FALSE(a.accepted);
     EXPECT_THAT(a.reason, HasSubstr(reason));
   }
@@ -122,11 +113,11 @@ TEST_F(ObeyRequests, ATaskTypedAsTextIsRefusedForEachMistakeWithItsReason) {
 }
 
 TEST_F(ObeyRequests, AGuardMustStartNoEarlierThanNowAndLast) {
-  Obey obey{{}, world, &inbox};
+  Obey motivation{{}, world, &inbox};
   inbox.push(guard("early", "p6", 59.5, 360));
   inbox.push(guard("zero", "p6", 100, 0));
   inbox.push(guard("now", "p6", 60, 10));
-  const auto answers = tick(obey);
+  const auto answers = tick(motivation);
   ASSERT_EQ(answers.size(), 3U);
   EXPECT_EQ(answers[0].reason, "guard start 00:59 is before now (01:00)");
   EXPECT_EQ(answers[1].reason, "guard duration: expected a positive number of seconds");
@@ -135,11 +126,11 @@ TEST_F(ObeyRequests, AGuardMustStartNoEarlierThanNowAndLast) {
 }
 
 TEST_F(ObeyRequests, AnIdIsUsedOnceIncludingThoseOfScriptedRequestsStillToCome) {
-  Obey obey{{{at_seconds(500), "later", delivery_request("p1", "p2")}}, world, &inbox};
+  Obey motivation{{{at_seconds(500), "later", delivery_request("p1", "p2")}}, world, &inbox};
   inbox.push(guard("g1", "p6", 100, 10));
   inbox.push(guard("g1", "p7", 100, 10));
   inbox.push(guard("later", "p6", 100, 10));
-  const auto answers = tick(obey);
+  const auto answers = tick(motivation);
   ASSERT_EQ(answers.size(), 3U);
   EXPECT_TRUE(answers[0].accepted);
   EXPECT_EQ(answers[1].reason, "request id 'g1' is used already");
@@ -148,50 +139,50 @@ TEST_F(ObeyRequests, AnIdIsUsedOnceIncludingThoseOfScriptedRequestsStillToCome) 
 }
 
 TEST_F(ObeyRequests, ARefusedRequestLeavesItsIdFree) {
-  Obey obey{{}, world, &inbox};
+  Obey motivation{{}, world, &inbox};
   inbox.push(guard("g1", "p42", 100, 10));
-  EXPECT_FALSE(only_answer(obey).accepted);
+  EXPECT_FALSE(only_answer(motivation).accepted);
   inbox.push(guard("g1", "p6", 100, 10));
-  EXPECT_TRUE(only_answer(obey).accepted);
+  EXPECT_TRUE(only_answer(motivation).accepted);
 }
 
 TEST_F(ObeyRequests, RequestsWithoutAnIdAreNamedNetOneTwoAndSoOn) {
-  Obey obey{{}, world, &inbox};
+  Obey motivation{{}, world, &inbox};
   inbox.push(guard("", "p6", 100, 10));
   inbox.push(guard("net-2", "p6", 100, 10));  // a sender's own, taken first
   inbox.push(guard("", "p6", 100, 10));
-  const auto answers = tick(obey);
+  const auto answers = tick(motivation);
   ASSERT_EQ(answers.size(), 3U);
   EXPECT_EQ(answers[0].request_id, "net-1");
   EXPECT_EQ(answers[1].request_id, "net-2");
   EXPECT_EQ(answers[2].request_id, "net-3");
   EXPECT_TRUE(answers[2].accepted);
-  EXPECT_EQ(obey.tasks_by_request().size(), 3U);
+  EXPECT_EQ(motivation.tasks_by_request().size(), 3U);
 }
 
 TEST_F(ObeyRequests, ACancellationNamesAKnownRequestThatIsStillOpen) {
-  Obey obey{{{at_seconds(10), "scripted", delivery_request("p1", "p2")}}, world, &inbox};
+  Obey motivation{{{at_seconds(10), "scripted", delivery_request("p1", "p2")}}, world, &inbox};
   inbox.push({"m1", delivery_request("p3", "p8")});
-  ASSERT_TRUE(only_answer(obey).accepted);
+  ASSERT_TRUE(only_answer(motivation).accepted);
   inbox.push({"c1", CancelRequest{"nobody"}});
-  EXPECT_EQ(only_answer(obey).reason, "cancel: no request has the id 'nobody'");
+  EXPECT_EQ(only_answer(motivation).reason, "cancel: no request has the id 'nobody'");
   inbox.push({"c2", CancelRequest{"m1"}});
-  const RequestAnswer cancelled = only_answer(obey);
+  const RequestAnswer cancelled = only_answer(motivation);
   EXPECT_TRUE(cancelled.accepted);
   EXPECT_FALSE(cancelled.task);  // a cancellation makes no task
-  EXPECT_EQ(dtw.find(obey.tasks_by_request().at("m1"))->status, TaskStatus::Cancelled);
+  EXPECT_EQ(dtw.find(motivation.tasks_by_request().at("m1"))->status, TaskStatus::Cancelled);
   inbox.push({"c3", CancelRequest{"m1"}});
-  EXPECT_EQ(only_answer(obey).reason, "cancel: request 'm1' is done with (cancelled)");
+  EXPECT_EQ(only_answer(motivation).reason, "cancel: request 'm1' is done with (cancelled)");
   // A scripted request can be cancelled from the network too.
   inbox.push({"c4", CancelRequest{"scripted"}});
-  EXPECT_TRUE(only_answer(obey).accepted);
-  EXPECT_EQ(dtw.find(obey.tasks_by_request().at("scripted"))->status, TaskStatus::Cancelled);
+  EXPECT_TRUE(only_answer(motivation).accepted);
+  EXPECT_EQ(dtw.find(motivation.tasks_by_request().at("scripted"))->status, TaskStatus::Cancelled);
 }
 
 TEST_F(ObeyRequests, APlannerSwitchIsAcceptedAndLeftForTheCompositionRoot) {
-  Obey obey{{}, world, &inbox};
+  Obey motivation{{}, world, &inbox};
   inbox.push({"p", PlannerRequest{true}});
-  const RequestAnswer a = only_answer(obey);
+  const RequestAnswer a = only_answer(motivation);
   EXPECT_TRUE(a.accepted);
   EXPECT_FALSE(a.task);
   EXPECT_EQ(inbox.take_planner_switch(), std::optional{true});
@@ -199,18 +190,18 @@ TEST_F(ObeyRequests, APlannerSwitchIsAcceptedAndLeftForTheCompositionRoot) {
 }
 
 TEST_F(ObeyRequests, ABurstIsTakenAFewRequestsATick) {
-  Obey obey{{}, world, &inbox};
+  Obey motivation{{}, world, &inbox};
   for (int i = 0; i < 40; ++i) inbox.push({fmt::format("m{}", i), delivery_request("p3", "p8")});
-  EXPECT_EQ(tick(obey).size(), Obey::kTakenPerTick);
+  EXPECT_EQ(tick(motivation).size(), Obey::kTakenPerTick);
   EXPECT_EQ(inbox.size(), 40U - Obey::kTakenPerTick);
   EXPECT_EQ(dtw.query().size(), Obey::kTakenPerTick);
 }
 
 TEST_F(ObeyRequests, ScriptedRequestsStillComeAtTheirTimes) {
-  Obey obey{{{at_seconds(100), "g", guard_request("p6", at_seconds(200), seconds(50))}}, world, &inbox};
-  EXPECT_TRUE(tick(obey).empty());
+  Obey motivation{{{at_seconds(100), "g", guard_request("p6", at_seconds(200), seconds(50))}}, world, &inbox};
+  EXPECT_TRUE(tick(motivation).empty());
   EXPECT_TRUE(dtw.query().empty());
-  EXPECT_TRUE(tick(obey, at_seconds(100)).empty());  // no answer: nobody asked on the network
+  EXPECT_TRUE(tick(motivation, at_seconds(100)).empty());  // no answer: nobody asked on the network
   EXPECT_EQ(dtw.query().size(), 1U);
 }
 

@@ -1,32 +1,19 @@
 #include <gtest/gtest.h>
 
 #include "application/paper_application.hpp"
+#include "hand_ticked_world.hpp"
 #include "motivations/framework_tasks.hpp"
 #include "motivations/obey.hpp"
 #include "motivations/plan_motivation.hpp"
 #include "motivations/task_queries.hpp"
-#include "office_world.hpp"
 
 namespace mba {
 namespace {
 
 // Plan on the office with the paper's application, ticked by hand.
-class Plan : public ::testing::Test, protected test::OfficeWorld {
+class Plan : public ::testing::Test, protected test::HandTickedWorld {
  protected:
-  Plan() { tasks::register_tasks(types, application); }
-  MotivationContext context(SourceId self, Vec2 robot = {3.25, 4.5}) {
-    percepts.odometry = {robot, 0.0};
-    return {dtw, self, percepts, clock.now()};
-  }
   std::size_t place_count() const { return places.waypoints.size() + (application.planning->dock_is_place ? 1 : 0); }
-
-  TaskTypeRegistry types;
-  SourceRegistry sources;
-  SourceId obey = sources.add({"Obey", "O", SourceKind::Instinctual});
-  SourceId plan = sources.add({"Plan", "P", SourceKind::Rational});
-  ManualClock clock;
-  TaskWorkspace dtw{types, sources, clock};
-  Percepts percepts;
 };
 
 TEST_F(Plan, SweepsTheMapOnlyOnceSwitchedOn) {
