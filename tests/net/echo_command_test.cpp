@@ -1,17 +1,19 @@
 // `mba echo` as a user runs it, in a process of its own, hearing this test
 // over UDP on 127.0.0.1 (--loopback).
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <chrono>
-#include <cstdio>
+#include <sstream>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "net/geometry_conversions.hpp"
 #include "net/loopback_config.hpp"
 #include "net/percept_conversions.hpp"
 #include "net/writer.hpp"
+#include "spawned_process.hpp"
+#include "temp_dir.hpp"
 #include "test_domains.hpp"
 
 namespace mba::net {
@@ -19,33 +21,35 @@ namespace {
 
 using namespace std::chrono_literals;
 
-// `mba ARGS 2>&1`, started: the test talks to it while it runs.
+// `mba ARGS`, started in a process group of its own, its stdout and stderr
+// into a file of the test's own: the test talks to it while it runs.
 class MbaProcess {
  public:
-  // `environment`: NAME=VALUE assignments for it, as a shell takes them.
-  explicit MbaProcess(const std::string& args, const std::string& environment = "")
-      : pipe_(popen((environment + " " + MBA_CLI + " " + args + " 2>&1").c_str(), "r")) {}
-  MbaProcess(const MbaProcess&) = delete;
-  MbaProcess& operator=(const MbaProcess&) = delete;
-  ~MbaProcess() {
-    if (pipe_ != nullptr) (void)pclose(pipe_);
-  }
+  // `environment`: NAME=VALUE settings for it.
+  explicit MbaProcess(const std::string& args, const std::vector<std::string>& environment = {})
+      : process_(words_of(std::string{MBA_CLI} + " " + args), folder_ / "output.txt", environment) {}
 
-  // Everything it printed, once it has exited, and its exit status.
+  // Everything it printed, once it has exited (60 s at most, then it is
+  // stopped), and its exit status.
   std::string output() {
-    std::string out;
-    char buf[4096];
-    std::size_t n = 0;
-    while ((n = std::fread(buf, 1, sizeof buf, pipe_)) > 0) out.append(buf, n);
-    const int status = pclose(pipe_);
-    pipe_ = nullptr;
-    status_ = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return out;
+    if (const auto status = process_.wait_exit(60s)) {
+      status_ = *status;
+    } else {
+      status_ = process_.stop(SIGKILL);
+    }
+    return process_.output();
   }
   [[nodiscard]] int status() const { return status_; }
 
  private:
-  FILE* pipe_;
+  static std::vector<std::string> words_of(const std::string& line) {
+    std::vector<std::string> words;
+    std::istringstream in(line);
+    for (std::string w; in >> w;) words.push_back(w);
+    return words;
+  }
+  test::TempDir folder_{"mba-echo"};
+  test::SpawnedProcess process_;
   int status_ = -1;
 };
 
@@ -67,7 +71,7 @@ TEST(EchoCommand, PrintsTwistsAsRos2TopicEchoDoes) {
 TEST(EchoCommand, ReadsRosDomainIdAndRemaps) {
   const std::uint32_t domain = test_domain::echo_environment;
   MbaProcess echo{"echo /clock --remap /clock:=/sim/clock --loopback --count 1 --timeout 30",
-                  "ROS_DOMAIN_ID=" + std::to_string(domain)};
+                  {"ROS_DOMAIN_ID=" + std::to_string(domain)}};
   const Participant p{domain, loopback_config()};
   Writer<ros::Clock> writer{p, "rt/sim/clock", qos::clock};
   ASSERT_TRUE(writer.wait_for_readers(1, 30s));

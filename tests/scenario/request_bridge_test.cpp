@@ -7,15 +7,13 @@
 #include <fmt/format.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
-#include <future>
 #include <limits>
 #include <map>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <utility>
@@ -28,6 +26,8 @@
 #include "net/fields.hpp"
 #include "net/loopback_config.hpp"
 #include "office_world.hpp"
+#include "spawned_process.hpp"
+#include "temp_dir.hpp"
 
 namespace mba {
 namespace {
@@ -259,22 +259,21 @@ class RequestBridgeCli : public ::testing::Test, protected test::OfficeWorld {
   // Runs `mba ARGS` while polling the bridge and ticking Obey as a run
   // would; its exit status and what it printed.
   std::pair<int, std::string> mba_request(const net::Participant& p, const std::string& args) {
-    const std::string command =
-        fmt::format("{} request {} --loopback --domain {} --timeout 30 2>&1", MBA_CLI, args, p.domain());
-    auto process = std::async(std::launch::async, [command] {
-      FILE* pipe = popen(command.c_str(), "r");
-      std::string out;
-      char buf[4096];
-      for (std::size_t n = 0; (n = std::fread(buf, 1, sizeof buf, pipe)) > 0;) out.append(buf, n);
-      const int status = pclose(pipe);
-      return std::pair{WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-    });
-    while (process.wait_for(5ms) != std::future_status::ready) {
+    std::vector<std::string> words;
+    std::istringstream line(
+        fmt::format("{} request {} --loopback --domain {} --timeout 30", MBA_CLI, args, p.domain()));
+    for (std::string w; line >> w;) words.push_back(w);
+    const test::TempDir folder{"mba-request"};
+    test::SpawnedProcess process{words, folder / "output.txt"};
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    while (process.running() && std::chrono::steady_clock::now() < deadline) {
       bridge->poll(inbox);
       MotivationContext c{dtw, self, percepts, clock.now()};
       obey.tick(c);
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
     }
-    return process.get();
+    const int status = process.running() ? process.stop(SIGKILL) : *process.wait_exit(std::chrono::seconds(0));
+    return {status, process.output()};
   }
   void listen(const net::Participant& p) { bridge.emplace(p, net::TopicNames{}); }
 

@@ -12,6 +12,7 @@
 #include <iterator>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <thread>
 #include <vector>
 
@@ -26,11 +27,26 @@ namespace mba::test {
 // alone, as `kill PID` sends them: stopping its children is its own job.
 class SpawnedProcess {
  public:
-  SpawnedProcess(const std::vector<std::string>& args, const std::filesystem::path& output) : output_(output) {
+  // `environment`: NAME=VALUE settings it gets besides (or instead of) this
+  // process's own.
+  SpawnedProcess(const std::vector<std::string>& args, const std::filesystem::path& output,
+                 const std::vector<std::string>& environment = {})
+      : output_(output) {
     std::vector<char*> argv;
     argv.reserve(args.size() + 1);
     for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
     argv.push_back(nullptr);
+    std::vector<std::string> settings = environment;
+    const auto overridden = [&](std::string_view entry) {
+      for (const auto& e : environment)
+        if (entry.substr(0, entry.find('=') + 1) == std::string_view{e}.substr(0, e.find('=') + 1)) return true;
+      return false;
+    };
+    for (char** e = environ; *e != nullptr; ++e)
+      if (!overridden(*e)) settings.emplace_back(*e);
+    std::vector<char*> envp;
+    for (auto& e : settings) envp.push_back(e.data());
+    envp.push_back(nullptr);
     posix_spawn_file_actions_t actions;
     posix_spawn_file_actions_init(&actions);
     posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, output.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
@@ -39,7 +55,7 @@ class SpawnedProcess {
     posix_spawnattr_init(&attributes);
     posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETPGROUP);
     posix_spawnattr_setpgroup(&attributes, 0);  // a group of its own, with its pid as the group's id
-    if (posix_spawn(&pid_, argv[0], &actions, &attributes, argv.data(), environ) != 0) pid_ = -1;
+    if (posix_spawn(&pid_, argv[0], &actions, &attributes, argv.data(), envp.data()) != 0) pid_ = -1;
     posix_spawnattr_destroy(&attributes);
     posix_spawn_file_actions_destroy(&actions);
   }
