@@ -13,11 +13,6 @@
 
 namespace mba::planner {
 
-double TemporalSearch::cheap_bound(const Node& node) const {
-  const double still = sequential_.estimate(node.state, node.time, scheduled_ends(node));
-  return objective(node, std::max(node.makespan, node.time + still));
-}
-
 bool TemporalSearch::settles_where_seen(const Node& node, const SeenCosts& seen) const {
   // A state whose only way on is to let its actions end (nothing can start
   // meanwhile) is as good as the state it comes to rest in. If that one is
@@ -30,13 +25,13 @@ bool TemporalSearch::settles_where_seen(const Node& node, const SeenCosts& seen)
   Node at = node;
   while (!at.pending.empty()) {
     starts.clear();
-    start_successors(at, starts);
+    space_.start_successors(at, starts);
     if (!starts.empty()) return false;
-    auto next = advance(at);
+    auto next = space_.advance(at);
     if (!next) return false;
     at = std::move(*next);
   }
-  return !seen.improved_by(false, key(at, false), objective(at, at.time));
+  return !seen.improved_by(false, space_.key(at, false), space_.objective(at, at.time));
 }
 
 bool TemporalSearch::run_beam(std::size_t width, std::stop_token stop, SearchOutcome& out) {
@@ -56,8 +51,8 @@ bool TemporalSearch::run_beam(std::size_t width, std::stop_token stop, SearchOut
   std::optional<Node> start = root_to_search(nodes, out);
   if (!start) return true;
   Node& root = *start;
-  if (!evaluate(root)) return true;
-  std::vector<Kept> layer{{0, key(root, false)}};
+  if (!evaluator_.evaluate(root)) return true;
+  std::vector<Kept> layer{{0, space_.key(root, false)}};
   nodes.push_back(std::move(root));
   std::vector<Candidate> candidates;
   std::unordered_map<std::string, std::size_t> in_layer;  // key -> candidate
@@ -68,7 +63,7 @@ bool TemporalSearch::run_beam(std::size_t width, std::stop_token stop, SearchOut
     candidates.clear();
     in_layer.clear();
     for (const Kept& kept : layer) {
-      if (must_stop(stop, out) || out_of_budget(out)) return false;
+      if (budget_.must_stop(stop, out) || budget_.out_of_budget(out)) return false;
       // Taken out: expanding adds to `nodes`, and once expanded a kept state
       // is only a step of the plans through it (which keeps memory at
       // width × depth steps, not states).
@@ -82,15 +77,15 @@ bool TemporalSearch::run_beam(std::size_t width, std::stop_token stop, SearchOut
       if (!improves(node.bound)) continue;  // evaluated when the beam took it; the best plan may be better now
       expand_from(node, kept.index, successors, out);
       for (auto& s : successors) {
-        if (is_goal(s)) {
+        if (space_.is_goal(s)) {
           // Even for a first plan the beam goes on to its end, which its
           // width bounds: the shallowest goal is not the quickest plan.
-          if (improves(objective(s, s.makespan))) record_plan(nodes, s, out);
+          if (improves(space_.objective(s, s.makespan))) record_plan(nodes, s, out);
           continue;
         }
-        std::string k = key(s, s.waited);
+        std::string k = space_.key(s, s.waited);
         if (!seen.improved_by(s.waited, k, s.cost)) continue;
-        const double rank = cheap_bound(s);
+        const double rank = evaluator_.cheap_bound(s);
         if (!improves(rank)) continue;
         // A state reached twice in this layer: the cheaper one stays.
         const auto [at, fresh] = in_layer.try_emplace(k, candidates.size());
@@ -113,7 +108,7 @@ bool TemporalSearch::run_beam(std::size_t width, std::stop_token stop, SearchOut
       std::ranges::pop_heap(order, std::greater<>{});
       Candidate& c = candidates[order.back().second];
       order.pop_back();
-      if (settles_where_seen(c.node, seen) || !evaluate(c.node) || !improves(c.node.bound)) continue;
+      if (settles_where_seen(c.node, seen) || !evaluator_.evaluate(c.node) || !improves(c.node.bound)) continue;
       // Only what the beam keeps dominates later states: one it drops must
       // not shut out the same state reached later by another path.
       seen.keep_cheapest(c.node.waited, c.key, c.node.cost);

@@ -51,14 +51,15 @@ TemporalSearch::PhaseEnd TemporalSearch::run_hill_climb(std::stop_token stop, Se
       climbed_to = kUnreachable;
       plateau.push_back(base);
     }
-    if (must_stop(stop, out) || out_of_budget(out) || past_phase_share(out)) return PhaseEnd::Stopped;
+    if (budget_.must_stop(stop, out) || budget_.out_of_budget(out) || budget_.past_phase_share(out))
+      return PhaseEnd::Stopped;
     const int index = plateau.front();
     plateau.pop_front();
     Node& stored = nodes[static_cast<std::size_t>(index)];
-    std::string k = key(stored, stored.waited, true);
+    std::string k = space_.key(stored, stored.waited, true);
     if (queued.beaten(stored.waited, k, stored.cost) || !expanded.improved_by(stored.waited, k, stored.cost)) continue;
     expanded.keep_cheapest(stored.waited, k, stored.cost);
-    if (!evaluate(stored) || !improves(stored.bound)) continue;
+    if (!evaluator_.evaluate(stored) || !improves(stored.bound)) continue;
     const double h = heuristic(stored, kGuidance);
     if (h < climbed_to) {
       // Out of the plateau (or at the base of a new search): climb on from here.
@@ -71,13 +72,13 @@ TemporalSearch::PhaseEnd TemporalSearch::run_hill_climb(std::stop_token stop, Se
     const Node node = stored;
     expand_from(node, index, successors, out);
     for (auto& s : successors) {
-      if (is_goal(s)) {
-        if (!improves(objective(s, s.makespan))) continue;
+      if (space_.is_goal(s)) {
+        if (!improves(space_.objective(s, s.makespan))) continue;
         record_plan(nodes, s, out);
         return PhaseEnd::Stopped;
       }
-      if (!every_action && !is_helpful(s)) continue;
-      k = key(s, s.waited, true);
+      if (!every_action && !evaluator_.is_helpful(s)) continue;
+      k = space_.key(s, s.waited, true);
       if (!expanded.improved_by(s.waited, k, s.cost) || !queued.improved_by(s.waited, k, s.cost)) continue;
       queued.keep_cheapest(s.waited, k, s.cost);
       s.preferred = true;

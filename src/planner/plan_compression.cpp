@@ -46,7 +46,7 @@ void TemporalSearch::compress(std::stop_token stop, SearchOutcome& out) {
   for (int pass = 0; pass < kPasses; ++pass) {
     bool moved = false;
     for (std::size_t i = 0; i < plan.steps.size(); ++i) {
-      if (must_stop(stop, out)) return;
+      if (budget_.must_stop(stop, out)) return;
       moments.assign(1, 0.0);
       for (std::size_t j = 0; j < plan.steps.size(); ++j) {
         if (j == i) continue;

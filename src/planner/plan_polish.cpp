@@ -29,12 +29,12 @@ std::optional<TemporalSearch::Node> TemporalSearch::start_when_possible(Node at,
                                                                         SearchOutcome& out) const {
   for (;;) {
     ++out.statistics.expanded;
-    if (auto started = start(at, static_cast<std::size_t>(action), next_event(at))) {
-      if (plan != nullptr) plan->steps.push_back(step_of(*started));
-      return settle(std::move(*started));
+    if (auto started = space_.start(at, static_cast<std::size_t>(action), space_.next_event(at))) {
+      if (plan != nullptr) plan->steps.push_back(space_.step_of(*started));
+      return space_.settle(std::move(*started));
     }
     // Not yet: wait for the next timed literal, if one is still to come.
-    auto waited = advance(at);
+    auto waited = space_.advance(at);
     if (!waited) return std::nullopt;
     at = std::move(*waited);
   }
@@ -50,31 +50,31 @@ std::optional<TemporalSearch::Node> TemporalSearch::run_in_order(Node at, std::s
     auto next = start_when_possible(std::move(at), action, plan, out);
     if (!next) return false;
     at = std::move(*next);
-    return objective(at, at.time) < bound - 1e-9;
+    return space_.objective(at, at.time) < bound - 1e-9;
   };
   for (const int a : order) {
     const int from = places.where(at.state, {});
-    const int to = move_relevance_->start_place(a);
+    const int to = space_.move_relevance()->start_place(a);
     if (from != to) {
-      const int move = from < 0 ? -1 : move_relevance_->straight_move(from, to);
+      const int move = from < 0 ? -1 : space_.move_relevance()->straight_move(from, to);
       if (move < 0 || !take(move)) return std::nullopt;
     }
     if (!take(a)) return std::nullopt;
     if (trail != nullptr) trail->push_back(at);
   }
-  if (!is_goal(at) || objective(at, at.makespan) >= bound - 1e-9) return std::nullopt;
+  if (!space_.is_goal(at) || space_.objective(at, at.makespan) >= bound - 1e-9) return std::nullopt;
   return at;
 }
 
 void TemporalSearch::polish(std::stop_token stop, SearchOutcome& out) {
-  if (!move_relevance_ || !out.best) return;
+  if (!space_.move_relevance() || !out.best) return;
   std::vector<int> order;
   for (const auto& step : out.best->steps) {
     const auto a = task_.find_action(step.action, step.args);
     if (!a) return;
     if (!sequential_.locations()->is_move(*a)) order.push_back(*a);
   }
-  const Node root = initial_node();
+  const Node root = space_.initial_node();
   // trail[k]: the state after the first k actions of `order`, where a
   // changed order starts to differ.
   std::vector<Node> trail{root};
@@ -88,7 +88,7 @@ void TemporalSearch::polish(std::stop_token stop, SearchOutcome& out) {
       for (std::size_t from = 0; from + length <= order.size() && !improved; ++from)
         for (std::size_t to = 0; to + length <= order.size() && !improved; ++to) {
           if (to == from) continue;
-          if (++tried % 32 == 0 && (must_stop(stop, out) || out_of_budget(out))) return;
+          if (++tried % 32 == 0 && (budget_.must_stop(stop, out) || budget_.out_of_budget(out))) return;
           // The run [from, from + length) taken out and put back at `to`.
           candidate = order;
           const auto at = [&](std::size_t i) { return candidate.begin() + static_cast<std::ptrdiff_t>(i); };
@@ -104,7 +104,7 @@ void TemporalSearch::polish(std::stop_token stop, SearchOutcome& out) {
           pddl::Plan plan;
           const auto end = run_in_order(root, order, kUnreachable, &trail, &plan, out);
           if (!end) return;  // cannot be: the same order was just timed
-          publish(std::move(plan), objective(*end, end->makespan), out);
+          publish(std::move(plan), space_.objective(*end, end->makespan), out);
           improved = true;
         }
   }
