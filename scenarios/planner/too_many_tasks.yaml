@@ -1,7 +1,9 @@
 # More than fits in the time: two Guards at the ends of the floor whose
 # periods overlap, and a delivery. No plan does both Guards; the planner
 # keeps the more valuable one (guard1, priority 20, over guard2's default
-# 10), cancels guard2 saying why, and does the rest on time.
+# 10), sets guard2 aside saying why, gives it up when its period begins
+# with the robot away (leaving it to the others, below the plan: it fails
+# when its period ends), and does the rest on time.
 name: too-many-tasks
 waypoints: ../../maps/office.waypoints.yaml
 seed: 8

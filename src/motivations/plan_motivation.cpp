@@ -136,7 +136,7 @@ std::vector<Task> PlanMotivation::planned_tasks(const TaskWorkspace& dtw) const 
   for (const app::TaskType& type : app_.types) {
     if (!type.planning) continue;
     for (Task& t : open_tasks(dtw, type.info.name))
-      if (!unplannable_place(t)) out.push_back(std::move(t));
+      if (!unplannable_place(t) && !given_up_.contains(t.id)) out.push_back(std::move(t));
   }
   return out;
 }
@@ -335,12 +335,20 @@ void PlanMotivation::apply_cancellations(MotivationContext& c) {
     if (n.kind != "goal_cancelled") continue;
     const std::vector<TaskId>* tasks = tasks_of(n.goal);
     if (tasks == nullptr) continue;
-    for (const TaskId t : *tasks) finish(c.workspace(), t, TaskStatus::Cancelled);
+    give_up(c, *tasks);
     // A member ended: its combination is made again, without it, at the next tick.
     tasks_of_member_.erase(n.goal);
     if (tasks_of_goal_.erase(n.goal) > 0) goals_.erase(n.goal);
   }
   notices_.insert(notices_.end(), notices.begin(), notices.end());
+}
+
+void PlanMotivation::give_up(MotivationContext& c, const std::vector<TaskId>& tasks) {
+  // Not cancelled: planner off, Select Task would still go there late, and
+  // a task done late is done. Plan discourages it while its own plan runs
+  // (discourage_set_aside) and lets it go when it stands back.
+  for (const TaskId t : tasks)
+    if (const auto task = c.workspace().find(t); task && task->is_open()) given_up_.insert(t);
 }
 
 void PlanMotivation::withdraw(MotivationContext& c) {
@@ -382,7 +390,7 @@ void PlanMotivation::end_missed_periods(MotivationContext& c, double now) {
   for (const std::string& goal : missed) {
     const std::vector<TaskId>* tasks = tasks_of(goal);
     if (tasks == nullptr) continue;
-    for (const TaskId t : *tasks) finish(c.workspace(), t, TaskStatus::Cancelled);
+    give_up(c, *tasks);
     notices_.push_back({now, "goal_cancelled", goal,
                         fmt::format("goal {} cancelled: it can no longer be met: its period began with the robot "
                                     "away while it was set aside",
@@ -395,6 +403,9 @@ void PlanMotivation::discourage_set_aside(MotivationContext& c) {
   for (const auto& [goal, why] : engine_->suspended())
     if (const std::vector<TaskId>* tasks = tasks_of(goal))
       for (const TaskId t : *tasks) wanted[t] = fmt::format("set aside by the planner: {}", why);
+  // Below the plan: done late when the planner stands back, as with it off.
+  for (const TaskId t : given_up_)
+    wanted[t] = "given up by the planner: it can no longer be met; left to the others when the plan is done";
   TaskWorkspace& dtw = c.workspace();
   for (const auto& [t, why] : set_aside_) {
     if (wanted.contains(t)) continue;
@@ -404,7 +415,8 @@ void PlanMotivation::discourage_set_aside(MotivationContext& c) {
   for (const auto& [t, why] : wanted) {
     const auto task = dtw.find(t);
     if (!task || !task->is_open()) continue;
-    if (!set_aside_.contains(t)) c.recommend(t, Recommendation::Discourage, why);
+    const auto before = set_aside_.find(t);
+    if (before == set_aside_.end() || before->second != why) c.recommend(t, Recommendation::Discourage, why);
   }
   set_aside_ = std::move(wanted);
 }

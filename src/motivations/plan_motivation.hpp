@@ -79,6 +79,8 @@ class PlanMotivation final : public Motivation {
   void sync_goals(MotivationContext& c, std::vector<app::TaskGoal> wanted, const reactive::State& now);
   void apply_cancellations(MotivationContext& c);
   void express(MotivationContext& c);
+  // Leaves a goal it can no longer meet to the others: its tasks stay open.
+  void give_up(MotivationContext& c, const std::vector<TaskId>& tasks);
   void withdraw(MotivationContext& c);
   // The current action as the robot does it; nothing without a plan.
   [[nodiscard]] std::optional<app::RobotAction> current_action() const;
@@ -129,6 +131,9 @@ class PlanMotivation final : public Motivation {
   TimePoint still_since_{};
   std::map<TaskId, std::string> stages_;  // as last seen: a task moving on is an event
   std::set<TaskId> unplannable_noted_;
+  // Tasks whose goals it can no longer meet: not cancelled but left open to
+  // the other motivations (a Guard done late is still done), below its plan.
+  std::set<TaskId> given_up_;
 };
 
 }  // namespace mba

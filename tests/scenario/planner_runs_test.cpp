@@ -92,7 +92,9 @@ TEST(BlockedCorridor, AnActionTimesOutAndThePlanChanges) {
   // Given up when a plan from where the robot is no longer reaches it in
   // time, at the timeout or when the sensed state shows it late.
   EXPECT_THAT(cancelled[0]["summary"].get<std::string>(), HasSubstr("no plan reaches it"));
-  EXPECT_EQ(task(r, "guard1")["status"], "cancelled");
+  // Given up as a goal, not cancelled: left to the others, it fails on its
+  // own, the corridor still blocked.
+  EXPECT_EQ(task(r, "guard1")["status"], "failed");
   EXPECT_EQ(task(r, "msg1")["status"], "completed");
   // Before: east to p7; after the timeout: west, for the delivery.
   const auto journeys = plan_journeys(r);
@@ -102,6 +104,21 @@ TEST(BlockedCorridor, AnActionTimesOutAndThePlanChanges) {
   for (const auto& [t, where] : journeys) west_after = west_after || (t >= when && where == "p5");
   EXPECT_TRUE(west_after);
   EXPECT_EQ(r.summary["collisions"], 0);
+}
+
+// A Guard no plan reaches on time is given up as a goal, not cancelled:
+// its task stays open below the plan, and the second Guard at the same
+// place, requested while the robot is away, is still a goal the planner
+// takes and keeps on time (cancelling the first used to cancel both).
+TEST(LateGuard, AGuardGivenUpStaysOpenAndTheNextOneThereIsKeptOnTime) {
+  const RunFiles r = run("planner/late_guard.yaml");
+  const auto cancelled = events_named(r, "goal_cancelled");
+  ASSERT_FALSE(cancelled.empty());
+  EXPECT_EQ(cancelled[0]["goal"], "guard1");
+  EXPECT_NE(task(r, "guard1")["status"], "cancelled");
+  EXPECT_EQ(task(r, "guard2")["status"], "completed");
+  EXPECT_EQ(task(r, "guard2")["on_time"], true);
+  for (const char* id : {"msg1", "msg2", "msg3"}) EXPECT_EQ(task(r, id)["status"], "completed") << id;
 }
 
 TEST(TooManyTasks, TheLowerPriorityGuardIsSetAsideThenEndsWhenItsPeriodBeginsAway) {
@@ -127,7 +144,22 @@ TEST(TooManyTasks, TheLowerPriorityGuardIsSetAsideThenEndsWhenItsPeriodBeginsAwa
   EXPECT_EQ(cancelled[0]["summary"],
             "goal guard2 cancelled: it can no longer be met: its period began with the robot away while it was set "
             "aside");
-  EXPECT_EQ(task(r, "guard2")["status"], "cancelled");
+  // Not cancelled: left to the others below the plan, it ends when its
+  // period does, the robot busy with guard1 and msg1 until then.
+  EXPECT_EQ(task(r, "guard2")["status"], "failed");
+  int guard2 = -1;
+  for (const auto& e : events_named(r, "task_added"))
+    if (e["params"].value("request", "") == "guard2") guard2 = e["task"].get<int>();
+  ASSERT_GE(guard2, 0);
+  // Given up, it stays discouraged below the plan: nothing of Plan's takes
+  // it up again while the plan runs.
+  int plans_recommendations = 0;
+  for (const auto& e : events_named(r, "recommendation"))
+    if (e.value("by", "") == "Plan" && e.value("task", -1) == guard2) {
+      ++plans_recommendations;
+      EXPECT_EQ(e["value"], -1) << e.dump();
+    }
+  EXPECT_EQ(plans_recommendations, 1);
   EXPECT_EQ(task(r, "guard1")["status"], "completed");
   EXPECT_EQ(task(r, "guard1")["on_time"], true);
   EXPECT_EQ(task(r, "msg1")["status"], "completed");
