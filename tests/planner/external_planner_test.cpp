@@ -36,6 +36,7 @@ class ExternalPlannerTest : public ::testing::Test {
   pddl::Domain domain_ = pddl::load_domain(std::string(MBA_SOURCE_DIR) + "/domains/mba/domain.pddl");
   pddl::Problem problem_ = make_robot_problem(domain_, RobotWorld{{"p1", "p2"}, {{0, 10}, {10, 0}}, 1.0, 2.0},
                                               RobotNow{"p1", 0.0}, {{DeliveryGoal{"m", "p1", "p2"}}, {}});
+  std::stop_source run_stop_;  // a run's stop, for the registry's test
   // A correct plan for it: get at p1, go to p2, give.
   std::string good_ =
       "0.000: (get-message r m p1) [2.000]\n2.020: (goto r p1 p2) [10.000]\n"
@@ -102,7 +103,9 @@ TEST_F(ExternalPlannerTest, CancellationStopsTheProcess) {
 // run's stop (a signal) into every planner it makes, and the caller's own
 // stop still works besides it.
 TEST_F(ExternalPlannerTest, ARegistrysStopEndsTheCallsOfEveryPlannerItMakes) {
-  std::stop_source run_stop;
+  // Not a local: GCC 12 under the sanitizers takes a local stop_source for
+  // uninitialised (-Wmaybe-uninitialized in its own constructor).
+  std::stop_source& run_stop = run_stop_;
   EngineRegistry engines;
   register_standard_engines(engines);
   engines.stop_all_with(run_stop.get_token());
