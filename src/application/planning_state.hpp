@@ -42,6 +42,8 @@ class PlanningStateMaker {
   [[nodiscard]] reactive::State now(double time, Vec2 robot, double battery) const;
   // The robot at the waypoint `place` at `time` (where a move under way ends).
   [[nodiscard]] reactive::State at(const std::string& place, double time, double battery) const;
+  // Plans from now on assume `speed` (m/s) as the robot's average.
+  void set_average_speed(double speed) { speeds_.average = speed; }
 
  private:
   reactive::State make(double time, const std::string& at, double battery, const std::vector<double>* pose) const;

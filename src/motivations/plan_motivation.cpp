@@ -86,6 +86,10 @@ PlanMotivation::PlanMotivation(const WorldModel& world, Settings& s, const plann
       speed_,
       s.number("top_speed", 0.5, {0.01, 10}, "m/s: a goal is given up only when not even this speed reaches it"),
       s.number("leg_overhead", 1.0, {0, 1000}, "metres added to every leg, so that plans go straight")};
+  measure_speed_ = s.flag("measure_speed", false,
+                          "plan with the speed the robot makes on the plan's moves once 20 m are measured, "
+                          "times speed_margin (at most top_speed times speed_margin); off: always speed");
+  speed_margin_ = s.number("speed_margin", 0.9, {0.5, 1}, "share of the measured speed plans assume");
   auto priorities = priorities_of(app_, s);
   const planner::PlannerChoice choice{
       s.text("engine", "builtin", "builtin, external (with command), a preset (popf, optic, lpg-td, tfd) or remote"),
@@ -214,6 +218,31 @@ void PlanMotivation::watch_stand_still(const MotivationContext& c, const reactiv
   still_since_ = c.now();
 }
 
+void PlanMotivation::track_move(const reactive::State& now) {
+  const reactive::PlannedAction* planned = engine_->current();
+  const auto a = current_action();
+  if (!measure_speed_ || planned == nullptr || !a || !a->is_move()) return;
+  speed_estimate_.moving(fmt::format("{}@{}", planned->describe(), planned->start), now.time,
+                         planned->duration * speed_);
+}
+
+void PlanMotivation::arrived(const reactive::State& now) {
+  if (!measure_speed_) return;
+  speed_estimate_.arrived(now.time);
+  const auto measured = speed_estimate_.speed();
+  if (!measured) return;
+  // Below the top speed by the same margin: plans keep the slack that the
+  // retry at the top speed and late arrivals need.
+  const double top = speeds_.top.value_or(*measured) * speed_margin_;
+  const double wanted = std::clamp(*measured * speed_margin_, 0.05, std::max(0.05, top));
+  constexpr double kWorthReplanning = 0.05;  // a relative change smaller than this keeps the plan
+  if (std::abs(wanted - speed_) <= kWorthReplanning * speed_) return;
+  speed_ = wanted;
+  speeds_.average = wanted;
+  states_->set_average_speed(wanted);
+  engine_->replan(fmt::format("the robot makes {:.2f} m/s on its moves: plans assume {:.2f}", *measured, wanted), now);
+}
+
 void PlanMotivation::follow_progress(MotivationContext& c, const reactive::State& now) {
   const auto a = current_action();
   if (!a) return;
@@ -221,6 +250,7 @@ void PlanMotivation::follow_progress(MotivationContext& c, const reactive::State
   if (a->is_move()) {
     if (world_.is_at(a->place, c.percepts().pose().position)) {
       engine_->action_completed(now);
+      arrived(now);
       return;
     }
     if (proceed_) {
@@ -530,6 +560,7 @@ void PlanMotivation::tick(MotivationContext& c) {
   note_unplannable(c.workspace(), now.time);
   std::vector<app::TaskGoal> wanted = wanted_goals(c, now.time);
   refresh_goals(wanted);
+  track_move(now);
   follow_progress(c, now);
   // The progress may have ended tasks: what is wanted is asked again.
   sync_goals(c, wanted_goals(c, now.time), now);

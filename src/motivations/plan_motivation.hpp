@@ -11,6 +11,7 @@
 #include "application/task_goals.hpp"
 #include "core/motivation.hpp"
 #include "core/settings.hpp"
+#include "motivations/speed_estimate.hpp"
 #include "motivations/world_model.hpp"
 #include "pddl/model.hpp"
 #include "planner/planner.hpp"
@@ -103,12 +104,19 @@ class PlanMotivation final : public Motivation {
   // Ends the goals set aside whose period began with the robot away: no
   // plan can meet them any more.
   void end_missed_periods(MotivationContext& c, double now);
+  // The move under way, for the speed the robot makes; on arrival, plans
+  // are made again at that speed when it differs from the one in use.
+  void track_move(const reactive::State& now);
+  void arrived(const reactive::State& now);
 
   const WorldModel& world_;
   const app::Application& app_;
   Duration period_;
   bool enabled_ = false;
-  double speed_ = 0.4;
+  double speed_ = 0.4;  // m/s: what plans are made with now (measured, once it can be)
+  bool measure_speed_ = false;
+  double speed_margin_ = 0.9;
+  SpeedEstimate speed_estimate_;
   std::map<std::string, double, std::less<>> constants_;
   app::PlanningSpeeds speeds_;
   std::unique_ptr<app::PlanningStateMaker> states_;  // made on the first call with the planner on

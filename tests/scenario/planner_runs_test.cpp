@@ -1,5 +1,7 @@
 // End-to-end runs with the reactive planner as the Plan motivation: the
 // paper's trials 2 and 3, and the planner meeting what the world does.
+#include <algorithm>
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -37,9 +39,13 @@ TEST(Trial2, GetsTheMessageGuardsOnTimeThenDelivers) {
   for (const auto& [t, where] : plan_journeys(r))
     if (t >= 150.0) after_request.push_back(where);
   EXPECT_THAT(after_request, ::testing::ElementsAre("p3", "p6", "p8"));
+  // The first call after the request plans for it (one before may replan
+  // at the speed the robot was measured to make).
   const auto calls = events_named(r, "planner_call");
-  ASSERT_GE(calls.size(), 2U);
-  EXPECT_THAT(calls[1]["summary"].get<std::string>(), HasSubstr("new goal msg1"));
+  const auto first_after =
+      std::ranges::find_if(calls, [](const auto& e) { return e["t"].template get<double>() >= 150.0; });
+  ASSERT_NE(first_after, calls.end());
+  EXPECT_THAT((*first_after)["summary"].get<std::string>(), HasSubstr("new goal msg1"));
   // Each planning a first plan and its anytime improvement.
   EXPECT_GE(r.summary["planner"]["calls"].get<int>(), static_cast<int>(calls.size()));
   EXPECT_EQ(r.summary["collisions"], 0);
@@ -119,6 +125,21 @@ TEST(LateGuard, AGuardGivenUpStaysOpenAndTheNextOneThereIsKeptOnTime) {
   EXPECT_EQ(task(r, "guard2")["status"], "completed");
   EXPECT_EQ(task(r, "guard2")["on_time"], true);
   for (const char* id : {"msg1", "msg2", "msg3"}) EXPECT_EQ(task(r, id)["status"], "completed") << id;
+}
+
+TEST(MeasuredSpeed, PlansAtTheSpeedTheRobotMakesAndGetsTheMessageOnTheWay) {
+  const RunFiles r = run("planner/measured_speed.yaml");
+  bool replanned_at_measured_speed = false;
+  for (const auto& e : events_named(r, "planner_call"))
+    replanned_at_measured_speed |= e["summary"].get<std::string>().starts_with("the robot makes ");
+  EXPECT_TRUE(replanned_at_measured_speed);
+  // At the configured 0.4 m/s msg1 was got at 1156 s, after guard3.
+  constexpr double kGuard3Start = 14 * 60 + 42;
+  EXPECT_LT(message_got_at(r, "msg1"), kGuard3Start);
+  for (const char* id : {"guard2", "guard3"}) EXPECT_EQ(task(r, id)["on_time"], true) << id;
+  for (const char* id : {"msg1", "msg2", "msg3"}) EXPECT_EQ(task(r, id)["status"], "completed") << id;
+  // Planner off ends at 22:30; at 0.4 m/s the planner ended at 24:47.
+  EXPECT_LT(r.summary["sim_time_s"].get<double>(), 22 * 60 + 30.0);
 }
 
 TEST(TooManyTasks, TheLowerPriorityGuardIsSetAsideThenEndsWhenItsPeriodBeginsAway) {
