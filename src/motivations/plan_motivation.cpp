@@ -78,14 +78,14 @@ PlanMotivation::PlanMotivation(const WorldModel& world, Settings& s, const plann
       app_(world.application),
       period_(seconds(s.number("period", 1.0, {0.01, 3600}, "seconds between its ticks"))),
       enabled_(s.flag("enabled", false, "Plan on at the start (requests switch it on and off later)")),
-      speed_(s.number("speed", 0.4, {0.01, 10}, "m/s: the average speed plans assume")),
+      speeds_{.average = s.number("speed", 0.4, {0.01, 10}, "m/s: the average speed plans assume")},
       constants_(app::constants_with(app_, s)) {
   // Every setting is read, and so declared, before anything depends on
   // the application having a planning model.
-  speeds_ = app::PlanningSpeeds{
-      speed_,
-      s.number("top_speed", 0.5, {0.01, 10}, "m/s: a goal is given up only when not even this speed reaches it"),
-      s.number("leg_overhead", 1.0, {0, 1000}, "metres added to every leg, so that plans go straight")};
+  speeds_.top =
+      s.number("top_speed", 0.5, {0.01, 10}, "m/s: a goal is given up only when not even this speed reaches it");
+  speeds_.leg_overhead =
+      s.number("leg_overhead", 1.0, {0, 1000}, "metres added to every leg, so that plans go straight");
   measure_speed_ = s.flag("measure_speed", false,
                           "plan with the speed the robot makes on the plan's moves once 20 m are measured, "
                           "times speed_margin (at most top_speed times speed_margin); off: always speed");
@@ -223,7 +223,7 @@ void PlanMotivation::track_move(const reactive::State& now) {
   const auto a = current_action();
   if (!measure_speed_ || planned == nullptr || !a || !a->is_move()) return;
   speed_estimate_.moving(fmt::format("{}@{}", planned->describe(), planned->start), now.time,
-                         planned->duration * speed_);
+                         planned->duration * speeds_.average);
 }
 
 void PlanMotivation::arrived(const reactive::State& now) {
@@ -236,8 +236,7 @@ void PlanMotivation::arrived(const reactive::State& now) {
   const double top = speeds_.top.value_or(*measured) * speed_margin_;
   const double wanted = std::clamp(*measured * speed_margin_, 0.05, std::max(0.05, top));
   constexpr double kWorthReplanning = 0.05;  // a relative change smaller than this keeps the plan
-  if (std::abs(wanted - speed_) <= kWorthReplanning * speed_) return;
-  speed_ = wanted;
+  if (std::abs(wanted - speeds_.average) <= kWorthReplanning * speeds_.average) return;
   speeds_.average = wanted;
   states_->set_average_speed(wanted);
   engine_->replan(fmt::format("the robot makes {:.2f} m/s on its moves: plans assume {:.2f}", *measured, wanted), now);
@@ -575,7 +574,7 @@ void PlanMotivation::tick(MotivationContext& c) {
   if (const auto a = current_action(); a && a->is_move()) {
     const auto to = world_.position_of(a->place);
     const Vec2 robot = c.percepts().pose().position;
-    const double eta = to ? distance(*to, robot) / speed_ : 0.0;
+    const double eta = to ? distance(*to, robot) / speeds_.average : 0.0;
     // The state where the move ends, with what the goals say now.
     engine_->sensed(now, states_->at(a->place, now.time + std::max(0.0, eta), c.percepts().battery));
   }

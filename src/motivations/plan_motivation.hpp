@@ -113,12 +113,11 @@ class PlanMotivation final : public Motivation {
   const app::Application& app_;
   Duration period_;
   bool enabled_ = false;
-  double speed_ = 0.4;  // m/s: what plans are made with now (measured, once it can be)
+  app::PlanningSpeeds speeds_;  // the average: what plans are made with now (measured, once it can be)
   bool measure_speed_ = false;
   double speed_margin_ = 0.9;
   SpeedEstimate speed_estimate_;
   std::map<std::string, double, std::less<>> constants_;
-  app::PlanningSpeeds speeds_;
   std::unique_ptr<app::PlanningStateMaker> states_;  // made on the first call with the planner on
   std::unique_ptr<app::GoalMaker> goal_maker_;
   std::unique_ptr<planner::Planner> planner_;
