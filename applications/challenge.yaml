@@ -14,8 +14,10 @@ description: registers, gives a talk, carries messages and guards on a conferenc
 
 # The battery constants are those of the conference robot of
 # scenarios/challenge (a 2 Wh battery: 24 W to drive at full speed, 0.3 W
-# standing, 40 W at the dock), each taken a little on the safe side. Other
-# robots set their own in the planner settings (drain_per_metre: 0.01).
+# standing, 40 W at the dock), each taken a little on the safe side. The
+# drain per metre is only the figure to start with: plans take the one the
+# robot measures once it has driven 5 m (measured_drain, below). Other
+# robots may start from their own in the planner settings (drain_per_metre: 0.01).
 constants:
   message_seconds: 5     # to get or to give a message, once there
   # Messages on board at once: no limit but this, as without the planner
@@ -26,13 +28,15 @@ constants:
   talk_early: 30         # seconds before a talk the robot may be in the room
   reserve: 0.3           # state of charge no move may leave less than (Survive's low battery is 0.25)
   floor: 0.27            # what a plan at the robot's limits may leave: a little above Survive's low battery (0.25)
-  drain_per_metre: 0.008
+  drain_per_metre: 0.0073  # until measured: 24 W at 0.5 m/s from 2 Wh, and a little
+  drain_margin: 1.1        # plans count the drain this much higher, except at the robot's limits
   # Survive asks for a recharge when the battery would barely take the robot
   # to the dock from where it is: the drain to the dock times 1 + its
   # dock_margin (0.5), plus its dock_reserve (0.05). No move of a plan leaves
   # the robot below that, with a little more for what it draws standing.
   dock_factor: 1.5
   dock_reserve: 0.08
+  dock_floor: 0.055  # at the robot's limits: just above Survive's dock_reserve
   charge_per_second: 0.005
 
 task_types:
@@ -128,7 +132,7 @@ planning:
     "(speed {robot})": "{speed}"
     "(battery {robot})": "{battery}"
     "(reserve)": "{reserve}"
-    "(drain-per-metre)": "{drain_per_metre}"
+    "(drain-per-metre)": "{drain_per_metre} * {drain_margin}"
     "(dock-factor)": "{dock_factor}"
     "(dock-reserve)": "{dock_reserve}"
     "(charge-rate)": "{charge_per_second}"
@@ -139,9 +143,16 @@ planning:
     "(travelled)": "0"
   # When no plan keeps the reserve, one that goes down to Survive's floor,
   # rather than no plan at all: the robot without the planner would.
+  # At its limits the plan counts the battery exactly as Survive does.
   at_limits:
     "(reserve)": "{floor}"
+    "(drain-per-metre)": "{drain_per_metre}"
+    "(dock-reserve)": "{dock_floor}"
   metric: "minimize (+ (total-time) (* 0.001 (travelled)))"
+  # Once the robot has driven 5 m, drain_per_metre is what it measures, as
+  # Survive does, not the figure above: a robot that drains less plans less
+  # charging, one that drains more charges in time.
+  measured_drain: drain_per_metre
   actions:
     goto: {move: "?to"}
     goto-dock: {move: "?to"}

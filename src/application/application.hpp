@@ -152,6 +152,10 @@ struct PlanningModel {
   std::vector<FluentTemplate> at_limits;
   std::optional<pddl::Metric> metric;
   std::vector<ActionMeaning> actions;
+  // The constant that the battery's drain per metre, as the robot measures
+  // it, replaces once measured: plans then count the battery as Survive
+  // does, not by a figure set on the safe side for every robot.
+  std::optional<std::string> measured_drain;
 
   [[nodiscard]] const ActionMeaning* meaning_of(std::string_view action) const;
 };

@@ -147,7 +147,8 @@ class ApplicationReader {
   void read_planning(const YAML::Node& p) {
     file_.require_map(p, "planning");
     file_.reject_unknown_keys(
-        p, {"domain", "robot", "places", "at", "facts", "fluents", "at_limits", "metric", "actions"}, "planning");
+        p, {"domain", "robot", "places", "at", "facts", "fluents", "at_limits", "metric", "actions", "measured_drain"},
+        "planning");
     PlanningModel m;
     m.domain_file = file_.resolve(file_.get<std::string>(p, "domain", "the PDDL domain file, relative to this file"));
     std::string text;
@@ -206,6 +207,12 @@ class ApplicationReader {
     model.fluents = fluents(p["fluents"], robot_slots);
     model.at_limits = fluents(p["at_limits"], robot_slots);
     if (const YAML::Node metric = p["metric"]) model.metric = read_metric(metric);
+    if (const YAML::Node drain = p["measured_drain"]) {
+      model.measured_drain = file_.as<std::string>(drain, "measured_drain", "the name of a constant");
+      if (const Slots constants = constant_slots(); !constants.numbers.contains(*model.measured_drain))
+        file_.fail(drain, fmt::format("measured_drain: no constant '{}' (the constants: {})", *model.measured_drain,
+                                      joined({constants.numbers.begin(), constants.numbers.end()})));
+    }
   }
 
   // The metric as a problem writes it; the PDDL reader checks it.

@@ -44,6 +44,8 @@ class PlanningStateMaker {
   [[nodiscard]] reactive::State at(const std::string& place, double time, double battery) const;
   // Plans from now on assume `speed` (m/s) as the robot's average.
   void set_average_speed(double speed) { speeds_.average = speed; }
+  // Plans from now on take `value` for the constant `name` (a measured figure).
+  void set_constant(const std::string& name, double value) { constants_[name] = value; }
 
  private:
   reactive::State make(double time, const std::string& at, double battery, const std::vector<double>* pose) const;

@@ -15,5 +15,13 @@ namespace mba::app {
 [[nodiscard]] std::size_t stage_index(const TaskType& type, const Stage& stage);
 // Where the stage takes the robot: the waypoint its parameter names.
 [[nodiscard]] std::optional<std::string> place_of(const Stage& stage, const Task& task);
+// When the stay at the task's current stage may begin and when it must be
+// over: its period for a stay through the period, else the stage's
+// opening times (a desk's hours); unset where the task gives none.
+struct StayWindow {
+  std::optional<TimePoint> opens;
+  std::optional<TimePoint> closes;
+};
+[[nodiscard]] StayWindow stay_window(const TaskType& type, const Task& task);
 
 }  // namespace mba::app

@@ -226,7 +226,20 @@ void PlanMotivation::track_move(const reactive::State& now) {
                          planned->duration * speeds_.average);
 }
 
+void PlanMotivation::adopt_measured_drain(const reactive::State& now) {
+  const auto measured = drain_estimate_.per_metre();
+  if (!measured || !app_.planning->measured_drain) return;
+  const std::string& name = *app_.planning->measured_drain;
+  const double in_use = constants_.at(name);
+  constexpr double kWorthReplanning = 0.05;  // a relative change smaller than this keeps the plan
+  if (std::abs(*measured - in_use) <= kWorthReplanning * in_use) return;
+  constants_[name] = *measured;
+  states_->set_constant(name, *measured);
+  engine_->replan(fmt::format("the battery drains {:.4f} a metre, not {:.4f}", *measured, in_use), now);
+}
+
 void PlanMotivation::arrived(const reactive::State& now) {
+  adopt_measured_drain(now);
   if (!measure_speed_) return;
   speed_estimate_.arrived(now.time);
   const auto measured = speed_estimate_.speed();
@@ -505,8 +518,8 @@ void PlanMotivation::express(MotivationContext& c) {
     }
   }
   // Against the choices that contradict the plan: another source's journey
-  // elsewhere, or an early stay for a task whose period has not begun while
-  // the plan says go.
+  // elsewhere, or an early stay (a Guard's period, a desk's opening hours
+  // not begun) while the plan says go.
   const SourceId self = c.self();
   for (const Task& t : dtw.query({.type = std::string{tasks::kProceedTo}})) {
     if (!t.is_open() || t.source == self || discouraged_.contains(t.id)) continue;
@@ -519,9 +532,9 @@ void PlanMotivation::express(MotivationContext& c) {
       if (!t.is_open() || t.source == self || discouraged_.contains(t.id) || !t.parent) continue;
       const auto parent_task = dtw.find(t.parent);
       const app::TaskType* type = parent_task ? app_.find(parent_task->type) : nullptr;
-      if (type == nullptr || !type->period) continue;
-      const auto* start = parent_task->params.get<TimePoint>(type->period->start);
-      if (start == nullptr || c.now() >= *start) continue;  // its period has begun: stay
+      if (type == nullptr) continue;
+      const auto begins = app::stay_window(*type, *parent_task).opens;
+      if (!begins || c.now() >= *begins) continue;  // its stay may begin: stay
       c.recommend(t.id, Recommendation::Discourage);
       discouraged_.insert(t.id);
     }
@@ -529,6 +542,7 @@ void PlanMotivation::express(MotivationContext& c) {
 }
 
 void PlanMotivation::tick(MotivationContext& c) {
+  drain_estimate_.update(to_seconds(c.now()), c.percepts().battery, c.percepts().pose().position);
   if (!enabled_ || !engine_) {
     if (!tasks_of_goal_.empty() || proceed_ || rest_) {
       withdraw(c);

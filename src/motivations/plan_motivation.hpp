@@ -11,6 +11,7 @@
 #include "application/task_goals.hpp"
 #include "core/motivation.hpp"
 #include "core/settings.hpp"
+#include "motivations/drain_estimate.hpp"
 #include "motivations/speed_estimate.hpp"
 #include "motivations/world_model.hpp"
 #include "pddl/model.hpp"
@@ -108,6 +109,9 @@ class PlanMotivation final : public Motivation {
   // are made again at that speed when it differs from the one in use.
   void track_move(const reactive::State& now);
   void arrived(const reactive::State& now);
+  // On arrival: plans count the battery's drain as measured, when the
+  // application lets them and the figure has moved.
+  void adopt_measured_drain(const reactive::State& now);
 
   const WorldModel& world_;
   const app::Application& app_;
@@ -117,6 +121,7 @@ class PlanMotivation final : public Motivation {
   bool measure_speed_ = false;
   double speed_margin_ = 0.9;
   SpeedEstimate speed_estimate_;
+  DrainEstimate drain_estimate_;
   std::map<std::string, double, std::less<>> constants_;
   std::unique_ptr<app::PlanningStateMaker> states_;  // made on the first call with the planner on
   std::unique_ptr<app::GoalMaker> goal_maker_;

@@ -5,27 +5,10 @@
 #include "motivations/task_queries.hpp"
 
 namespace mba {
-namespace {
 
-std::optional<TimePoint> time_param(const Task& task, const std::optional<std::string>& name) {
-  if (!name) return std::nullopt;
-  const auto* t = task.params.get<TimePoint>(*name);
-  return t != nullptr ? std::optional{*t} : std::nullopt;
-}
-
-}  // namespace
-
-RestMotivation::StayTimes RestMotivation::stay_times(const Task& task) const {
+app::StayWindow RestMotivation::stay_times(const Task& task) const {
   const app::TaskType* type = world_.type_of(task);
-  const app::Stage* stage = stage_of(task);
-  if (type == nullptr || stage == nullptr) return {};
-  if (stage->stay.kind == app::StayRule::Kind::Seconds)
-    return {time_param(task, stage->opens), time_param(task, stage->closes)};
-  if (!type->period) return {};
-  const auto start = time_param(task, type->period->start);
-  const auto* duration = task.params.get<Duration>(type->period->duration);
-  if (!start || duration == nullptr) return {start, std::nullopt};
-  return {start, *start + *duration};
+  return type != nullptr ? app::stay_window(*type, task) : app::StayWindow{};
 }
 
 Duration RestMotivation::stay_seconds(const app::Stage& stage) const {
@@ -50,7 +33,7 @@ bool RestMotivation::stay_done(MotivationContext& c, const Task& task, TimePoint
   if (task.type == tasks::kRecharge) return c.percepts().battery >= full_battery_;
   const app::Stage* stage = stage_of(task);
   if (stage == nullptr) return true;
-  const StayTimes times = stay_times(task);
+  const app::StayWindow times = stay_times(task);
   switch (stage->stay.kind) {
     case app::StayRule::Kind::Period: return c.now() >= times.closes.value_or(c.now());
     case app::StayRule::Kind::Seconds: break;
@@ -113,7 +96,7 @@ void RestMotivation::tick(MotivationContext& c) {
         end_stay(c, task.id, TaskStatus::Cancelled);  // charging first
         continue;
       }
-      const StayTimes times = stay_times(task);
+      const app::StayWindow times = stay_times(task);
       const auto stay = stays_.find(task.id);
       const auto latest = latest_start(task);
       // Its period passed without the robot there, or its desk closes

@@ -3,6 +3,7 @@
 #include <map>
 #include <optional>
 
+#include "application/recipe.hpp"
 #include "core/motivation.hpp"
 #include "core/settings.hpp"
 #include "motivations/world_model.hpp"
@@ -33,13 +34,7 @@ class RestMotivation final : public Motivation {
     TimePoint since;
   };
 
-  // When the stay at the task's current stage may begin and when it must
-  // be over: its period, or the stage's opening times.
-  struct StayTimes {
-    std::optional<TimePoint> opens;
-    std::optional<TimePoint> closes;
-  };
-  [[nodiscard]] StayTimes stay_times(const Task& task) const;
+  [[nodiscard]] app::StayWindow stay_times(const Task& task) const;
   [[nodiscard]] Duration stay_seconds(const app::Stage& stage) const;
   // The last moment a stay can begin and still be over in time.
   [[nodiscard]] std::optional<TimePoint> latest_start(const Task& task) const;

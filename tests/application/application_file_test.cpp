@@ -135,6 +135,9 @@ TEST_F(BrokenApplication, EachMistakeIsRefusedWithItsLineAndWhatWasExpected) {
       {"distance: distance}", "distance: distance, to_dock: to-dock}", "has no function 'to-dock' of one place"},
       {"distance: distance}", "distance: distance, to_dock: speed}", "has no function 'speed' of one place"},
       {"application: paper\n", "application: [paper]\n", "application: expected"},
+      {"places: {type: waypoint, distance: distance}\n",
+       "places: {type: waypoint, distance: distance}\n  measured_drain: drain_per_metre\n",
+       "measured_drain: no constant 'drain_per_metre'"},
       {"      area: {kind: waypoint, shown: true}\n",
        "      area: {kind: waypoint, shown: true}\n      priority: {kind: number}\n",
        "params: 'priority' is the framework's own parameter of every task"},
@@ -179,6 +182,7 @@ TEST(ChallengeApplication, DeclaresChargingAsTheRobotsOwnActionAndTheDeskHours) 
   EXPECT_EQ(registration->recipe.front().opens, "opens");
   EXPECT_EQ(registration->recipe.front().closes, "closes");
   EXPECT_DOUBLE_EQ(app.constants.at("reserve"), 0.3);
+  EXPECT_EQ(app.planning->measured_drain, "drain_per_metre");
   for (const char* type : {"Give-Talk", "Guard", "Deliver-Message"}) EXPECT_NE(app.find(type), nullptr) << type;
 }
 

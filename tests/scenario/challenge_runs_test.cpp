@@ -65,6 +65,29 @@ TEST(ChallengeDay, WithoutThePlannerSurviveRechargesAndTheTasksGetDone) {
   EXPECT_LT(r.summary["lowest_battery"].get<double>(), 0.25) << "below Survive's threshold before the dock";
 }
 
+// scenarios/challenge/measured_drain.yaml (a suite's day, seed 700210): the
+// desk's hours hold no stay while the plan says go, and plans count the
+// drain the robot measures, not the application's figure for every robot.
+TEST(ChallengeMeasuredDrain, RegistersBeforeTheTalkAndEndsWithPlannerOff) {
+  const RunFiles on = run("challenge/measured_drain.yaml", "_on");
+  const RunFiles off = run("challenge/measured_drain.yaml", "_off", false);
+  bool replanned_at_measured_drain = false;
+  for (const auto& e : events_named(on, "planner_call"))
+    replanned_at_measured_drain |= e["summary"].get<std::string>().starts_with("the battery drains ");
+  EXPECT_TRUE(replanned_at_measured_drain);
+  // The desk opens at 5:05; the talk starts at 8:26. Held at the desk by an
+  // early stay, the robot registered at 13:36.
+  const double registered = task(on, "register")["completed_at_s"].get<double>();
+  EXPECT_GE(registered, 305.0 + 20.0);
+  EXPECT_LT(registered, 506.0);
+  EXPECT_EQ(task(on, "talk")["on_time"], true);
+  for (const char* id : {"msg1", "msg2", "msg3", "msg4", "msg5"}) EXPECT_EQ(task(on, id)["status"], "completed") << id;
+  // At the application's 0.008 a metre the day ended at 20:45, planner off at 18:21.
+  EXPECT_LE(on.summary["sim_time_s"].get<double>(), 1.1 * off.summary["sim_time_s"].get<double>());
+  EXPECT_GE(on.summary["lowest_battery"].get<double>(), 0.25);
+  EXPECT_EQ(recharges(on), 0) << "Survive never had to step in";
+}
+
 // The same application on the paper's office, a map it was not drawn for:
 // the dock in office S2, the desk in the corridor.
 TEST(ChallengeOfficeDay, ThePlannerKeepsTheReserveOnAnotherMapToo) {
