@@ -14,7 +14,7 @@
 #include <algorithm>
 
 #include "pddl/validator.hpp"
-#include "planner/temporal_search.hpp"
+#include "planner/search_context.hpp"
 
 namespace mba::planner {
 namespace {
@@ -26,12 +26,12 @@ void sort_by_time(pddl::Plan& plan) { std::ranges::stable_sort(plan.steps, {}, &
 
 }  // namespace
 
-double TemporalSearch::objective_of(const pddl::ValidationResult& check) const {
+double SearchContext::objective_of(const pddl::ValidationResult& check) const {
   if (!task_.metric || !check.metric) return check.makespan;
   return task_.metric->minimize ? *check.metric : -*check.metric;
 }
 
-void TemporalSearch::compress(std::stop_token stop, SearchOutcome& out) {
+void SearchContext::compress(std::stop_token stop, SearchOutcome& out) {
   // Once per plan: a greedy phase compresses each plan it finds, and the
   // end of the phase would otherwise compress its last one again.
   if (!out.best || out.best->steps.size() < 2 || out.statistics.plans_found == compressed_plans_) return;

@@ -14,7 +14,7 @@
 // search could have found, separations and all.
 #include <algorithm>
 
-#include "planner/temporal_search.hpp"
+#include "planner/search_context.hpp"
 
 namespace mba::planner {
 namespace {
@@ -25,8 +25,8 @@ constexpr std::size_t kLongestRun = 3;
 
 }  // namespace
 
-std::optional<TemporalSearch::Node> TemporalSearch::start_when_possible(Node at, int action, pddl::Plan* plan,
-                                                                        SearchOutcome& out) const {
+std::optional<SearchContext::Node> SearchContext::start_when_possible(Node at, int action, pddl::Plan* plan,
+                                                                      SearchOutcome& out) const {
   for (;;) {
     ++out.statistics.expanded;
     if (auto started = space_.start(at, static_cast<std::size_t>(action), space_.next_event(at))) {
@@ -40,9 +40,9 @@ std::optional<TemporalSearch::Node> TemporalSearch::start_when_possible(Node at,
   }
 }
 
-std::optional<TemporalSearch::Node> TemporalSearch::run_in_order(Node at, std::span<const int> order, double bound,
-                                                                 std::vector<Node>* trail, pddl::Plan* plan,
-                                                                 SearchOutcome& out) const {
+std::optional<SearchContext::Node> SearchContext::run_in_order(Node at, std::span<const int> order, double bound,
+                                                               std::vector<Node>* trail, pddl::Plan* plan,
+                                                               SearchOutcome& out) const {
   const auto& places = *sequential_.locations();
   // The metric only grows (MoveRelevance needs that): a run already at the
   // bound cannot end below it.
@@ -66,7 +66,7 @@ std::optional<TemporalSearch::Node> TemporalSearch::run_in_order(Node at, std::s
   return at;
 }
 
-void TemporalSearch::polish(std::stop_token stop, SearchOutcome& out) {
+void SearchContext::polish(std::stop_token stop, SearchOutcome& out) {
   if (!space_.move_relevance() || !out.best) return;
   std::vector<int> order;
   for (const auto& step : out.best->steps) {

@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <functional>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "pddl/plan.hpp"
@@ -15,29 +16,13 @@
 
 namespace mba::planner {
 
-struct SearchPhase {
-  enum Kind {
-    Beam,       // breadth-first, the `parameter` best states per depth: incomplete, bounded work
-    FirstPlan,  // greedy weighted A* (weight `parameter`) until a first plan; skipped once there is one
-    // Weighted A* over the number of actions (weight `parameter` on FF's
-    // count of the relaxed plan's actions), as LAMA and POPF look for any
-    // plan at all, until a plan better than the best so far: time plays no
-    // part, which is what gets it through domains where the search by time
-    // drowns (many objects, many equally timed orders). Greedy counts the
-    // ends still pending as actions to do, and so lets each action end
-    // before the next: fewest actions. Concurrent counts only actions still
-    // to start, and so starts every helpful action it can at once: plans
-    // whose agents work side by side.
-    Greedy,
-    Concurrent,
-    Complete,  // weighted A* (weight `parameter`) until the space is exhausted: proves optimality
-    // Enforced hill climbing by the count of the relaxed plan's actions, over
-    // helpful actions only (FF, POPF), until a first plan; skipped once there
-    // is one, or once it has met a plateau it cannot leave. No parameter.
-    HillClimb,
-  };
-  Kind kind = Complete;
-  double parameter = 1.0;
+class PhaseRegistry;
+
+// One phase of a schedule as its text names it ("beam:16"): a kind the
+// PhaseRegistry knows and its parameter (0 for a kind that takes none).
+struct PhaseSpec {
+  std::string kind;
+  double parameter = 0.0;
 };
 
 // The default schedules. Where one agent does every action, one at a time
@@ -48,8 +33,8 @@ struct SearchPhase {
 // runs out of time. Anywhere else (many agents, actions that overlap) a
 // beam by time can search long without reaching a goal: greedy search by
 // actions finds a first plan, and the same beams and A* improve it.
-std::vector<SearchPhase> one_agent_phases();
-std::vector<SearchPhase> general_phases();
+std::vector<PhaseSpec> one_agent_phases();
+std::vector<PhaseSpec> general_phases();
 
 struct SearchOptions {
   // Dependent happenings are this far apart, more than the validator's (and
@@ -58,9 +43,12 @@ struct SearchOptions {
   double tolerance = 0.01;
   bool anytime = true;
   // The phases, in order, as Fast Downward's iterated search; empty: the
-  // default for the task's shape (default_phases). Without `anytime` the
+  // default for the task's shape (one_agent_phases, general_phases). Without `anytime` the
   // first plan ends the search.
-  std::vector<SearchPhase> phases;
+  std::vector<PhaseSpec> phases;
+  // The kinds of phase the schedule may name; none: the standard ones
+  // (register_standard_phases). Must outlive the search.
+  const PhaseRegistry* registry = nullptr;
   // In anytime runs, after a phase that found a plan: local search over the
   // order of its actions other than moves (where MoveRelevance holds).
   bool polish = true;

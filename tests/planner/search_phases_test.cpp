@@ -11,15 +11,15 @@ namespace {
 TEST(SearchPhases, ParsesEachKindInOrder) {
   const auto phases = parse_search_phases("beam:16,first:5,complete:1.5,greedy:3,hill");
   ASSERT_EQ(phases.size(), 5U);
-  EXPECT_EQ(phases[0].kind, SearchPhase::Beam);
+  EXPECT_EQ(phases[0].kind, "beam");
   EXPECT_EQ(phases[0].parameter, 16.0);
-  EXPECT_EQ(phases[1].kind, SearchPhase::FirstPlan);
+  EXPECT_EQ(phases[1].kind, "first");
   EXPECT_EQ(phases[1].parameter, 5.0);
-  EXPECT_EQ(phases[2].kind, SearchPhase::Complete);
+  EXPECT_EQ(phases[2].kind, "complete");
   EXPECT_EQ(phases[2].parameter, 1.5);
-  EXPECT_EQ(phases[3].kind, SearchPhase::Greedy);
+  EXPECT_EQ(phases[3].kind, "greedy");
   EXPECT_EQ(phases[3].parameter, 3.0);
-  EXPECT_EQ(phases[4].kind, SearchPhase::HillClimb);
+  EXPECT_EQ(phases[4].kind, "hill");
   EXPECT_EQ(to_string(phases), "beam:16,first:5,complete:1.5,greedy:3,hill");
 }
 
@@ -53,15 +53,17 @@ TEST_P(SearchPhasesError, NamesWhatIsWrong) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Cases, SearchPhasesError,
-    ::testing::Values(BadPhases{"", "none given"}, BadPhases{"beam", "expected hill, beam:WIDTH"},
-                      BadPhases{"beam:x", "'x' is not a number"}, BadPhases{"beam:0", "whole number from 1"},
-                      BadPhases{"beam:2.5", "whole number from 1"}, BadPhases{"first:0.5", "at least 1"},
-                      BadPhases{"greedy:0", "at least 1"}, BadPhases{"dfs:3", "unknown kind 'dfs'"},
-                      BadPhases{"hill:2", "unknown kind 'hill'"}, BadPhases{"beam:16,", "nothing after the last comma"},
-                      BadPhases{"beam:16,,first:5", "expected hill, beam:WIDTH"}),
-    [](const auto& param) { return "case" + std::to_string(param.index); });
+INSTANTIATE_TEST_SUITE_P(Cases, SearchPhasesError,
+                         ::testing::Values(BadPhases{"", "none given"}, BadPhases{"beam", "expected hill, beam:WIDTH"},
+                                           BadPhases{"beam:x", "'x' is not a number"},
+                                           BadPhases{"beam:0", "whole number from 1"},
+                                           BadPhases{"beam:2.5", "whole number from 1"},
+                                           BadPhases{"first:0.5", "at least 1"}, BadPhases{"greedy:0", "at least 1"},
+                                           BadPhases{"dfs:3", "unknown kind 'dfs'"},
+                                           BadPhases{"hill:2", "hill takes no parameter"},
+                                           BadPhases{"beam:16,", "nothing after the last comma"},
+                                           BadPhases{"beam:16,,first:5", "expected hill, beam:WIDTH"}),
+                         [](const auto& param) { return "case" + std::to_string(param.index); });
 
 }  // namespace
 }  // namespace mba::planner

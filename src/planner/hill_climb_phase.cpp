@@ -9,13 +9,29 @@
 // thousands of states where breadth-first search from one state costs tens.
 // It is incomplete (it commits), so a plateau it cannot leave ends it, and
 // the next phase takes over.
-#include <deque>
+#include "planner/hill_climb_phase.hpp"
 
-#include "planner/temporal_search.hpp"
+#include <deque>
 
 namespace mba::planner {
 
-TemporalSearch::PhaseEnd TemporalSearch::run_hill_climb(std::stop_token stop, SearchOutcome& out) {
+bool HillClimbPhase::run(SearchContext& search, bool /*last*/, std::stop_token stop, SearchOutcome& out) {
+  if (!out.best && !stuck_) stuck_ = climb(search, stop, out) == PhaseEnd::RanDry;
+  return false;
+}
+
+PhaseEnd HillClimbPhase::race(SearchContext& search, std::stop_token stop, SearchOutcome& out) {
+  const PhaseEnd end = climb(search, stop, out);
+  stuck_ = end == PhaseEnd::RanDry;
+  return end;
+}
+
+PhaseEnd HillClimbPhase::climb(SearchContext& search, std::stop_token stop, SearchOutcome& out) {
+  using Node = SearchContext::Node;
+  const TimedStates& space = search.space();
+  StateEvaluator& evaluator = search.evaluator();
+  SearchBudget& budget = search.budget();
+
   constexpr Guidance kGuidance = Guidance::ActionsWithPending;
   std::vector<Node> nodes;  // every state generated: the plans' steps
   // States already expanded are not expanded again, on any plateau. States
@@ -27,7 +43,7 @@ TemporalSearch::PhaseEnd TemporalSearch::run_hill_climb(std::stop_token stop, Se
   SeenCosts queued;
   const auto improves = [&](double bound) { return bound < out.best_objective - 1e-9; };
 
-  std::optional<Node> root = root_to_search(nodes, out);
+  std::optional<Node> root = search.root_to_search(nodes, out);
   if (!root) return PhaseEnd::Stopped;
   nodes.push_back(std::move(*root));
   // Lazily evaluated, as in the best-first phases: a state is evaluated
@@ -51,16 +67,16 @@ TemporalSearch::PhaseEnd TemporalSearch::run_hill_climb(std::stop_token stop, Se
       climbed_to = kUnreachable;
       plateau.push_back(base);
     }
-    if (budget_.must_stop(stop, out) || budget_.out_of_budget(out) || budget_.past_phase_share(out))
+    if (budget.must_stop(stop, out) || budget.out_of_budget(out) || budget.past_phase_share(out))
       return PhaseEnd::Stopped;
     const int index = plateau.front();
     plateau.pop_front();
     Node& stored = nodes[static_cast<std::size_t>(index)];
-    std::string k = space_.key(stored, stored.waited, true);
+    std::string k = space.key(stored, stored.waited, true);
     if (queued.beaten(stored.waited, k, stored.cost) || !expanded.improved_by(stored.waited, k, stored.cost)) continue;
     expanded.keep_cheapest(stored.waited, k, stored.cost);
-    if (!evaluator_.evaluate(stored) || !improves(stored.bound)) continue;
-    const double h = heuristic(stored, kGuidance);
+    if (!evaluator.evaluate(stored) || !improves(stored.bound)) continue;
+    const double h = SearchContext::heuristic(stored, kGuidance);
     if (h < climbed_to) {
       // Out of the plateau (or at the base of a new search): climb on from here.
       if (index != base) every_action = false;
@@ -70,15 +86,15 @@ TemporalSearch::PhaseEnd TemporalSearch::run_hill_climb(std::stop_token stop, Se
       queued = SeenCosts{};
     }
     const Node node = stored;
-    expand_from(node, index, successors, out);
+    search.expand_from(node, index, successors, out);
     for (auto& s : successors) {
-      if (space_.is_goal(s)) {
-        if (!improves(space_.objective(s, s.makespan))) continue;
-        record_plan(nodes, s, out);
+      if (space.is_goal(s)) {
+        if (!improves(space.objective(s, s.makespan))) continue;
+        search.record_plan(nodes, s, out);
         return PhaseEnd::Stopped;
       }
-      if (!every_action && !evaluator_.is_helpful(s)) continue;
-      k = space_.key(s, s.waited, true);
+      if (!every_action && !evaluator.is_helpful(s)) continue;
+      k = space.key(s, s.waited, true);
       if (!expanded.improved_by(s.waited, k, s.cost) || !queued.improved_by(s.waited, k, s.cost)) continue;
       queued.keep_cheapest(s.waited, k, s.cost);
       s.preferred = true;
