@@ -91,11 +91,12 @@ set_tests_properties(DecisionQuality.TheHardestScenarios PROPERTIES LABELS "eval
 # Whole-project checks.
 add_test(NAME check.format COMMAND ${PROJECT_SOURCE_DIR}/tools/check-format.sh)
 add_test(NAME check.architecture COMMAND ${PROJECT_SOURCE_DIR}/tools/check-architecture.sh)
+add_test(NAME check.self_contained COMMAND ${PROJECT_SOURCE_DIR}/tools/check-self-contained.sh)
 # Every test CTest knows has a TIMEOUT and a name without raw bytes in it
 # (this one reads them all from CTest).
 add_test(NAME check.tests COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -P
                                   ${PROJECT_SOURCE_DIR}/tools/check-tests.cmake)
-set_tests_properties(check.format check.architecture check.tests PROPERTIES LABELS checks)
+set_tests_properties(check.format check.architecture check.self_contained check.tests PROPERTIES LABELS checks)
 
 # The command-line tool, as a user runs it.
 add_subdirectory(cli)
