@@ -6,9 +6,9 @@
 namespace mba {
 
 RunWorld::RunWorld(const ScenarioSpec& spec)
-    : places(nav::load_waypoints(spec.waypoints)),
+    : places(spec.loaded_waypoints ? *spec.loaded_waypoints : nav::load_waypoints(spec.waypoints)),
       costs(places.map.grid, {.robot_radius = kPlanningRadius}),
-      application(app::application_or_paper(spec.application)),
+      application(spec.loaded_application ? *spec.loaded_application : app::application_or_paper(spec.application)),
       sweeps(costs),
       model{places, costs, application, sweeps} {}
 

@@ -111,6 +111,8 @@ class ScenarioReader {
     if (root["behaviors"]) s.behaviors = settings(root["behaviors"], "behaviors", s);
     if (root["motivations"]) s.motivations = settings(root["motivations"], "motivations", s);
     read_architecture(root["architecture"], root["behaviors"], s);
+    s.loaded_waypoints = std::make_shared<const nav::WaypointMap>(std::move(places_));
+    s.loaded_application = std::make_shared<const app::Application>(std::move(application_));
     return s;
   }
 

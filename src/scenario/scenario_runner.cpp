@@ -259,7 +259,7 @@ RunResult run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
   result.summary = summary_of(run);
   std::ofstream(options.out / "summary.json") << result.summary.dump(2) << '\n';
   run.records.event_file.flush();
-  viz::render_run(options.out, options.png);
+  viz::render_run(options.out, options.png, run.world.places.map.grid);
   return result;
 }
 

@@ -3,11 +3,14 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "application/application.hpp"
 #include "motivations/requests.hpp"
+#include "nav/waypoints.hpp"
 #include "scenario/architecture_spec.hpp"
 #include "sim/door.hpp"
 #include "sim/people.hpp"
@@ -25,6 +28,10 @@ struct ScenarioSpec {
   std::string name;
   std::filesystem::path application;  // resolved against the scenario's folder; empty: the paper's, built in
   std::filesystem::path waypoints;    // resolved against the scenario's folder
+  // The two files as the reader loaded them to check the scenario, so that
+  // a run loads each once; none (a spec made in code): the run loads them.
+  std::shared_ptr<const nav::WaypointMap> loaded_waypoints;
+  std::shared_ptr<const app::Application> loaded_application;
   std::uint64_t seed = 1;
   TimePoint duration = at_seconds(30 * 60);
   bool end_when_idle = true;

@@ -17,7 +17,7 @@ namespace mba {
 SimNodeResult run_sim_node(const ScenarioSpec& spec, const net::Participant& participant, const SimNodeOptions& options,
                            std::stop_token stop) {
   if (!(options.rate > 0.0)) throw std::invalid_argument("sim rate: expected a positive factor of real time");
-  const nav::WaypointMap places = nav::load_waypoints(spec.waypoints);
+  const nav::WaypointMap places = spec.loaded_waypoints ? *spec.loaded_waypoints : nav::load_waypoints(spec.waypoints);
   sim::Simulator simulator = make_simulator(spec, places, spec.seed);
 
   net::Writer scan_out{participant, options.names, net::topics::scan};

@@ -30,6 +30,13 @@ void draw_both(const std::filesystem::path& base, Size size, std::string_view ti
   image.write_png(base.string() + ".png");
 }
 
+void draw_run(const std::filesystem::path& run_dir, const RunRecord& run, const nav::OccupancyGrid& grid, bool png) {
+  draw_both(run_dir / "map", map_picture_size(grid), run.scenario + " — map", png,
+            [&](Canvas& c) { draw_map_picture(run, grid, c); });
+  draw_both(run_dir / "timeline", timeline_size(run), run.scenario + " — timeline", png,
+            [&](Canvas& c) { draw_timeline(run, c); });
+}
+
 }  // namespace
 
 void render_run(const std::filesystem::path& run_dir, bool png) {
@@ -40,10 +47,11 @@ void render_run(const std::filesystem::path& run_dir, bool png) {
   } catch (const FileError& e) {
     throw FileError(run_dir / "events.jsonl", std::string{"the run's map: "} + e.what());
   }
-  draw_both(run_dir / "map", map_picture_size(map.grid), run.scenario + " — map", png,
-            [&](Canvas& c) { draw_map_picture(run, map.grid, c); });
-  draw_both(run_dir / "timeline", timeline_size(run), run.scenario + " — timeline", png,
-            [&](Canvas& c) { draw_timeline(run, c); });
+  draw_run(run_dir, run, map.grid, png);
+}
+
+void render_run(const std::filesystem::path& run_dir, bool png, const nav::OccupancyGrid& grid) {
+  draw_run(run_dir, read_run(run_dir / "events.jsonl"), grid, png);
 }
 
 }  // namespace mba::viz

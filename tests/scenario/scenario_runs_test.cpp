@@ -42,6 +42,40 @@ TEST(Trial1, TheSameSeedGivesByteIdenticalFiles) {
   EXPECT_FALSE(read(a.dir / "events.jsonl").empty());
 }
 
+// Each file is loaded once: the run takes the waypoints, the map and the
+// application the scenario's reader loaded to check it. Gone from the disk
+// once the scenario is read, they are not missed.
+TEST(ScenarioRun, LoadsEachFileOnceAndRunsWithoutThemAfterTheScenarioIsRead) {
+  const test::TempDir folder{"mba-loaded-once"};
+  for (const char* f : {"office.yaml", "office.pgm", "office.waypoints.yaml"})
+    std::filesystem::copy_file(kScenarios.parent_path() / "maps" / f, folder.path() / f);
+  std::filesystem::copy_file(kScenarios.parent_path() / "applications" / "paper.yaml", folder.path() / "app.yaml");
+  std::filesystem::create_directories(folder.path() / "domains" / "mba");
+  std::filesystem::copy_file(kScenarios.parent_path() / "domains" / "mba" / "domain.pddl",
+                             folder.path() / "domains" / "mba" / "domain.pddl");
+  {
+    std::ifstream in(folder.path() / "app.yaml");
+    std::stringstream text;
+    text << in.rdbuf();
+    std::string app = text.str();
+    const auto at = app.find("../domains/mba/domain.pddl");
+    ASSERT_NE(at, std::string::npos);
+    app.replace(at, std::string{"../domains/mba/domain.pddl"}.size(), "domains/mba/domain.pddl");
+    std::ofstream(folder.path() / "app.yaml") << app;
+  }
+  std::ofstream(folder.path() / "s.yaml")
+      << "name: loaded-once\napplication: app.yaml\nwaypoints: office.waypoints.yaml\n"
+         "duration: \"2:00\"\nrobot: {start: p1}\n"
+         "requests:\n  - {at: \"0:01\", id: msg1, deliver: {from: p1, to: p2}}\n";
+  const ScenarioSpec spec = load_scenario(folder.path() / "s.yaml");
+  for (const char* f : {"office.yaml", "office.pgm", "office.waypoints.yaml", "app.yaml", "domains/mba/domain.pddl"})
+    std::filesystem::remove(folder.path() / f);
+  RunOptions options;
+  options.out = folder.path() / "run";
+  const nlohmann::json summary = run_scenario(spec, options).summary;
+  EXPECT_GT(summary["distance_m"].get<double>(), 1.0);
+}
+
 TEST(Trial1, WritesTheSummaryFields) {
   const RunFiles r = run("aaai/trial1.yaml", "_summary");
   const auto s = nlohmann::json::parse(read(r.dir / "summary.json"));
