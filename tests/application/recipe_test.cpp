@@ -14,31 +14,33 @@ const Application& challenge() {
   return app;
 }
 
+// The window of a task of the Challenge's `type` with `params`.
+StayWindow window_of(const std::string& type, Parameters params) {
+  Task task;
+  task.type = type;
+  task.params = std::move(params);
+  return stay_window(*challenge().find(type), task);
+}
+
 TEST(StayWindow, AGuardsStayIsItsPeriod) {
-  Task guard;
-  guard.type = "Guard";
-  guard.params = {{"area", WaypointRef{"press"}}, {"start", at_seconds(300)}, {"duration", seconds(120)}};
-  const StayWindow w = stay_window(*challenge().find("Guard"), guard);
+  const StayWindow w =
+      window_of("Guard", {{"area", WaypointRef{"press"}}, {"start", at_seconds(300)}, {"duration", seconds(120)}});
   ASSERT_TRUE(w.opens && w.closes);
   EXPECT_EQ(*w.opens, at_seconds(300));
   EXPECT_EQ(*w.closes, at_seconds(420));
 }
 
 TEST(StayWindow, ARegistrationsStayIsTheDesksHours) {
-  Task registration;
-  registration.type = "Register";
-  registration.params = {{"desk", WaypointRef{"desk"}}, {"opens", at_seconds(305)}, {"closes", at_seconds(946)}};
-  const StayWindow w = stay_window(*challenge().find("Register"), registration);
+  const StayWindow w =
+      window_of("Register", {{"desk", WaypointRef{"desk"}}, {"opens", at_seconds(305)}, {"closes", at_seconds(946)}});
   ASSERT_TRUE(w.opens && w.closes);
   EXPECT_EQ(*w.opens, at_seconds(305));
   EXPECT_EQ(*w.closes, at_seconds(946));
 }
 
 TEST(StayWindow, AStageWithoutHoursMayBeginAtOnce) {
-  Task delivery;
-  delivery.type = "Deliver-Message";
-  delivery.params = {{"from", WaypointRef{"hall"}}, {"to", WaypointRef{"desk"}}, {"stage", std::string{"give"}}};
-  const StayWindow w = stay_window(*challenge().find("Deliver-Message"), delivery);
+  const StayWindow w = window_of(
+      "Deliver-Message", {{"from", WaypointRef{"hall"}}, {"to", WaypointRef{"desk"}}, {"stage", std::string{"give"}}});
   EXPECT_FALSE(w.opens);
   EXPECT_FALSE(w.closes);
 }
