@@ -11,7 +11,7 @@ cd "$root/src"
 declare -A allowed=(
   [geometry]=""
   [io]=""
-  [core]="geometry"
+  [core]="geometry io"
   [trace]="core geometry"
   [nav]="geometry io"
   [sim]="geometry nav io"

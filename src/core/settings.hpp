@@ -91,11 +91,4 @@ class Settings {
   std::set<std::string, std::less<>> names_;
 };
 
-// The name among `known` nearest to `name` by edit distance, if it is near
-// enough to be a misspelling of it (at most a third of its letters off).
-std::optional<std::string> nearest_name(std::string_view name, const std::vector<std::string>& known);
-// ", did you mean 'x'?" for the nearest of `known`, or nothing: what an
-// error for an unknown name says after the name.
-std::string did_you_mean(std::string_view name, const std::vector<std::string>& known);
-
 }  // namespace mba

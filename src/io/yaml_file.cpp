@@ -1,5 +1,6 @@
 #include "io/yaml_file.hpp"
 
+#include "io/nearest_name.hpp"
 #include "io/text_file.hpp"
 
 #include <yaml-cpp/eventhandler.h>
@@ -133,7 +134,8 @@ void YamlFile::reject_unknown_keys(const YAML::Node& map, const std::vector<std:
     if (std::find(known.begin(), known.end(), key) == known.end()) {
       std::string list;
       for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
-      fail(entry.first, fmt::format("{}: unknown key '{}' (expected one of: {})", where, key, list));
+      fail(entry.first,
+           fmt::format("{}: unknown key '{}'{} (expected one of: {})", where, key, did_you_mean(key, known), list));
     }
   }
 }

@@ -8,6 +8,7 @@
 
 #include "behaviors/standard_behaviors.hpp"
 #include "io/file_error.hpp"
+#include "io/nearest_name.hpp"
 #include "motivations/standard_motivations.hpp"
 #include "scenario/run_world.hpp"
 

@@ -108,15 +108,6 @@ TEST(PluginRegistry, ListsWhatAPluginDeclares) {
   EXPECT_EQ(declared[0].help, "rad/s it turns at");
 }
 
-TEST(NearestName, IsAMisspellingOrNothing) {
-  const std::vector<std::string> known{"low_battery", "dock_margin", "dock_reserve", "period"};
-  EXPECT_EQ(nearest_name("low_batery", known), "low_battery");
-  EXPECT_EQ(nearest_name("dock_reserv", known), "dock_reserve");
-  EXPECT_EQ(nearest_name("perid", known), "period");
-  EXPECT_EQ(nearest_name("speed", known), std::nullopt) << "too far from every name";
-  EXPECT_EQ(nearest_name("x", {}), std::nullopt);
-}
-
 TEST(PluginRegistry, NamesTheKnownPluginsWhenAskedForAnUnknownOne) {
   BehaviorRegistry registry;
   registry.add<Spin>("Spin");

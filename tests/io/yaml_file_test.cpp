@@ -48,6 +48,12 @@ TEST(YamlFile, ErrorsNameTheFileTheLineAndWhatWasExpected) {
             path.string() + ":1:1: missing field 'missing' (a number)");
   EXPECT_EQ(error_of([&] { file.reject_unknown_keys(file.root(), {"a"}, "test file"); }),
             path.string() + ":2:1: test file: unknown key 'resolution' (expected one of: a)");
+  EXPECT_EQ(error_of([&] {
+              file.reject_unknown_keys(file.root(), {"a", "resolutions"}, "test file");
+            }),
+            path.string() +
+                ":2:1: test file: unknown key 'resolution', did you mean 'resolutions'? (expected one of: a, "
+                "resolutions)");
 }
 
 TEST(YamlFile, RefusesMissingFilesAndBadSyntax) {
