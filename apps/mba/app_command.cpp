@@ -1,6 +1,7 @@
 // `mba tasks`: the task types a run knows; `mba app check FILE`: an
 // application file read and checked as a run would.
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <memory>
 
@@ -39,8 +40,28 @@ std::string stay_of(const app::Stage& s) {
   return out;
 }
 
+// What the application's `architecture:` gives; the rest is the paper's robot.
+void print_architecture(const app::Application& a) {
+  if (!a.architecture) {
+    fmt::print("  parts: the paper's robot\n");
+    return;
+  }
+  const auto& parts = *a.architecture;
+  const auto list = [](const auto& given) {
+    return given ? fmt::format("{}", fmt::join(given->value, ", ")) : std::string{"the paper's"};
+  };
+  fmt::print("  motivations: {}\n  behaviors: {}\n  subsumption order: {}\n", list(parts.motivations),
+             list(parts.behaviors), list(parts.order));
+  if (!parts.snow) return;
+  std::string bindings;
+  for (const auto& [type, behavior] : parts.snow->value)
+    bindings += fmt::format("{}{} -> {}", bindings.empty() ? "" : ", ", type, behavior);
+  fmt::print("  SNOW: {}\n", bindings);
+}
+
 void print_application(const app::Application& a) {
   fmt::print("application {} ({}): {}\n", a.name, a.file.string(), a.description);
+  print_architecture(a);
   for (const app::TaskType& t : a.types) {
     std::string recipe;
     for (const app::Stage& s : t.recipe)

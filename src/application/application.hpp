@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "application/architecture_section.hpp"
 #include "application/atom_template.hpp"
 #include "application/expression.hpp"
 #include "core/settings.hpp"
@@ -167,6 +168,9 @@ struct Application {
   std::map<std::string, double, std::less<>> constants;
   std::vector<TaskType> types;  // in the file's order
   std::optional<PlanningModel> planning;
+  // The robot's parts, when the file gives them: laid over the paper's
+  // robot for every scenario of the application.
+  std::optional<ArchitectureSection> architecture;
 
   [[nodiscard]] const TaskType* find(std::string_view type) const;
 };

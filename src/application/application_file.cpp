@@ -36,7 +36,8 @@ class ApplicationReader {
   Application read() {
     const YAML::Node& root = file_.root();
     file_.require_map(root, "application file");
-    file_.reject_unknown_keys(root, {"application", "description", "constants", "task_types", "planning"},
+    file_.reject_unknown_keys(root,
+                              {"application", "description", "constants", "task_types", "planning", "architecture"},
                               "application file");
     app_.file = file_.path();
     app_.name = file_.get<std::string>(root, "application", "the application's name");
@@ -60,6 +61,7 @@ class ApplicationReader {
     file_.require_map(types, "task_types");
     for (const auto& e : types) read_type(e.first, e.second);
     if (app_.planning) check_actions(root["planning"]);
+    if (const YAML::Node a = root["architecture"]) app_.architecture = read_architecture_section(file_, a);
     return std::move(app_);
   }
 

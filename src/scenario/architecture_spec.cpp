@@ -3,6 +3,8 @@
 #include "behaviors/standard_behaviors.hpp"
 #include "motivations/framework_tasks.hpp"
 
+#include <algorithm>
+
 namespace mba {
 
 ArchitectureSpec paper_architecture() {
@@ -13,6 +15,26 @@ ArchitectureSpec paper_architecture() {
   for (std::string_view type : {tasks::kAvoid, tasks::kRest, tasks::kGoto, tasks::kWander, tasks::kLocalize})
     a.snow.emplace_back(std::string{type}, std::string{type});
   return a;
+}
+
+void lay_over(ArchitectureSpec& spec, const app::ArchitectureSection& section, ArchitecturePlaces& places) {
+  places["architecture"] = section.at;
+  const auto take = [&](const auto& given, auto& list, const char* key) {
+    if (!given) return false;
+    list = given->value;
+    places[std::string{"architecture."} + key] = given->at;
+    return true;
+  };
+  take(section.motivations, spec.motivations, "motivations");
+  if (take(section.behaviors, spec.behaviors, "behaviors")) {
+    const auto listed = [&](const std::string& b) {
+      return std::ranges::find(spec.behaviors, b) != spec.behaviors.end();
+    };
+    std::erase_if(spec.order, [&](const std::string& b) { return !listed(b); });
+    std::erase_if(spec.snow, [&](const auto& binding) { return !listed(binding.second); });
+  }
+  take(section.order, spec.order, "order");
+  take(section.snow, spec.snow, "snow");
 }
 
 }  // namespace mba

@@ -1,8 +1,12 @@
 #pragma once
 
+#include <functional>
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
+
+#include "application/architecture_section.hpp"
 
 namespace mba {
 
@@ -11,9 +15,9 @@ namespace mba {
 // behaviors, in the order they run in each cycle (Localize first, so that
 // its estimate reaches the others in the same cycle); the subsumption
 // order, highest first; and SNOW's bindings of task types to behaviors.
-// A scenario's `architecture:` section gives it (docs/SCENARIOS.md); the
-// names are those the registries know, the standard parts' and any a
-// program registers (docs/EXTENDING.md).
+// An application's `architecture:` section gives it, and a scenario's
+// over that (docs/APPLICATIONS.md, docs/SCENARIOS.md); the names are those the registries know, the standard parts' and
+// any a program registers (docs/EXTENDING.md).
 struct ArchitectureSpec {
   std::vector<std::string> motivations;
   std::vector<std::string> behaviors;
@@ -25,5 +29,14 @@ struct ArchitectureSpec {
 // Rest over Goto over Move over Wander, and each framework task type
 // bound to the behavior of its name.
 [[nodiscard]] ArchitectureSpec paper_architecture();
+
+// Where a file gave each list of the architecture ("architecture",
+// "architecture.motivations", ...), for errors found when a run makes the parts.
+using ArchitecturePlaces = std::map<std::string, app::FilePlace, std::less<>>;
+
+// `section` laid over `spec`: each list it gives replaces spec's, and the
+// behaviors it lists drop the others from spec's order and bindings (what
+// it does not say of the behaviors it keeps stays as it was).
+void lay_over(ArchitectureSpec& spec, const app::ArchitectureSection& section, ArchitecturePlaces& places);
 
 }  // namespace mba

@@ -29,7 +29,7 @@ std::optional<std::string> first_unknown(const std::vector<std::string>& names, 
 
 [[noreturn]] void fail_at(const ScenarioSpec& spec, const ScenarioSpec::Place* at, const std::string& message) {
   if (at == nullptr) throw FileError(spec.file, message);
-  throw FileError(spec.file, at->line, at->column, message);
+  throw FileError(at->file.empty() ? spec.file : at->file, at->line, at->column, message);
 }
 
 }  // namespace

@@ -384,52 +384,18 @@ class ScenarioReader {
     s.odometry_noise = file_.get_or<double>(node, "odometry_noise", s.odometry_noise, "a relative error");
   }
 
-  // The parts and their wiring; whether the registries know the names is
-  // checked when the run makes them (a program may register its own).
+  // The parts and their wiring: the application's laid over the paper's,
+  // this file's over that. Whether the registries know the names is checked
+  // when the run makes them (a program may register its own).
   void read_architecture(const YAML::Node& node, const YAML::Node& behaviors, ScenarioSpec& s) const {
+    if (application_.architecture) lay_over(s.architecture, *application_.architecture, s.setting_places);
     if (behaviors && behaviors["order"]) {
       if (node && node["order"])
         file_.fail(behaviors["order"], "behaviors order: given in architecture too; give it once, there");
-      s.architecture.order = names(behaviors["order"], "behaviors order");
+      s.architecture.order = app::part_names(file_, behaviors["order"], "behaviors order");
       s.behaviors.erase("order");
     }
-    if (!node) return;
-    file_.require_map(node, "architecture");
-    file_.reject_unknown_keys(node, {"motivations", "behaviors", "order", "snow"}, "architecture");
-    if (node["motivations"]) s.architecture.motivations = names(node["motivations"], "architecture motivations");
-    if (node["behaviors"]) {
-      // What it does not say of the behaviors it lists is the paper's.
-      s.architecture.behaviors = names(node["behaviors"], "architecture behaviors");
-      const auto listed = [&](const std::string& b) {
-        return std::ranges::find(s.architecture.behaviors, b) != s.architecture.behaviors.end();
-      };
-      std::erase_if(s.architecture.order, [&](const std::string& b) { return !listed(b); });
-      std::erase_if(s.architecture.snow, [&](const auto& binding) { return !listed(binding.second); });
-    }
-    if (node["order"]) s.architecture.order = names(node["order"], "architecture order");
-    note_place(s, "architecture", node);
-    for (const char* key : {"motivations", "behaviors", "order", "snow"})
-      if (node[key]) note_place(s, std::string{"architecture."} + key, node[key]);
-    if (const YAML::Node snow = node["snow"]) {
-      file_.require_map(snow, "architecture snow");
-      s.architecture.snow.clear();
-      for (const auto& binding : snow) {
-        const std::string behavior = file_.as<std::string>(binding.second, binding.first.Scalar(), "a behavior's name");
-        s.architecture.snow.emplace_back(binding.first.Scalar(), behavior);
-      }
-    }
-  }
-
-  // A list of part names: a sequence of distinct names, not empty.
-  std::vector<std::string> names(const YAML::Node& node, const std::string& what) const {
-    if (!node.IsSequence() || node.size() == 0) file_.fail(node, what + ": expected a list of names, [A, B, ...]");
-    std::vector<std::string> out;
-    for (const auto& item : node) {
-      const auto name = file_.as<std::string>(item, what, "a name");
-      if (std::ranges::find(out, name) != out.end()) file_.fail(item, fmt::format("{}: '{}' twice", what, name));
-      out.push_back(name);
-    }
-    return out;
+    if (node) lay_over(s.architecture, app::read_architecture_section(file_, node), s.setting_places);
   }
 
   // A section of settings by part; where each part and setting is goes
@@ -455,9 +421,8 @@ class ScenarioReader {
     }
   }
 
-  static void note_place(ScenarioSpec& s, const std::string& name, const YAML::Node& at) {
-    const YAML::Mark mark = at.Mark();
-    if (!mark.is_null()) s.setting_places[name] = {mark.line + 1, mark.column + 1};
+  void note_place(ScenarioSpec& s, const std::string& name, const YAML::Node& at) const {
+    if (!at.Mark().is_null()) s.setting_places[name] = app::place_of(file_, at);
   }
 
   YamlFile file_;

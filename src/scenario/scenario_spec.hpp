@@ -58,7 +58,8 @@ struct ScenarioSpec {
   double laser_dropout = 0.0;    // probability
   double odometry_noise = 0.02;  // relative
 
-  // The parts and their wiring: the paper's unless `architecture:` says.
+  // The parts and their wiring: the paper's, with what the application's
+  // `architecture:` and then the scenario's say laid over it.
   ArchitectureSpec architecture = paper_architecture();
   // Settings by behavior name and by motivation name (and `abbreviation`),
   // passed to the plug-ins.
@@ -69,10 +70,9 @@ struct ScenarioSpec {
   // `motivations` and `planner` ("motivations.Survive", "planner.speed",
   // "behaviors.Goto.max_speed"): a setting a part refuses when the run
   // starts is reported at its line.
-  struct Place {
-    int line = 0;
-    int column = 0;
-  };
+  // The architecture's lists may come from the application's file: a
+  // place names its file (empty: this scenario's).
+  using Place = app::FilePlace;
   std::map<std::string, Place, std::less<>> setting_places;
 };
 

@@ -141,6 +141,15 @@ TEST_F(BrokenApplication, EachMistakeIsRefusedWithItsLineAndWhatWasExpected) {
       {"      area: {kind: waypoint, shown: true}\n",
        "      area: {kind: waypoint, shown: true}\n      priority: {kind: number}\n",
        "params: 'priority' is the framework's own parameter of every task"},
+      {"    guard: {at: \"?p\", task: \"?g\", hold: true}\n",
+       "    guard: {at: \"?p\", task: \"?g\", hold: true}\narchitecture:\n  motivations: Survive\n",
+       "architecture motivations: expected a list of names"},
+      {"    guard: {at: \"?p\", task: \"?g\", hold: true}\n",
+       "    guard: {at: \"?p\", task: \"?g\", hold: true}\narchitecture:\n  behaviours: [Avoid]\n",
+       "unknown key 'behaviours', did you mean 'behaviors'?"},
+      {"    guard: {at: \"?p\", task: \"?g\", hold: true}\n",
+       "    guard: {at: \"?p\", task: \"?g\", hold: true}\narchitecture:\n  behaviors: [Avoid, Avoid]\n",
+       "'Avoid' twice"},
   };
   for (const Case& c : cases) {
     const std::string what = error_of(c.from, c.to);
@@ -151,6 +160,26 @@ TEST_F(BrokenApplication, EachMistakeIsRefusedWithItsLineAndWhatWasExpected) {
   // The line is the mistake's own.
   EXPECT_EQ(line_of(error_of("letter: G\n", "leter: G\n")), line_in_paper("letter: G\n"));
   EXPECT_EQ(line_of(error_of("until: get}", "until: fetch}")), line_in_paper("until: get}"));
+}
+
+// The robot's parts as the application's data: each list with where the
+// file gives it, for a run to check against its registries.
+TEST(ApplicationArchitecture, IsReadWithWhereEachListIs) {
+  std::string text{paper_application_text()};
+  text += "architecture:\n  motivations: [Survive, Obey]\n  snow: {Wander: Spin}\n";
+  const std::filesystem::path file = std::filesystem::path{MBA_SOURCE_DIR} / "applications" / "parts.yaml";
+  const Application a =
+      load_application(file, text, [](const std::filesystem::path&) { return std::string{paper_domain_text()}; });
+  ASSERT_TRUE(a.architecture);
+  ASSERT_TRUE(a.architecture->motivations);
+  EXPECT_THAT(a.architecture->motivations->value, ::testing::ElementsAre("Survive", "Obey"));
+  EXPECT_EQ(a.architecture->motivations->at.file, file);
+  const auto lines = static_cast<int>(std::ranges::count(std::string{paper_application_text()}, '\n'));
+  EXPECT_EQ(a.architecture->motivations->at.line, lines + 2);
+  EXPECT_FALSE(a.architecture->behaviors) << "what it does not give is the paper's";
+  ASSERT_TRUE(a.architecture->snow);
+  EXPECT_EQ(a.architecture->snow->value.at(0), (std::pair<std::string, std::string>{"Wander", "Spin"}));
+  EXPECT_FALSE(paper_application().architecture) << "the paper's file names no parts: it is the default";
 }
 
 TEST_F(BrokenApplication, ADomainThatDoesNotParseIsNamedWithItsOwnLine) {

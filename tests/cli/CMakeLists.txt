@@ -66,7 +66,7 @@ add_test(NAME cli.run_bad_planner_flag COMMAND ${_mba} run ${PROJECT_SOURCE_DIR}
 set_tests_properties(cli.run_bad_planner_flag PROPERTIES WILL_FAIL TRUE)
 add_test(NAME cli.app_check COMMAND ${_mba} app check ${PROJECT_SOURCE_DIR}/applications/paper.yaml)
 set_tests_properties(cli.app_check PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION
-                     "Deliver-Message \\(D\\): get: go to from, stay.*get-message: at \\?p, the task \\?m does its stage get.*paper.yaml: sound")
+                     "parts: the paper's robot.*Deliver-Message \\(D\\): get: go to from, stay.*get-message: at \\?p, the task \\?m does its stage get.*paper.yaml: sound")
 # Every part's settings, and docs/SCENARIOS.md's tables of them kept what the parts declare.
 add_test(NAME cli.settings COMMAND ${_mba} settings ${PROJECT_SOURCE_DIR}/scenarios/aaai/trial1.yaml)
 set_tests_properties(cli.settings PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION

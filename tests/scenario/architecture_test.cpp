@@ -86,6 +86,38 @@ TEST_F(ComposedRun, TheScenarioNamesItsPartsAndATestsOwnAreUsedAsTheStandardOnes
   })) << "the test's motivation adds its task";
 }
 
+// The paper's application with `parts` as its architecture section.
+std::string application_with(const std::string& parts) {
+  std::ifstream in{MBA_SOURCE_DIR "/applications/paper.yaml"};
+  std::string text{std::istreambuf_iterator<char>{in}, {}};
+  const std::string relative = "domain: ../domains/mba/domain.pddl";
+  text.replace(text.find(relative), relative.size(), "domain: " MBA_SOURCE_DIR "/domains/mba/domain.pddl");
+  return text + parts;
+}
+
+TEST_F(ComposedRun, TheApplicationNamesTheRobotsPartsAndTheScenarioMayChangeThem) {
+  std::ofstream{folder / "parts.yaml"} << application_with(
+      "architecture:\n  motivations: [Survive, Restless]\n  behaviors: [Avoid, Wander, Spin]\n"
+      "  order: [Avoid, Wander, Spin]\n");
+  const auto wandering = run("application: parts.yaml\n");
+  EXPECT_GT(wandering["distance_m"].get<double>(), 2.0) << "the application's Restless asks for a Wander";
+  EXPECT_TRUE(std::ranges::any_of(events_of(folder / "run"), [](const nlohmann::json& e) {
+    return e["event"] == "task_added" && e.value("source", "") == "Restless";
+  }));
+  const auto spinning = run("application: parts.yaml\narchitecture:\n  snow: {Avoid: Avoid, Wander: Spin}\n");
+  EXPECT_LT(spinning["distance_m"].get<double>(), 0.05)
+      << "the scenario binds Wander to Spin over the application's parts";
+}
+
+TEST_F(ComposedRun, APartTheApplicationNamesAndNoRegistryKnowsIsRefusedAtTheApplicationsLine) {
+  std::ofstream{folder / "parts.yaml"} << application_with("architecture:\n  motivations: [Survive, Restles]\n");
+  const std::string what = error_of("application: parts.yaml\n");
+  EXPECT_THAT(what, ::testing::HasSubstr("parts.yaml:"));
+  EXPECT_THAT(what, ::testing::HasSubstr("architecture.motivations: no motivation 'Restles', did you mean "
+                                         "'Restless'?"));
+  EXPECT_THAT(what, ::testing::Not(::testing::HasSubstr("scenario.yaml"))) << "the line is the application's";
+}
+
 TEST_F(ComposedRun, APlannerEngineOfTheTestsOwnIsNamedInThePlannerSection) {
   const auto summary =
       run("planner: {enabled: true, engine: never}\nrequests:\n"
