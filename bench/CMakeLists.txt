@@ -7,7 +7,7 @@ function(mba_add_benchmark name)
   target_compile_definitions(bench_${name} PRIVATE MBA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endfunction()
 
-mba_add_benchmark(decision_cycle mba::core)
+mba_add_benchmark(decision_cycle mba::core mba::scenario)
 mba_add_benchmark(navigation mba::nav mba::sim)
 mba_add_benchmark(simulator mba::sim)
 mba_add_benchmark(scenario mba::scenario)

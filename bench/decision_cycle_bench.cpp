@@ -3,18 +3,14 @@
 // SNOW, six behaviors and subsumption. docs/PERFORMANCE.md has the figures.
 #include <benchmark/benchmark.h>
 
-#include <array>
 #include <memory>
 
 #include "core/behavior_layer.hpp"
 #include "core/motivation.hpp"
+#include "scenario/architecture_spec.hpp"
 
 namespace mba {
 namespace {
-
-constexpr std::array<const char*, 6> kBehaviors{"Avoid", "Goto", "Rest", "Move", "Wander", "Localize"};
-constexpr std::array<const char*, 7> kSources{"Survive", "Obey", "Explore", "Rest", "Select Task", "Navigate", "Plan"};
-constexpr std::array<const char*, 7> kAbbreviations{"S", "O", "E", "R", "ST", "N", "P"};
 
 class Steady final : public Behavior {
  public:
@@ -42,22 +38,28 @@ class Recommender final : public Motivation {
   std::vector<TaskId> tasks_;
 };
 
+// The paper's robot's parts (paper_architecture()), each motivation a
+// Recommender of its own tasks and each behavior a Steady: the cost of the
+// cycle itself, with as many parts as the paper's robot has.
 struct Architecture {
   explicit Architecture(std::size_t task_count) {
-    for (const char* b : kBehaviors) types.add({b, b, {}, true, {}});
-    for (std::size_t i = 0; i < kSources.size(); ++i) {
-      ids.push_back(
-          sources.add({kSources[i], kAbbreviations[i], i >= 5 ? SourceKind::Rational : SourceKind::Instinctual}));
+    const auto& behaviors = parts.behaviors;
+    for (const auto& b : behaviors) types.add({b, b, {}, true, {}});
+    // The paper's two rational sources, Navigate and Plan, are its last two.
+    for (std::size_t i = 0; i < parts.motivations.size(); ++i) {
+      const bool rational = i + 2 >= parts.motivations.size();
+      ids.push_back(sources.add(
+          {parts.motivations[i], parts.motivations[i], rational ? SourceKind::Rational : SourceKind::Instinctual}));
     }
-    std::vector<std::vector<TaskId>> owned(kSources.size());
+    std::vector<std::vector<TaskId>> owned(ids.size());
     for (std::size_t t = 0; t < task_count; ++t) {
-      const std::size_t s = t % kSources.size();
-      owned[s].push_back(workspace.add(ids[s], {kBehaviors[t % kBehaviors.size()], {}, {}}));
+      const std::size_t s = t % ids.size();
+      owned[s].push_back(workspace.add(ids[s], {behaviors[t % behaviors.size()], {}, {}}));
     }
-    for (std::size_t s = 0; s < kSources.size(); ++s) {
+    for (std::size_t s = 0; s < ids.size(); ++s) {
       motivations.push_back(std::make_unique<Recommender>(sources.info(ids[s]).kind, owned[s]));
     }
-    for (const char* b : kBehaviors) {
+    for (const auto& b : behaviors) {
       snow.bind(b, b);
       layer.add_behavior(b, std::make_unique<Steady>(0.1));
     }
@@ -71,15 +73,14 @@ struct Architecture {
     benchmark::DoNotOptimize(layer.cycle(percepts, clock.now()));
   }
 
+  const ArchitectureSpec parts = paper_architecture();
   TaskTypeRegistry types;
   SourceRegistry sources;
   std::vector<SourceId> ids;
   ManualClock clock;
   TaskWorkspace workspace{types, sources, clock};
   SystemKnowHow snow;
-  BehaviorLayer layer{
-      workspace, snow,
-      std::make_unique<SubsumptionArbiter>(std::vector<std::string>{kBehaviors.begin(), kBehaviors.end()})};
+  BehaviorLayer layer{workspace, snow, std::make_unique<SubsumptionArbiter>(parts.order)};
   std::vector<std::unique_ptr<Motivation>> motivations;
   Percepts percepts;
 };

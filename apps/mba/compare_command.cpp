@@ -53,9 +53,10 @@ int compare(const CompareOptions& o) {
     RunOptions options;
     options.out = out / (with ? "with-planner" : "without-planner");
     options.seed = o.seed;
-    options.planner = with;
+    ScenarioSpec switched = spec;
+    set_planner(switched, with);
     fmt::print(stderr, "running {} {} the planner...\n", spec.name, with ? "with" : "without");
-    runs[with ? 0 : 1] = tally(run_scenario(spec, options).summary);
+    runs[with ? 0 : 1] = tally(run_scenario(switched, options).summary);
   }
   fmt::print("{}: {}\n", spec.name, o.scenario);
   fmt::print("{:<22} {:>16} {:>16}\n", "", "with planner", "without planner");

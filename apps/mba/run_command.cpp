@@ -8,6 +8,7 @@
 #include "commands.hpp"
 #include "io/file_error.hpp"
 #include "net/dds_error.hpp"
+#include "net/participant_on_demand.hpp"
 #include "network_options.hpp"
 #include "planner/external_planner.hpp"
 #include "scenario/scenario_file.hpp"
@@ -37,31 +38,29 @@ int run(const RunCommandOptions& o) {
   // external planner's process and folder too) and its records written.
   // Made first, before DDS or a planner starts a thread.
   const StopSignals stop;
-  std::unique_ptr<net::Participant> participant;
+  // Joined when a part needs it: the robot on DDS, or a planner in a
+  // process of its own.
+  net::ParticipantOnDemand participant{[&o] { return make_participant(o.network); }};
   std::optional<NetworkRobot> network_robot;
   std::optional<RequestBridge> request_bridge;
   ScenarioSpec spec = load_scenario(o.scenario);
-  if (!o.engine.empty()) spec.planner["engine"] = o.engine;
+  if (!o.engine.empty()) planner_settings(spec)["engine"] = o.engine;
+  if (!o.planner.empty()) set_planner(spec, o.planner == "on");
   RunOptions options;
-  // A planner in a process of its own needs the network too.
-  if (o.robot == "dds" || spec.planner.value("engine", std::string{}) == "remote") {
-    participant = make_participant(o.network);
-    options.participant = participant.get();
-    options.topic_names = topic_names(o.network);
-  }
+  options.participant = &participant;
+  options.topic_names = topic_names(o.network);
   if (o.robot == "dds") {
-    network_robot.emplace(*participant, topic_names(o.network));
+    network_robot.emplace(participant.get(), options.topic_names);
     options.network_robot = &*network_robot;
-    request_bridge.emplace(*participant, topic_names(o.network));
+    request_bridge.emplace(participant.get(), options.topic_names);
     options.requests = &*request_bridge;
     options.use_sim_time = !o.wall_clock;
-    fmt::print(stderr, "mba run: driving the robot on DDS domain {}, on its {}\n", participant->domain(),
+    fmt::print(stderr, "mba run: driving the robot on DDS domain {}, on its {}\n", participant.get().domain(),
                o.wall_clock ? "wall clock" : "/clock");
   }
   options.stop = stop.token();
   options.out = o.out.empty() ? std::filesystem::path{"runs"} / spec.name : std::filesystem::path{o.out};
   options.seed = o.seed;
-  if (!o.planner.empty()) options.planner = o.planner == "on";
   options.realtime = o.realtime;
   options.png = o.png;
   if (!o.quiet) {

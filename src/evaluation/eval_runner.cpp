@@ -51,11 +51,14 @@ std::vector<CaseResult> run_evaluation(const std::vector<EvalCase>& cases, const
         RunOptions run;
         run.out = options.out / c.name / (planner ? "planner-on" : "planner-off");
         run.seed = c.seed;
-        run.planner = planner;
         run.stop = options.stop;
         std::optional<nlohmann::json> summary;
         if (options.reuse) summary = finished_before(run.out / "summary.json");
-        if (!summary) summary = run_scenario(c.spec, run).summary;
+        if (!summary) {
+          ScenarioSpec switched = c.spec;
+          set_planner(switched, planner);
+          summary = run_scenario(switched, run).summary;
+        }
         if (summary->value("stopped", false)) break;
         const RunTally tally = tally_run(*summary, c.excluded);
         std::lock_guard lock{mutex};

@@ -39,7 +39,7 @@ void fail_at_setting(const ScenarioSpec& spec, std::string_view section, const S
   const ScenarioSpec::Place* at = place_of(spec, part + "." + refused.key());
   std::string_view where = section;
   // The Plan motivation's settings are the scenario's `planner` section too.
-  if (at == nullptr && refused.part() == "Plan") {
+  if (at == nullptr && refused.part() == kPlannerPart) {
     at = place_of(spec, "planner." + refused.key());
     if (at != nullptr) where = "planner";
   }
@@ -88,11 +88,12 @@ void check_architecture(const ScenarioSpec& spec, const BehaviorRegistry& behavi
   std::vector<std::string> bound;
   for (const auto& [type, behavior] : a.snow) bound.push_back(behavior);
   check_listed(spec, "architecture.snow", bound, a.behaviors, "behavior of the architecture");
+  // The planner section is Plan's settings: without Plan, nothing would read them.
+  const bool has_plan = std::ranges::find(a.motivations, kPlannerPart) != a.motivations.end();
+  if (const auto* planner = place_of(spec, "planner"); planner != nullptr && !has_plan)
+    fail_at(spec, planner, "planner: the architecture has no Plan motivation to take these settings");
   check_part_names(spec, "motivations", spec.motivations, a.motivations);
   check_part_names(spec, "behaviors", spec.behaviors, a.behaviors);
-  // The planner section is Plan's settings: without Plan, nothing would read them.
-  if (!spec.planner.empty() && std::ranges::find(a.motivations, "Plan") == a.motivations.end())
-    fail_at(spec, place_of(spec, "planner"), "planner: the architecture has no Plan motivation to take these settings");
 }
 
 std::vector<PartSettings> declared_settings(const ScenarioSpec& spec) {

@@ -6,6 +6,7 @@
 #include "core/arbitration.hpp"
 #include "motivations/framework_tasks.hpp"
 #include "motivations/standard_motivations.hpp"
+#include "net/participant_on_demand.hpp"
 #include "net/remote_planner.hpp"
 #include "scenario/part_settings.hpp"
 
@@ -39,8 +40,8 @@ RunArchitecture::RunArchitecture(const ScenarioSpec& spec, const RunWorld& world
                  if (options.participant == nullptr)
                    throw std::invalid_argument(
                        "planner 'remote' (mba planner serve, on the network) is not available in this run: it was "
-                       "given no DDS participant");
-                 return std::make_unique<net::RemotePlanner>(*options.participant, options.topic_names);
+                       "given no network");
+                 return std::make_unique<net::RemotePlanner>(options.participant->get(), options.topic_names);
                });
   register_standard_motivations(motivation_registry_, world.model, spec.requests, &engines_, &inbox_);
   behaviors::register_standard_behaviors(behavior_registry_, world.places.map.grid);
@@ -56,17 +57,14 @@ RunArchitecture::RunArchitecture(const ScenarioSpec& spec, const RunWorld& world
 void RunArchitecture::make_motivations(const ScenarioSpec& spec, const RunOptions& options) {
   // The order they are listed in is the order they tick in when due at
   // the same instant, which keeps runs deterministic.
+  // What the run offers every motivation, which a part may take or leave:
+  // the robot's top speed (a Guard is given up only when not even that
+  // reaches it), and, driving a robot on the network, that a part's heavy
+  // work runs on a thread of its own, so that the decision cycle never
+  // waits for it (the planner's calls).
+  const PluginConfig offered{{"top_speed", spec.max_speed}, {"threaded", options.network_robot != nullptr}};
   for (const std::string& name : spec.architecture.motivations) {
     nlohmann::json config = settings_for(spec.motivations, name);
-    if (name == "Plan") {
-      for (const auto& [key, value] : spec.planner.items()) config[key] = value;
-      config["enabled"] = options.planner.value_or(spec.planner_enabled);
-      // A Guard is given up only when the robot's own top speed cannot reach it.
-      if (!config.contains("top_speed")) config["top_speed"] = spec.max_speed;
-      // Driving a robot on the network, the decision cycle must not wait
-      // for the planner: its calls run on a thread of their own.
-      if (options.network_robot != nullptr && !config.contains("threaded")) config["threaded"] = true;
-    }
     // The abbreviation is the trace's setting, not the motivation's.
     std::string abbreviation = motivation_registry_.at(name).meta.abbreviation;
     if (const auto given = config.find("abbreviation"); given != config.end()) {
@@ -76,8 +74,9 @@ void RunArchitecture::make_motivations(const ScenarioSpec& spec, const RunOption
       abbreviation = given->get<std::string>();
       config.erase(given);
     }
-    auto motivation = make_part(spec, "motivations", [&] { return motivation_registry_.create(name, config); });
-    if (name == "Plan") plan_ = dynamic_cast<PlanMotivation*>(motivation.get());
+    auto motivation =
+        make_part(spec, "motivations", [&] { return motivation_registry_.create(name, config, offered); });
+    if (auto* plan = dynamic_cast<PlanMotivation*>(motivation.get())) plan_ = plan;
     const SourceId id = sources_.add({name, abbreviation, motivation->kind()});
     hosts_.push_back(std::make_unique<MotivationHost>(name, std::move(motivation), id, workspace_, percepts_));
   }

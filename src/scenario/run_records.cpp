@@ -4,6 +4,7 @@
 
 #include "io/file_error.hpp"
 #include "motivations/framework_tasks.hpp"
+#include "net/participant_on_demand.hpp"
 
 namespace mba {
 
@@ -28,8 +29,8 @@ RunRecords::RunRecords(const ScenarioSpec& spec, const RunWorld& world, RunArchi
       guards{architecture.workspace(), world.model},
       standstill{architecture.workspace(), world.model},
       trace{architecture.workspace(), [this](const std::string& row) { note(row); }} {
-  if (options.participant != nullptr)
-    broadcast.emplace(architecture.workspace(), *options.participant, options.topic_names);
+  if (const net::Participant* participant = options.participant ? options.participant->made() : nullptr)
+    broadcast.emplace(architecture.workspace(), *participant, options.topic_names);
   architecture.layer().add_observer(log);
   nlohmann::json waypoints = nlohmann::json::object();
   for (const auto& w : world.places.waypoints) waypoints[w.name] = {w.position.x, w.position.y};

@@ -103,13 +103,13 @@ class ScenarioReader {
     if (root["duration"]) s.duration = time(root["duration"], "duration");
     s.end_when_idle = file_.get_or<bool>(root, "end_when_idle", true, "true or false");
     read_robot(root["robot"], s);
-    read_planner(root["planner"], s);
     read_requests(root["requests"], s);
     read_people(root["people"], s);
     read_doors(root["doors"], s);
     read_sensors(root["sensors"], s);
     if (root["behaviors"]) s.behaviors = settings(root["behaviors"], "behaviors", s);
     if (root["motivations"]) s.motivations = settings(root["motivations"], "motivations", s);
+    read_planner(root["planner"], s);
     read_architecture(root["architecture"], root["behaviors"], s);
     s.loaded_waypoints = std::make_shared<const nav::WaypointMap>(std::move(places_));
     s.loaded_application = std::make_shared<const app::Application>(std::move(application_));
@@ -186,16 +186,25 @@ class ScenarioReader {
     watts("charging_w", s.charging_w);
   }
 
+  // `planner:` is the file's name for the Plan motivation's settings: they
+  // join those under `motivations: Plan`, which Plan declares and checks
+  // itself when the run makes it (a refusal points at the key's line,
+  // noted here, and names the section it was written in).
   void read_planner(const YAML::Node& node, ScenarioSpec& s) const {
     if (!node) return;
     file_.require_map(node, "planner");
-    // The Plan motivation's settings, which it declares and checks itself
-    // when the run makes it (a refusal points at the key's line, noted
-    // here), as every part's under `motivations:`.
-    s.planner = settings_json(node, "planner");
     note_place(s, "planner", node);
-    for (const auto& setting : node) note_place(s, "planner." + setting.first.Scalar(), setting.first);
-    s.planner_enabled = file_.get_or<bool>(node, "enabled", false, "true or false");
+    nlohmann::json& plan = s.motivations[std::string{kPlannerPart}];
+    if (plan.is_null()) plan = nlohmann::json::object();
+    if (!plan.is_object()) return;  // Plan's Settings refuse it, at `motivations: Plan`
+    const nlohmann::json section = settings_json(node, "planner");
+    for (const auto& setting : node) {
+      const std::string key = setting.first.Scalar();
+      if (plan.contains(key))
+        file_.fail(setting.first, fmt::format("planner: '{}' given under motivations: Plan too; give it once", key));
+      note_place(s, "planner." + key, setting.first);
+      plan[key] = section.at(key);
+    }
   }
 
   void read_requests(const YAML::Node& list, ScenarioSpec& s) const {

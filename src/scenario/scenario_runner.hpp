@@ -19,7 +19,7 @@ namespace mba {
 class NetworkRobot;
 class RequestBridge;
 namespace net {
-class Participant;
+class ParticipantOnDemand;
 }
 
 // What a run can make, by name: behaviors, motivations and planner
@@ -34,7 +34,6 @@ struct RunRegistries {
 struct RunOptions {
   std::filesystem::path out;                           // where trace.txt, events.jsonl and summary.json go
   std::optional<std::uint64_t> seed;                   // overrides the scenario's
-  std::optional<bool> planner;                         // overrides the scenario's `planner: {enabled}`
   bool realtime = false;                               // pace simulated time to the wall clock
   bool png = false;                                    // map.png and timeline.png besides map.svg and timeline.svg
   std::function<void(const std::string& row)> on_row;  // each trace row as it is written
@@ -45,11 +44,12 @@ struct RunOptions {
   // Requests from the network (`mba request`), polled every decision
   // cycle; Obey checks and answers them.
   RequestBridge* requests = nullptr;
-  // The process's DDS participant, for a planner in a process of its own
-  // (`planner: {engine: remote}`, served by `mba planner serve`). With one,
-  // the run also publishes its DTW events (mba/task_events) and each
-  // cycle's decision (mba/decision).
-  const net::Participant* participant = nullptr;
+  // The process's DDS participant, made when a part first needs one: a
+  // planner in a process of its own (`planner: {engine: remote}`, served by
+  // `mba planner serve`), a robot on the network. Once made, the run also
+  // publishes its DTW events (mba/task_events) and each cycle's decision
+  // (mba/decision). Null: the run has no network.
+  net::ParticipantOnDemand* participant = nullptr;
   net::TopicNames topic_names;  // where the run's topics are, remapped
   bool use_sim_time = true;
   // Ends the run early (SIGINT or SIGTERM in `mba run`): its planner call

@@ -6,6 +6,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "application/application.hpp"
@@ -45,9 +46,6 @@ struct ScenarioSpec {
   double driving_w = 20.0;    // more, at full speed
   double charging_w = 60.0;   // into the battery, standing at the dock
 
-  bool planner_enabled = false;
-  nlohmann::json planner = nlohmann::json::object();  // the planner's own settings
-
   std::vector<UserRequest> requests;
   std::vector<PlannerSwitch> planner_switches;
   std::vector<sim::Person> people;
@@ -62,7 +60,7 @@ struct ScenarioSpec {
   // `architecture:` and then the scenario's say laid over it.
   ArchitectureSpec architecture = paper_architecture();
   // Settings by behavior name and by motivation name (and `abbreviation`),
-  // passed to the plug-ins.
+  // passed to the plug-ins; the file's `planner:` section is Plan's.
   nlohmann::json behaviors = nlohmann::json::object();
   nlohmann::json motivations = nlohmann::json::object();
 
@@ -75,5 +73,16 @@ struct ScenarioSpec {
   using Place = app::FilePlace;
   std::map<std::string, Place, std::less<>> setting_places;
 };
+
+// The motivation the file's `planner:` section and `mba run --planner`
+// address: the standard Plan (docs/SCENARIOS.md).
+inline constexpr std::string_view kPlannerPart = "Plan";
+
+// The Plan motivation's settings, the `planner:` section's among them.
+[[nodiscard]] const nlohmann::json& planner_settings(const ScenarioSpec& spec);
+[[nodiscard]] nlohmann::json& planner_settings(ScenarioSpec& spec);
+// Plan on or off at the start, as `planner: {enabled}` says it: `mba run
+// --planner`, the suite's two runs of a scenario.
+void set_planner(ScenarioSpec& spec, bool on);
 
 }  // namespace mba

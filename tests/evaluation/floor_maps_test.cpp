@@ -44,8 +44,9 @@ std::array<double, 2> expect_deliveries_done(const std::string& scenario) {
     const test::TempDir out{"mba-" + spec.name + (planner ? "-on" : "-off")};
     RunOptions options;
     options.out = out;
-    options.planner = planner;
-    const auto summary = run_scenario(spec, options).summary;
+    ScenarioSpec switched = spec;
+    set_planner(switched, planner);
+    const auto summary = run_scenario(switched, options).summary;
     EXPECT_EQ(summary["collisions"], 0);
     EXPECT_EQ(summary["tasks"].size(), 5U);
     for (const auto& t : summary["tasks"]) EXPECT_EQ(t["status"], "completed") << t["id"];

@@ -42,9 +42,10 @@ inline RunFiles run(const std::string& scenario, const std::string& tag = "", st
   RunFiles r{test::TempDir{"mba-run-" + std::filesystem::path(scenario).stem().string() + tag}};
   RunOptions options;
   options.out = r.dir;
-  options.planner = planner;
   options.on_row = [&](const std::string& row) { r.trace.push_back(row); };
-  r.summary = run_scenario(load_scenario(kScenarios / scenario), options).summary;
+  ScenarioSpec spec = load_scenario(kScenarios / scenario);
+  if (planner) set_planner(spec, *planner);
+  r.summary = run_scenario(spec, options).summary;
   return r;
 }
 
@@ -52,7 +53,7 @@ inline RunFiles run(const std::string& scenario, const std::string& tag = "", st
 inline RunFiles run_with_planner(const std::string& scenario, const std::string& tag, const nlohmann::json& planner) {
   RunFiles r{test::TempDir{"mba-run-" + tag}};
   ScenarioSpec spec = load_scenario(kScenarios / scenario);
-  for (const auto& [key, value] : planner.items()) spec.planner[key] = value;
+  for (const auto& [key, value] : planner.items()) planner_settings(spec)[key] = value;
   RunOptions options;
   options.out = r.dir;
   options.on_row = [&](const std::string& row) { r.trace.push_back(row); };

@@ -59,8 +59,8 @@ motivations: {Survive: {abbreviation: Sur, low_battery: 0.3}}
   EXPECT_DOUBLE_EQ(s.driving_w, 24.0);
   EXPECT_DOUBLE_EQ(s.standing_w, 0.3);
   EXPECT_DOUBLE_EQ(s.charging_w, 60.0);  // the default
-  EXPECT_TRUE(s.planner_enabled);
-  EXPECT_EQ(s.planner["engine"], "builtin");
+  EXPECT_EQ(planner_settings(s)["enabled"], true) << "planner: is the Plan motivation's settings";
+  EXPECT_EQ(planner_settings(s)["engine"], "builtin");
   ASSERT_EQ(s.requests.size(), 3U);
   const auto& guard = std::get<TaskRequest>(s.requests[0].what);
   EXPECT_EQ(guard.type, "Guard");
@@ -210,9 +210,9 @@ TEST_F(ScenarioFiles, ThePlannerTakesTheApplicationsConstantsAndPrioritiesByType
   const ScenarioSpec s =
       load_scenario(write("planner: {guard_early: 5, priorities: {Guard: 4, delivery: 2}, "
                           "constants: {message_seconds: 3}}\n"));
-  EXPECT_EQ(s.planner["guard_early"], 5);
-  EXPECT_EQ(s.planner["priorities"]["Guard"], 4);
-  EXPECT_EQ(s.planner["constants"]["message_seconds"], 3);
+  EXPECT_EQ(planner_settings(s)["guard_early"], 5);
+  EXPECT_EQ(planner_settings(s)["priorities"]["Guard"], 4);
+  EXPECT_EQ(planner_settings(s)["constants"]["message_seconds"], 3);
 }
 
 TEST_F(ScenarioFiles, AnApplicationThatDoesNotReadIsNamedWithTheScenariosLine) {

@@ -235,9 +235,24 @@ TEST_F(PartSettingsOfAScenario, ThePlannerSectionIsPlansSettingsCheckedAsTheOthe
       {"planner: {guard_early: soon}\n", ":4:11: planner: Plan: setting 'guard_early': expected a number"},
       {"architecture: {motivations: [Survive, Obey, Navigate]}\nplanner: {enabled: false}\n",
        ":5:10: planner: the architecture has no Plan motivation to take these settings"},
+      {"motivations:\n  Plan: {speed: 0.3}\nplanner: {enabled: true, speed: 0.35}\n",
+       ":6:26: planner: 'speed' given under motivations: Plan too; give it once"},
   };
   ASSERT_FALSE(cases.empty());
   for (const auto& [section, message] : cases) EXPECT_THAT(error_of(section), ::testing::HasSubstr(message)) << section;
+}
+
+// `planner:` is another name for `motivations: Plan:`: either switches it on.
+TEST(PlannerSection, IsThePlanMotivationsSettingsUnderEitherName) {
+  const test::TempDir folder{"mba-planner-section"};
+  const std::string head = "name: either\nwaypoints: " MBA_SOURCE_DIR
+                           "/maps/office.waypoints.yaml\nduration: 60\nsensors: {localization: false}\n"
+                           "requests:\n  - {at: 0, id: m, deliver: {from: p3, to: p8}}\n";
+  for (const std::string section : {"planner: {enabled: true}\n", "motivations:\n  Plan: {enabled: true}\n"}) {
+    const auto summary = run_text(folder.path(), head + section);
+    EXPECT_GT(summary["planner"]["calls"].get<int>(), 0) << section;
+  }
+  EXPECT_EQ(run_text(folder.path(), head)["planner"]["calls"], 0) << "off unless the file says";
 }
 
 TEST_F(PartSettingsOfAScenario, DeclaredSettingsAreTakenAndTheRunGoesOn) {
