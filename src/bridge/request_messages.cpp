@@ -23,16 +23,6 @@ ReadRequest refused(std::string why) { return {std::nullopt, std::move(why)}; }
 // A ROS 2 message has no optional doubles: NaN says "not given".
 std::optional<double> given(double value) { return std::isnan(value) ? std::nullopt : std::optional{value}; }
 
-// Why a guard's time field cannot be read, or nothing: a start may be 0 (the
-// mission's start), a duration may not.
-std::optional<std::string> bad_seconds(double value, std::string_view field, bool positive) {
-  const std::string_view what = positive ? "a positive number of seconds" : "seconds of mission time";
-  if (std::isnan(value)) return fmt::format("guard: missing field '{}' ({})", field, what);
-  if ((positive ? value > 0.0 : value >= 0.0) && value <= kMaxRequestSeconds) return std::nullopt;
-  return fmt::format("guard {}: expected {} {} {:g}, got {}", field, what, positive ? "up to" : "from 0 to",
-                     kMaxRequestSeconds, value);
-}
-
 // An empty name is a missing field: a ROS 2 message always carries its strings.
 std::optional<std::string> missing(const char* field, std::string_view name, std::string_view kind,
                                    std::string_view what) {
@@ -88,14 +78,13 @@ std::variant<std::vector<std::pair<std::string, std::string>>, std::string> read
 
 ReadRequest read_request(const net::msgs::UserRequest& m) {
   const std::pair<const char*, std::string_view> texts[] = {
-      {m.request_id, "request_id"}, {m.kind, "kind"},           {m.area, "area"},          {m.from_place, "from_place"},
-      {m.to_place, "to_place"},     {m.target_id, "target_id"}, {m.task_type, "task_type"}};
+      {m.request_id, "request_id"}, {m.kind, "kind"}, {m.target_id, "target_id"}, {m.task_type, "task_type"}};
   for (const auto& [field, name] : texts) {
     if (net::text(field).size() > kMaxRequestText)
       return refused(fmt::format("{}: longer than {} characters", name, kMaxRequestText));
   }
   const std::string_view kind = net::text(m.kind);
-  if (kind.empty()) return refused("missing field 'kind' (guard, deliver, cancel, planner or task)");
+  if (kind.empty()) return refused("missing field 'kind' (task, cancel or planner)");
   if (!std::isnan(m.priority) && !std::isfinite(m.priority))
     return refused(fmt::format("priority: expected a number, or NaN for the default, got {}", m.priority));
   const std::optional<double> priority = given(m.priority);
@@ -105,16 +94,7 @@ ReadRequest read_request(const net::msgs::UserRequest& m) {
   // An id names a task in traces and tables: one word, no control character.
   if (std::ranges::any_of(r.id, [](char c) { return static_cast<unsigned char>(c) <= ' ' || c == '\x7f'; }))
     return refused("request_id: expected no spaces and no control characters (a newline, a tab)");
-  if (kind == "guard") {
-    if (auto why = missing(m.area, "area", kind, "a waypoint")) return refused(std::move(*why));
-    if (auto why = bad_seconds(m.start, "start", false)) return refused(std::move(*why));
-    if (auto why = bad_seconds(m.duration, "duration", true)) return refused(std::move(*why));
-    r.what = guard_request(std::string{net::text(m.area)}, at_seconds(m.start), seconds(m.duration), priority);
-  } else if (kind == "deliver") {
-    if (auto why = missing(m.from_place, "from_place", kind, "a waypoint")) return refused(std::move(*why));
-    if (auto why = missing(m.to_place, "to_place", kind, "a waypoint")) return refused(std::move(*why));
-    r.what = delivery_request(std::string{net::text(m.from_place)}, std::string{net::text(m.to_place)}, priority);
-  } else if (kind == "cancel") {
+  if (kind == "cancel") {
     if (auto why = missing(m.target_id, "target_id", kind, "the request_id to cancel")) return refused(std::move(*why));
     r.what = CancelRequest{std::string{net::text(m.target_id)}};
   } else if (kind == "planner") {
@@ -127,7 +107,10 @@ ReadRequest read_request(const net::msgs::UserRequest& m) {
     r.what = NamedTaskRequest{std::string{net::text(m.task_type)},
                               std::get<std::vector<std::pair<std::string, std::string>>>(std::move(params)), priority};
   } else {
-    return refused(fmt::format("unknown kind '{}' (expected guard, deliver, cancel, planner or task)", kind));
+    return refused(
+        fmt::format("unknown kind '{}' (expected task, cancel or planner; a Guard or a delivery is a "
+                    "task of its type)",
+                    kind));
   }
   return {std::move(r), {}};
 }
@@ -135,7 +118,7 @@ ReadRequest read_request(const net::msgs::UserRequest& m) {
 net::Sample<net::msgs::UserRequest> request_message(const IncomingRequest& r) {
   net::Sample<net::msgs::UserRequest> m;
   net::assign(m->request_id, r.id);
-  m->priority = m->start = m->duration = kNaN;
+  m->priority = kNaN;
   if (const auto* t = std::get_if<TaskRequest>(&r.what)) {
     nlohmann::json params = nlohmann::json::object();
     for (const auto& [name, value] : t->params) params[name] = std::visit(WireValue{}, value);
@@ -152,8 +135,7 @@ net::Sample<net::msgs::UserRequest> request_message(const IncomingRequest& r) {
     task_fields(*m, named->type, params, named->priority);
   }
   // Every string filled, as a ROS 2 sender's are: empty, never null.
-  for (char** field :
-       {&m->request_id, &m->area, &m->from_place, &m->to_place, &m->target_id, &m->task_type, &m->params_json})
+  for (char** field : {&m->request_id, &m->target_id, &m->task_type, &m->params_json})
     if (*field == nullptr) net::assign(*field, "");
   return m;
 }

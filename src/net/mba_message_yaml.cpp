@@ -23,11 +23,6 @@ std::string to_yaml(const msgs::UserRequest& msg) {
   y.text("request_id", text(msg.request_id));
   y.text("kind", text(msg.kind));
   y.real("priority", msg.priority);
-  y.text("area", text(msg.area));
-  y.real("start", msg.start);
-  y.real("duration", msg.duration);
-  y.text("from_place", text(msg.from_place));
-  y.text("to_place", text(msg.to_place));
   y.text("target_id", text(msg.target_id));
   y.boolean("planner_on", msg.planner_on);
   y.text("task_type", text(msg.task_type));

@@ -102,6 +102,12 @@ TEST_F(ObeyRequests, ATaskTypedAsTextIsRefusedForEachMistakeWithItsReason) {
       {{"Guard", {{"area", "p6"}, {"start", "4:19"}}, std::nullopt}, "duration"},
       {{"Guard", {{"area", "p42"}, {"start", "4:19"}, {"duration", "360"}}, std::nullopt}, "unknown waypoint 'p42'"},
       {{"Dance", {}, std::nullopt}, "unknown task type 'Dance'"},
+      // As the wire's params_json carries numbers (the wire checks no field of a task).
+      {{"Guard", {{"area", "p6"}, {"start", "-5"}, {"duration", "360"}}, std::nullopt}, "Guard start"},
+      {{"Guard", {{"area", "p6"}, {"start", "inf"}, {"duration", "360"}}, std::nullopt}, "Guard start"},
+      {{"Guard", {{"area", "p6"}, {"start", "1e+400"}, {"duration", "360"}}, std::nullopt}, "Guard start"},
+      {{"Guard", {{"area", "p6"}, {"start", "4:19"}, {"duration", "0"}}, std::nullopt}, "duration"},
+      {{"Guard", {{"area", "p6"}, {"start", "4:19"}, {"duration", "nan"}}, std::nullopt}, "Guard duration"},
   };
   for (const auto& [request, reason] : cases) {
     inbox.push({"", request});

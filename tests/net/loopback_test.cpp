@@ -156,11 +156,10 @@ TEST(Loopback, MbaMessagesCarryTheirText) {
 
   Sample<msgs::UserRequest> guard;
   assign(guard->request_id, "console-1");
-  assign(guard->kind, "guard");
+  assign(guard->kind, "task");
   guard->priority = std::numeric_limits<double>::quiet_NaN();
-  assign(guard->area, "p6");
-  guard->start = 480.0;
-  guard->duration = 200.0;
+  assign(guard->task_type, "Guard");
+  assign(guard->params_json, R"({"area": "p6", "start": 480, "duration": 200})");
   EXPECT_TRUE(requests.write(guard));
 
   Sample<msgs::Decision> decision;
@@ -173,12 +172,11 @@ TEST(Loopback, MbaMessagesCarryTheirText) {
   const auto r = take_until(request_reader, 1, 5s);
   ASSERT_EQ(r.size(), 1U);
   EXPECT_EQ(text(r[0]->request_id), "console-1");
-  EXPECT_EQ(text(r[0]->kind), "guard");
+  EXPECT_EQ(text(r[0]->kind), "task");
   EXPECT_TRUE(std::isnan(r[0]->priority));
-  EXPECT_EQ(text(r[0]->area), "p6");
-  EXPECT_EQ(r[0]->start, 480.0);
-  EXPECT_EQ(r[0]->duration, 200.0);
-  EXPECT_EQ(text(r[0]->from_place), "");
+  EXPECT_EQ(text(r[0]->task_type), "Guard");
+  EXPECT_EQ(text(r[0]->params_json), R"({"area": "p6", "start": 480, "duration": 200})");
+  EXPECT_EQ(text(r[0]->target_id), "");
   EXPECT_FALSE(r[0]->planner_on);
 
   const auto d = take_until(decision_reader, 1, 5s);

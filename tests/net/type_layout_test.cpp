@@ -105,11 +105,9 @@ TEST(TypeLayout, BatteryState) {
 TEST(TypeLayout, Clock) { expect_layout<ros::Clock>(13, "rosgraph_msgs::msg::dds_::Clock_", {"clock: " + time_t_}); }
 
 TEST(TypeLayout, UserRequest) {
-  expect_layout<msgs::UserRequest>(
-      14, "mba_msgs::msg::dds_::UserRequest_",
-      {"request_id: string", "kind: string", "priority: double", "area: string", "start: double", "duration: double",
-       "from_place: string", "to_place: string", "target_id: string", "planner_on: boolean", "task_type: string",
-       "params_json: string"});
+  expect_layout<msgs::UserRequest>(14, "mba_msgs::msg::dds_::UserRequest_",
+                                   {"request_id: string", "kind: string", "priority: double", "target_id: string",
+                                    "planner_on: boolean", "task_type: string", "params_json: string"});
 }
 
 TEST(TypeLayout, RequestAnswer) {

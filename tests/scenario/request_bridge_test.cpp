@@ -50,12 +50,20 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // sender that fills only what it means would send it.
 net::Sample<net::msgs::UserRequest> blank(const std::string& id, const std::string& kind) {
   net::Sample<net::msgs::UserRequest> m;
-  for (char** field : {&m->request_id, &m->kind, &m->area, &m->from_place, &m->to_place, &m->target_id, &m->task_type,
-                       &m->params_json})
+  for (char** field : {&m->request_id, &m->kind, &m->target_id, &m->task_type, &m->params_json})
     net::assign(*field, "");
   net::assign(m->request_id, id);
   net::assign(m->kind, kind);
-  m->priority = m->start = m->duration = kNaN;
+  m->priority = kNaN;
+  return m;
+}
+
+// A request of kind task, as a ROS 2 node sends one.
+net::Sample<net::msgs::UserRequest> task_message(const std::string& id, const std::string& type,
+                                                 const std::string& params_json) {
+  auto m = blank(id, "task");
+  net::assign(m->task_type, type);
+  net::assign(m->params_json, params_json);
   return m;
 }
 
@@ -76,17 +84,11 @@ TEST(RequestBridge, ConvertsEachKindIntoTheInbox) {
   RequestInbox inbox;
   net::Writer writer{p, names, net::topics::request};
   ASSERT_TRUE(writer.wait_for_readers(1, 5s));
-  // The wire's shorthands for the paper's two types, as a ROS 2 node sends them.
-  auto guard = blank("g1", "guard");
-  net::assign(guard->area, "p6");
-  guard->start = 259;
-  guard->duration = 360;
+  // The paper's two types are tasks like any other on the wire.
+  auto guard = task_message("g1", "Guard", R"({"area": "p6", "start": 259, "duration": 360})");
   guard->priority = 20;
   EXPECT_TRUE(writer.write(guard));
-  auto delivery = blank("", "deliver");
-  net::assign(delivery->from_place, "p3");
-  net::assign(delivery->to_place, "p8");
-  EXPECT_TRUE(writer.write(delivery));
+  EXPECT_TRUE(writer.write(task_message("", "Deliver-Message", R"({"from": "p3", "to": "p8"})")));
   EXPECT_TRUE(writer.write(request_message({"c1", CancelRequest{"g1"}})));
   EXPECT_TRUE(writer.write(request_message({"s1", PlannerRequest{true}})));
   EXPECT_TRUE(writer.write(
@@ -100,18 +102,18 @@ TEST(RequestBridge, ConvertsEachKindIntoTheInbox) {
   });
   ASSERT_EQ(got.size(), 6U);
   EXPECT_EQ(got[0].id, "g1");
-  // The wire's shorthands arrive as the tasks they ask for.
-  const auto& g = std::get<TaskRequest>(got[0].what);
+  // Read by their kinds when Obey checks them against the application.
+  const auto& g = std::get<NamedTaskRequest>(got[0].what);
   EXPECT_EQ(g.type, "Guard");
-  EXPECT_EQ(g.params.get<WaypointRef>("area")->name, "p6");
-  EXPECT_EQ(*g.params.get<TimePoint>("start"), at_seconds(259));
-  EXPECT_EQ(*g.params.get<Duration>("duration"), seconds(360));
+  const std::vector<std::pair<std::string, std::string>> g_params{
+      {"area", "p6"}, {"duration", "360"}, {"start", "259"}};
+  EXPECT_EQ(g.params, g_params);
   EXPECT_EQ(g.priority, std::optional{20.0});
   EXPECT_EQ(got[1].id, "");  // Obey names it
-  const auto& d = std::get<TaskRequest>(got[1].what);
+  const auto& d = std::get<NamedTaskRequest>(got[1].what);
   EXPECT_EQ(d.type, "Deliver-Message");
-  EXPECT_EQ(d.params.get<WaypointRef>("from")->name, "p3");
-  EXPECT_EQ(d.params.get<WaypointRef>("to")->name, "p8");
+  const std::vector<std::pair<std::string, std::string>> d_params{{"from", "p3"}, {"to", "p8"}};
+  EXPECT_EQ(d.params, d_params);
   EXPECT_FALSE(d.priority);  // NaN: the default
   EXPECT_EQ(std::get<CancelRequest>(got[2].what).id, "g1");
   EXPECT_TRUE(std::get<PlannerRequest>(got[3].what).on);
@@ -142,8 +144,11 @@ TEST(RequestBridge, RefusesMissingFieldsAndBadValuesWithTheReasonAndForwardsNoth
   const auto add = [&](net::Sample<net::msgs::UserRequest> m, std::string reason) {
     cases.emplace_back(std::move(m), std::move(reason));
   };
-  add(blank("r0", ""), "missing field 'kind' (guard, deliver, cancel, planner or task)");
-  add(blank("r1", "patrol"), "unknown kind 'patrol' (expected guard, deliver, cancel, planner or task)");
+  add(blank("r0", ""), "missing field 'kind' (task, cancel or planner)");
+  add(blank("r1", "patrol"),
+      "unknown kind 'patrol' (expected task, cancel or planner; a Guard or a delivery is a task of its type)");
+  add(blank("r2", "guard"),
+      "unknown kind 'guard' (expected task, cancel or planner; a Guard or a delivery is a task of its type)");
   add(blank("r11", "task"), "task: missing field 'task_type' (a task type of the application)");
   auto task = blank("r12", "task");
   net::assign(task->task_type, "Register");
@@ -153,26 +158,9 @@ TEST(RequestBridge, RefusesMissingFieldsAndBadValuesWithTheReasonAndForwardsNoth
   net::assign(nested->task_type, "Register");
   net::assign(nested->params_json, R"({"desk": {"x": 1}})");
   add(std::move(nested), "params_json desk: expected a text or a number");
-  auto guard = [&](const std::string& id, const char* area, double start, double duration) {
-    auto m = blank(id, "guard");
-    net::assign(m->area, area);
-    m->start = start;
-    m->duration = duration;
-    return m;
-  };
-  add(guard("r2", "", 259, 360), "guard: missing field 'area' (a waypoint)");
-  add(guard("r3", "p6", kNaN, 360), "guard: missing field 'start' (seconds of mission time)");
-  add(guard("r4", "p6", -5, 360), "guard start: expected seconds of mission time from 0 to 1e+09, got -5");
-  add(guard("r5", "p6", std::numeric_limits<double>::infinity(), 360),
-      "guard start: expected seconds of mission time from 0 to 1e+09, got inf");
-  add(guard("r6", "p6", 259, kNaN), "guard: missing field 'duration' (a positive number of seconds)");
-  add(guard("r7", "p6", 259, 0), "guard duration: expected a positive number of seconds up to 1e+09, got 0");
-  auto priced = guard("r8", "p6", 259, 360);
+  auto priced = task_message("r8", "Guard", R"({"area": "p6", "start": 259, "duration": 360})");
   priced->priority = -std::numeric_limits<double>::infinity();
   add(std::move(priced), "priority: expected a number, or NaN for the default, got -inf");
-  auto deliver = blank("r9", "deliver");
-  net::assign(deliver->from_place, "p3");
-  add(std::move(deliver), "deliver: missing field 'to_place' (a waypoint)");
   add(blank("r10", "cancel"), "cancel: missing field 'target_id' (the request_id to cancel)");
   add(blank(std::string(300, 'x'), "planner"), "request_id: longer than 256 characters");
   add(blank("two\nlines", "planner"), "request_id: expected no spaces and no control characters (a newline, a tab)");
