@@ -1,1 +1,1 @@
-mba_add_module(NAME planner DEPENDS pddl LIBS fmt::fmt)
+mba_add_module(NAME planner DEPENDS pddl io LIBS fmt::fmt)

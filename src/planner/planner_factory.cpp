@@ -5,6 +5,7 @@
 
 #include <stdexcept>
 
+#include "io/nearest_name.hpp"
 #include "planner/builtin_planner.hpp"
 #include "planner/external_planner.hpp"
 #include "planner/stop_joined_planner.hpp"
@@ -23,16 +24,23 @@ const EngineRegistry::Engine* EngineRegistry::find(std::string_view name) const 
   return nullptr;
 }
 
-std::string EngineRegistry::names() const {
+namespace {
+
+std::vector<std::string> names_of(const std::vector<EngineRegistry::Engine>& engines) {
   std::vector<std::string> names;
-  for (const auto& e : engines_) names.push_back(e.name);
-  return fmt::format("{}", fmt::join(names, ", "));
+  for (const auto& e : engines) names.push_back(e.name);
+  return names;
 }
+
+}  // namespace
+
+std::string EngineRegistry::names() const { return fmt::format("{}", fmt::join(names_of(engines_), ", ")); }
 
 std::unique_ptr<Planner> EngineRegistry::make(const PlannerChoice& choice) const {
   const Engine* engine = find(choice.engine);
   if (engine == nullptr)
-    throw std::invalid_argument(fmt::format("unknown planner '{}' (expected one of: {})", choice.engine, names()));
+    throw std::invalid_argument(fmt::format("unknown planner '{}'{} (expected one of: {})", choice.engine,
+                                            did_you_mean(choice.engine, names_of(engines_)), names()));
   std::unique_ptr<Planner> made = engine->make(choice);
   if (!stop_.stop_possible()) return made;
   return std::make_unique<StopJoinedPlanner>(std::move(made), stop_);

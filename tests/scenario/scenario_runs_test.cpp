@@ -212,6 +212,8 @@ TEST_F(PartSettingsOfAScenario, ThePlannerSectionIsPlansSettingsCheckedAsTheOthe
               ::testing::HasSubstr("scenario.yaml:4:26: planner: Plan: unknown setting 'colour'"));
   EXPECT_THAT(error_of("planner: {enabled: true, sped: 0.3}\n"),
               ::testing::HasSubstr(":4:26: planner: Plan: unknown setting 'sped', did you mean 'speed'?"));
+  EXPECT_THAT(error_of("planner: {enabled: true, engine: optik}\n"),
+              ::testing::HasSubstr(":4:26: planner: Plan: unknown planner 'optik', did you mean 'optic'?"));
   EXPECT_THAT(error_of("planner: {enabled: true, engine: sapa}\n"),
               ::testing::HasSubstr(":4:26: planner: Plan: unknown planner 'sapa' (expected one of: builtin, "
                                    "external, popf, optic, lpg-td, tfd, remote)"));
