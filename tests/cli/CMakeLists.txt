@@ -1,5 +1,8 @@
 set(_mba $<TARGET_FILE:mba>)
-set(_out ${CMAKE_CURRENT_BINARY_DIR})
+# A command that writes files runs in a temporary folder of its own (@OUT@):
+# add_test(NAME ... COMMAND ${_in_temp} "-DFIRST=${_mba}|run|...|--out|@OUT@/x" -P ${_temp_script})
+set(_in_temp ${CMAKE_COMMAND})
+set(_temp_script ${PROJECT_SOURCE_DIR}/tests/support/in_temp_dir.cmake)
 
 add_test(NAME cli.help COMMAND ${_mba} --help)
 set_tests_properties(cli.help PROPERTIES PASS_REGULAR_EXPRESSION "Subcommands:.*demo")
@@ -16,7 +19,8 @@ set_tests_properties(cli.demo_bad_duration PROPERTIES WILL_FAIL TRUE)
 
 # The demo prints the trace and is byte-for-byte the same on a second run.
 add_test(NAME cli.demo_is_deterministic
-         COMMAND ${CMAKE_COMMAND} -DMBA=${_mba} -DOUT=${_out}/demo -P ${CMAKE_CURRENT_SOURCE_DIR}/run_twice.cmake)
+         COMMAND ${_in_temp} "-DFIRST=${CMAKE_COMMAND}|-DMBA=${_mba}|-DOUT=@OUT@|-P|${CMAKE_CURRENT_SOURCE_DIR}/run_twice.cmake"
+                 -P ${_temp_script})
 set_tests_properties(cli.demo_is_deterministic PROPERTIES LABELS cli)
 set_tests_properties(cli.help cli.version cli.demo_help cli.unknown_subcommand cli.no_subcommand cli.demo_bad_duration
                      PROPERTIES LABELS cli)
@@ -43,19 +47,23 @@ set_tests_properties(cli.map_check_bad_file PROPERTIES WILL_FAIL TRUE)
 add_test(NAME cli.map_check_bad_file_message COMMAND ${_mba} map check ${CMAKE_CURRENT_SOURCE_DIR}/bad_map.yaml)
 set_tests_properties(cli.map_check_bad_file_message PROPERTIES PASS_REGULAR_EXPRESSION
                      "bad_map.yaml:2:13: resolution: expected a positive number of metres per cell, got 'fine'")
-add_test(NAME cli.map_draw COMMAND ${_mba} map draw ${PROJECT_SOURCE_DIR}/maps/office.draw.yaml
-                                    --out ${_out}/drawn/office.yaml)
+add_test(NAME cli.map_draw COMMAND ${_in_temp}
+                                    "-DFIRST=${_mba}|map|draw|${PROJECT_SOURCE_DIR}/maps/office.draw.yaml|--out|@OUT@/office.yaml"
+                                    -P ${_temp_script})
 set_tests_properties(cli.map_draw PROPERTIES PASS_REGULAR_EXPRESSION "wrote .*office.yaml")
 set_tests_properties(cli.map_help cli.map_check_waypoints cli.map_check_map cli.map_path cli.map_path_unknown_waypoint
                      cli.map_distances cli.map_distances_json cli.map_check_bad_file cli.map_check_bad_file_message
                      cli.map_draw PROPERTIES LABELS cli)
 
 # mba run, mba tasks
-add_test(NAME cli.run_trial1 COMMAND ${_mba} run ${PROJECT_SOURCE_DIR}/scenarios/aaai/trial1.yaml --out ${_out}/trial1)
+add_test(NAME cli.run_trial1 COMMAND ${_in_temp} "-DFIRST=${_mba}|run|${PROJECT_SOURCE_DIR}/scenarios/aaai/trial1.yaml|--out|@OUT@"
+                                      -P ${_temp_script})
 set_tests_properties(cli.run_trial1 PROPERTIES PASS_REGULAR_EXPRESSION
                      "04:12  A\\(S\\), E\\(E\\), L\\(E\\), G\\(O/p6\\), D\\(O/p3,p8\\), P\\(ST/p3\\).*2 of 2 tasks completed.*0 collisions.*summary.json")
-add_test(NAME cli.run_quiet_seed COMMAND ${_mba} run ${PROJECT_SOURCE_DIR}/scenarios/aaai/trial1.yaml --quiet --seed 9
-                                         --planner off --out ${_out}/trial1_quiet)
+add_test(NAME cli.run_quiet_seed
+         COMMAND ${_in_temp}
+                 "-DFIRST=${_mba}|run|${PROJECT_SOURCE_DIR}/scenarios/aaai/trial1.yaml|--quiet|--seed|9|--planner|off|--out|@OUT@"
+                 -P ${_temp_script})
 set_tests_properties(cli.run_quiet_seed PROPERTIES PASS_REGULAR_EXPRESSION "tasks completed" FAIL_REGULAR_EXPRESSION "00:00  A")
 add_test(NAME cli.run_bad_scenario COMMAND ${_mba} run ${CMAKE_CURRENT_SOURCE_DIR}/bad_scenario.yaml)
 set_tests_properties(cli.run_bad_scenario PROPERTIES WILL_FAIL TRUE)
@@ -89,13 +97,16 @@ set_tests_properties(cli.run_trial1 cli.run_quiet_seed cli.run_bad_scenario cli.
                      cli.run_bad_planner_flag cli.tasks PROPERTIES LABELS cli)
 # --realtime paces simulated time to the wall clock: two simulated seconds
 # take at least two seconds.
-add_test(NAME cli.run_realtime COMMAND ${_mba} run ${CMAKE_CURRENT_SOURCE_DIR}/short_run.yaml --realtime --quiet
-                                       --out ${_out}/short)
+add_test(NAME cli.run_realtime COMMAND ${_in_temp}
+                                       "-DFIRST=${_mba}|run|${CMAKE_CURRENT_SOURCE_DIR}/short_run.yaml|--realtime|--quiet|--out|@OUT@"
+                                       -P ${_temp_script})
 set_tests_properties(cli.run_realtime PROPERTIES PASS_REGULAR_EXPRESSION "00:02 simulated in [2-9]\\.[0-9][0-9] s" LABELS cli)
 
 # mba render
-add_test(NAME cli.render COMMAND ${_mba} render ${_out}/trial1 --png)
-set_tests_properties(cli.render PROPERTIES DEPENDS cli.run_trial1 PASS_REGULAR_EXPRESSION "map.svg and .*timeline.svg \\(and .png\\)"
+add_test(NAME cli.render COMMAND ${_in_temp}
+                                 "-DFIRST=${_mba}|run|${PROJECT_SOURCE_DIR}/scenarios/aaai/trial1.yaml|--quiet|--out|@OUT@"
+                                 "-DTHEN=${_mba}|render|@OUT@|--png" -P ${_temp_script})
+set_tests_properties(cli.render PROPERTIES PASS_REGULAR_EXPRESSION "map.svg and .*timeline.svg \\(and .png\\)"
                                            LABELS cli)
 add_test(NAME cli.render_no_run COMMAND ${_mba} render ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(cli.render_no_run PROPERTIES WILL_FAIL TRUE LABELS cli)
@@ -167,8 +178,10 @@ add_test(NAME cli.eval_unknown_option COMMAND ${CMAKE_COMMAND} -DCOMMAND=${_mba}
                                            -P ${CMAKE_CURRENT_SOURCE_DIR}/exit_status.cmake)
 set_tests_properties(cli.eval_unknown_option PROPERTIES PASS_REGULAR_EXPRESSION "unexpected argument '--frobnicate'")
 # A given scenario file, run on and off: the table, the targets and eval.json.
-add_test(NAME cli.eval_scenario COMMAND ${_mba} eval --scenario ${CMAKE_CURRENT_SOURCE_DIR}/short_run.yaml --seeds 2
-                                        --jobs 2 --out ${_out}/eval_short)
+add_test(NAME cli.eval_scenario
+         COMMAND ${_in_temp}
+                 "-DFIRST=${_mba}|eval|--scenario|${CMAKE_CURRENT_SOURCE_DIR}/short_run.yaml|--seeds|2|--jobs|2|--out|@OUT@"
+                 -P ${_temp_script})
 set_tests_properties(cli.eval_scenario PROPERTIES PASS_REGULAR_EXPRESSION
                      "short-run-s1 .*short-run-s2 .*totals over 2 scenarios.*targets.*wrote .*eval.json")
 set_tests_properties(cli.map_check_lab cli.eval_help cli.eval_bad_count cli.eval_unknown_map cli.eval_unknown_option

@@ -11,8 +11,6 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <unistd.h>
-
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -28,6 +26,7 @@
 #include "pddl/syntax_error.hpp"
 #include "scenario/scenario_file.hpp"
 #include "scenario/scenario_runner.hpp"
+#include "temp_dir.hpp"
 
 namespace mba {
 namespace {
@@ -76,12 +75,8 @@ const std::map<std::string, Loader>& loaders() {
       // read them, when the run is composed (a hostile case never runs).
       {"scenario",
        [](const auto& f) {
-         const auto out = std::filesystem::temp_directory_path() / fmt::format("mba-hostile-{}", ::getpid());
-         struct Removed {
-           std::filesystem::path folder;
-           ~Removed() { std::filesystem::remove_all(folder); }
-         } removed{out};
-         (void)run_scenario(load_scenario(f), RunOptions{.out = out});
+         const test::TempDir out{"mba-hostile"};
+         (void)run_scenario(load_scenario(f), RunOptions{.out = out.path()});
        }},
       {"application", [](const auto& f) { (void)app::load_application(f); }},
       {"waypoints", [](const auto& f) { (void)nav::load_waypoints(f); }},
