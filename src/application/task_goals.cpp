@@ -54,73 +54,85 @@ struct Making {
 // one_at_a_time stages given to a goal already, by type and stage.
 using StagesTaken = std::map<std::string, bool, std::less<>>;
 
+// The numbers a template of `of` reads: now, its parameters, the constants.
+auto numbers_of(const Making& k, const Member& of) {
+  return [&k, &of](std::string_view name) -> std::optional<double> {
+    if (name == "now") return k.now;
+    if (const auto it = of.numbers.find(name); it != of.numbers.end()) return it->second;
+    if (const auto it = k.constants.find(name); it != k.constants.end()) return it->second;
+    return std::nullopt;
+  };
+}
+
+// Under way when the robot keeps any of them and its window has come.
+bool any_under_way(const Making& k, const std::vector<Member>& members, const std::vector<std::size_t>& group) {
+  const TaskPlanning& planning = *members[group.front()].type->planning;
+  for (const std::size_t i : group) {
+    const Member& each = members[i];
+    const auto place = place_of(*each.stage, *each.task);
+    const bool opened = !planning.window || k.now >= planning.window->opens.evaluate(numbers_of(k, each));
+    if (place && k.held(*each.task, *place) && opened) return true;
+  }
+  return false;
+}
+
+// The member that stands for the group: the first, its period the union of theirs.
+Member standing_for(const std::vector<Member>& members, const std::vector<std::size_t>& group) {
+  Member m = members[group.front()];
+  if (group.size() == 1) return m;
+  double from = period_start(m);
+  double to = period_end(m);
+  for (const std::size_t i : group) {
+    from = std::min(from, period_start(members[i]));
+    to = std::max(to, period_end(members[i]));
+  }
+  m.numbers[m.type->period->start] = from;
+  m.numbers[m.type->period->duration] = to - from;
+  return m;
+}
+
+// The stage the planner plans `m` from: its own, unless that stage is one
+// at a time and another task holds it, then its first.
+const StagePlanning* planned_stage(const Member& m, StagesTaken& stage_taken) {
+  const TaskType& type = *m.type;
+  const TaskPlanning& planning = *type.planning;
+  const auto it = planning.stages.find(m.stage->name);
+  if (it == planning.stages.end()) return nullptr;
+  if (!it->second.one_at_a_time) return &it->second;
+  bool& busy = stage_taken[type.info.name + "/" + m.stage->name];
+  if (!busy) {
+    busy = true;
+    return &it->second;
+  }
+  const auto first = planning.stages.find(type.recipe.front().name);
+  return first != planning.stages.end() ? &first->second : nullptr;
+}
+
 // The goal of a group of members (one, or several combined into one
 // period over their union), named `id`.
 TaskGoal make_goal(const Making& k, const std::vector<Member>& members, const std::vector<std::size_t>& group,
                    const std::string& id, StagesTaken& stage_taken) {
-  const double now = k.now;
-  const auto& constants_ = k.constants;
-  const auto& priorities_ = k.priorities;
-  const Application& app_ = k.app;
-  Member m = members[group.front()];
+  const bool under_way = any_under_way(k, members, group);
+  const Member m = standing_for(members, group);
   const TaskType& type = *m.type;
   const TaskPlanning& planning = *type.planning;
-  const auto number_of = [&](const Member& of) {
-    return [&](std::string_view name) -> std::optional<double> {
-      if (name == "now") return now;
-      if (const auto it = of.numbers.find(name); it != of.numbers.end()) return it->second;
-      if (const auto it = constants_.find(name); it != constants_.end()) return it->second;
-      return std::nullopt;
-    };
-  };
-  // Under way when the robot keeps any of them and its window has come.
-  bool under_way = false;
-  for (const std::size_t i : group) {
-    const Member& each = members[i];
-    const auto place = place_of(*each.stage, *each.task);
-    const bool opened = !planning.window || now >= planning.window->opens.evaluate(number_of(each));
-    if (place && k.held(*each.task, *place) && opened) under_way = true;
-  }
-  if (group.size() > 1) {
-    double from = period_start(m);
-    double to = period_end(m);
-    for (const std::size_t i : group) {
-      from = std::min(from, period_start(members[i]));
-      to = std::max(to, period_end(members[i]));
-    }
-    m.numbers[type.period->start] = from;
-    m.numbers[type.period->duration] = to - from;
-  }
   TaskGoal tg;
   reactive::Goal& g = tg.goal;
   g.id = id;
   for (const std::size_t i : group) tg.tasks.push_back(members[i].task->id);
   const auto* priority = m.task->params.get<double>("priority");
-  const auto declared = priorities_.find(type.info.name);
-  g.priority = priority != nullptr ? *priority : declared != priorities_.end() ? declared->second : planning.priority;
+  const auto declared = k.priorities.find(type.info.name);
+  g.priority = priority != nullptr ? *priority : declared != k.priorities.end() ? declared->second : planning.priority;
   const auto slot = [&](std::string_view name) -> std::string {
     if (name == "id") return g.id;
-    if (name == "robot") return app_.planning->robot_object;
+    if (name == "robot") return k.app.planning->robot_object;
     return m.names.find(name)->second;  // the file was checked: every slot is a parameter
   };
-  const auto numbers = number_of(m);
+  const auto numbers = numbers_of(k, m);
   reactive::ProblemPart& part = g.part;
   part.objects.push_back({g.id, planning.object_type});
   for (const auto& f : planning.facts) part.facts.push_back(f.fill(slot));
-  const StagePlanning* stage = nullptr;
-  if (const auto it = planning.stages.find(m.stage->name); it != planning.stages.end()) stage = &it->second;
-  if (stage != nullptr && stage->one_at_a_time) {
-    bool& busy = stage_taken[type.info.name + "/" + m.stage->name];
-    if (busy) {
-      // Another task holds this stage for the planner: this one is
-      // planned from its first stage.
-      const auto first = planning.stages.find(type.recipe.front().name);
-      stage = first != planning.stages.end() ? &first->second : nullptr;
-    } else {
-      busy = true;
-    }
-  }
-  if (stage != nullptr) {
+  if (const StagePlanning* stage = planned_stage(m, stage_taken)) {
     for (const auto& f : stage->facts) part.facts.push_back(f.fill(slot));
     for (const auto& f : stage->robot_not) part.retracted.push_back(f.fill(slot));
     for (const auto& f : stage->robot_adds) part.adds.push_back({f.fluent.fill(slot), f.value.evaluate(numbers)});

@@ -7,6 +7,62 @@
 
 namespace mba::planner {
 
+namespace {
+
+// Why the search left no plan. Only a search that covered the whole space
+// may call a problem unsolvable; a schedule of incomplete phases (beams)
+// that ends without a plan has merely not found one, nor has one that tried
+// only the bounds of durations chosen from inequalities.
+void explain_no_plan(const SearchOutcome& outcome, const pddl::GroundTask& task, std::chrono::milliseconds time_limit,
+                     PlanResult& result) {
+  const bool proof = outcome.exhausted && !task.durations_at_bounds_only;
+  result.status = outcome.cancelled ? PlanStatus::Cancelled : proof ? PlanStatus::Unsolvable : PlanStatus::NoPlanInTime;
+  result.message =
+      outcome.cancelled   ? "cancelled before a plan was found"
+      : proof             ? "the search space is exhausted: no plan exists"
+      : outcome.exhausted ? "no plan found: the search tried durations given by inequalities at their bounds only"
+      : outcome.timed_out
+          ? fmt::format("no plan within {} ms or {} expanded states", time_limit.count(), outcome.statistics.expanded)
+          : "the search phases ended without a plan (none of them complete)";
+}
+
+// The plan as it will be printed, checked so, so that a printed plan
+// validates too. Times on the print grid can break a plan whose numbers
+// sit on a bound (IPC 2002 rovers: a rover recharged to exactly the 80 its
+// next recharge allows, by a duration rounded up): then the best earlier
+// plan (`found`, in the order found) that validates as printed is the answer.
+void take_printable_plan(const pddl::GroundTask& task, const SearchOutcome& outcome,
+                         const std::vector<pddl::Plan>& found, double tolerance, PlanResult& result) {
+  std::vector<const pddl::Plan*> candidates{&*outcome.best};
+  for (auto it = found.rbegin(); it != found.rend(); ++it) candidates.push_back(&*it);
+  pddl::Plan plan;
+  pddl::ValidationResult check;
+  std::string first_problem;
+  bool is_best = true;
+  for (const pddl::Plan* candidate : candidates) {
+    plan = pddl::on_print_grid(*candidate);
+    check = pddl::validate(task, plan, pddl::ValidationOptions{.tolerance = tolerance});
+    if (check.valid) break;
+    if (first_problem.empty()) first_problem = check.describe();
+    is_best = false;
+  }
+  if (!check.valid) {
+    result.status = PlanStatus::Failed;
+    result.message = "the built-in planner produced a plan that does not validate: " + first_problem;
+    return;
+  }
+  if (!is_best)
+    result.message =
+        "the best plan found does not validate as printed (" + first_problem + "): the best earlier one that does";
+  result.status = outcome.proven_optimal && is_best ? PlanStatus::SolvedOptimal : PlanStatus::Solved;
+  result.plan = plan;
+  result.makespan = check.makespan;
+  result.metric = check.metric;
+  result.separation = tolerance;
+}
+
+}  // namespace
+
 PlanResult BuiltinPlanner::plan(const PlanRequest& request, std::stop_token stop) {
   PlanResult result;
   if (request.domain == nullptr || request.problem == nullptr) {
@@ -42,54 +98,10 @@ PlanResult BuiltinPlanner::plan(const PlanRequest& request, std::stop_token stop
   const SearchOutcome outcome = search.run(stop);
   result.statistics = outcome.statistics;
   if (!outcome.best) {
-    // Only a search that covered the whole space may call a problem
-    // unsolvable; a schedule of incomplete phases (beams) that ends without
-    // a plan has merely not found one.
-    // Nor may one that tried only the bounds of durations chosen from inequalities.
-    const bool proof = outcome.exhausted && !task.durations_at_bounds_only;
-    result.status = outcome.cancelled ? PlanStatus::Cancelled
-                    : proof           ? PlanStatus::Unsolvable
-                                      : PlanStatus::NoPlanInTime;
-    result.message = outcome.cancelled ? "cancelled before a plan was found"
-                     : proof           ? "the search space is exhausted: no plan exists"
-                     : outcome.exhausted
-                         ? "no plan found: the search tried durations given by inequalities at their bounds only"
-                     : outcome.timed_out ? fmt::format("no plan within {} ms or {} expanded states",
-                                                       request.time_limit.count(), outcome.statistics.expanded)
-                                         : "the search phases ended without a plan (none of them complete)";
+    explain_no_plan(outcome, task, request.time_limit, result);
     return result;
   }
-  // Checked as it will be printed, so that a printed plan validates too.
-  // Times on the print grid can break a plan whose numbers sit on a bound
-  // (IPC 2002 rovers: a rover recharged to exactly the 80 its next recharge
-  // allows, by a duration rounded up): then the best earlier plan that
-  // validates as printed is the answer.
-  std::vector<const pddl::Plan*> candidates{&*outcome.best};
-  for (auto it = found.rbegin(); it != found.rend(); ++it) candidates.push_back(&*it);
-  pddl::Plan plan;
-  pddl::ValidationResult check;
-  std::string first_problem;
-  bool is_best = true;
-  for (const pddl::Plan* candidate : candidates) {
-    plan = pddl::on_print_grid(*candidate);
-    check = pddl::validate(task, plan, pddl::ValidationOptions{.tolerance = options.tolerance});
-    if (check.valid) break;
-    if (first_problem.empty()) first_problem = check.describe();
-    is_best = false;
-  }
-  if (!check.valid) {
-    result.status = PlanStatus::Failed;
-    result.message = "the built-in planner produced a plan that does not validate: " + first_problem;
-    return result;
-  }
-  if (!is_best)
-    result.message =
-        "the best plan found does not validate as printed (" + first_problem + "): the best earlier one that does";
-  result.status = outcome.proven_optimal && is_best ? PlanStatus::SolvedOptimal : PlanStatus::Solved;
-  result.plan = plan;
-  result.makespan = check.makespan;
-  result.metric = check.metric;
-  result.separation = options.tolerance;
+  take_printable_plan(task, outcome, found, options.tolerance, result);
   return result;
 }
 

@@ -95,6 +95,95 @@ ExternalPlanner::ExternalPlanner(ExternalPlannerConfig config) : config_(std::mo
         fmt::format("planner command '{}' must contain {{domain}} and {{problem}}", config_.command));
 }
 
+namespace {
+
+// The task as the planner reads it, in `dir`: with its negative conditions
+// compiled away for a planner that has none (its plans are plans for the
+// original too: the actions are the same).
+void write_task(const ExternalPlannerConfig& config, const PlanRequest& request, const fs::path& dir) {
+  if (config.negative_conditions) {
+    std::ofstream(dir / "domain.pddl") << pddl::write_domain(*request.domain);
+    std::ofstream(dir / "problem.pddl") << pddl::write_problem(*request.problem);
+    return;
+  }
+  const pddl::DomainAndProblem positive = pddl::compile_negative_conditions(*request.domain, *request.problem);
+  std::ofstream(dir / "domain.pddl") << pddl::write_domain(positive.domain);
+  std::ofstream(dir / "problem.pddl") << pddl::write_problem(positive.problem);
+}
+
+// A file at the cap was cut short (its writer stopped by SIGXFSZ): what it
+// holds is no plan, and reading megabytes of it would be wasted. Says which.
+std::optional<std::string> cut_short(const std::string& planner, const fs::path& dir, std::vector<fs::path> written) {
+  for (const char* stream : {"stdout.txt", "stderr.txt"}) written.push_back(dir / stream);
+  for (const fs::path& f : written) {
+    std::error_code error;
+    if (fs::file_size(f, error) >= kMaxChildFileBytes && !error)
+      return fmt::format("{} wrote {} MiB or more to {}: stopped there, no plan read", planner,
+                         kMaxChildFileBytes >> 20, f.filename().string());
+  }
+  return std::nullopt;
+}
+
+// The best valid plan among `sources` (name, text) into `result`; what was
+// wrong with the first one that was not, if any.
+std::string take_best_plan(const ExternalPlannerConfig& config, const PlanRequest& request,
+                           const std::vector<std::pair<std::string, std::string>>& sources, PlanResult& result) {
+  const pddl::GroundTask task = pddl::ground(*request.domain, *request.problem);
+  const bool minimise = !request.problem->metric || request.problem->metric->minimize;
+  std::optional<double> best_objective;
+  std::string first_problem;
+  for (const auto& [source, text] : sources) {
+    std::vector<pddl::Plan> plans;
+    try {
+      plans = pddl::parse_plans(text, config.name + " " + source);
+    } catch (const pddl::SyntaxError& e) {
+      if (first_problem.empty()) first_problem = fmt::format("unreadable plan: {}", e.what());
+      continue;
+    }
+    for (auto& plan : plans) {
+      const auto check = pddl::validate(task, plan, {.tolerance = config.separation});
+      if (!check.valid) {
+        if (first_problem.empty())
+          first_problem = fmt::format("its plan in {} is invalid: {}", source, check.describe());
+        continue;
+      }
+      const double objective = check.metric.value_or(check.makespan);
+      if (!best_objective || (minimise ? objective < *best_objective : objective > *best_objective)) {
+        best_objective = objective;
+        result.plan = std::move(plan);
+        result.makespan = check.makespan;
+        result.metric = check.metric;
+        ++result.statistics.plans_found;
+      }
+    }
+  }
+  return first_problem;
+}
+
+// Why the run left no plan, most telling first.
+void explain_no_plan(const ExternalPlannerConfig& config, const ProcessOutcome& run, const std::string& first_problem,
+                     std::chrono::milliseconds time_limit, PlanResult& result) {
+  if (!run.started) {
+    result.message = run.error;
+  } else if (run.cancelled) {
+    result.status = PlanStatus::Cancelled;
+    result.message = fmt::format("{} was cancelled and stopped", config.name);
+  } else if (run.timed_out) {
+    result.status = PlanStatus::NoPlanInTime;
+    result.message = fmt::format("{} found no plan within {} ms and was stopped", config.name, time_limit.count());
+  } else if (run.signal != 0) {
+    result.message = fmt::format("{} crashed (signal {})", config.name, run.signal);
+  } else if (!first_problem.empty()) {
+    result.message = fmt::format("{}: {}", config.name, first_problem);
+  } else if (run.exit_code == 127) {
+    result.message = fmt::format("{}: command not found or not runnable: {}", config.name, config.command);
+  } else {
+    result.message = fmt::format("{} printed no plan (exit status {})", config.name, run.exit_code);
+  }
+}
+
+}  // namespace
+
 PlanResult ExternalPlanner::plan(const PlanRequest& request, std::stop_token stop) {
   PlanResult result;
   const auto began = std::chrono::steady_clock::now();
@@ -106,22 +195,11 @@ PlanResult ExternalPlanner::plan(const PlanRequest& request, std::stop_token sto
     return result;
   }
   const RemovedAtEnd removed{dir};
-  const fs::path domain_file = dir / "domain.pddl";
-  const fs::path problem_file = dir / "problem.pddl";
-  const fs::path plan_file = dir / "plan.txt";
-  if (config_.negative_conditions) {
-    std::ofstream(domain_file) << pddl::write_domain(*request.domain);
-    std::ofstream(problem_file) << pddl::write_problem(*request.problem);
-  } else {
-    // Its plans are plans for the original too: the actions are the same.
-    const pddl::DomainAndProblem positive = pddl::compile_negative_conditions(*request.domain, *request.problem);
-    std::ofstream(domain_file) << pddl::write_domain(positive.domain);
-    std::ofstream(problem_file) << pddl::write_problem(positive.problem);
-  }
+  write_task(config_, request, dir);
   std::string command = config_.command;
-  command = replace_all(command, "{domain}", shell_quoted(domain_file));
-  command = replace_all(command, "{problem}", shell_quoted(problem_file));
-  command = replace_all(command, "{plan}", shell_quoted(plan_file));
+  command = replace_all(command, "{domain}", shell_quoted(dir / "domain.pddl"));
+  command = replace_all(command, "{problem}", shell_quoted(dir / "problem.pddl"));
+  command = replace_all(command, "{plan}", shell_quoted(dir / "plan.txt"));
 
   const ProcessOutcome run =
       run_child_process(command, dir, dir / "stdout.txt", dir / "stderr.txt", began + request.time_limit, stop);
@@ -132,74 +210,20 @@ PlanResult ExternalPlanner::plan(const PlanRequest& request, std::stop_token sto
   for (const auto& entry : fs::directory_iterator(dir))
     if (entry.path().filename().string().starts_with("plan.txt")) files.push_back(entry.path());
   std::ranges::sort(files);
-  // A file at the cap was cut short (its writer stopped by SIGXFSZ): what
-  // it holds is no plan, and reading megabytes of it would be wasted.
-  std::vector<fs::path> written = files;
-  for (const char* stream : {"stdout.txt", "stderr.txt"}) written.push_back(dir / stream);
-  for (const fs::path& f : written) {
-    std::error_code error;
-    if (fs::file_size(f, error) >= kMaxChildFileBytes && !error) {
-      result.message = fmt::format("{} wrote {} MiB or more to {}: stopped there, no plan read", config_.name,
-                                   kMaxChildFileBytes >> 20, f.filename().string());
-      return result;
-    }
+  if (auto why = cut_short(config_.name, dir, files)) {
+    result.message = std::move(*why);
+    return result;
   }
   std::vector<std::pair<std::string, std::string>> sources;  // name, text
   sources.emplace_back("stdout", pddl::plan_lines(read_or_empty(dir / "stdout.txt")));
   for (const auto& f : files) sources.emplace_back(f.filename().string(), pddl::plan_lines(read_or_empty(f)));
-
-  const pddl::GroundTask task = pddl::ground(*request.domain, *request.problem);
-  std::optional<double> best_objective;
-  std::string first_problem;
-  for (const auto& [source, text] : sources) {
-    std::vector<pddl::Plan> plans;
-    try {
-      plans = pddl::parse_plans(text, config_.name + " " + source);
-    } catch (const pddl::SyntaxError& e) {
-      if (first_problem.empty()) first_problem = fmt::format("unreadable plan: {}", e.what());
-      continue;
-    }
-    for (auto& plan : plans) {
-      const auto check = pddl::validate(task, plan, {.tolerance = config_.separation});
-      if (!check.valid) {
-        if (first_problem.empty())
-          first_problem = fmt::format("its plan in {} is invalid: {}", source, check.describe());
-        continue;
-      }
-      const double objective = check.metric.value_or(check.makespan);
-      const bool minimise = !request.problem->metric || request.problem->metric->minimize;
-      if (!best_objective || (minimise ? objective < *best_objective : objective > *best_objective)) {
-        best_objective = objective;
-        result.plan = std::move(plan);
-        result.makespan = check.makespan;
-        result.metric = check.metric;
-        ++result.statistics.plans_found;
-      }
-    }
-  }
+  const std::string first_problem = take_best_plan(config_, request, sources, result);
   if (result.plan) {
     result.status = PlanStatus::Solved;
     result.separation = config_.separation;
     return result;
   }
-  if (!run.started) {
-    result.message = run.error;
-  } else if (run.cancelled) {
-    result.status = PlanStatus::Cancelled;
-    result.message = fmt::format("{} was cancelled and stopped", config_.name);
-  } else if (run.timed_out) {
-    result.status = PlanStatus::NoPlanInTime;
-    result.message =
-        fmt::format("{} found no plan within {} ms and was stopped", config_.name, request.time_limit.count());
-  } else if (run.signal != 0) {
-    result.message = fmt::format("{} crashed (signal {})", config_.name, run.signal);
-  } else if (!first_problem.empty()) {
-    result.message = fmt::format("{}: {}", config_.name, first_problem);
-  } else if (run.exit_code == 127) {
-    result.message = fmt::format("{}: command not found or not runnable: {}", config_.name, config_.command);
-  } else {
-    result.message = fmt::format("{} printed no plan (exit status {})", config_.name, run.exit_code);
-  }
+  explain_no_plan(config_, run, first_problem, request.time_limit, result);
   return result;
 }
 

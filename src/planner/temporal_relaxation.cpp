@@ -168,6 +168,15 @@ void TemporalRelaxation::achieve(int atom, double time, int action) {
 RelaxedEstimate TemporalRelaxation::estimate(const pddl::State& state, double now,
                                              std::span<const ScheduledEnd> pending, std::size_t next_timed_literal,
                                              std::span<const char> usable) {
+  const double last_pending = start_graph(state, now, pending, next_timed_literal);
+  for (std::size_t a = 0; a < precondition_count_.size(); ++a)
+    if (unmet_[a] == 0) fire(a, usable);
+  settle(usable);
+  return relaxed_plan(last_pending);
+}
+
+double TemporalRelaxation::start_graph(const pddl::State& state, double now, std::span<const ScheduledEnd> pending,
+                                       std::size_t next_timed_literal) {
   const std::size_t atoms = task_.atom_names.size();
   const std::size_t actions = task_.actions.size();
   const std::size_t nodes = precondition_count_.size();  // the actions, then the derived rules
@@ -204,28 +213,32 @@ RelaxedEstimate TemporalRelaxation::estimate(const pddl::State& state, double no
     if (til.positive) achieve(til.atom, std::max(0.0, til.time - now), -1);
   }
   open_windows(state, now, next_timed_literal);
-  const auto fire = [&](std::size_t a) {
-    if (a >= actions) {
-      relaxed_start_[a] = earliest_start_[a];
-      achieve(task_.derived_rules[a - actions].head, earliest_start_[a], static_cast<int>(a));
-      return;
-    }
-    if (!usable.empty() && usable[a] == 0) return;
-    const double d = duration_[a];
-    if (std::isnan(d) || d < 0.0) return;
-    const double start = window_needs_[a].empty() ? earliest_start_[a] : fit_in_windows(a, earliest_start_[a], d);
-    relaxed_start_[a] = start;
-    if (start == kUnreachable) return;
-    const auto& action = task_.actions[a];
-    action.start_effects.for_each_add([&](int add) { achieve(add, start, static_cast<int>(a)); });
-    action.end_effects.for_each_add([&](int add) { achieve(add, start + d, static_cast<int>(a)); });
-    for (const int k : helps_at_start_[a])
-      achieve(numeric_fact(static_cast<std::size_t>(k)), start, static_cast<int>(a));
-    for (const int k : helps_at_end_[a])
-      achieve(numeric_fact(static_cast<std::size_t>(k)), start + d, static_cast<int>(a));
-  };
-  for (std::size_t a = 0; a < nodes; ++a)
-    if (unmet_[a] == 0) fire(a);
+  return last_pending;
+}
+
+void TemporalRelaxation::fire(std::size_t node, std::span<const char> usable) {
+  const std::size_t actions = task_.actions.size();
+  if (node >= actions) {
+    relaxed_start_[node] = earliest_start_[node];
+    achieve(task_.derived_rules[node - actions].head, earliest_start_[node], static_cast<int>(node));
+    return;
+  }
+  if (!usable.empty() && usable[node] == 0) return;
+  const double d = duration_[node];
+  if (std::isnan(d) || d < 0.0) return;
+  const double start =
+      window_needs_[node].empty() ? earliest_start_[node] : fit_in_windows(node, earliest_start_[node], d);
+  relaxed_start_[node] = start;
+  if (start == kUnreachable) return;
+  const auto& action = task_.actions[node];
+  const int by = static_cast<int>(node);
+  action.start_effects.for_each_add([&](int add) { achieve(add, start, by); });
+  action.end_effects.for_each_add([&](int add) { achieve(add, start + d, by); });
+  for (const int k : helps_at_start_[node]) achieve(numeric_fact(static_cast<std::size_t>(k)), start, by);
+  for (const int k : helps_at_end_[node]) achieve(numeric_fact(static_cast<std::size_t>(k)), start + d, by);
+}
+
+void TemporalRelaxation::settle(std::span<const char> usable) {
   // Where facts are settled in the order of their times, the graph is
   // done once the last goal fact is: what comes later cannot change the
   // goal's time or its relaxed plan (POPF stops there too).
@@ -245,12 +258,15 @@ RelaxedEstimate TemporalRelaxation::estimate(const pddl::State& state, double no
       const auto a = static_cast<std::size_t>(need.action);
       if (unmet_[a] <= 0) continue;
       earliest_start_[a] = std::max(earliest_start_[a], time - need.offset);
-      if (--unmet_[a] == 0) fire(a);
+      if (--unmet_[a] == 0) fire(a, usable);
     }
   }
+}
 
+RelaxedEstimate TemporalRelaxation::relaxed_plan(double last_pending) {
+  const std::size_t actions = task_.actions.size();
   RelaxedEstimate estimate;
-  in_plan_.assign(nodes, 0);
+  in_plan_.assign(precondition_count_.size(), 0);
   double goal_time = last_pending;
   std::vector<int> open;
   for_each_needed_fact(task_.goal, goal_numeric_, [&](int fact) {

@@ -74,6 +74,16 @@ class TemporalRelaxation {
   };
 
   void achieve(int atom, double time, int action);
+  // The parts of estimate(): what holds from the start (now, the pending
+  // ends, the timed literals; returns when the last pending end comes,
+  // relative to now), an action or derived rule whose needs are met,
+  // the facts settled in the order of their times, and the relaxed plan
+  // read back from the goal's supporters.
+  double start_graph(const pddl::State& state, double now, std::span<const ScheduledEnd> pending,
+                     std::size_t next_timed_literal);
+  void fire(std::size_t node, std::span<const char> usable);
+  void settle(std::span<const char> usable);
+  [[nodiscard]] RelaxedEstimate relaxed_plan(double last_pending);
   void index_numeric_conditions();
   // Each fact of the graph: the atoms, then the numeric conditions.
   [[nodiscard]] int numeric_fact(std::size_t condition) const {
@@ -108,7 +118,7 @@ class TemporalRelaxation {
   std::vector<std::vector<int>> helps_at_end_;
   std::vector<std::vector<Precondition>> needed_by_;  // fact -> actions
   std::vector<int> goal_facts_;                       // each once
-  bool settled_in_time_order_ = true;                 // see estimate()
+  bool settled_in_time_order_ = true;                 // see settle()
   std::vector<int> precondition_count_;
   std::vector<double> constant_duration_;  // NaN when it depends on the state
   // Facts only timed literals change (a Guard's window): an action that needs

@@ -58,29 +58,13 @@ void legend_item(Canvas& c, double& y, double x, const Colour& colour, const std
   y += 20;
 }
 
-}  // namespace
+const Colour kInk{"#222222", 1.0};
+const Colour kGuardColour{"#9467bd", 1.0};
+const Colour kPickupColour{"#ff7f0e", 1.0};
+const Colour kDropColour{"#17becf", 1.0};
 
-Size map_picture_size(const nav::OccupancyGrid& map) {
-  const double s = scale_for(map);
-  return {2 * kMargin + map.width_m() * s + kLegendWidth, 2 * kMargin + map.height_m() * s + 24};
-}
-
-void draw_map_picture(const RunRecord& run, const nav::OccupancyGrid& map, Canvas& c) {
-  const double s = scale_for(map);
-  const Frame at{map, s};
-  const Colour ink{"#222222", 1.0};
-  c.text({kMargin, 16}, fmt::format("{} — the robot's path", run.scenario), 14, ink, Anchor::Start, true);
-  c.rects(wall_runs(map, s, true), {"#dddddd", 1.0});
-  c.rects(wall_runs(map, s, false), {"#333333", 1.0});
-
-  // People, under the robot.
-  for (const auto& track : run.people) {
-    std::vector<Vec2> points;
-    for (Vec2 p : track) points.push_back(at(p));
-    c.polyline(points, {"#888888", 0.5}, 1.5);
-  }
-
-  // Places: Guard areas and delivery points, then every waypoint.
+// Guard areas and delivery points, ringed.
+void draw_task_places(const RunRecord& run, const Frame& at, double s, Canvas& c) {
   std::set<std::string> guards;
   std::set<std::string> pickups;
   std::set<std::string> drops;
@@ -91,16 +75,16 @@ void draw_map_picture(const RunRecord& run, const nav::OccupancyGrid& map, Canva
       if (t.places.contains("to")) drops.insert(t.places.at("to"));
     }
   }
-  const Colour guard_colour{"#9467bd", 1.0};
-  const Colour pickup_colour{"#ff7f0e", 1.0};
-  const Colour drop_colour{"#17becf", 1.0};
   for (const auto& [name, p] : run.waypoints) {
-    if (guards.contains(name)) c.circle(at(p), 0.8 * s, {"#9467bd", 0.15}, guard_colour, 2.0);
-    if (pickups.contains(name)) c.circle(at(p), 0.55 * s, {"#ffffff", 0.0}, pickup_colour, 2.5);
-    if (drops.contains(name)) c.circle(at(p), 0.45 * s, {"#ffffff", 0.0}, drop_colour, 2.5);
+    if (guards.contains(name)) c.circle(at(p), 0.8 * s, {"#9467bd", 0.15}, kGuardColour, 2.0);
+    if (pickups.contains(name)) c.circle(at(p), 0.55 * s, {"#ffffff", 0.0}, kPickupColour, 2.5);
+    if (drops.contains(name)) c.circle(at(p), 0.45 * s, {"#ffffff", 0.0}, kDropColour, 2.5);
   }
+}
 
-  // The robot's path, a polyline per run of the same behavior in control.
+// The robot's path, a polyline per run of the same behavior in control,
+// with its start and end.
+void draw_path(const RunRecord& run, const Frame& at, Canvas& c) {
   std::vector<Vec2> segment;
   std::string doing;
   const auto flush = [&] {
@@ -117,10 +101,13 @@ void draw_map_picture(const RunRecord& run, const nav::OccupancyGrid& map, Canva
   }
   flush();
   if (!run.path.empty()) {
-    c.circle(at(run.path.front().pose.position), 6, {"#ffffff", 1.0}, ink, 2.0);
-    c.circle(at(run.path.back().pose.position), 6, ink, ink, 2.0);
+    c.circle(at(run.path.front().pose.position), 6, {"#ffffff", 1.0}, kInk, 2.0);
+    c.circle(at(run.path.back().pose.position), 6, kInk, kInk, 2.0);
   }
+}
 
+// The collisions as crosses, then every waypoint with its name.
+void draw_marks(const RunRecord& run, const Frame& at, Canvas& c) {
   for (Vec2 p : run.collisions) {
     const Vec2 q = at(p);
     c.line(q + Vec2{-7, -7}, q + Vec2{7, 7}, {"#d62728", 1.0}, 3.0);
@@ -131,36 +118,62 @@ void draw_map_picture(const RunRecord& run, const nav::OccupancyGrid& map, Canva
     if (name == "dock") {
       c.rect(q - Vec2{6, 6}, {12, 12}, {"#2ca02c", 1.0});
     } else {
-      c.circle(q, 4, ink, ink, 1.0);
+      c.circle(q, 4, kInk, kInk, 1.0);
     }
-    c.text(q + Vec2{8, -8}, name, 13, ink, Anchor::Start, true);
+    c.text(q + Vec2{8, -8}, name, 13, kInk, Anchor::Start, true);
   }
+}
 
-  // The legend, right of the map.
-  const double x = 2 * kMargin + map.width_m() * s;
+// The legend, right of the map at `x`.
+void draw_legend(const RunRecord& run, double x, Canvas& c) {
   double y = kMargin + 12;
-  c.text({x, y}, "Path: behavior in control", 13, ink, Anchor::Start, true);
+  c.text({x, y}, "Path: behavior in control", 13, kInk, Anchor::Start, true);
   y += 22;
   std::set<std::string> behaviors;
   for (const auto& sample : run.path) behaviors.insert(sample.doing);
   for (const auto& b : behaviors) legend_item(c, y, x, behavior_colour(b), b.empty() ? "none (stopped)" : b);
   y += 10;
-  c.text({x, y}, "Places", 13, ink, Anchor::Start, true);
+  c.text({x, y}, "Places", 13, kInk, Anchor::Start, true);
   y += 22;
-  legend_item(c, y, x, guard_colour, "Guard area", true);
-  legend_item(c, y, x, pickup_colour, "message to get", true);
-  legend_item(c, y, x, drop_colour, "message to give", true);
+  legend_item(c, y, x, kGuardColour, "Guard area", true);
+  legend_item(c, y, x, kPickupColour, "message to get", true);
+  legend_item(c, y, x, kDropColour, "message to give", true);
   c.rect({x + 2, y - 10}, {12, 12}, {"#2ca02c", 1.0});
-  c.text({x + 24, y}, "dock", 12, ink);
+  c.text({x + 24, y}, "dock", 12, kInk);
   y += 20;
   if (!run.people.empty()) legend_item(c, y, x, {"#888888", 0.5}, "people's paths");
   if (!run.collisions.empty())
     legend_item(c, y, x, {"#d62728", 1.0}, fmt::format("collision ({})", run.collisions.size()));
-  c.circle({x + 8, y - 4}, 5, {"#ffffff", 1.0}, ink, 2.0);
-  c.text({x + 24, y}, "start", 12, ink);
+  c.circle({x + 8, y - 4}, 5, {"#ffffff", 1.0}, kInk, 2.0);
+  c.text({x + 24, y}, "start", 12, kInk);
   y += 20;
-  c.circle({x + 8, y - 4}, 5, ink, ink, 2.0);
-  c.text({x + 24, y}, "end", 12, ink);
+  c.circle({x + 8, y - 4}, 5, kInk, kInk, 2.0);
+  c.text({x + 24, y}, "end", 12, kInk);
+}
+
+}  // namespace
+
+Size map_picture_size(const nav::OccupancyGrid& map) {
+  const double s = scale_for(map);
+  return {2 * kMargin + map.width_m() * s + kLegendWidth, 2 * kMargin + map.height_m() * s + 24};
+}
+
+void draw_map_picture(const RunRecord& run, const nav::OccupancyGrid& map, Canvas& c) {
+  const double s = scale_for(map);
+  const Frame at{map, s};
+  c.text({kMargin, 16}, fmt::format("{} — the robot's path", run.scenario), 14, kInk, Anchor::Start, true);
+  c.rects(wall_runs(map, s, true), {"#dddddd", 1.0});
+  c.rects(wall_runs(map, s, false), {"#333333", 1.0});
+  // People, under the robot.
+  for (const auto& track : run.people) {
+    std::vector<Vec2> points;
+    for (Vec2 p : track) points.push_back(at(p));
+    c.polyline(points, {"#888888", 0.5}, 1.5);
+  }
+  draw_task_places(run, at, s, c);
+  draw_path(run, at, c);
+  draw_marks(run, at, c);
+  draw_legend(run, 2 * kMargin + map.width_m() * s, c);
   const Size size = map_picture_size(map);
   c.text({kMargin, size.height - 8},
          fmt::format("{:.0f} m by {:.0f} m; grid {} m", map.width_m(), map.height_m(), map.resolution()), 11,

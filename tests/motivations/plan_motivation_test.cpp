@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "application/paper_application.hpp"
 #include "hand_ticked_world.hpp"
 #include "motivations/framework_tasks.hpp"
@@ -84,6 +86,76 @@ TEST_F(Plan, LeavesATaskAtAPlaceTheModelLacksToSelectTaskAndPlansTheRest) {
   auto proceeds = open_tasks(dtw, tasks::kProceedTo);
   ASSERT_EQ(proceeds.size(), 1U);
   EXPECT_EQ(proceeds[0].params.get<WaypointRef>("destination")->name, "p3") << "the other delivery is planned";
+}
+
+// Ticks Plan once a second from 0 to `until` seconds, Obey first.
+void tick_both(test::HandTickedWorld& w, Obey& o, PlanMotivation& p, int until) {
+  for (int second = 0; second <= until; ++second) {
+    w.clock.set(at_seconds(second));
+    auto oc = w.context(w.obey);
+    o.tick(oc);
+    auto pc = w.context(w.plan);
+    p.tick(pc);
+  }
+}
+
+// Two Guards that cannot both be kept: the less valuable one is set aside
+// (discouraged, still open, reconsidered at every call), not cancelled.
+TEST_F(Plan, SetsTheLessValuableOfTwoClashingGuardsAsideWithoutCancellingIt) {
+  Obey o{{{at_seconds(0), "g1", guard_request("p6", at_seconds(120), seconds(200), 10.0)},
+          {at_seconds(0), "g2", guard_request("p1", at_seconds(150), seconds(200), 5.0)}},
+         world};
+  Settings on{"Plan", {{"enabled", true}}};
+  PlanMotivation p{world, on};
+  tick_both(*this, o, p, 5);
+  const auto guards = open_tasks(dtw, "Guard");
+  ASSERT_EQ(guards.size(), 2U) << "both Guards stay in the DTW";
+  const auto& kept = guards[0].params.get<WaypointRef>("area")->name == "p6" ? guards[0] : guards[1];
+  const auto& aside = guards[0].params.get<WaypointRef>("area")->name == "p6" ? guards[1] : guards[0];
+  EXPECT_EQ(dtw.recommendation(plan, aside.id), Recommendation::Discourage) << "set aside";
+  EXPECT_NE(dtw.recommendation(plan, kept.id), Recommendation::Discourage);
+  auto proceeds = open_tasks(dtw, tasks::kProceedTo);
+  ASSERT_EQ(proceeds.size(), 1U);
+  EXPECT_EQ(proceeds[0].params.get<WaypointRef>("destination")->name, "p6") << "to the more valuable Guard";
+}
+
+// The run offers the robot's top speed (its max_speed): a Guard that only
+// that speed reaches in time is planned, one that not even it reaches is
+// given up to the instinctual sources.
+class PlanAtTopSpeed : public Plan {
+ protected:
+  struct Outcome {
+    std::vector<std::string> notices;   // kind: goal
+    std::vector<std::string> proceeds;  // Plan's ProceedTo destinations
+  };
+  // A Guard at p8 from 33 s, the robot at p1 (33 m away, mba map path:
+  // 17 s at 2 m/s, 66 s at 0.5), `top` offered.
+  Outcome on_a_far_guard(double top) {
+    stand_at("p1");
+    Obey o{{{at_seconds(0), "g", guard_request("p8", at_seconds(33), seconds(60))}}, world};
+    Settings on{"Plan", {{"enabled", true}}, {{"top_speed", top}}};
+    PlanMotivation p{world, on};
+    tick_both(*this, o, p, 3);
+    EXPECT_EQ(open_tasks(dtw, "Guard").size(), 1U) << "not cancelled either way";
+    Outcome out;
+    for (const auto& n : p.take_notices()) out.notices.push_back(n.kind + ": " + n.goal);
+    for (const auto& t : open_tasks(dtw, tasks::kProceedTo))
+      if (t.source == plan) out.proceeds.push_back(t.params.get<WaypointRef>("destination")->name);
+    return out;
+  }
+};
+
+TEST_F(PlanAtTopSpeed, PlansAGuardOnlyTheOfferedTopSpeedReaches) {
+  const Outcome out = on_a_far_guard(2.0);
+  EXPECT_EQ(out.proceeds, std::vector<std::string>{"p8"});
+  EXPECT_EQ(std::ranges::count(out.notices, "goal_cancelled: g"), 0);
+}
+
+TEST_F(PlanAtTopSpeed, GivesUpAGuardNotEvenTheTopSpeedReaches) {
+  const Outcome out = on_a_far_guard(0.5);
+  EXPECT_TRUE(out.proceeds.empty());
+  EXPECT_EQ(std::ranges::count(out.notices, "goal_cancelled: g"), 1)
+      << "the planner's goal is given up; the task is Select Task's";
 }
 
 TEST_F(Plan, RefusesToBeSwitchedOnForAnApplicationWithoutAPlanningModel) {
