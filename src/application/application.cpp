@@ -14,6 +14,11 @@ const Stage* TaskType::stage(std::string_view name) const {
   return it == recipe.end() ? nullptr : &*it;
 }
 
+bool TaskType::has_deadline() const {
+  return std::ranges::any_of(
+      recipe, [](const Stage& s) { return s.stay.kind == StayRule::Kind::Period || s.closes.has_value(); });
+}
+
 const ActionMeaning* PlanningModel::meaning_of(std::string_view action) const {
   const auto it = std::ranges::find(actions, action, &ActionMeaning::action);
   return it == actions.end() ? nullptr : &*it;

@@ -114,6 +114,9 @@ struct TaskType {
   int line = 0;  // where the file declares it
 
   [[nodiscard]] const Stage* stage(std::string_view name) const;
+  // Whether a task of this type must be done by a time: it stays through
+  // its period, or a stage of its recipe closes (a desk's hours). Late is failed.
+  [[nodiscard]] bool has_deadline() const;
 };
 
 // What a plan's action means for the robot.

@@ -21,7 +21,9 @@ RunTally tally_run(const nlohmann::json& summary, const std::set<std::string>& e
     const bool timed = task.at("on_time").is_boolean();
     ++t.tasks_total;
     t.tasks_done += status == "completed" && (!timed || task.at("on_time").get<bool>()) ? 1 : 0;
-    if (timed || type == "Register") {
+    // A deadline its type declares (summary.json's `deadline`); a summary
+    // written before it said so: the timed tasks.
+    if (task.value("deadline", timed)) {
       ++t.deadlines_total;
       t.deadlines_kept += (timed ? task.at("on_time").get<bool>() : status == "completed") ? 1 : 0;
     }

@@ -25,7 +25,7 @@ RunRecords::RunRecords(const ScenarioSpec& spec, const RunWorld& world, RunArchi
       trace_file(open_in(options.out, "trace.txt")),
       event_file(open_in(options.out, "events.jsonl")),
       log{architecture.workspace(), event_file},
-      ledger{architecture.workspace()},
+      ledger{architecture.workspace(), world.application},
       guards{architecture.workspace(), world.model},
       standstill{architecture.workspace(), world.model},
       trace{architecture.workspace(), [this](const std::string& row) { note(row); }} {

@@ -6,7 +6,7 @@
 
 namespace mba {
 
-TaskLedger::TaskLedger(TaskWorkspace& workspace) {
+TaskLedger::TaskLedger(TaskWorkspace& workspace, const app::Application& application) : application_(application) {
   subscription_ = workspace.subscribe({}, [this](const TaskEvent& e) { on_event(e); });
 }
 
@@ -22,6 +22,8 @@ void TaskLedger::on_event(const TaskEvent& e) {
       entry.request = *request;
       entry.task = e.task.id;
       entry.type = e.task.type;
+      const app::TaskType* type = application_.find(e.task.type);
+      entry.deadline = type != nullptr && type->has_deadline();
       entry.params = mba::to_json(e.task.params);
       entry.params.erase("request");
       entry.params.erase("stage");
@@ -74,7 +76,8 @@ nlohmann::json TaskLedger::to_json() const {
                     {"status", status_name(e.status)},
                     {"started_at_s", seconds_or_null(e.started)},
                     {"completed_at_s", seconds_or_null(e.ended)},
-                    {"on_time", e.on_time ? nlohmann::json(*e.on_time) : nlohmann::json(nullptr)}});
+                    {"on_time", e.on_time ? nlohmann::json(*e.on_time) : nlohmann::json(nullptr)},
+                    {"deadline", e.deadline}});
   }
   return list;
 }

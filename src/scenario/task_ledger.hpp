@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "application/application.hpp"
 #include "core/task_workspace.hpp"
 
 namespace mba {
@@ -25,9 +26,11 @@ class TaskLedger {
     std::optional<TimePoint> ended;
     TaskStatus status = TaskStatus::Pending;
     std::optional<bool> on_time;  // nothing for tasks without a time constraint
+    bool deadline = false;        // its type must be done by a time (TaskType::has_deadline)
   };
 
-  explicit TaskLedger(TaskWorkspace& workspace);
+  // `application`: whose task types say which tasks have a deadline.
+  TaskLedger(TaskWorkspace& workspace, const app::Application& application);
 
   [[nodiscard]] const std::vector<Entry>& entries() const { return entries_; }
   [[nodiscard]] bool all_done() const;
@@ -41,6 +44,7 @@ class TaskLedger {
   void on_event(const TaskEvent& event);
   Entry* find(TaskId task);
 
+  const app::Application& application_;
   std::vector<Entry> entries_;
   Subscription subscription_;
 };

@@ -11,7 +11,12 @@ namespace {
 
 nlohmann::json task(const std::string& id, const std::string& type, const std::string& status, nlohmann::json on_time,
                     double completed) {
-  return {{"id", id}, {"type", type}, {"status", status}, {"on_time", on_time}, {"completed_at_s", completed}};
+  return {{"id", id},
+          {"type", type},
+          {"status", status},
+          {"on_time", on_time},
+          {"completed_at_s", completed},
+          {"deadline", on_time.is_boolean() || type == "Register"}};
 }
 
 nlohmann::json summary(nlohmann::json tasks, double lowest_battery = 0.9) {
@@ -40,6 +45,10 @@ TEST(RunTally, AGuardKeptLateIsNotDoneAndADeskIsADeadline) {
   EXPECT_DOUBLE_EQ(t.lowest_battery, 0.9);
   EXPECT_EQ(t.recharges, 1);
   EXPECT_DOUBLE_EQ(t.planner_longest_call_s, 0.2);
+  // A summary that does not say which tasks have deadlines: the timed ones.
+  auto unsaid = task("k", "Register", "completed", nullptr, 200);
+  unsaid.erase("deadline");
+  EXPECT_EQ(tally_run(summary({unsaid})).deadlines_total, 0);
   // A request a later request cancels is not judged.
   EXPECT_EQ(tally_run(summary({task("g1", "Guard", "cancelled", false, 0)}), {"g1"}).tasks_total, 0);
 }

@@ -60,6 +60,11 @@ TEST(ChallengeDay, ThePlannerChargesInsideTheDayAndEveryTaskIsOnTime) {
 TEST(ChallengeDay, WithoutThePlannerSurviveRechargesAndTheTasksGetDone) {
   const RunFiles r = run(kDay, "_off", false);
   for (const auto& id : kTasks) EXPECT_EQ(task(r, id)["status"], "completed") << id;
+  // Which tasks have a deadline is the application's to say, by their recipes.
+  EXPECT_EQ(task(r, "register")["deadline"], true) << "the desk closes";
+  EXPECT_EQ(task(r, "talk")["deadline"], true) << "a stay through its period";
+  EXPECT_EQ(task(r, "guard1")["deadline"], true);
+  EXPECT_EQ(task(r, "msg1")["deadline"], false) << "a delivery may wait";
   EXPECT_GE(recharges(r), 1);
   EXPECT_TRUE(planned_charges(r).empty());
   EXPECT_LT(r.summary["lowest_battery"].get<double>(), 0.25) << "below Survive's threshold before the dock";
