@@ -29,7 +29,6 @@ ArchitectureSection read_architecture_section(const YamlFile& file, const YAML::
   file.require_map(node, "architecture");
   file.reject_unknown_keys(node, {"motivations", "behaviors", "order", "snow"}, "architecture");
   ArchitectureSection section;
-  section.at = place_of(file, node);
   const auto names = [&](const char* key) -> std::optional<ArchitectureSection::Given<ArchitectureSection::Names>> {
     if (!node[key]) return std::nullopt;
     return ArchitectureSection::Given<ArchitectureSection::Names>{

@@ -39,7 +39,6 @@ struct ArchitectureSection {
   using Names = std::vector<std::string>;
   using Bindings = std::vector<std::pair<std::string, std::string>>;  // task type, behavior
 
-  FilePlace at;
   std::optional<Given<Names>> motivations;
   std::optional<Given<Names>> behaviors;
   std::optional<Given<Names>> order;

@@ -18,7 +18,6 @@ ArchitectureSpec paper_architecture() {
 }
 
 void lay_over(ArchitectureSpec& spec, const app::ArchitectureSection& section, ArchitecturePlaces& places) {
-  places["architecture"] = section.at;
   const auto take = [&](const auto& given, auto& list, const char* key) {
     if (!given) return false;
     list = given->value;
