@@ -38,6 +38,7 @@ constants:
   dock_reserve: 0.08
   dock_floor: 0.055  # at the robot's limits: just above Survive's dock_reserve
   charge_per_second: 0.005
+  top_up_below: 0.7  # the battery under which a plan charges in time it would wait (spare_time)
 
 task_types:
   Register:
@@ -149,6 +150,12 @@ planning:
     "(drain-per-metre)": "{drain_per_metre}"
     "(dock-reserve)": "{dock_floor}"
   metric: "minimize (+ (total-time) (* 0.001 (travelled)))"
+  # Below top_up_below, a plan that waits somewhere (for a talk, a desk, a
+  # Guard) charges in that time if it can without ending later: a Guard
+  # asked for after the talk then finds the battery full, as it would
+  # without the planner, whose Survive sends it to charge at the threshold.
+  spare_time:
+    - {goal: ["(charged {robot})"], worth: "{top_up_below} - {battery}"}
   # Once the robot has driven 5 m, drain_per_metre is what it measures, as
   # Survive does, not the figure above: a robot that drains less plans less
   # charging, one that drains more charges in time.

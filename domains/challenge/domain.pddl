@@ -20,6 +20,7 @@
     (at ?r - robot ?p - waypoint)
     (idle ?r - robot)
     (fresh ?r - robot)
+    (charged ?r - robot)
     (dock ?p - waypoint)
     (carrying ?r - robot ?m - message)
     (message-at ?m - message ?p - waypoint)
@@ -94,7 +95,9 @@
                  (at end (idle ?r))
                  (at end (increase (travelled) (distance ?from ?to)))))
 
-  ; To full, from whatever is left; only worth it below 90 %.
+  ; To full, from whatever is left; only worth it below 90 %. (charged ?r)
+  ; is for a plan that charges in time it would otherwise wait (the
+  ; application's spare_time).
   (:durative-action charge
     :parameters (?r - robot ?p - waypoint)
     :duration (= ?duration (/ (- 1 (battery ?r)) (charge-rate)))
@@ -105,6 +108,7 @@
                     (over all (at ?r ?p)))
     :effect (and (at start (not (idle ?r)))
                  (at end (assign (battery ?r) 1))
+                 (at end (charged ?r))
                  (at end (idle ?r))))
 
   (:durative-action register

@@ -135,6 +135,15 @@ struct ActionMeaning {
   bool hold = false;                 // Plan keeps the robot there with a Rest of its own (always for Stay)
 };
 
+// Goals a plan takes on only where they cost it no time: in what the robot
+// would spend waiting anyway (charging while a talk is minutes away), so
+// that what is asked for later finds the robot ready. Tried while `worth`
+// (slots: constants, {speed}, {battery}) is above zero.
+struct SpareTimeGoal {
+  std::vector<AtomTemplate> goal;
+  Expression worth;
+};
+
 struct PlanningModel {
   std::filesystem::path domain_file;
   pddl::Domain domain;
@@ -155,6 +164,7 @@ struct PlanningModel {
   // rather than the planning reserve).
   std::vector<FluentTemplate> at_limits;
   std::optional<pddl::Metric> metric;
+  std::vector<SpareTimeGoal> spare_time;
   std::vector<ActionMeaning> actions;
   // The constant that the battery's drain per metre, as the robot measures
   // it, replaces once measured: plans then count the battery as Survive

@@ -148,9 +148,10 @@ class ApplicationReader {
 
   void read_planning(const YAML::Node& p) {
     file_.require_map(p, "planning");
-    file_.reject_unknown_keys(
-        p, {"domain", "robot", "places", "at", "facts", "fluents", "at_limits", "metric", "actions", "measured_drain"},
-        "planning");
+    file_.reject_unknown_keys(p,
+                              {"domain", "robot", "places", "at", "facts", "fluents", "at_limits", "metric",
+                               "spare_time", "actions", "measured_drain"},
+                              "planning");
     PlanningModel m;
     m.domain_file = file_.resolve(file_.get<std::string>(p, "domain", "the PDDL domain file, relative to this file"));
     std::string text;
@@ -209,12 +210,30 @@ class ApplicationReader {
     model.fluents = fluents(p["fluents"], robot_slots);
     model.at_limits = fluents(p["at_limits"], robot_slots);
     if (const YAML::Node metric = p["metric"]) model.metric = read_metric(metric);
+    if (const YAML::Node spare = p["spare_time"]) model.spare_time = spare_time(spare, robot_slots);
     if (const YAML::Node drain = p["measured_drain"]) {
       model.measured_drain = file_.as<std::string>(drain, "measured_drain", "the name of a constant");
       if (const Slots constants = constant_slots(); !constants.numbers.contains(*model.measured_drain))
         file_.fail(drain, fmt::format("measured_drain: no constant '{}' (the constants: {})", *model.measured_drain,
                                       joined({constants.numbers.begin(), constants.numbers.end()})));
     }
+  }
+
+  std::vector<SpareTimeGoal> spare_time(const YAML::Node& node, const Slots& slots) {
+    if (!node.IsSequence()) file_.fail(node, "spare_time: expected a list of {goal: [atoms], worth: expression}");
+    std::vector<SpareTimeGoal> out;
+    for (const auto& e : node) {
+      file_.require_map(e, "spare_time");
+      file_.reject_unknown_keys(e, {"goal", "worth"}, "spare_time");
+      if (!e["goal"] || !e["worth"])
+        file_.fail(e, "spare_time: expected goal (a list of atoms) and worth (tried while above zero)");
+      SpareTimeGoal g{atoms(e["goal"], "goal"), expression(e["worth"], "worth")};
+      if (g.goal.empty()) file_.fail(e["goal"], "goal: expected at least one atom");
+      for (std::size_t i = 0; i < g.goal.size(); ++i) check_atom(e["goal"][i], g.goal[i], false, slots);
+      check_expression(e["worth"], g.worth, slots);
+      out.push_back(std::move(g));
+    }
+    return out;
   }
 
   // The metric as a problem writes it; the PDDL reader checks it.

@@ -106,6 +106,17 @@ reactive::State PlanningStateMaker::make(double time, const std::string& at, dou
     std::erase_if(s.at_top_speed, [&](const pddl::FluentValue& v) { return v.fluent == fluent; });
     s.at_top_speed.push_back({fluent, value});
   }
+  for (const auto& spare : model_.spare_time) {
+    if (spare.worth.evaluate(number(speeds_.average)) <= 0.0) continue;
+    reactive::Goal g;
+    for (const auto& a : spare.goal) {
+      pddl::Atom atom = a.fill(slot);
+      if (!g.id.empty()) g.id += ' ';
+      g.id += pddl::call_text(atom.name, atom.args);
+      g.part.goal.push_back(std::move(atom));
+    }
+    s.spare_time.push_back(std::move(g));
+  }
   s.metric = model_.metric;
   return s;
 }

@@ -18,12 +18,16 @@ int find_root(std::vector<int>& parent, int x) {
 }
 
 // The atom an action deletes at start and the one it adds at end, other
-// than those it gives back (the group's own fact): a candidate move.
-std::optional<std::pair<int, int>> move_atoms(const pddl::GroundAction& a) {
+// than those it gives back (the group's own fact) and those nothing ever
+// adds (a mark that the agent has moved at all, such as the Challenge's
+// (fresh ?r)): a candidate move.
+std::optional<std::pair<int, int>> move_atoms(const pddl::GroundAction& a, const std::vector<char>& ever_added) {
   if (!a.durative || !a.duration.is_constant() || a.has_conditional_effects()) return std::nullopt;
   std::vector<int> taken;
   for (const int d : a.start_effects.del)
-    if (std::ranges::find(a.end_effects.add, d) == a.end_effects.add.end()) taken.push_back(d);
+    if (std::ranges::find(a.end_effects.add, d) == a.end_effects.add.end() &&
+        ever_added[static_cast<std::size_t>(d)] != 0)
+      taken.push_back(d);
   std::vector<int> given;
   for (const int x : a.end_effects.add)
     if (std::ranges::find(a.start_effects.del, x) == a.start_effects.del.end()) given.push_back(x);
@@ -37,11 +41,17 @@ std::optional<std::pair<int, int>> move_atoms(const pddl::GroundAction& a) {
 std::optional<LocationGraph> LocationGraph::find(const pddl::GroundTask& task, std::span<const char> one_at_a_time) {
   if (one_at_a_time.empty()) return std::nullopt;
   const std::size_t atoms = task.atom_names.size();
+  std::vector<char> ever_added(atoms, 0);
+  for (const auto& a : task.actions)
+    for (const auto* e : {&a.start_effects, &a.end_effects})
+      e->for_each_add([&](int x) { ever_added[static_cast<std::size_t>(x)] = 1; });
+  for (const auto& t : task.timed_literals)
+    if (t.positive) ever_added[static_cast<std::size_t>(t.atom)] = 1;
   std::vector<int> parent(atoms);
   std::iota(parent.begin(), parent.end(), 0);
   for (std::size_t a = 0; a < task.actions.size(); ++a) {
     if (one_at_a_time[a] == 0) continue;
-    if (const auto m = move_atoms(task.actions[a]))
+    if (const auto m = move_atoms(task.actions[a], ever_added))
       parent[static_cast<std::size_t>(find_root(parent, m->first))] = find_root(parent, m->second);
   }
   // The family: a component that moves join, holding an atom true at the start.
@@ -85,7 +95,7 @@ std::optional<LocationGraph> LocationGraph::find(const pddl::GroundTask& task, s
     if (!touches) continue;
     // Whatever changes the place must be a move of the agent, which needs
     // the place it leaves.
-    const auto m = move_atoms(action);
+    const auto m = move_atoms(action, ever_added);
     const bool needs_from = m && std::ranges::any_of(action.at_start.literals, [&](const pddl::Literal& l) {
                               return l.positive && l.atom == m->first;
                             });

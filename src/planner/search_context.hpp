@@ -74,12 +74,21 @@ class SearchContext {
   // reordered a few at a time, each order timed by going straight to each
   // action's place and starting it as early as it can; kept when better.
   void polish(std::stop_token stop, SearchOutcome& out);
+  // Detours (plan_detours.cpp): each run of moves between two other actions
+  // of the best plan replaced by one move from where it starts to where it
+  // ends, when the plan stays valid and no dearer.
+  void skip_detours(std::stop_token stop, SearchOutcome& out);
 
  private:
   std::optional<Node> run_in_order(Node at, std::span<const int> order, double bound, std::vector<Node>* trail,
                                    pddl::Plan* plan, SearchOutcome& out) const;
   std::optional<Node> start_when_possible(Node at, int action, pddl::Plan* plan, SearchOutcome& out) const;
   [[nodiscard]] double objective_of(const pddl::ValidationResult& check) const;
+  [[nodiscard]] int move_origin(int action) const;
+  [[nodiscard]] std::vector<int> moves_between(int from, int to) const;
+  // `trial` valid, its steps given the domain's durations, and no dearer
+  // than `best`: its check.
+  std::optional<pddl::ValidationResult> valid_no_dearer(pddl::Plan& trial, double best) const;
 
   const pddl::GroundTask& task_;
   SearchOptions options_;

@@ -89,6 +89,8 @@ SearchOutcome TemporalSearch::run(std::stop_token stop) {
     if (found && !one_agent) search_.compress(stop, out);
     if (options.anytime && options.polish && !out.exhausted && found) search_.polish(stop, out);
   }
+  // Last, and for a first plan too: what the robot is sent to drive.
+  if (out.best && one_agent && !out.cancelled) search_.skip_detours(stop, out);
   out.proven_optimal = out.exhausted && out.best.has_value() && search_.space().metric_monotone() &&
                        !search_.task().durations_at_bounds_only;
   out.statistics.total_seconds = search_.seconds_since_start();

@@ -60,6 +60,10 @@ struct State {
   // floor): a goal is set aside only when not even that plan reaches it.
   // Empty: no faster speed, no limit.
   std::vector<pddl::FluentValue> at_top_speed;
+  // Goals a plan takes on only where they end it no later, in time the
+  // robot would spend waiting anyway (a charge before a talk): never a
+  // reason to set a goal aside or to end later.
+  std::vector<Goal> spare_time;
 };
 
 // The problem of reaching `goals` from `state`, at the average speed or the

@@ -246,7 +246,49 @@ class GoalPlanning {
     return finish();
   }
 
+  // The seconds of the plan in which no step runs: where it waits.
+  double idle_seconds() const {
+    std::vector<std::pair<double, double>> spans;
+    for (const auto& step : out_.plan.steps) spans.emplace_back(step.time, step.time + step.duration.value_or(0.0));
+    std::ranges::sort(spans);
+    double busy = 0.0;
+    double reached = 0.0;
+    for (const auto& [from, to] : spans) {
+      busy += std::max(0.0, to - std::max(from, reached));
+      reached = std::max(reached, to);
+    }
+    return out_.makespan - busy;
+  }
+
+  // The plan made again with the spare-time goals, taken when it ends no
+  // later. A plan that never waits has no time to spare; with no goal at
+  // all, every moment is spare.
+  void use_spare_time() {
+    const std::vector<Goal>& spare = request_.now.spare_time;
+    const bool idle = out_.kept.empty() && out_.plan.steps.empty();
+    if (spare.empty() || !out_.found || gave_up() || (!idle && idle_seconds() < kSpareTimeSlack)) return;
+    std::vector<Goal> with = out_.kept;
+    with.insert(with.end(), spare.begin(), spare.end());
+    const std::string summary = out_.summary;
+    auto r = attempt(out_.at_top_speed, with);
+    if (out_.planner_failed) {  // the plan stands; only the try failed
+      out_.planner_failed = false;
+      out_.summary = summary;
+      return;
+    }
+    if (r && !r->has_plan()) --out_.failures;
+    if (!r || !r->has_plan() || (!idle && r->makespan > out_.makespan + kSpareTimeSlack)) return;
+    out_.plan = std::move(*r->plan);
+    out_.makespan = r->makespan;
+    for (const Goal& g : spare) out_.spare_time.push_back(g.id);
+    const std::string what = idle ? fmt::format("{}, with no goal to wait for", names(spare))
+                                  : fmt::format("{}, and {} in time it would wait", names(out_.kept), names(spare));
+    out_.summary = fmt::format("{} steps for {}, makespan {:.1f} s ({}{})", out_.plan.steps.size(), what, out_.makespan,
+                               planner::to_string(r->status), out_.at_top_speed ? ", at top speed" : "");
+  }
+
   GoalPlan finish() {
+    use_spare_time();
     if (!out_.found && out_.summary.empty()) out_.summary = out_.cancelled ? "cancelled by a newer event" : "no plan";
     if (out_.budget_spent) out_.summary += "; the choice's budget was spent: it kept the best set known to fit";
     out_.cpu_seconds = cpu_now() - cpu_start_;

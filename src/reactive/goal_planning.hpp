@@ -32,6 +32,9 @@ struct GoalPlan {
   double makespan = 0.0;
   // What the plan is for: goals, or members of a combined goal kept alone.
   std::vector<Goal> kept;
+  // The state's spare-time goals the plan also meets, in time it would
+  // otherwise wait (State::spare_time), by id.
+  std::vector<std::string> spare_time;
   // Goals (or members) that do not fit with the kept ones now: they stay
   // goals, and the next call considers them again with the others.
   std::vector<DroppedGoal> suspended;
@@ -44,7 +47,7 @@ struct GoalPlan {
   // best set known to fit by then, and set the others aside.
   bool budget_spent = false;
   int calls = 0;
-  int failures = 0;           // calls that gave no plan
+  int failures = 0;           // calls that gave no plan (a spare-time try aside: it is optional)
   std::size_t expanded = 0;   // states the built-in planner expanded, over every call
   std::size_t generated = 0;  // and the states it generated (each one evaluated)
   double cpu_seconds = 0.0;
@@ -79,6 +82,10 @@ struct GoalPlanningRequest {
 // counted), the set to keep is chosen exactly (goal_choice.hpp).
 inline constexpr std::size_t kExactChoice = 10;
 
+// Seconds a plan with the spare-time goals may end later than the plan
+// without them and still be taken: the planner's own rounding, no more.
+inline constexpr double kSpareTimeSlack = 1.0;
+
 // Plans for all the goals at the average speed, then at the top speed. If
 // neither gives a plan, some goals with a deadline cannot be met together:
 // `drop_first` (the goal of an action that failed) is set aside first, and
@@ -90,7 +97,9 @@ inline constexpr std::size_t kExactChoice = 10;
 // are planned with the goals without a deadline; when no plan fits those in
 // yet, the plan is for the kept ones and the rest wait for the next call.
 // When not even the goals without a deadline alone can be planned, nothing
-// is set aside and the result is `stuck`.
+// is set aside and the result is `stuck`. Last, a plan that waits somewhere
+// is tried with the state's spare-time goals as well, and that plan taken
+// when it ends no later (kSpareTimeSlack).
 GoalPlan plan_for_goals(const pddl::Domain& domain, planner::Planner& planner, const GoalPlanningRequest& request,
                         std::stop_token stop);
 

@@ -103,7 +103,9 @@ void ReactiveEngine::request(const std::string& reason, const State& now, std::o
                              std::string drop_reason) {
   cancel_call();  // a newer event: the call still running is superseded
   stalled_ = false;
-  if (goals_.empty()) {
+  // With no goal, the robot's time is all spare: a plan for the spare-time
+  // goals alone, if the state has any.
+  if (goals_.empty() && now.spare_time.empty()) {
     plan_.clear();
     index_ = 0;
     return;
@@ -303,12 +305,17 @@ void ReactiveEngine::tick(const State& now) {
     const double origin = call_->requested_at;
     if (finished) cancel_call();
     double makespan = kNoPlan;
+    bool quick_spares = false;
     if (quick) {
       makespan = quick->found ? quick->makespan : kNoPlan;
+      quick_spares = !quick->spare_time.empty();
       adopt(*quick, reason, origin, now.time, false);
     }
     if (improved) {
-      const bool better = improved->found && improved->makespan < makespan - 1e-6 && !plan_.empty();
+      // Sooner, or as soon and using time the first plan would wait.
+      const bool spares =
+          !improved->spare_time.empty() && !quick_spares && improved->makespan <= makespan + kSpareTimeSlack;
+      const bool better = improved->found && (improved->makespan < makespan - 1e-6 || spares) && !plan_.empty();
       calls_ += improved->calls;
       failures_ += improved->failures;
       if (better || !quick) {

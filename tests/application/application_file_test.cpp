@@ -141,6 +141,19 @@ TEST_F(BrokenApplication, EachMistakeIsRefusedWithItsLineAndWhatWasExpected) {
       {"      area: {kind: waypoint, shown: true}\n",
        "      area: {kind: waypoint, shown: true}\n      priority: {kind: number}\n",
        "params: 'priority' is the framework's own parameter of every task"},
+      {"places: {type: waypoint, distance: distance}\n",
+       "places: {type: waypoint, distance: distance}\n  spare_time: [{goal: [\"(idle {robot})\"], worth: \"{charge} - "
+       "1\"}]\n",
+       "unknown number {charge}"},
+      {"places: {type: waypoint, distance: distance}\n",
+       "places: {type: waypoint, distance: distance}\n  spare_time: [{goal: [\"(idle {robot})\"]}]\n",
+       "spare_time: expected goal (a list of atoms) and worth"},
+      {"places: {type: waypoint, distance: distance}\n",
+       "places: {type: waypoint, distance: distance}\n  spare_time: [{goal: [\"(charged {robot})\"], worth: \"1\"}]\n",
+       "has no predicate 'charged'"},
+      {"places: {type: waypoint, distance: distance}\n",
+       "places: {type: waypoint, distance: distance}\n  spare_time: {goal: [\"(idle {robot})\"], worth: \"1\"}\n",
+       "spare_time: expected a list"},
       {"    guard: {at: \"?p\", task: \"?g\", hold: true}\n",
        "    guard: {at: \"?p\", task: \"?g\", hold: true}\narchitecture:\n  motivations: Survive\n",
        "architecture motivations: expected a list of names"},
@@ -212,6 +225,8 @@ TEST(ChallengeApplication, DeclaresChargingAsTheRobotsOwnActionAndTheDeskHours) 
   EXPECT_EQ(registration->recipe.front().closes, "closes");
   EXPECT_DOUBLE_EQ(app.constants.at("reserve"), 0.3);
   EXPECT_EQ(app.planning->measured_drain, "drain_per_metre");
+  ASSERT_EQ(app.planning->spare_time.size(), 1U) << "it charges in time it would wait";
+  EXPECT_EQ(app.planning->spare_time[0].goal.at(0).text(), "(charged {robot})");
   for (const char* type : {"Give-Talk", "Guard", "Deliver-Message"}) EXPECT_NE(app.find(type), nullptr) << type;
 }
 

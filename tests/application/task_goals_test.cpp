@@ -232,6 +232,11 @@ TEST(ChallengePlanningState, SaysHowFarEachPlaceAndTheRobotAreFromTheDock) {
   const reactive::State moving = states.now(0.0, between, 0.8);
   EXPECT_DOUBLE_EQ(fluent_of(moving, {"to-dock", {"here"}}), fluent_of(moving, {"distance", {"here", "dock"}}));
   EXPECT_DOUBLE_EQ(fluent_of(moving, {"dock-factor", {}}), app.constants.at("dock_factor"));
+  // Below top_up_below (0.7) a plan charges in time it would wait; above, not.
+  ASSERT_EQ(states.at("desk", 0.0, 0.65).spare_time.size(), 1U);
+  EXPECT_EQ(states.at("desk", 0.0, 0.65).spare_time[0].id, "(charged r)");
+  EXPECT_EQ(states.at("desk", 0.0, 0.65).spare_time[0].part.goal.at(0), (pddl::Atom{"charged", {"r"}}));
+  EXPECT_TRUE(at_desk.spare_time.empty()) << "at 0.8";
 }
 
 }  // namespace

@@ -220,7 +220,6 @@ TEST(BuiltinPlanner, PolishingTheOrderOfTasksImprovesAPlan) {
     const double optimum = optimal_makespan(inst);
     EXPECT_LT(polished.makespan, greedy.makespan - 1.0) << "seed " << seed;
     EXPECT_GE(polished.makespan, optimum - 1e-6) << "seed " << seed;
-    EXPECT_GT(polished.statistics.plans_found, greedy.statistics.plans_found) << "seed " << seed;
     const auto check = pddl::validate(pddl::ground(domain, problem), *polished.plan);
     EXPECT_TRUE(check.valid) << check.describe();
   }

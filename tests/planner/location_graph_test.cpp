@@ -54,6 +54,31 @@ TEST(LocationGraph, IsNotFoundWhereNothingMovesOneAtATime) {
   EXPECT_FALSE(SequentialBound(task).locations().has_value());
 }
 
+// A mark that moves delete and nothing adds (the Challenge's (fresh ?r):
+// the robot has not moved yet) is no place: the places are still found.
+TEST(LocationGraph, AMarkThatOnlyMovesDeleteIsNoPlace) {
+  const auto domain = pddl::parse_domain(R"(
+(define (domain marked) (:requirements :typing :durative-actions :negative-preconditions :equality)
+  (:types place)
+  (:predicates (at ?p - place) (fresh) (idle) (done ?p - place))
+  (:durative-action go :parameters (?a ?b - place) :duration (= ?duration 5)
+    :condition (and (at start (at ?a)) (at start (idle)) (at start (not (= ?a ?b))))
+    :effect (and (at start (not (at ?a))) (at start (not (idle))) (at start (not (fresh)))
+                 (at end (at ?b)) (at end (idle))))
+  (:durative-action work :parameters (?p - place) :duration (= ?duration 1)
+    :condition (and (at start (at ?p)) (at start (idle)))
+    :effect (and (at start (not (idle))) (at end (idle)) (at end (done ?p)))))
+)",
+                                         "marked.pddl");
+  const auto problem = pddl::parse_problem(
+      "(define (problem p) (:domain marked) (:objects a b c - place) (:init (at a) (idle) (fresh)) (:goal (done c)))",
+      "p.pddl", domain);
+  const auto task = pddl::ground(domain, problem);
+  const SequentialBound bound(task);
+  ASSERT_TRUE(bound.locations().has_value());
+  EXPECT_EQ(bound.locations()->size(), 3U) << "a, b and c; not (fresh)";
+}
+
 TEST(WindowTour, AddsTravelBetweenJobsAndWaitsForWindows) {
   const auto domain = robot_domain();
   const auto problem = make_robot_problem(domain, line_world(), RobotNow{"p1", 0.0}, {});

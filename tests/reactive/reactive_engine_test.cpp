@@ -449,6 +449,57 @@ TEST(ChoiceBudget, KeepsTheBestSetKnownToFitAndEndsNoGoalItNeverTried) {
   EXPECT_GT(whole.calls, cut.calls);
 }
 
+// Spare-time goals (State::spare_time) are planned only in time the plan
+// would spend waiting: taken when the plan with them ends no later, left
+// out otherwise, and never a reason to set a goal aside.
+class SpareTime : public ::testing::Test {
+ protected:
+  GoalPlan plan(const std::vector<Goal>& goals, std::vector<Goal> spare) {
+    GoalPlanningRequest request{.now = at("p1", 0), .goals = goals, .max_expansions = 100'000, .anytime = false};
+    request.now.spare_time = std::move(spare);
+    return plan_for_goals(domain_, fake_, request, {});
+  }
+  static bool in_plan(const GoalPlan& r, const std::string& object) {
+    return std::ranges::any_of(r.plan.steps, [&](const auto& s) { return has(s.args, object); });
+  }
+
+  pddl::Domain domain_ = pddl::parse_domain(app::paper_domain_text(), "domain.pddl");
+  FakePlanner fake_;
+};
+
+TEST_F(SpareTime, TakenInTimeThePlanWouldWait) {
+  // The Guard at p3 starts at 100: the robot, 20 s away, would wait 75 s;
+  // the message from p2 to p3 is on its way and ends it no later.
+  const GoalPlan alone = plan({guard("g1", "p3", 100, 20)}, {});
+  const GoalPlan with = plan({guard("g1", "p3", 100, 20)}, {delivery("m9", "p2", "p3")});
+  ASSERT_TRUE(with.found);
+  EXPECT_THAT(with.spare_time, ::testing::ElementsAre("m9"));
+  EXPECT_TRUE(in_plan(with, "m9"));
+  EXPECT_LE(with.makespan, alone.makespan + kSpareTimeSlack);
+  ASSERT_EQ(with.kept.size(), 1U) << "what the plan is for is the Guard alone";
+  EXPECT_EQ(with.kept[0].id, "g1");
+  EXPECT_THAT(with.summary, HasSubstr("and m9 in time it would wait"));
+  EXPECT_EQ(with.calls, alone.calls + 1);
+}
+
+TEST_F(SpareTime, LeftOutWhenItWouldEndThePlanLater) {
+  // 40 s of waiting, but the message from p3 back to p1 and on to p3
+  // again takes longer: the plan is the Guard's alone.
+  const GoalPlan with = plan({guard("g1", "p3", 65, 20)}, {delivery("m9", "p3", "p1")});
+  ASSERT_TRUE(with.found);
+  EXPECT_TRUE(with.spare_time.empty());
+  EXPECT_FALSE(in_plan(with, "m9"));
+  EXPECT_TRUE(with.suspended.empty());
+  EXPECT_EQ(fake_.calls, 2) << "tried once, then left out";
+}
+
+TEST_F(SpareTime, NotTriedWhenThePlanNeverWaits) {
+  const GoalPlan with = plan({delivery("m1", "p2", "p3")}, {delivery("m9", "p1", "p2")});
+  ASSERT_TRUE(with.found);
+  EXPECT_TRUE(with.spare_time.empty());
+  EXPECT_EQ(fake_.calls, 1);
+}
+
 class Anytime : public EngineTest {
  protected:
   Anytime() : EngineTest(EngineOptions{}) {}
