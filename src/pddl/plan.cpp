@@ -199,4 +199,6 @@ std::string plan_lines(std::string_view text) {
   return kept;
 }
 
+void sort_by_time(Plan& plan) { std::ranges::stable_sort(plan.steps, {}, &PlanStep::time); }
+
 }  // namespace mba::pddl

@@ -48,6 +48,9 @@ std::string plan_lines(std::string_view text);
 // The plan in the IPC format, times and durations with `decimals` digits.
 std::string write_plan(const Plan& plan, int decimals = 6);
 
+// The steps in the order of their start times, those at one time as they were.
+void sort_by_time(Plan& plan);
+
 // The plan as write_plan prints it: each start and each end rounded to
 // `decimals` digits, the duration the difference. Rounding the start and
 // the duration each on its own would not do: a start printed at 9.317544

@@ -22,8 +22,6 @@ namespace {
 // Passes over the plan: a step moved early can free one after it.
 constexpr int kPasses = 3;
 
-void sort_by_time(pddl::Plan& plan) { std::ranges::stable_sort(plan.steps, {}, &pddl::PlanStep::time); }
-
 }  // namespace
 
 double SearchContext::objective_of(const pddl::ValidationResult& check) const {
@@ -38,7 +36,7 @@ void SearchContext::compress(std::stop_token stop, SearchOutcome& out) {
   compressed_plans_ = out.statistics.plans_found;
   const pddl::ValidationOptions checking{.tolerance = options_.tolerance};
   pddl::Plan plan = *out.best;
-  sort_by_time(plan);
+  pddl::sort_by_time(plan);
   const pddl::ValidationResult first = pddl::validate(task_, plan, checking);
   if (!first.valid) return;
   double best = objective_of(first);
@@ -60,7 +58,7 @@ void SearchContext::compress(std::stop_token stop, SearchOutcome& out) {
         if (t >= now - 1e-9) break;
         pddl::Plan trial = plan;
         trial.steps[i].time = t;
-        sort_by_time(trial);
+        pddl::sort_by_time(trial);
         const pddl::ValidationResult check = pddl::validate(task_, trial, checking);
         if (!check.valid || objective_of(check) > best + 1e-9) continue;
         best = objective_of(check);

@@ -14,11 +14,6 @@
 #include "planner/search_context.hpp"
 
 namespace mba::planner {
-namespace {
-
-void sort_by_time(pddl::Plan& plan) { std::ranges::stable_sort(plan.steps, {}, &pddl::PlanStep::time); }
-
-}  // namespace
 
 // The place a move leaves: the place its start needs the agent at.
 int SearchContext::move_origin(int action) const {
@@ -63,7 +58,7 @@ void SearchContext::skip_detours(std::stop_token stop, SearchOutcome& out) {
   if (!sequential_.locations() || !out.best) return;
   const LocationGraph& places = *sequential_.locations();
   pddl::Plan plan = *out.best;
-  sort_by_time(plan);
+  pddl::sort_by_time(plan);
   const auto move_of = [&](const pddl::PlanStep& s) -> std::optional<int> {
     const auto a = task_.find_action(s.action, s.args);
     if (a && places.is_move(*a)) return *a;

@@ -113,14 +113,19 @@ class GoalPlanning {
     return r;
   }
 
+  // The event log's line for the adopted plan, `what` it is for.
+  std::string summary_of(const std::string& what, planner::PlanStatus status) const {
+    return fmt::format("{} steps for {}, makespan {:.1f} s ({}{})", out_.plan.steps.size(), what, out_.makespan,
+                       planner::to_string(status), out_.at_top_speed ? ", at top speed" : "");
+  }
+
   void adopt(planner::PlanResult& r, const std::vector<Goal>& subset, bool at_top_speed) {
     out_.found = true;
     out_.at_top_speed = at_top_speed;
     out_.plan = std::move(*r.plan);
     out_.makespan = r.makespan;
     out_.kept = subset;
-    out_.summary = fmt::format("{} steps for {}, makespan {:.1f} s ({}{})", out_.plan.steps.size(), names(out_.kept),
-                               out_.makespan, planner::to_string(r.status), at_top_speed ? ", at top speed" : "");
+    out_.summary = summary_of(names(out_.kept), r.status);
   }
 
   bool plan_with_either_speed(const std::vector<Goal>& subset, bool keep) { return fit_of(subset, keep) != Fit::No; }
@@ -283,8 +288,7 @@ class GoalPlanning {
     for (const Goal& g : spare) out_.spare_time.push_back(g.id);
     const std::string what = idle ? fmt::format("{}, with no goal to wait for", names(spare))
                                   : fmt::format("{}, and {} in time it would wait", names(out_.kept), names(spare));
-    out_.summary = fmt::format("{} steps for {}, makespan {:.1f} s ({}{})", out_.plan.steps.size(), what, out_.makespan,
-                               planner::to_string(r->status), out_.at_top_speed ? ", at top speed" : "");
+    out_.summary = summary_of(what, r->status);
   }
 
   GoalPlan finish() {
