@@ -17,16 +17,6 @@ OccupancyGrid::OccupancyGrid(int width, int height, double resolution, Pose2 ori
   cells_.assign(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), fill);
 }
 
-Vec2 OccupancyGrid::to_grid(Vec2 world) const {
-  const Vec2 d = world - origin_.position;
-  return Vec2{cos_yaw_ * d.x + sin_yaw_ * d.y, -sin_yaw_ * d.x + cos_yaw_ * d.y} * (1.0 / resolution_);
-}
-
-Vec2 OccupancyGrid::to_world(Vec2 grid) const {
-  const Vec2 g = grid * resolution_;
-  return origin_.position + Vec2{cos_yaw_ * g.x - sin_yaw_ * g.y, sin_yaw_ * g.x + cos_yaw_ * g.y};
-}
-
 std::optional<Cell> OccupancyGrid::cell_of(Vec2 world) const {
   const Vec2 g = to_grid(world);
   // In doubles first: a point far off the map (or NaN) does not fit an int.

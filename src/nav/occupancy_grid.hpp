@@ -53,8 +53,15 @@ class OccupancyGrid {
   [[nodiscard]] bool is_free(Cell c) const { return contains(c) && is_free_value(at(c)); }
 
   // The map frame (metres) against grid coordinates (cells, continuous).
-  [[nodiscard]] Vec2 to_grid(Vec2 world) const;
-  [[nodiscard]] Vec2 to_world(Vec2 grid) const;
+  // Inline: they run twice for every laser beam and once per particle.
+  [[nodiscard]] Vec2 to_grid(Vec2 world) const {
+    const Vec2 d = world - origin_.position;
+    return Vec2{cos_yaw_ * d.x + sin_yaw_ * d.y, -sin_yaw_ * d.x + cos_yaw_ * d.y} * (1.0 / resolution_);
+  }
+  [[nodiscard]] Vec2 to_world(Vec2 grid) const {
+    const Vec2 g = grid * resolution_;
+    return origin_.position + Vec2{cos_yaw_ * g.x - sin_yaw_ * g.y, sin_yaw_ * g.x + cos_yaw_ * g.y};
+  }
   [[nodiscard]] std::optional<Cell> cell_of(Vec2 world) const;
   [[nodiscard]] Vec2 center_of(Cell c) const;
   [[nodiscard]] double width_m() const { return width_ * resolution_; }
