@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "application/paper_application.hpp"
+
 namespace mba::app {
 
 bool is_framework_param(std::string_view name) { return name == "stage" || name == "request" || name == "priority"; }
@@ -48,8 +50,8 @@ std::map<std::string, double, std::less<>> constants_with(const Application& app
 }
 
 std::string type_named(std::string_view key) {
-  if (key == "guard") return "Guard";
-  if (key == "delivery") return "Deliver-Message";
+  if (key == "guard") return std::string{kGuardType};
+  if (key == "delivery") return std::string{kDeliveryType};
   return std::string{key};
 }
 

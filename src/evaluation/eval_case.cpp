@@ -1,5 +1,6 @@
 #include "evaluation/eval_case.hpp"
 
+#include "application/paper_application.hpp"
 #include "evaluation/guard_oracle.hpp"
 
 namespace mba::evaluation {
@@ -28,7 +29,7 @@ EvalCase make_case(std::string name, ScenarioSpec spec, std::optional<std::uint6
   // talk, a desk) is judged against planner off only.
   c.oracle_applies = std::ranges::all_of(spec.requests, [](const UserRequest& r) {
     const auto* t = std::get_if<TaskRequest>(&r.what);
-    return t == nullptr || t->type == "Guard" || t->type == "Deliver-Message";
+    return t == nullptr || t->type == app::kGuardType || t->type == app::kDeliveryType;
   });
   c.deliveries_lower_bound_s = deliveries_lower_bound_s(tasks.deliveries, metres, spec.max_speed);
   // Only what a later request cancels is not judged.

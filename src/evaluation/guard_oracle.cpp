@@ -5,6 +5,8 @@
 #include <limits>
 #include <set>
 
+#include "application/paper_application.hpp"
+
 namespace mba::evaluation {
 
 namespace {
@@ -33,11 +35,11 @@ OracleTasks oracle_tasks(const std::vector<UserRequest>& requests) {
     const auto* t = std::get_if<TaskRequest>(&r.what);
     if (t == nullptr) continue;
     const auto place = [&](const char* name) { return t->params.get<WaypointRef>(name)->name; };
-    if (t->type == "Guard") {
+    if (t->type == app::kGuardType) {
       OracleGuard guard{r.id, place("area"), to_seconds(r.at), to_seconds(*t->params.get<TimePoint>("start")),
                         to_seconds(*t->params.get<Duration>("duration"))};
       if (!cancelled_before(r.id, guard.end_s())) tasks.guards.push_back(std::move(guard));
-    } else if (t->type == "Deliver-Message") {
+    } else if (t->type == app::kDeliveryType) {
       if (!cancelled_deliveries.contains(r.id))
         tasks.deliveries.push_back({r.id, place("from"), place("to"), to_seconds(r.at)});
     }

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "application/paper_application.hpp"
+
 namespace mba::evaluation {
 
 RunTally tally_run(const nlohmann::json& summary, const std::set<std::string>& excluded) {
@@ -10,10 +12,10 @@ RunTally tally_run(const nlohmann::json& summary, const std::set<std::string>& e
     if (excluded.contains(task.at("id").get<std::string>())) continue;
     const std::string type = task.at("type").get<std::string>();
     const std::string status = task.at("status").get<std::string>();
-    if (type == "Guard") {
+    if (type == app::kGuardType) {
       ++t.guards_total;
       t.guards_kept += task.at("on_time").is_boolean() && task.at("on_time").get<bool>() ? 1 : 0;
-    } else if (type == "Deliver-Message") {
+    } else if (type == app::kDeliveryType) {
       ++t.deliveries_total;
       t.deliveries_done += status == "completed" ? 1 : 0;
     }

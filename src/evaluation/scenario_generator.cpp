@@ -6,6 +6,7 @@
 #include <fstream>
 #include <iterator>
 
+#include "application/paper_application.hpp"
 #include "evaluation/guard_oracle.hpp"
 #include "evaluation/seeded_random.hpp"
 #include "io/file_error.hpp"
@@ -441,8 +442,8 @@ std::string scenario_yaml(const GeneratedScenario& s, const std::string& waypoin
   int guards = 0;
   int deliveries = 0;
   for (const auto& r : s.requests) {
-    guards += type_of(r) == "Guard" ? 1 : 0;
-    deliveries += type_of(r) == "Deliver-Message" ? 1 : 0;
+    guards += type_of(r) == app::kGuardType ? 1 : 0;
+    deliveries += type_of(r) == app::kDeliveryType ? 1 : 0;
   }
   std::string out = fmt::format(
       "# Generated for the decision-quality evaluation (docs/EVALUATION.md) from\n"
@@ -467,11 +468,11 @@ std::string scenario_yaml(const GeneratedScenario& s, const std::string& waypoin
     const auto* t = std::get_if<TaskRequest>(&r.what);
     if (t == nullptr) continue;
     const auto place = [&](const char* name) { return t->params.get<WaypointRef>(name)->name; };
-    if (t->type == "Guard") {
+    if (t->type == app::kGuardType) {
       out += fmt::format("  - {{at: \"{}\", id: {}, guard: {{area: {}, start: \"{}\", duration: {}}}}}\n", at, r.id,
                          place("area"), format_mm_ss(*t->params.get<TimePoint>("start")),
                          std::llround(to_seconds(*t->params.get<Duration>("duration"))));
-    } else if (t->type == "Deliver-Message") {
+    } else if (t->type == app::kDeliveryType) {
       out += fmt::format("  - {{at: \"{}\", id: {}, deliver: {{from: {}, to: {}}}}}\n", at, r.id, place("from"),
                          place("to"));
     }

@@ -1,13 +1,19 @@
 #include "motivations/requests.hpp"
 
+#include "application/paper_application.hpp"
+
 namespace mba {
 
 TaskRequest guard_request(std::string area, TimePoint start, Duration duration, std::optional<double> priority) {
-  return {"Guard", {{"area", WaypointRef{std::move(area)}}, {"start", start}, {"duration", duration}}, priority};
+  return {std::string{app::kGuardType},
+          {{"area", WaypointRef{std::move(area)}}, {"start", start}, {"duration", duration}},
+          priority};
 }
 
 TaskRequest delivery_request(std::string from, std::string to, std::optional<double> priority) {
-  return {"Deliver-Message", {{"from", WaypointRef{std::move(from)}}, {"to", WaypointRef{std::move(to)}}}, priority};
+  return {std::string{app::kDeliveryType},
+          {{"from", WaypointRef{std::move(from)}}, {"to", WaypointRef{std::move(to)}}},
+          priority};
 }
 
 }  // namespace mba

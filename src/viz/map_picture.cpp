@@ -1,6 +1,9 @@
 #include <fmt/format.h>
+#include <array>
 #include <cmath>
+#include <map>
 #include <set>
+#include <string>
 
 #include "viz/palette.hpp"
 #include "viz/pictures.hpp"
@@ -59,26 +62,56 @@ void legend_item(Canvas& c, double& y, double x, const Colour& colour, const std
 }
 
 const Colour kInk{"#222222", 1.0};
-const Colour kGuardColour{"#9467bd", 1.0};
-const Colour kPickupColour{"#ff7f0e", 1.0};
-const Colour kDropColour{"#17becf", 1.0};
 
-// Guard areas and delivery points, ringed.
-void draw_task_places(const RunRecord& run, const Frame& at, double s, Canvas& c) {
-  std::set<std::string> guards;
-  std::set<std::string> pickups;
-  std::set<std::string> drops;
+// A place a request names, by what it is to its task: "Guard: area",
+// "Deliver-Message: from". Any application's types, by their parameters.
+struct PlaceRole {
+  std::string type;
+  std::string param;
+  [[nodiscard]] std::string label() const { return type + ": " + param; }
+  friend auto operator<=>(const PlaceRole&, const PlaceRole&) = default;
+};
+
+// The roles a run's requests give its places (the tasks Obey made from
+// them), each with the places, and a colour of its own: by its name, so
+// that the same role has the same colour in every picture, the next free
+// one when two names meet.
+struct TaskPlaces {
+  std::map<PlaceRole, std::set<std::string>> places;
+  std::map<PlaceRole, Colour> colours;
+};
+
+TaskPlaces task_places(const RunRecord& run) {
+  static constexpr std::array<const char*, 8> kColours{"#9467bd", "#ff7f0e", "#17becf", "#8c564b",
+                                                       "#e377c2", "#bcbd22", "#393b79", "#637939"};
+  TaskPlaces out;
   for (const auto& t : run.tasks) {
-    if (t.type == "Guard" && t.places.contains("area")) guards.insert(t.places.at("area"));
-    if (t.type == "Deliver-Message") {
-      if (t.places.contains("from")) pickups.insert(t.places.at("from"));
-      if (t.places.contains("to")) drops.insert(t.places.at("to"));
-    }
+    if (t.source != "Obey") continue;
+    for (const auto& [param, place] : t.places) out.places[{t.type, param}].insert(place);
   }
+  std::set<std::size_t> taken;
+  for (const auto& [role, where] : out.places) {
+    std::size_t h = 0;
+    for (char ch : role.label()) h = h * 31 + static_cast<unsigned char>(ch);  // stable, unlike std::hash
+    std::size_t k = h % kColours.size();
+    for (std::size_t tries = 0; taken.contains(k) && tries < kColours.size(); ++tries) k = (k + 1) % kColours.size();
+    taken.insert(k);
+    out.colours[role] = {kColours[k], 1.0};
+  }
+  return out;
+}
+
+// Every place a request names, ringed in its role's colour; several roles
+// at one place, one ring inside the other.
+void draw_task_places(const RunRecord& run, const Frame& at, double s, Canvas& c) {
+  const TaskPlaces roles = task_places(run);
   for (const auto& [name, p] : run.waypoints) {
-    if (guards.contains(name)) c.circle(at(p), 0.8 * s, {"#9467bd", 0.15}, kGuardColour, 2.0);
-    if (pickups.contains(name)) c.circle(at(p), 0.55 * s, {"#ffffff", 0.0}, kPickupColour, 2.5);
-    if (drops.contains(name)) c.circle(at(p), 0.45 * s, {"#ffffff", 0.0}, kDropColour, 2.5);
+    double radius = 0.8 * s;
+    for (const auto& [role, where] : roles.places) {
+      if (!where.contains(name)) continue;
+      c.circle(at(p), radius, {"#ffffff", 0.0}, roles.colours.at(role), 2.5);
+      radius = std::max(0.3 * s, radius - 0.15 * s);
+    }
   }
 }
 
@@ -133,11 +166,10 @@ void draw_legend(const RunRecord& run, double x, Canvas& c) {
   for (const auto& sample : run.path) behaviors.insert(sample.doing);
   for (const auto& b : behaviors) legend_item(c, y, x, behavior_colour(b), b.empty() ? "none (stopped)" : b);
   y += 10;
-  c.text({x, y}, "Places", 13, kInk, Anchor::Start, true);
+  c.text({x, y}, "Places the requests name", 13, kInk, Anchor::Start, true);
   y += 22;
-  legend_item(c, y, x, kGuardColour, "Guard area", true);
-  legend_item(c, y, x, kPickupColour, "message to get", true);
-  legend_item(c, y, x, kDropColour, "message to give", true);
+  const TaskPlaces roles = task_places(run);
+  for (const auto& [role, colour] : roles.colours) legend_item(c, y, x, colour, role.label(), true);
   c.rect({x + 2, y - 10}, {12, 12}, {"#2ca02c", 1.0});
   c.text({x + 24, y}, "dock", 12, kInk);
   y += 20;

@@ -111,7 +111,8 @@ TEST_F(Pictures, TheMapHasThePathOfTheWholeRunAndItsPlaces) {
   // Every pose is a point of the path's polylines (runs share their joins);
   // grey ones are the people's.
   EXPECT_GE(polyline_points(svg, "#888888"), poses);
-  for (const char* text : {">p1<", ">p6<", ">p8<", ">dock<", "Guard area", "message to get", "Wander", "Goto"}) {
+  for (const char* text : {">p1<", ">p6<", ">p8<", ">dock<", "Guard: area", "Deliver-Message: from",
+                           "Deliver-Message: to", "Wander", "Goto"}) {
     EXPECT_NE(svg.find(text), std::string::npos) << text;
   }
 }
