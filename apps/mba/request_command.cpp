@@ -121,9 +121,9 @@ IncomingRequest request_of(const RequestCommandOptions& o) {
     const double duration = finite(o.duration, "--duration");
     if (duration <= 0.0 || duration > kMaxRequestSeconds)
       throw BadArgument(fmt::format("--duration: expected a positive number of seconds, got {}", duration));
-    r.what = guard_request(o.area, *start, seconds(duration), priority);
+    r.what = as_text(guard_request(o.area, *start, seconds(duration), priority));
   } else if (o.kind == "deliver") {
-    r.what = delivery_request(o.from, o.to, priority);
+    r.what = as_text(delivery_request(o.from, o.to, priority));
   } else if (o.kind == "task") {
     NamedTaskRequest t{o.type, {}, priority};
     for (const std::string& p : o.params) {

@@ -30,17 +30,6 @@ std::optional<std::string> missing(const char* field, std::string_view name, std
   return fmt::format("{}: missing field '{}' ({})", kind, name, what);
 }
 
-// A parameter as params_json carries it, so that the receiver reads back
-// the same value by its kind: times and durations in seconds.
-struct WireValue {
-  nlohmann::json operator()(const WaypointRef& w) const { return w.name; }
-  nlohmann::json operator()(Vec2 p) const { return fmt::format("{},{}", p.x, p.y); }
-  nlohmann::json operator()(TimePoint t) const { return to_seconds(t); }
-  nlohmann::json operator()(Duration d) const { return to_seconds(d); }
-  nlohmann::json operator()(double n) const { return n; }
-  nlohmann::json operator()(const std::string& text) const { return text; }
-};
-
 // A request of kind task: its type, its parameters as JSON, its priority.
 void task_fields(net::msgs::UserRequest& m, const std::string& type, const nlohmann::json& params,
                  std::optional<double> priority) {
@@ -119,9 +108,9 @@ net::Sample<net::msgs::UserRequest> request_message(const IncomingRequest& r) {
   net::Sample<net::msgs::UserRequest> m;
   net::assign(m->request_id, r.id);
   m->priority = kNaN;
-  if (const auto* t = std::get_if<TaskRequest>(&r.what)) {
+  if (const auto* t = std::get_if<NamedTaskRequest>(&r.what)) {
     nlohmann::json params = nlohmann::json::object();
-    for (const auto& [name, value] : t->params) params[name] = std::visit(WireValue{}, value);
+    for (const auto& [name, value] : t->params) params[name] = value;
     task_fields(*m, t->type, params, t->priority);
   } else if (const auto* c = std::get_if<CancelRequest>(&r.what)) {
     net::assign(m->kind, "cancel");
@@ -129,10 +118,6 @@ net::Sample<net::msgs::UserRequest> request_message(const IncomingRequest& r) {
   } else if (const auto* p = std::get_if<PlannerRequest>(&r.what)) {
     net::assign(m->kind, "planner");
     m->planner_on = p->on;
-  } else if (const auto* named = std::get_if<NamedTaskRequest>(&r.what)) {
-    nlohmann::json params = nlohmann::json::object();
-    for (const auto& [name, value] : named->params) params[name] = value;
-    task_fields(*m, named->type, params, named->priority);
   }
   // Every string filled, as a ROS 2 sender's are: empty, never null.
   for (char** field : {&m->request_id, &m->target_id, &m->task_type, &m->params_json})

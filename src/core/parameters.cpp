@@ -33,7 +33,18 @@ struct ValueFormatter {
   std::string operator()(const std::string& s) const { return s; }
 };
 
+struct ExactText {
+  std::string operator()(const WaypointRef& w) const { return w.name; }
+  std::string operator()(Vec2 p) const { return fmt::format("{},{}", p.x, p.y); }
+  std::string operator()(TimePoint t) const { return fmt::format("{}", to_seconds(t)); }
+  std::string operator()(Duration d) const { return fmt::format("{}", to_seconds(d)); }
+  std::string operator()(double n) const { return fmt::format("{}", n); }
+  std::string operator()(const std::string& s) const { return s; }
+};
+
 }  // namespace
+
+std::string exact_text(const ParamValue& value) { return std::visit(ExactText{}, value); }
 
 std::string format_value(const ParamValue& value) { return std::visit(ValueFormatter{}, value); }
 

@@ -31,6 +31,9 @@ enum class ParamKind { Waypoint, Point, Time, Interval, Number, Text };  // Inte
 // a time as mm:ss or seconds of mission time, a duration in seconds (or
 // mm:ss), a number, any text. Nothing when the text is not of that kind.
 [[nodiscard]] std::optional<ParamValue> parse_value(ParamKind kind, std::string_view text);
+// The text parse_value reads back as the same value, by its kind: times
+// and durations in seconds, numbers in full (a request sent as text).
+[[nodiscard]] std::string exact_text(const ParamValue& value);
 // What parse_value expects of a kind, for an error message.
 [[nodiscard]] std::string_view expected_text(ParamKind kind);
 

@@ -59,23 +59,22 @@ RequestAnswer Obey::answer(MotivationContext& c, IncomingRequest r) {
   if (const auto* named = std::get_if<NamedTaskRequest>(&r.what)) {
     auto read = typed(*named);
     if (auto* why = std::get_if<std::string>(&read)) return {r.id, false, {}, std::move(*why)};
-    r.what = std::get<TaskRequest>(std::move(read));
+    const TaskRequest& t = std::get<TaskRequest>(read);
+    if (auto why = refusal(c, t)) return {r.id, false, {}, std::move(*why)};
+    used_ids_.insert(r.id);
+    return {r.id, true, task(c, r.id, t), {}};
   }
   if (auto why = refusal(c, r)) return {r.id, false, {}, std::move(*why)};
   used_ids_.insert(r.id);
-  TaskId task;
-  if (const auto* t = std::get_if<TaskRequest>(&r.what)) {
-    task = this->task(c, r.id, *t);
-  } else if (const auto* cancellation = std::get_if<CancelRequest>(&r.what)) {
+  if (const auto* cancellation = std::get_if<CancelRequest>(&r.what)) {
     cancel(c, *cancellation);
   } else if (const auto* planner = std::get_if<PlannerRequest>(&r.what)) {
     inbox_->switch_planner(planner->on);
   }
-  return {r.id, true, task, {}};
+  return {r.id, true, {}, {}};
 }
 
 std::optional<std::string> Obey::refusal(const MotivationContext& c, const IncomingRequest& r) const {
-  if (const auto* t = std::get_if<TaskRequest>(&r.what)) return refusal(c, *t);
   if (const auto* cancellation = std::get_if<CancelRequest>(&r.what)) {
     const auto it = tasks_.find(cancellation->id);
     if (it == tasks_.end()) return fmt::format("cancel: no request has the id '{}'", cancellation->id);

@@ -20,12 +20,13 @@ struct PlannerRequest {
   bool on = false;
 };
 
-// A request that arrives while the robot runs (from the network): the kinds
-// of a scenario's requests, and a planner switch. It has no time of its own:
-// it is made when Obey takes it.
+// A request that arrives while the robot runs (from the network): a task
+// of any type the application declares (its parameters as text, which
+// Obey reads by their kinds), a cancellation, or a planner switch. It has
+// no time of its own: it is made when Obey takes it.
 struct IncomingRequest {
   std::string id;  // empty: Obey names it (net-1, net-2 ...)
-  std::variant<TaskRequest, NamedTaskRequest, CancelRequest, PlannerRequest> what;
+  std::variant<NamedTaskRequest, CancelRequest, PlannerRequest> what;
 };
 
 // What became of one request: accepted, with the task it made (none for a

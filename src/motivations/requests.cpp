@@ -4,6 +4,12 @@
 
 namespace mba {
 
+NamedTaskRequest as_text(const TaskRequest& request) {
+  NamedTaskRequest out{request.type, {}, request.priority};
+  for (const auto& [name, value] : request.params) out.params.emplace_back(name, exact_text(value));
+  return out;
+}
+
 TaskRequest guard_request(std::string area, TimePoint start, Duration duration, std::optional<double> priority) {
   return {std::string{app::kGuardType},
           {{"area", WaypointRef{std::move(area)}}, {"start", start}, {"duration", duration}},

@@ -20,12 +20,16 @@ struct TaskRequest {
 
 // A task as a user over the network types it: each parameter as text, to
 // be read by the kind its type declares (Obey does, and refuses what does
-// not read).
+// not read). The one kind of task request the network and the request
+// inbox carry: the shorthands are made into it where they are typed.
 struct NamedTaskRequest {
   std::string type;
   std::vector<std::pair<std::string, std::string>> params;
   std::optional<double> priority;
 };
+
+// A typed request as text that reads back the same (exact_text).
+[[nodiscard]] NamedTaskRequest as_text(const TaskRequest& request);
 
 // The paper's shorthand requests (`guard:` and `deliver:` in a scenario,
 // the kinds guard and deliver on the wire) as the tasks they ask for: the

@@ -27,6 +27,21 @@ TEST(Parameters, FormatEachKindAsTheTracePrintsIt) {
   EXPECT_EQ(to_string(ParamKind::Interval), "duration");
 }
 
+TEST(Parameters, ExactTextReadsBackAsTheSameValue) {
+  // What a request sent as text (the network's, `mba request`) carries:
+  // every kind back to the very value, fractions and all.
+  const std::vector<ParamValue> values{
+      WaypointRef{"p6"}, Vec2{0.1, -2.0 / 3.0}, at_seconds(259.5), at_seconds(1.0 / 3.0),
+      seconds(360),      seconds(0.001),        0.1 + 0.2,         std::string{"a b, c"}};
+  for (const ParamValue& v : values) {
+    const auto back = parse_value(kind_of(v), exact_text(v));
+    ASSERT_TRUE(back) << exact_text(v);
+    EXPECT_EQ(*back, v) << exact_text(v);
+  }
+  EXPECT_EQ(exact_text(at_seconds(259.5)), "259.5");
+  EXPECT_EQ(exact_text(Vec2{1.5, 2.0}), "1.5,2");
+}
+
 class TaskTypes : public ::testing::Test {
  protected:
   void SetUp() override {

@@ -36,13 +36,13 @@ class ObeyRequests : public ::testing::Test, protected test::HandTickedWorld {
 };
 
 IncomingRequest guard(std::string id, std::string area, double start, double duration) {
-  return {std::move(id), guard_request(std::move(area), at_seconds(start), seconds(duration))};
+  return {std::move(id), as_text(guard_request(std::move(area), at_seconds(start), seconds(duration)))};
 }
 
 TEST_F(ObeyRequests, AGuardAndADeliveryBecomeRecommendedTasksWithTheirIds) {
   Obey motivation{{}, world, &inbox};
   inbox.push(guard("g1", "p6", 259, 360));
-  inbox.push({"m1", delivery_request("p3", "p8", 20.0)});
+  inbox.push({"m1", as_text(delivery_request("p3", "p8", 20.0))});
   const auto answers = tick(motivation);
   ASSERT_EQ(answers.size(), 2U);
   EXPECT_TRUE(answers[0].accepted);
@@ -66,7 +66,7 @@ TEST_F(ObeyRequests, AGuardAndADeliveryBecomeRecommendedTasksWithTheirIds) {
 TEST_F(ObeyRequests, AnUnknownWaypointIsRefusedWithTheKnownOnesAndChangesNothing) {
   Obey motivation{{}, world, &inbox};
   inbox.push(guard("g1", "p42", 259, 360));
-  inbox.push({"m1", delivery_request("p3", "p99")});
+  inbox.push({"m1", as_text(delivery_request("p3", "p99"))});
   const auto answers = tick(motivation);
   ASSERT_EQ(answers.size(), 2U);
   EXPECT_FALSE(answers[0].accepted);
@@ -168,7 +168,7 @@ TEST_F(ObeyRequests, RequestsWithoutAnIdAreNamedNetOneTwoAndSoOn) {
 
 TEST_F(ObeyRequests, ACancellationNamesAKnownRequestThatIsStillOpen) {
   Obey motivation{{{at_seconds(10), "scripted", delivery_request("p1", "p2")}}, world, &inbox};
-  inbox.push({"m1", delivery_request("p3", "p8")});
+  inbox.push({"m1", as_text(delivery_request("p3", "p8"))});
   ASSERT_TRUE(only_answer(motivation).accepted);
   inbox.push({"c1", CancelRequest{"nobody"}});
   EXPECT_EQ(only_answer(motivation).reason, "cancel: no request has the id 'nobody'");
@@ -197,7 +197,7 @@ TEST_F(ObeyRequests, APlannerSwitchIsAcceptedAndLeftForTheCompositionRoot) {
 
 TEST_F(ObeyRequests, ABurstIsTakenAFewRequestsATick) {
   Obey motivation{{}, world, &inbox};
-  for (int i = 0; i < 40; ++i) inbox.push({fmt::format("m{}", i), delivery_request("p3", "p8")});
+  for (int i = 0; i < 40; ++i) inbox.push({fmt::format("m{}", i), as_text(delivery_request("p3", "p8"))});
   EXPECT_EQ(tick(motivation).size(), Obey::kTakenPerTick);
   EXPECT_EQ(inbox.size(), 40U - Obey::kTakenPerTick);
   EXPECT_EQ(dtw.query().size(), Obey::kTakenPerTick);

@@ -10,7 +10,7 @@
 namespace mba {
 namespace {
 
-IncomingRequest deliver(int i) { return {fmt::format("m{}", i), delivery_request("p3", "p8")}; }
+IncomingRequest deliver(int i) { return {fmt::format("m{}", i), as_text(delivery_request("p3", "p8"))}; }
 
 TEST(RequestInbox, HoldsItsBoundAndCountsWhatItDrops) {
   RequestInbox inbox{4};

@@ -94,8 +94,8 @@ TEST(RequestBridge, ConvertsEachKindIntoTheInbox) {
   EXPECT_TRUE(writer.write(
       request_message({"k1", NamedTaskRequest{"Register", {{"desk", "desk"}, {"opens", "2:00"}}, std::nullopt}})));
   std::vector<IncomingRequest> got;
-  // A typed task goes as a task with its parameters in seconds, read back by their kinds.
-  EXPECT_TRUE(writer.write(request_message({"t1", guard_request("p6", at_seconds(259.5), seconds(360))})));
+  // A typed task goes as its text, times in seconds, read back by their kinds.
+  EXPECT_TRUE(writer.write(request_message({"t1", as_text(guard_request("p6", at_seconds(259.5), seconds(360)))})));
   poll_until(bridge, inbox, [&] {
     for (auto& r : inbox.take(10)) got.push_back(std::move(r));
     return got.size() >= 6;
@@ -195,7 +195,7 @@ TEST(RequestBridge, ABurstOfTenThousandKeepsTheInboxBoundedCountsDropsAndNeverSt
   std::atomic<bool> sent{false};
   std::thread sender{[&] {
     for (int i = 0; i < 10'000; ++i)
-      (void)writer.write(request_message({fmt::format("b{}", i), delivery_request("p3", "p8")}));
+      (void)writer.write(request_message({fmt::format("b{}", i), as_text(delivery_request("p3", "p8"))}));
     sent = true;
   }};
   // Polls as a decision loop would, while the burst comes and a little after;
@@ -225,7 +225,7 @@ TEST(RequestBridge, ABurstOfTenThousandKeepsTheInboxBoundedCountsDropsAndNeverSt
 
   // Still listening: once the inbox is drained, the next request gets in.
   (void)inbox.take(inbox.capacity());
-  EXPECT_TRUE(writer.write(request_message({"after", delivery_request("p3", "p8")})));
+  EXPECT_TRUE(writer.write(request_message({"after", as_text(delivery_request("p3", "p8"))})));
   std::vector<IncomingRequest> after;
   poll_until(bridge, inbox, [&] {
     for (auto& r : inbox.take(10)) after.push_back(std::move(r));
