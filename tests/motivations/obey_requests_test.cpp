@@ -211,5 +211,52 @@ TEST_F(ObeyRequests, ScriptedRequestsStillComeAtTheirTimes) {
   EXPECT_EQ(dtw.query().size(), 1U);
 }
 
+// The same Obey on another application and map: what it accepts is what
+// the application declares, where the map has places.
+class ObeyChallengeRequests : public ::testing::Test, protected test::HandTickedWorld {
+ protected:
+  ObeyChallengeRequests() : HandTickedWorld(test::challenge_files()) { clock.set(at_seconds(60)); }
+  RequestAnswer answer_to(Obey& motivation, IncomingRequest request) {
+    inbox.push(std::move(request));
+    auto c = context(obey);
+    motivation.tick(c);
+    auto answers = inbox.take_answers(10);
+    EXPECT_EQ(answers.size(), 1U);
+    return answers.empty() ? RequestAnswer{} : answers.front();
+  }
+  RequestInbox inbox;
+};
+
+TEST_F(ObeyChallengeRequests, ARegistrationBecomesATaskAtItsDeskWithItsHours) {
+  Obey motivation{{}, world, &inbox};
+  const RequestAnswer a = answer_to(
+      motivation, {"k1", NamedTaskRequest{"Register", {{"desk", "desk"}, {"opens", "2:00"}, {"closes", "20:00"}}, {}}});
+  ASSERT_TRUE(a.accepted) << a.reason;
+  const Task k = *dtw.find(a.task);
+  EXPECT_EQ(k.type, "Register");
+  EXPECT_EQ(k.params.get<WaypointRef>("desk")->name, "desk");
+  EXPECT_EQ(*k.params.get<TimePoint>("opens"), at_seconds(120));
+  EXPECT_EQ(*k.params.get<TimePoint>("closes"), at_seconds(1200));
+  EXPECT_TRUE(is_desired(dtw, k.id));
+}
+
+TEST_F(ObeyChallengeRequests, WhatTheApplicationOrTheFloorLacksIsRefusedByName) {
+  Obey motivation{{}, world, &inbox};
+  const RequestAnswer patrol = answer_to(motivation, {"x1", NamedTaskRequest{"Patrol", {{"area", "hall"}}, {}}});
+  EXPECT_FALSE(patrol.accepted);
+  EXPECT_THAT(patrol.reason, HasSubstr("unknown task type 'Patrol'"));
+  EXPECT_THAT(patrol.reason, HasSubstr("Register, Give-Talk, Guard, Deliver-Message"));
+  // An office waypoint is no place on the conference floor.
+  const RequestAnswer office = answer_to(
+      motivation, {"t1", NamedTaskRequest{"Give-Talk", {{"room", "p6"}, {"start", "5:00"}, {"duration", "600"}}, {}}});
+  EXPECT_FALSE(office.accepted);
+  EXPECT_THAT(office.reason, HasSubstr("unknown waypoint 'p6' (known: desk, hall, room_a"));
+  const RequestAnswer talk = answer_to(
+      motivation,
+      {"t2", NamedTaskRequest{"Give-Talk", {{"room", "room_a"}, {"start", "5:00"}, {"duration", "600"}}, {}}});
+  EXPECT_TRUE(talk.accepted) << talk.reason;
+  EXPECT_EQ(dtw.query().size(), 1U);
+}
+
 }  // namespace
 }  // namespace mba

@@ -1,8 +1,9 @@
 #pragma once
 
-// What a test that ticks motivations by hand stands on: the office world,
-// the framework's and the paper's task types, the paper's seven sources, a
-// workspace and a manual clock. A fixture derives from it (after
+// What a test that ticks motivations by hand stands on: a world (the
+// office and the paper's application unless it names others), the
+// framework's and the application's task types, the paper's seven
+// sources, a workspace and a manual clock. A fixture derives from it (after
 // ::testing::Test) and adds what its motivation needs.
 #include <string>
 #include <vector>
@@ -16,9 +17,9 @@
 namespace mba::test {
 
 struct HandTickedWorld : OfficeWorld {
-  HandTickedWorld() {
+  explicit HandTickedWorld(const WorldFiles& files = {}) : OfficeWorld(files) {
     tasks::register_tasks(types, application);
-    percepts.odometry = {{3.25, 4.5}, 0.0};  // by p1
+    percepts.odometry = {files.start.value_or(places.dock.position), 0.0};
   }
   // The context a motivation ticks in now, the robot where it is or moved
   // to `robot` first.
