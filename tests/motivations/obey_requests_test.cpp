@@ -234,9 +234,12 @@ TEST_F(ObeyChallengeRequests, ARegistrationBecomesATaskAtItsDeskWithItsHours) {
   ASSERT_TRUE(a.accepted) << a.reason;
   const Task k = *dtw.find(a.task);
   EXPECT_EQ(k.type, "Register");
-  EXPECT_EQ(k.params.get<WaypointRef>("desk")->name, "desk");
-  EXPECT_EQ(*k.params.get<TimePoint>("opens"), at_seconds(120));
-  EXPECT_EQ(*k.params.get<TimePoint>("closes"), at_seconds(1200));
+  // Its parameters read by their kinds, and the request's id (a recipe of one stage has none).
+  const Parameters expected{{"desk", WaypointRef{"desk"}},
+                            {"opens", at_seconds(120)},
+                            {"closes", at_seconds(1200)},
+                            {"request", std::string{"k1"}}};
+  EXPECT_EQ(k.params, expected);
   EXPECT_TRUE(is_desired(dtw, k.id));
 }
 
