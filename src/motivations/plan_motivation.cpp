@@ -122,7 +122,19 @@ int PlanMotivation::failures() const { return engine_ ? engine_->failures() : 0;
 std::vector<reactive::EngineNotice> PlanMotivation::take_notices() { return std::exchange(notices_, {}); }
 
 reactive::State PlanMotivation::state_now(const MotivationContext& c) const {
-  return states_->now(to_seconds(c.now()), c.percepts().pose().position, c.percepts().battery);
+  const Vec2 robot = c.percepts().pose().position;
+  const double now = to_seconds(c.now());
+  // Near the place of a task it carries out (jostled out of its radius, or
+  // not quite in), the robot is there for the task (wanted_goals' `held`):
+  // so it is for the plan, or a Guard under way would need a move first
+  // and not fit the rest of its period.
+  for (const Task& t : planned_tasks(c.workspace())) {
+    if (t.status != TaskStatus::Active) continue;
+    const auto place = world_.next_location(t);
+    if (place && world_.is_near(*place, robot) && !world_.is_at(*place, robot))
+      return states_->at(*place, now, c.percepts().battery);
+  }
+  return states_->now(now, robot, c.percepts().battery);
 }
 
 std::optional<std::string> PlanMotivation::unplannable_place(const Task& task) const {

@@ -158,6 +158,37 @@ TEST_F(PlanAtTopSpeed, GivesUpAGuardNotEvenTheTopSpeedReaches) {
       << "the planner's goal is given up; the task is Select Task's";
 }
 
+// Jostled out of a Guard's radius while it guards (or not quite in), the
+// robot is still there for the Guard, as it is for Obey's period watch:
+// the plan is the rest of the period from where it stands, not a move
+// first, which the rest of the period would no longer fit.
+TEST_F(Plan, KeepsAGuardUnderWayWithTheRobotJustOutsideItsRadius) {
+  const Vec2 beside = *world.position_of("p6") + Vec2{world.radius_of("p6") + WorldModel::kJostle / 2, 0.0};
+  ASSERT_TRUE(world.is_near("p6", beside));
+  ASSERT_FALSE(world.is_at("p6", beside));
+  Obey o{{{at_seconds(0), "g", guard_request("p6", at_seconds(30), seconds(100))}}, world};
+  auto oc = context(obey, beside);
+  o.tick(oc);
+  const auto guards = open_tasks(dtw, "Guard");
+  ASSERT_EQ(guards.size(), 1U);
+  dtw.set_status(guards[0].id, TaskStatus::Active);  // the robot is guarding
+  Settings on{"Plan", {{"enabled", true}}};
+  PlanMotivation p{world, on};
+  std::vector<std::string> notices;
+  for (int second = 40; second <= 45; ++second) {
+    clock.set(at_seconds(second));
+    auto c = context(plan, beside);
+    p.tick(c);
+    for (const auto& n : p.take_notices()) notices.push_back(n.kind + ": " + n.text);
+  }
+  EXPECT_GE(p.calls(), 1);
+  EXPECT_EQ(p.failures(), 0);
+  for (const auto& n : notices) EXPECT_EQ(n.find("goal_cancelled"), std::string::npos) << n;
+  EXPECT_EQ(open_tasks(dtw, "Guard").size(), 1U);
+  for (const auto& t : open_tasks(dtw, tasks::kProceedTo))
+    EXPECT_EQ(t.params.get<WaypointRef>("destination")->name, "p6") << "the Guard's area, nowhere else";
+}
+
 TEST_F(Plan, RefusesToBeSwitchedOnForAnApplicationWithoutAPlanningModel) {
   app::Application no_model = application;
   no_model.planning.reset();
