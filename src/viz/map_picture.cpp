@@ -91,9 +91,7 @@ TaskPlaces task_places(const RunRecord& run) {
   }
   std::set<std::size_t> taken;
   for (const auto& [role, where] : out.places) {
-    std::size_t h = 0;
-    for (char ch : role.label()) h = h * 31 + static_cast<unsigned char>(ch);  // stable, unlike std::hash
-    std::size_t k = h % kColours.size();
+    std::size_t k = stable_hash(role.label()) % kColours.size();
     for (std::size_t tries = 0; taken.contains(k) && tries < kColours.size(); ++tries) k = (k + 1) % kColours.size();
     taken.insert(k);
     out.colours[role] = {kColours[k], 1.0};
@@ -103,8 +101,7 @@ TaskPlaces task_places(const RunRecord& run) {
 
 // Every place a request names, ringed in its role's colour; several roles
 // at one place, one ring inside the other.
-void draw_task_places(const RunRecord& run, const Frame& at, double s, Canvas& c) {
-  const TaskPlaces roles = task_places(run);
+void draw_task_places(const RunRecord& run, const TaskPlaces& roles, const Frame& at, double s, Canvas& c) {
   for (const auto& [name, p] : run.waypoints) {
     double radius = 0.8 * s;
     for (const auto& [role, where] : roles.places) {
@@ -158,7 +155,7 @@ void draw_marks(const RunRecord& run, const Frame& at, Canvas& c) {
 }
 
 // The legend, right of the map at `x`.
-void draw_legend(const RunRecord& run, double x, Canvas& c) {
+void draw_legend(const RunRecord& run, const TaskPlaces& roles, double x, Canvas& c) {
   double y = kMargin + 12;
   c.text({x, y}, "Path: behavior in control", 13, kInk, Anchor::Start, true);
   y += 22;
@@ -168,7 +165,6 @@ void draw_legend(const RunRecord& run, double x, Canvas& c) {
   y += 10;
   c.text({x, y}, "Places the requests name", 13, kInk, Anchor::Start, true);
   y += 22;
-  const TaskPlaces roles = task_places(run);
   for (const auto& [role, colour] : roles.colours) legend_item(c, y, x, colour, role.label(), true);
   c.rect({x + 2, y - 10}, {12, 12}, {"#2ca02c", 1.0});
   c.text({x + 24, y}, "dock", 12, kInk);
@@ -202,10 +198,11 @@ void draw_map_picture(const RunRecord& run, const nav::OccupancyGrid& map, Canva
     for (Vec2 p : track) points.push_back(at(p));
     c.polyline(points, {"#888888", 0.5}, 1.5);
   }
-  draw_task_places(run, at, s, c);
+  const TaskPlaces roles = task_places(run);
+  draw_task_places(run, roles, at, s, c);
   draw_path(run, at, c);
   draw_marks(run, at, c);
-  draw_legend(run, 2 * kMargin + map.width_m() * s, c);
+  draw_legend(run, roles, 2 * kMargin + map.width_m() * s, c);
   const Size size = map_picture_size(map);
   c.text({kMargin, size.height - 8},
          fmt::format("{:.0f} m by {:.0f} m; grid {} m", map.width_m(), map.height_m(), map.resolution()), 11,

@@ -11,9 +11,7 @@ namespace {
 
 Colour cycle(std::string_view name) {
   static constexpr std::array<const char*, 6> kCycle{"#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#393b79", "#637939"};
-  std::size_t h = 0;
-  for (char c : name) h = h * 31 + static_cast<unsigned char>(c);  // stable across runs, unlike std::hash
-  return {kCycle[h % kCycle.size()], 1.0};
+  return {kCycle[stable_hash(name) % kCycle.size()], 1.0};
 }
 
 Colour lookup(std::string_view name, std::initializer_list<std::pair<std::string_view, const char*>> table) {
@@ -24,6 +22,12 @@ Colour lookup(std::string_view name, std::initializer_list<std::pair<std::string
 }
 
 }  // namespace
+
+std::size_t stable_hash(std::string_view name) {
+  std::size_t h = 0;
+  for (char c : name) h = h * 31 + static_cast<unsigned char>(c);
+  return h;
+}
 
 Colour source_colour(std::string_view source) {
   return lookup(source, {{"Survive", "#d62728"},
